@@ -1,0 +1,48 @@
+#pragma once
+// A triangle mesh in the libigl style, and the measurements every tool needs of it.
+//
+//   V  #V by 3 vertex positions, millimetres, patient LPS
+//   F  #F by 3 vertex indices per triangle, counter-clockwise seen from outside
+
+#include <Eigen/Core>
+
+namespace calvaria {
+
+struct TriMesh {
+  Eigen::MatrixX3d V;
+  Eigen::MatrixX3i F;
+
+  Eigen::Index vertexCount() const { return V.rows(); }
+  Eigen::Index faceCount() const { return F.rows(); }
+  bool empty() const { return F.rows() == 0; }
+};
+
+struct BoundingBox {
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();
+  Eigen::Vector3d max = Eigen::Vector3d::Zero();
+  Eigen::Vector3d size() const { return max - min; }
+};
+
+// Unit normal of each face (#F by 3); zero for degenerate faces.
+Eigen::MatrixX3d faceNormals(const TriMesh& mesh);
+
+// Area-weighted unit normal of each vertex (#V by 3); zero for vertices used by no face.
+Eigen::MatrixX3d vertexNormals(const TriMesh& mesh);
+
+// Area of each face (#F), mm².
+Eigen::VectorXd faceAreas(const TriMesh& mesh);
+
+// Total surface area, mm².
+double surfaceArea(const TriMesh& mesh);
+
+// Signed enclosed volume, mm³ (divergence theorem): positive for a closed mesh whose faces point outward.
+double signedVolume(const TriMesh& mesh);
+
+// Axis-aligned bounding box of the vertices that faces use; zero box for an empty mesh.
+BoundingBox boundingBox(const TriMesh& mesh);
+
+// Applies x' = s * R x + t to every vertex. A reflection (det R < 0) also flips every face so that
+// normals keep pointing outward.
+void transformMesh(TriMesh& mesh, const Eigen::Matrix3d& R, const Eigen::Vector3d& t, double s = 1.0);
+
+}  // namespace calvaria

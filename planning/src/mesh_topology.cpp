@@ -1,0 +1,111 @@
+#include "calvaria/planning/mesh_topology.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <unordered_map>
+
+#include "calvaria/planning/mesh_repair.hpp"
+#include "half_edge_table.hpp"
+#include "union_find.hpp"
+
+namespace calvaria {
+
+EdgeTopology edgeTopology(const TriMesh& mesh) {
+  EdgeTopology topology;
+  const std::vector<detail::HalfEdge> edges = detail::sortedHalfEdges(mesh);
+  detail::forEachEdge(edges, [&](std::size_t first, std::size_t last) {
+    ++topology.edgeCount;
+    const std::size_t uses = last - first;
+    if (uses == 1) {
+      topology.boundaryEdges.push_back({edges[first].from, edges[first].to});
+    } else if (uses == 2) {
+      if (edges[first].from == edges[first + 1].from) ++topology.inconsistentEdges;
+    } else {
+      topology.nonManifoldEdges.push_back(
+          {static_cast<int>(edges[first].key >> 32), static_cast<int>(edges[first].key & 0xffffffffu)});
+    }
+  });
+  return topology;
+}
+
+std::vector<std::vector<int>> boundaryLoops(const TriMesh& mesh) {
+  const std::vector<Edge> boundary = edgeTopology(mesh).boundaryEdges;
+  std::unordered_multimap<int, std::size_t> edgesFrom;  // start vertex -> boundary edge
+  edgesFrom.reserve(boundary.size());
+  for (std::size_t e = 0; e < boundary.size(); ++e) edgesFrom.emplace(boundary[e][0], e);
+
+  std::vector<bool> used(boundary.size(), false);
+  std::vector<std::vector<int>> loops;
+  for (std::size_t start = 0; start < boundary.size(); ++start) {
+    if (used[start]) continue;
+    std::vector<int> loop;
+    std::size_t e = start;
+    while (true) {
+      used[e] = true;
+      loop.push_back(boundary[e][0]);
+      const int next = boundary[e][1];
+      if (next == boundary[start][0]) break;
+      // Prefer the lowest-numbered unused continuation so that the result does not depend on hashing.
+      std::size_t chosen = boundary.size();
+      auto [it, end] = edgesFrom.equal_range(next);
+      for (; it != end; ++it)
+        if (!used[it->second] && it->second < chosen) chosen = it->second;
+      if (chosen == boundary.size()) break;  // an open chain: edges of inconsistent orientation
+      e = chosen;
+    }
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+Components connectedComponents(const TriMesh& mesh) {
+  detail::UnionFind sets(static_cast<std::size_t>(mesh.V.rows()));
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+    sets.unite(mesh.F(f, 0), mesh.F(f, 1));
+    sets.unite(mesh.F(f, 0), mesh.F(f, 2));
+  }
+  // Number the roots in order of first appearance, count faces, then renumber largest first.
+  std::unordered_map<int, int> rootIndex;
+  std::vector<int> raw(static_cast<std::size_t>(mesh.F.rows()));
+  std::vector<std::size_t> counts;
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+    const int root = sets.find(mesh.F(f, 0));
+    auto [it, inserted] = rootIndex.emplace(root, static_cast<int>(counts.size()));
+    if (inserted) counts.push_back(0);
+    raw[static_cast<std::size_t>(f)] = it->second;
+    ++counts[static_cast<std::size_t>(it->second)];
+  }
+  std::vector<int> order(counts.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return counts[a] > counts[b]; });
+  std::vector<int> rank(counts.size());
+  for (std::size_t i = 0; i < order.size(); ++i) rank[static_cast<std::size_t>(order[i])] = static_cast<int>(i);
+
+  Components components;
+  components.count = static_cast<int>(counts.size());
+  components.faceComponent.resize(raw.size());
+  for (std::size_t f = 0; f < raw.size(); ++f) components.faceComponent[f] = rank[static_cast<std::size_t>(raw[f])];
+  for (int c : order) components.faceCounts.push_back(counts[static_cast<std::size_t>(c)]);
+  return components;
+}
+
+MeshStatistics meshStatistics(const TriMesh& mesh) {
+  MeshStatistics stats;
+  const EdgeTopology topology = edgeTopology(mesh);
+  stats.vertices = static_cast<std::size_t>(mesh.V.rows());
+  stats.faces = static_cast<std::size_t>(mesh.F.rows());
+  stats.components = connectedComponents(mesh).count;
+  stats.boundaryEdges = topology.boundaryEdges.size();
+  stats.boundaryLoops = topology.boundaryEdges.empty() ? 0 : boundaryLoops(mesh).size();
+  stats.nonManifoldEdges = topology.nonManifoldEdges.size();
+  stats.inconsistentEdges = topology.inconsistentEdges;
+  stats.degenerateFaces = degenerateFaces(mesh).size();
+  stats.watertight = stats.faces > 0 && stats.boundaryEdges == 0 && stats.nonManifoldEdges == 0 &&
+                     stats.inconsistentEdges == 0;
+  stats.bounds = boundingBox(mesh);
+  stats.area = surfaceArea(mesh);
+  stats.volume = signedVolume(mesh);
+  return stats;
+}
+
+}  // namespace calvaria
