@@ -30,7 +30,12 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
-find_package(Teem REQUIRED)
+# Debian's TeemConfig.cmake points into the package's build tree, so locate teem directly.
+find_path(TEEM_INCLUDE_DIR teem/nrrd.h REQUIRED)
+find_library(TEEM_LIBRARY teem REQUIRED)
+add_library(Teem::teem UNKNOWN IMPORTED)
+set_target_properties(Teem::teem PROPERTIES IMPORTED_LOCATION "${TEEM_LIBRARY}"
+                      INTERFACE_INCLUDE_DIRECTORIES "${TEEM_INCLUDE_DIR}")
 find_package(ZLIB REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -1,1 +1,15 @@
-add_executable(calvaria main.cpp)
+# The calvaria executable: command-line wiring over the layers below. No geometry here.
+add_executable(calvaria
+  main.cpp
+  asset_location.cpp
+  mesh_summary.cpp
+  info_command.cpp
+  convert_command.cpp
+  mesh_from_volume_command.cpp
+  run_command.cpp
+)
+target_compile_definitions(calvaria PRIVATE CALVARIA_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+target_link_libraries(calvaria PRIVATE calvaria::planning calvaria::interaction calvaria::renderer calvaria::xr
+                      CLI11::CLI11 spdlog::spdlog fmt::fmt calvaria_options)
+install(TARGETS calvaria RUNTIME DESTINATION bin)
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/assets/" DESTINATION share/calvaria/assets)

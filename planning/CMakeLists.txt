@@ -8,9 +8,18 @@ add_library(planning
   src/stl_io.cpp
   src/obj_io.cpp
   src/ply_io.cpp
+  src/volume.cpp
+  src/nrrd_io.cpp
+  src/metaimage_io.cpp
+  src/mesh_from_volume.cpp
+  src/sha256.cpp
+  src/plan_json.cpp
+  src/plan_run.cpp
+  src/products/clean_mesh_product.cpp
+  src/products/mesh_from_volume_product.cpp
 )
 add_library(calvaria::planning ALIAS planning)
 target_include_directories(planning PUBLIC include PRIVATE src)
 target_link_libraries(planning
   PUBLIC Eigen3::Eigen
-  PRIVATE calvaria_options)
+  PRIVATE calvaria_options Teem::teem ZLIB::ZLIB OpenSSL::Crypto nlohmann_json::nlohmann_json)

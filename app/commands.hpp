@@ -1,0 +1,15 @@
+#pragma once
+// The `calvaria` subcommands. Each registers itself on the CLI11 app and runs when chosen; they only
+// wire the planning core to the command line.
+
+#include <CLI/CLI.hpp>
+
+namespace calvaria::app {
+
+void addInfoCommand(CLI::App& app);
+void addConvertCommand(CLI::App& app);
+void addMeshFromVolumeCommand(CLI::App& app);
+void addRunCommand(CLI::App& app);
+void addDemoCommand(CLI::App& app);
+
+}  // namespace calvaria::app

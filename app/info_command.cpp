@@ -1,0 +1,37 @@
+#include <cstdio>
+
+#include "calvaria/planning/mesh_io.hpp"
+#include "calvaria/planning/volume_io.hpp"
+#include "commands.hpp"
+#include "mesh_summary.hpp"
+
+namespace calvaria::app {
+namespace {
+
+bool isVolumeFile(const std::filesystem::path& path) {
+  const std::string e = path.extension().string();
+  return e == ".nrrd" || e == ".nhdr" || e == ".mhd" || e == ".mha" || e == ".NRRD" || e == ".MHD" || e == ".MHA";
+}
+
+}  // namespace
+
+void addInfoCommand(CLI::App& app) {
+  auto* command = app.add_subcommand("info", "Describe a mesh (STL, OBJ, PLY) or a volume (NRRD, MetaImage)");
+  command->footer(
+      "For a mesh: triangles, vertices, connected components, whether it is watertight, boundary loops,\n"
+      "non-manifold and mis-oriented edges, degenerate faces, bounding box in mm, area and enclosed volume.\n"
+      "STL corners are welded where bit-identical, so counts describe the surface, not the triangle soup.");
+  static std::string file;
+  command->add_option("FILE", file, "mesh or volume file")->required();
+  command->callback([] {
+    if (isVolumeFile(file)) {
+      const Volume volume = readVolume(file);
+      std::printf("%s\n%s", file.c_str(), describeVolume(volume).c_str());
+      return;
+    }
+    const TriMesh mesh = readMesh(file);
+    std::printf("%s\n%s", file.c_str(), describeMesh(meshStatistics(mesh)).c_str());
+  });
+}
+
+}  // namespace calvaria::app

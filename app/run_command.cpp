@@ -1,0 +1,63 @@
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include "asset_location.hpp"
+#include "calvaria/planning/plan.hpp"
+#include "calvaria/planning/plan_run.hpp"
+#include "commands.hpp"
+#include "terminal_progress.hpp"
+
+namespace calvaria::app {
+namespace {
+
+void runAndReport(const std::filesystem::path& planFile, const std::filesystem::path& output, bool acceptChanged) {
+  const auto start = std::chrono::steady_clock::now();
+  const Plan plan = loadPlan(planFile);
+  TerminalProgress progress("run");
+  RunOptions options;
+  options.acceptChangedInputs = acceptChanged;
+  options.progress = [&](const std::string& product, double f) { progress.update(f, product); };
+  options.warn = [&](const std::string& message) {
+    progress.finish();
+    spdlog::warn("{}", message);
+  };
+  const RunResult result = runPlan(plan, planFile, output, options);
+  progress.finish();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("plan %s (%s): %zu products in %.2f s\n", plan.id.c_str(), plan.title.c_str(), plan.products.size(),
+              seconds);
+  for (const auto& file : result.files) std::printf("  %s\n", file.string().c_str());
+}
+
+}  // namespace
+
+void addRunCommand(CLI::App& app) {
+  auto* command = app.add_subcommand("run", "Regenerate every product of a plan into a folder");
+  command->footer(
+      "Reads the plan, checks each input file against the SHA-256 the plan recorded (a changed input stops\n"
+      "the run before anything is written), then makes every product the plan names and writes report.json\n"
+      "with the parameters used and the figures measured. The same plan gives byte-identical files.\n"
+      "The plan format is described in docs/plan-format.md.");
+  static std::string plan, output;
+  static bool acceptChanged = false;
+  command->add_option("PLAN", plan, "plan file (.json)")->required();
+  command->add_option("--out", output, "folder for the products (created if missing)")->required();
+  command->add_flag("--accept-changed-inputs", acceptChanged, "run even if an input differs from the plan's record");
+  command->callback([] { runAndReport(plan, output, acceptChanged); });
+}
+
+void addDemoCommand(CLI::App& app) {
+  auto* command = app.add_subcommand("demo", "Run the bundled demo plan on the bundled skull data");
+  command->footer("Runs assets/plans/demo.plan.json and prints where its products are.");
+  static std::string output = "calvaria-demo";
+  command->add_option("--out", output, "folder for the products (default ./calvaria-demo)");
+  command->callback([] {
+    const std::filesystem::path planFile = assetFolder() / "plans" / "demo.plan.json";
+    runAndReport(planFile, output, false);
+    std::printf("demo products are in %s (see report.json there)\n", std::filesystem::absolute(output).string().c_str());
+  });
+}
+
+}  // namespace calvaria::app

@@ -1,0 +1,93 @@
+#pragma once
+// The Plan document: everything a surgical plan is, as data. A plan names its input files (relative to
+// the plan, with SHA-256), holds entities with stable ids, parameters with their defaults, and the
+// products `calvaria run` makes. Its file format is documented in docs/plan-format.md.
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace calvaria {
+
+// The plan format version this build reads and writes. A newer file is refused, never half-read.
+inline constexpr int kPlanFormatVersion = 1;
+
+enum class InputKind { Mesh, Volume };
+
+struct PlanInput {
+  std::string id;
+  InputKind kind = InputKind::Mesh;
+  std::filesystem::path path;         // relative to the plan file (or absolute)
+  std::optional<std::string> sha256;  // lower-case hex; absent until the plan records it
+};
+
+// A named landmark on the skull (nasion, porion...) that products measure distances from.
+struct ReferencePoint {
+  std::string id;
+  std::string name;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // mm, LPS
+};
+
+using Entity = std::variant<ReferencePoint>;
+
+// Parameters a plan may override; the defaults are the values used when a plan says nothing.
+struct PlanParameters {
+  double weldToleranceMm = 0.0;  // 0: weld bit-identical corners only (what STL needs)
+};
+
+// An input mesh, welded, stripped of degenerate faces and consistently oriented, with its statistics.
+struct CleanMeshProduct {
+  std::string id;
+  std::string input;  // id of a mesh input
+  std::string file;   // output file name inside the run's folder (.stl, .obj or .ply)
+};
+
+// The iso-surface of an input volume (see mesh_from_volume.hpp).
+struct MeshFromVolumeProduct {
+  std::string id;
+  std::string input;  // id of a volume input
+  std::string file;
+  double iso = 0.5;
+  bool largestComponentOnly = true;
+  double minComponentVolumeMm3 = 0.0;
+};
+
+using Product = std::variant<CleanMeshProduct, MeshFromVolumeProduct>;
+
+struct Plan {
+  std::string id;     // identifies the plan on every printout
+  std::string title;
+  std::string date;   // ISO 8601 date of the plan (printed on products instead of the clock)
+  std::vector<PlanInput> inputs;
+  std::vector<Entity> entities;
+  PlanParameters parameters;
+  std::vector<Product> products;
+  unsigned long long nextEntityNumber = 1;  // ids handed out never come back, even after a delete
+
+  const PlanInput* findInput(const std::string& id) const;
+  // A fresh id such as "reference-point-7" that no entity has ever had.
+  std::string newEntityId(const std::string& prefix);
+};
+
+const std::string& entityId(const Entity& entity);
+const std::string& productId(const Product& product);
+std::string productType(const Product& product);
+
+// Reads and validates a plan. Throws PlanError (unknown field, wrong type, newer version, dangling
+// reference, duplicate id) or FileError (cannot read, not JSON).
+Plan loadPlan(const std::filesystem::path& file);
+Plan parsePlan(const std::string& json, const std::filesystem::path& file);
+
+// The plan as canonical JSON (stable key order, two-space indent, trailing newline).
+std::string formatPlan(const Plan& plan);
+
+// Writes the plan atomically: the previous version stays intact until the new one is complete.
+void savePlan(const Plan& plan, const std::filesystem::path& file);
+
+// Where an input's file is, given the plan file that names it.
+std::filesystem::path resolveInputPath(const std::filesystem::path& planFile, const PlanInput& input);
+
+}  // namespace calvaria

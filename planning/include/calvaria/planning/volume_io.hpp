@@ -1,0 +1,16 @@
+#pragma once
+// Reading volumes: NRRD (.nrrd, .nhdr; raw or gzip, through teem) and MetaImage (.mhd + data file,
+// or .mha; raw or zlib-compressed). Spaces given as RAS are turned into LPS. Bad input throws FileError.
+
+#include <filesystem>
+
+#include "calvaria/planning/volume.hpp"
+
+namespace calvaria {
+
+Volume readVolume(const std::filesystem::path& path);
+
+Volume readNrrd(const std::filesystem::path& path);
+Volume readMetaImage(const std::filesystem::path& path);
+
+}  // namespace calvaria

@@ -1,0 +1,333 @@
+// Reading and writing the plan's JSON, with validation that names the exact field at fault.
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <set>
+
+#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/file_io.hpp"
+#include "calvaria/planning/plan.hpp"
+
+namespace calvaria {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::string typeName(const Json& value) {
+  if (value.is_number()) return "a number";
+  if (value.is_string()) return "a string";
+  if (value.is_boolean()) return "true/false";
+  if (value.is_array()) return "a list";
+  if (value.is_object()) return "an object";
+  return "null";
+}
+
+// One JSON object being read: typed field access with the field's path in every error, and a final
+// check that the object had no field this version does not know.
+class ObjectReader {
+ public:
+  ObjectReader(const Json& object, std::string path, const std::filesystem::path& file)
+      : object_(object), path_(std::move(path)), file_(file) {
+    if (!object.is_object()) fail(path_, "expected an object, found " + typeName(object));
+  }
+
+  bool has(const std::string& key) const { return object_.contains(key); }
+
+  const Json& field(const std::string& key) {
+    if (!object_.contains(key)) fail(at(key), "is missing");
+    used_.insert(key);
+    return object_.at(key);
+  }
+
+  std::string string(const std::string& key) {
+    const Json& value = field(key);
+    if (!value.is_string()) fail(at(key), "expected a string, found " + typeName(value));
+    return value.get<std::string>();
+  }
+  std::string string(const std::string& key, const std::string& fallback) { return has(key) ? string(key) : fallback; }
+
+  double number(const std::string& key) {
+    const Json& value = field(key);
+    if (!value.is_number()) fail(at(key), "expected a number, found " + typeName(value));
+    const double x = value.get<double>();
+    if (!std::isfinite(x)) fail(at(key), "must be a finite number");
+    return x;
+  }
+  double number(const std::string& key, double fallback) { return has(key) ? number(key) : fallback; }
+
+  long long integer(const std::string& key) {
+    const Json& value = field(key);
+    if (!value.is_number_integer()) fail(at(key), "expected a whole number, found " + typeName(value));
+    return value.get<long long>();
+  }
+
+  bool boolean(const std::string& key, bool fallback) {
+    if (!has(key)) return fallback;
+    const Json& value = field(key);
+    if (!value.is_boolean()) fail(at(key), "expected true or false, found " + typeName(value));
+    return value.get<bool>();
+  }
+
+  Eigen::Vector3d point(const std::string& key) {
+    const Json& value = field(key);
+    if (!value.is_array() || value.size() != 3) fail(at(key), "expected a list of 3 numbers [x, y, z] in mm");
+    Eigen::Vector3d p;
+    for (int k = 0; k < 3; ++k) {
+      if (!value[k].is_number()) fail(at(key), "expected a list of 3 numbers, found " + typeName(value[k]));
+      p[k] = value[k].get<double>();
+    }
+    if (!p.allFinite()) fail(at(key), "coordinates must be finite");
+    return p;
+  }
+
+  const Json& list(const std::string& key) {
+    const Json& value = field(key);
+    if (!value.is_array()) fail(at(key), "expected a list, found " + typeName(value));
+    return value;
+  }
+
+  void finish() const {
+    for (const auto& [key, value] : object_.items())
+      if (!used_.count(key)) fail(at(key), "unknown field (not part of plan format version " +
+                                               std::to_string(kPlanFormatVersion) + ")");
+  }
+
+  std::string at(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  [[noreturn]] void fail(const std::string& where, const std::string& problem) const {
+    throw PlanError(file_, where, problem);
+  }
+
+ private:
+  const Json& object_;
+  std::string path_;
+  const std::filesystem::path& file_;
+  std::set<std::string> used_;
+};
+
+std::string indexed(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+// A product's output name must stay inside the run's folder.
+std::string outputFileName(ObjectReader& reader, const std::string& fallback) {
+  const std::string name = reader.string("file", fallback);
+  if (name.empty() || name.find('/') != std::string::npos || name.find('\\') != std::string::npos || name == "." ||
+      name == ".." || name == "report.json")
+    reader.fail(reader.at("file"), "must be a plain file name inside the output folder, not '" + name + "'");
+  return name;
+}
+
+PlanInput readInput(const Json& json, const std::string& path, const std::filesystem::path& file) {
+  ObjectReader r(json, path, file);
+  PlanInput input;
+  input.id = r.string("id");
+  const std::string kind = r.string("kind");
+  if (kind == "mesh") input.kind = InputKind::Mesh;
+  else if (kind == "volume") input.kind = InputKind::Volume;
+  else r.fail(r.at("kind"), "expected \"mesh\" or \"volume\", found \"" + kind + "\"");
+  input.path = r.string("path");
+  if (r.has("sha256")) {
+    const std::string sha = r.string("sha256");
+    if (sha.size() != 64 || sha.find_first_not_of("0123456789abcdef") != std::string::npos)
+      r.fail(r.at("sha256"), "expected 64 lower-case hexadecimal digits");
+    input.sha256 = sha;
+  }
+  r.finish();
+  return input;
+}
+
+Entity readEntity(const Json& json, const std::string& path, const std::filesystem::path& file) {
+  ObjectReader r(json, path, file);
+  const std::string type = r.string("type");
+  if (type == "reference_point") {
+    ReferencePoint point;
+    point.id = r.string("id");
+    point.name = r.string("name");
+    point.position = r.point("position");
+    r.finish();
+    return point;
+  }
+  r.fail(r.at("type"), "unknown entity type \"" + type + "\"");
+}
+
+Product readProduct(const Json& json, const std::string& path, const std::filesystem::path& file) {
+  ObjectReader r(json, path, file);
+  const std::string type = r.string("type");
+  if (type == "clean_mesh") {
+    CleanMeshProduct product;
+    product.id = r.string("id");
+    product.input = r.string("input");
+    product.file = outputFileName(r, product.id + ".stl");
+    r.finish();
+    return product;
+  }
+  if (type == "mesh_from_volume") {
+    MeshFromVolumeProduct product;
+    product.id = r.string("id");
+    product.input = r.string("input");
+    product.file = outputFileName(r, product.id + ".stl");
+    product.iso = r.number("iso", product.iso);
+    product.largestComponentOnly = r.boolean("largest_component_only", product.largestComponentOnly);
+    product.minComponentVolumeMm3 = r.number("min_component_volume_mm3", product.minComponentVolumeMm3);
+    if (product.minComponentVolumeMm3 < 0) r.fail(r.at("min_component_volume_mm3"), "must not be negative");
+    r.finish();
+    return product;
+  }
+  r.fail(r.at("type"), "unknown product type \"" + type + "\"");
+}
+
+void checkReferences(const Plan& plan, const std::filesystem::path& file) {
+  std::set<std::string> ids, outputs;
+  const auto claim = [&](const std::string& id, const std::string& where) {
+    if (id.empty()) throw PlanError(file, where, "an id must not be empty");
+    if (!ids.insert(id).second) throw PlanError(file, where, "the id \"" + id + "\" is used twice");
+  };
+  for (std::size_t i = 0; i < plan.inputs.size(); ++i) claim(plan.inputs[i].id, indexed("inputs", i) + ".id");
+  for (std::size_t i = 0; i < plan.entities.size(); ++i) claim(entityId(plan.entities[i]), indexed("entities", i) + ".id");
+  for (std::size_t i = 0; i < plan.products.size(); ++i) {
+    const std::string where = indexed("products", i);
+    claim(productId(plan.products[i]), where + ".id");
+    std::visit(
+        [&](const auto& product) {
+          const PlanInput* input = plan.findInput(product.input);
+          if (!input) throw PlanError(file, where + ".input", "names no input of this plan: \"" + product.input + "\"");
+          const InputKind wanted =
+              std::is_same_v<std::decay_t<decltype(product)>, MeshFromVolumeProduct> ? InputKind::Volume : InputKind::Mesh;
+          if (input->kind != wanted)
+            throw PlanError(file, where + ".input",
+                            "\"" + product.input + "\" is a " + (input->kind == InputKind::Mesh ? "mesh" : "volume") +
+                                ", this product needs a " + (wanted == InputKind::Mesh ? "mesh" : "volume"));
+          if (!outputs.insert(product.file).second)
+            throw PlanError(file, where + ".file", "another product already writes \"" + product.file + "\"");
+        },
+        plan.products[i]);
+  }
+}
+
+}  // namespace
+
+const PlanInput* Plan::findInput(const std::string& inputId) const {
+  for (const PlanInput& input : inputs)
+    if (input.id == inputId) return &input;
+  return nullptr;
+}
+
+std::string Plan::newEntityId(const std::string& prefix) { return prefix + "-" + std::to_string(nextEntityNumber++); }
+
+const std::string& entityId(const Entity& entity) {
+  return std::visit([](const auto& e) -> const std::string& { return e.id; }, entity);
+}
+const std::string& productId(const Product& product) {
+  return std::visit([](const auto& p) -> const std::string& { return p.id; }, product);
+}
+std::string productType(const Product& product) {
+  return std::holds_alternative<CleanMeshProduct>(product) ? "clean_mesh" : "mesh_from_volume";
+}
+
+Plan parsePlan(const std::string& text, const std::filesystem::path& file) {
+  Json json;
+  try {
+    json = Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    std::string what = e.what();
+    if (const auto bracket = what.find("] "); what.rfind("[json.exception", 0) == 0 && bracket != std::string::npos)
+      what = what.substr(bracket + 2);
+    throw FileError(file, "not valid JSON: " + what);
+  }
+  if (!json.is_object() || !json.contains("calvaria_plan"))
+    throw PlanError(file, "", "not a Calvaria plan (no \"calvaria_plan\" version field)");
+
+  ObjectReader r(json, "", file);
+  const long long version = r.integer("calvaria_plan");
+  if (version > kPlanFormatVersion)
+    r.fail("calvaria_plan", "this plan has format version " + std::to_string(version) + ", newer than the version " +
+                                std::to_string(kPlanFormatVersion) + " this Calvaria reads; update Calvaria to open it");
+  if (version < 1) r.fail("calvaria_plan", "version must be 1 or more");
+
+  Plan plan;
+  plan.id = r.string("id");
+  plan.title = r.string("title", "");
+  plan.date = r.string("date");
+  if (plan.date.size() < 10 || plan.date[4] != '-' || plan.date[7] != '-')
+    r.fail("date", "expected an ISO 8601 date such as \"2026-12-13\"");
+  if (r.has("next_entity_number")) {
+    const long long next = r.integer("next_entity_number");
+    if (next < 1) r.fail("next_entity_number", "must be 1 or more");
+    plan.nextEntityNumber = static_cast<unsigned long long>(next);
+  }
+  const Json& inputs = r.list("inputs");
+  for (std::size_t i = 0; i < inputs.size(); ++i) plan.inputs.push_back(readInput(inputs[i], indexed("inputs", i), file));
+  if (r.has("entities")) {
+    const Json& entities = r.list("entities");
+    for (std::size_t i = 0; i < entities.size(); ++i)
+      plan.entities.push_back(readEntity(entities[i], indexed("entities", i), file));
+  }
+  if (r.has("parameters")) {
+    ObjectReader p(r.field("parameters"), "parameters", file);
+    plan.parameters.weldToleranceMm = p.number("weld_tolerance_mm", plan.parameters.weldToleranceMm);
+    if (plan.parameters.weldToleranceMm < 0) p.fail(p.at("weld_tolerance_mm"), "must not be negative");
+    p.finish();
+  }
+  const Json& products = r.list("products");
+  for (std::size_t i = 0; i < products.size(); ++i)
+    plan.products.push_back(readProduct(products[i], indexed("products", i), file));
+  r.finish();
+  checkReferences(plan, file);
+  return plan;
+}
+
+Plan loadPlan(const std::filesystem::path& file) { return parsePlan(readFileBytes(file), file); }
+
+std::string formatPlan(const Plan& plan) {
+  Json json;
+  json["calvaria_plan"] = kPlanFormatVersion;
+  json["id"] = plan.id;
+  if (!plan.title.empty()) json["title"] = plan.title;
+  json["date"] = plan.date;
+  json["next_entity_number"] = plan.nextEntityNumber;
+  json["inputs"] = Json::array();
+  for (const PlanInput& input : plan.inputs) {
+    Json j;
+    j["id"] = input.id;
+    j["kind"] = input.kind == InputKind::Mesh ? "mesh" : "volume";
+    j["path"] = input.path.generic_string();
+    if (input.sha256) j["sha256"] = *input.sha256;
+    json["inputs"].push_back(j);
+  }
+  json["parameters"] = {{"weld_tolerance_mm", plan.parameters.weldToleranceMm}};
+  json["entities"] = Json::array();
+  for (const Entity& entity : plan.entities) {
+    const auto& point = std::get<ReferencePoint>(entity);
+    json["entities"].push_back({{"type", "reference_point"},
+                                {"id", point.id},
+                                {"name", point.name},
+                                {"position", {point.position.x(), point.position.y(), point.position.z()}}});
+  }
+  json["products"] = Json::array();
+  for (const Product& product : plan.products) {
+    Json j;
+    j["type"] = productType(product);
+    std::visit(
+        [&](const auto& p) {
+          j["id"] = p.id;
+          j["input"] = p.input;
+          j["file"] = p.file;
+        },
+        product);
+    if (const auto* m = std::get_if<MeshFromVolumeProduct>(&product)) {
+      j["iso"] = m->iso;
+      j["largest_component_only"] = m->largestComponentOnly;
+      j["min_component_volume_mm3"] = m->minComponentVolumeMm3;
+    }
+    json["products"].push_back(j);
+  }
+  return json.dump(2) + "\n";
+}
+
+void savePlan(const Plan& plan, const std::filesystem::path& file) { writeFileAtomically(file, formatPlan(plan)); }
+
+std::filesystem::path resolveInputPath(const std::filesystem::path& planFile, const PlanInput& input) {
+  if (input.path.is_absolute()) return input.path;
+  return planFile.parent_path() / input.path;
+}
+
+}  // namespace calvaria
