@@ -1,0 +1,32 @@
+# Tests mirror the source tree: planning/src/X.cpp is tested by tests/planning/X_test.cpp.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(calvaria_test_support STATIC support/synthetic_meshes.cpp)
+target_include_directories(calvaria_test_support PUBLIC support)
+target_link_libraries(calvaria_test_support PUBLIC calvaria::planning PRIVATE calvaria_options)
+
+set(CALVARIA_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
+set(CALVARIA_ASSETS "${PROJECT_SOURCE_DIR}/assets")
+
+add_executable(planning_tests
+  planning/tri_mesh_test.cpp
+  planning/mesh_topology_test.cpp
+  planning/mesh_repair_test.cpp
+  planning/mesh_io_test.cpp
+  planning/bad_input_test.cpp
+  planning/volume_io_test.cpp
+  planning/mesh_from_volume_test.cpp
+  planning/plan_test.cpp
+  planning/plan_run_test.cpp
+)
+target_compile_definitions(planning_tests PRIVATE CALVARIA_TEST_DATA="${CALVARIA_TEST_DATA}"
+                           CALVARIA_ASSETS="${CALVARIA_ASSETS}")
+target_link_libraries(planning_tests PRIVATE calvaria_test_support calvaria::planning GTest::gtest_main
+                      nlohmann_json::nlohmann_json ZLIB::ZLIB calvaria_options)
+gtest_discover_tests(planning_tests PROPERTIES LABELS planning DISCOVERY_TIMEOUT 60)
+
+# The command line as a user meets it: exit codes, one-line errors, the bundled data.
+add_test(NAME cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh" "$<TARGET_FILE:calvaria>"
+         "${CALVARIA_TEST_DATA}" "${CALVARIA_ASSETS}")
+set_tests_properties(cli PROPERTIES LABELS cli TIMEOUT 900)

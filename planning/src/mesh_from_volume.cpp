@@ -70,10 +70,15 @@ class TetrahedraMarcher {
   }
 
  private:
+  // The value of the padding: the volume's lowest value, or the mirror image of its highest about the
+  // iso value if that is lower. A 0/1 mask padded with 0 crosses halfway, as it does inside.
   static double outsideValue(const Volume& volume, double iso) {
-    double lowest = iso - 1.0;
-    for (std::size_t v = 0; v < volume.voxelCount(); ++v) lowest = std::min(lowest, volume.value(v));
-    return lowest;
+    double lowest = volume.value(std::size_t{0}), highest = lowest;
+    for (std::size_t v = 0; v < volume.voxelCount(); ++v) {
+      lowest = std::min(lowest, volume.value(v));
+      highest = std::max(highest, volume.value(v));
+    }
+    return std::min(lowest, 2.0 * iso - highest);
   }
 
   void marchCell(int i, int j, int k) {
@@ -111,7 +116,7 @@ class TetrahedraMarcher {
 
   struct EdgePoint {
     int vertex;
-    Eigen::Vector3d voxel;  // position in cell-local voxel coordinates, for the orientation test
+    Eigen::Vector3d probe;  // edge midpoint in cell-local voxel coordinates, for the orientation test
   };
 
   static Eigen::Vector3d centroid(const std::array<int, 4>& corners, int count) {
@@ -127,8 +132,13 @@ class TetrahedraMarcher {
     if ((low & high) != low) std::swap(low, high);
     const int direction = low ^ high;  // 1..7
     const int px = cell_[0] + (low & 1), py = cell_[1] + ((low >> 1) & 1), pz = cell_[2] + ((low >> 2) & 1);
-    const double t = (iso_ - value[low]) / (value[high] - value[low]);
+    // Keeping the crossing a hair inside the edge (1e-4 voxel) keeps triangles from collapsing where a
+    // voxel value equals the iso value, as integer CT values often do.
+    const double t = std::clamp((iso_ - value[low]) / (value[high] - value[low]), 1e-4, 1.0 - 1e-4);
     const Eigen::Vector3d local = cornerOffset(low) + t * (cornerOffset(high) - cornerOffset(low));
+    // Orientation is decided on the edge midpoints: that triangle is never degenerate and is a
+    // continuous deformation of the real one inside the tetrahedron, so it faces the same way.
+    const Eigen::Vector3d midpoint = 0.5 * (cornerOffset(low) + cornerOffset(high));
 
     std::vector<int>& slab = slabs_[pz - layer_];
     int& slot = slab[(static_cast<std::size_t>(px + 1) + static_cast<std::size_t>(py + 1) * slabWidth_) * 8 +
@@ -139,11 +149,11 @@ class TetrahedraMarcher {
       const Eigen::Vector3d p = volume_.origin + toPatient_ * voxel;
       positions_.insert(positions_.end(), {p.x(), p.y(), p.z()});
     }
-    return {slot, local};
+    return {slot, midpoint};
   }
 
   void emitTriangle(const std::array<EdgePoint, 3>& t, const Eigen::Vector3d& outward) {
-    const Eigen::Vector3d normal = (t[1].voxel - t[0].voxel).cross(t[2].voxel - t[0].voxel);
+    const Eigen::Vector3d normal = (t[1].probe - t[0].probe).cross(t[2].probe - t[0].probe);
     if (normal.dot(outward) >= 0.0) faces_.insert(faces_.end(), {t[0].vertex, t[1].vertex, t[2].vertex});
     else faces_.insert(faces_.end(), {t[0].vertex, t[2].vertex, t[1].vertex});
   }

@@ -13,21 +13,24 @@
 namespace calvaria {
 namespace {
 
-// teem reports errors through its biff message stack: take it as one line.
+// teem reports errors as a stack of "[nrrd] function: message" lines, outermost first; the innermost
+// line says what was wrong with the file.
 std::string teemError() {
   char* message = biffGetDone(nrrdBiffKey);
-  std::string text = message ? message : "unknown teem error";
+  std::string text = message ? message : "";
   std::free(message);
-  std::string line;
-  for (char c : text) {
-    if (c == '\n') {
-      if (!line.empty() && line.back() != ' ') line += "; ";
-    } else {
-      line += c;
-    }
+  std::string innermost;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(start, end - start);
+    start = end + 1;
+    if (const auto colon = line.find(": "); line.rfind("[", 0) == 0 && colon != std::string::npos) line = line.substr(colon + 2);
+    while (!line.empty() && (line.back() == ' ' || line.back() == ':')) line.pop_back();
+    if (!line.empty()) innermost = line;
   }
-  while (!line.empty() && (line.back() == ' ' || line.back() == ';')) line.pop_back();
-  return line;
+  return innermost.empty() ? "unknown error" : innermost;
 }
 
 ScalarType scalarTypeOf(int nrrdType, const std::filesystem::path& path) {

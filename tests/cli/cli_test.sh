@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# The calvaria command line as a user meets it: exit codes, one-line errors, the bundled data.
+#   cli_test.sh CALVARIA TEST_DATA ASSETS
+set -uo pipefail
+calvaria=$1 data=$2 assets=$3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0 failed=0
+
+check() {  # check NAME EXPECTED_STATUS COMMAND... ; output in $work/out, $work/err
+  local name=$1 expected=$2
+  shift 2
+  "$@" >"$work/out" 2>"$work/err"
+  local status=$?
+  if [[ $status -ne $expected ]]; then
+    echo "FAIL $name: exit $status, expected $expected"; sed 's/^/  | /' "$work/err" | head -5
+    failed=$((failed + 1)); return 1
+  fi
+  passed=$((passed + 1))
+}
+contains() {  # contains NAME FILE PHRASE
+  if ! grep -qF -- "$3" "$2"; then
+    echo "FAIL $1: '$3' not in $(basename "$2")"; sed 's/^/  | /' "$2" | head -5
+    failed=$((failed + 1)); return 1
+  fi
+  passed=$((passed + 1))
+}
+
+# Every bad file: exit 2, exactly one line on stderr, naming the file and the problem, no stack trace.
+while IFS=$'\t' read -r file phrase; do
+  [[ -z "$file" || "$file" == \#* ]] && continue
+  case "$file" in
+    *.json) check "$file" 2 "$calvaria" run "$data/bad/$file" --out "$work/never" ;;
+    *) check "$file" 2 "$calvaria" info "$data/bad/$file" ;;
+  esac || continue
+  lines=$(wc -l <"$work/err")
+  if [[ $lines -ne 1 ]]; then echo "FAIL $file: $lines lines on stderr"; failed=$((failed + 1)); continue; fi
+  contains "$file" "$work/err" "$phrase"
+done <"$data/bad/EXPECTED.tsv"
+[[ ! -e "$work/never" ]] || { echo "FAIL a rejected plan created its output folder"; failed=$((failed + 1)); }
+
+# Usage errors are bad input too.
+check "no subcommand" 2 "$calvaria"
+check "unknown option" 2 "$calvaria" info --frobnicate x.stl
+check "help" 0 "$calvaria" --help && contains "help" "$work/out" "mesh-from-volume"
+check "run help" 0 "$calvaria" run --help && contains "run help" "$work/out" "SHA-256"
+
+# info and convert on the bundled skull.
+check "info skull" 0 "$calvaria" info "$assets/meshes/skull.obj" &&
+  contains "info skull" "$work/out" "triangles        100002" &&
+  contains "info skull watertight" "$work/out" "watertight       yes"
+check "info volume" 0 "$calvaria" info "$assets/volumes/Skull.nrrd" && contains "info volume" "$work/out" "160 x 232 x 160"
+for format in stl ply obj; do
+  check "convert to $format" 0 "$calvaria" convert "$assets/meshes/skull_low_resolution.obj" "$work/skull.$format" &&
+    check "info $format" 0 "$calvaria" info "$work/skull.$format" &&
+    contains "convert $format keeps the mesh" "$work/out" "triangles        10312"
+done
+check "convert ascii stl" 0 "$calvaria" convert "$work/skull.stl" "$work/skull_ascii.stl" --ascii &&
+  contains "ascii stl is text" "$work/skull_ascii.stl" "facet normal"
+check "convert scale" 0 "$calvaria" convert "$data/good/cube_ascii.stl" "$work/cube2.stl" --scale 2 --axes y,x,-z &&
+  contains "scale and mirror keep volume positive" "$work/out" "8000.00 mm³"
+check "convert bad axes" 2 "$calvaria" convert "$data/good/cube_ascii.stl" "$work/x.stl" --axes x,x,z
+check "convert bad extension" 2 "$calvaria" convert "$data/good/cube_ascii.stl" "$work/x.3ds"
+[[ ! -e "$work/x.3ds" && ! -e "$work/x.stl" ]] || { echo "FAIL a failed convert wrote output"; failed=$((failed + 1)); }
+
+# mesh-from-volume on the small corpus mask and the bundled head CT.
+check "mesh-from-volume" 0 "$calvaria" mesh-from-volume "$data/good/mask_gzip.nrrd" --iso 11.5 --out "$work/mask.stl" &&
+  contains "mesh-from-volume watertight" "$work/out" "watertight       yes"
+check "mesh-from-volume ct" 0 "$calvaria" mesh-from-volume "$assets/ct/headsq.mhd" --iso 1150 \
+  --min-component-volume 1000 --out "$work/ct.ply" && contains "ct watertight" "$work/out" "watertight       yes"
+
+# run: a plan in a folder of its own, twice, byte-identical.
+mkdir -p "$work/plan"
+cp "$data/good/cube_ascii.stl" "$work/plan/cube.stl"
+sha=$(sha256sum "$work/plan/cube.stl" | cut -d' ' -f1)
+cat >"$work/plan/plan.json" <<JSON
+{"calvaria_plan": 1, "id": "cli", "date": "2026-12-13",
+ "inputs": [{"id": "cube", "kind": "mesh", "path": "cube.stl", "sha256": "$sha"}],
+ "products": [{"type": "clean_mesh", "id": "cube-clean", "input": "cube", "file": "cube.obj"}]}
+JSON
+check "run" 0 "$calvaria" run "$work/plan/plan.json" --out "$work/run1" &&
+  check "run again" 0 "$calvaria" run "$work/plan/plan.json" --out "$work/run2" &&
+  { if diff -r "$work/run1" "$work/run2" >/dev/null; then passed=$((passed + 1)); else
+      echo "FAIL run is not deterministic"; failed=$((failed + 1)); fi; }
+echo "solid changed" >>"$work/plan/cube.stl"
+check "run changed input" 2 "$calvaria" run "$work/plan/plan.json" --out "$work/run3" &&
+  contains "changed input" "$work/err" "changed since the plan recorded it"
+[[ ! -e "$work/run3" ]] || { echo "FAIL a changed input still wrote products"; failed=$((failed + 1)); }
+
+# demo: the bundled plan, deterministic across runs.
+check "demo" 0 "$calvaria" demo --out "$work/demo1" && contains "demo" "$work/out" "demo products are in" &&
+  check "demo again" 0 "$calvaria" demo --out "$work/demo2" &&
+  { if diff -r "$work/demo1" "$work/demo2" >/dev/null; then passed=$((passed + 1)); else
+      echo "FAIL demo is not deterministic"; failed=$((failed + 1)); fi; }
+contains "demo skull from ct is watertight" "$work/demo1/report.json" '"watertight": true'
+
+echo "$passed passed, $failed failed"
+[[ $failed -eq 0 ]]

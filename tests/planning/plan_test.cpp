@@ -1,0 +1,106 @@
+// The Plan document: validation with exact error locations, canonical saving, atomic replacement.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/file_io.hpp"
+#include "calvaria/planning/plan.hpp"
+
+namespace calvaria {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kDemoPlan = fs::path(CALVARIA_ASSETS) / "plans" / "demo.plan.json";
+
+std::string minimalPlan(const std::string& extra = "", const std::string& products = "") {
+  return R"({"calvaria_plan": 1, "id": "p", "date": "2026-12-13",
+             "inputs": [{"id": "m", "kind": "mesh", "path": "m.stl"}, {"id": "v", "kind": "volume", "path": "v.nrrd"}],
+             "products": [)" + products + "]" + extra + "}";
+}
+
+std::string errorOf(const std::string& json) {
+  try {
+    parsePlan(json, "plan.json");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Plan, DemoPlanLoads) {
+  const Plan plan = loadPlan(kDemoPlan);
+  EXPECT_EQ(plan.id, "demo-skull");
+  EXPECT_EQ(plan.inputs.size(), 3u);
+  EXPECT_EQ(plan.products.size(), 3u);
+  ASSERT_TRUE(plan.inputs[0].sha256.has_value());
+  EXPECT_TRUE(std::holds_alternative<MeshFromVolumeProduct>(plan.products[2]));
+  EXPECT_EQ(std::get<MeshFromVolumeProduct>(plan.products[2]).iso, 0.5);
+}
+
+TEST(Plan, ErrorsNameTheFieldAtFault) {
+  EXPECT_EQ(errorOf(minimalPlan(R"(, "colour": 1)")), "plan.json: colour: unknown field (not part of plan format version 1)");
+  EXPECT_EQ(errorOf(minimalPlan("", R"({"type": "mesh_from_volume", "id": "s", "input": "v", "iso": "high"})")),
+            "plan.json: products[0].iso: expected a number, found a string");
+  EXPECT_EQ(errorOf(minimalPlan("", R"({"type": "clean_mesh", "id": "c", "input": "v"})")),
+            "plan.json: products[0].input: \"v\" is a volume, this product needs a mesh");
+  EXPECT_EQ(errorOf(minimalPlan("", R"({"type": "clean_mesh", "id": "m", "input": "m"})")),
+            "plan.json: products[0].id: the id \"m\" is used twice");
+  EXPECT_EQ(errorOf(minimalPlan("", R"({"type": "clean_mesh", "id": "c", "input": "m", "file": "../escape.stl"})")),
+            "plan.json: products[0].file: must be a plain file name inside the output folder, not '../escape.stl'");
+  EXPECT_EQ(errorOf(minimalPlan("", R"({"type": "drill_guide", "id": "c"})")),
+            "plan.json: products[0].type: unknown product type \"drill_guide\"");
+  EXPECT_EQ(errorOf(minimalPlan(R"(, "entities": [{"type": "reference_point", "id": "n", "name": "Nasion", "position": [1, 2]}])")),
+            "plan.json: entities[0].position: expected a list of 3 numbers [x, y, z] in mm");
+}
+
+TEST(Plan, NewerVersionIsRefusedWithAClearMessage) {
+  std::string json = minimalPlan();
+  json.replace(json.find("\"calvaria_plan\": 1"), 18, "\"calvaria_plan\": 7");
+  EXPECT_EQ(errorOf(json),
+            "plan.json: calvaria_plan: this plan has format version 7, newer than the version 1 this Calvaria reads; "
+            "update Calvaria to open it");
+}
+
+TEST(Plan, SavedPlanReadsBackToTheSameBytes) {
+  Plan plan = loadPlan(kDemoPlan);
+  plan.entities.push_back(ReferencePoint{plan.newEntityId("reference-point"), "Nasion", Eigen::Vector3d(0.5, -90.25, 120)});
+  const std::string text = formatPlan(plan);
+  const Plan back = parsePlan(text, "saved.json");
+  EXPECT_EQ(formatPlan(back), text);
+  EXPECT_EQ(std::get<ReferencePoint>(back.entities.at(0)).position, Eigen::Vector3d(0.5, -90.25, 120));
+}
+
+TEST(Plan, EntityIdsAreNeverReused) {
+  Plan plan = parsePlan(minimalPlan(), "plan.json");
+  const std::string first = plan.newEntityId("marker");
+  plan.entities.push_back(ReferencePoint{first, "a", Eigen::Vector3d::Zero()});
+  plan.entities.clear();  // deleted
+  const Plan reloaded = parsePlan(formatPlan(plan), "plan.json");
+  Plan copy = reloaded;
+  EXPECT_NE(copy.newEntityId("marker"), first);
+}
+
+TEST(Plan, SaveIsAtomic) {
+  const fs::path folder = fs::temp_directory_path() / ("calvaria_plan_" + std::to_string(::getpid()));
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  const fs::path file = folder / "plan.json";
+  Plan plan = loadPlan(kDemoPlan);
+  savePlan(plan, file);
+  const std::string before = readFileBytes(file);
+
+  // A save that cannot complete (its target is now a folder) leaves neither a changed plan nor a
+  // temporary file behind.
+  const fs::path blocked = folder / "blocked.json";
+  fs::create_directories(blocked);
+  EXPECT_THROW(savePlan(plan, blocked), FileError);
+  EXPECT_EQ(readFileBytes(file), before);
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(folder)) ++entries;
+  EXPECT_EQ(entries, 2u);  // plan.json and the blocking folder, no leftovers
+  fs::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace calvaria

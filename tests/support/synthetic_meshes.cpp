@@ -1,0 +1,134 @@
+#include "synthetic_meshes.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <numbers>
+
+namespace calvaria::testing {
+
+TriMesh tetrahedron(double a) {
+  TriMesh m;
+  m.V.resize(4, 3);
+  m.V << 0, 0, 0, a, 0, 0, 0, a, 0, 0, 0, a;
+  m.F.resize(4, 3);
+  m.F << 0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3;
+  return m;
+}
+
+TriMesh cube(double e) {
+  TriMesh m;
+  m.V.resize(8, 3);
+  m.V << 0, 0, 0, e, 0, 0, e, e, 0, 0, e, 0, 0, 0, e, e, 0, e, e, e, e, 0, e, e;
+  m.F.resize(12, 3);
+  m.F << 0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 1, 2, 6, 1, 6, 5, 2, 3, 7, 2, 7, 6, 3, 0, 4, 3, 4, 7;
+  return m;
+}
+
+TriMesh uvSphere(double radius, int rings, int segments, const Eigen::Vector3d& centre) {
+  TriMesh m;
+  const int ringVertices = (rings - 1) * segments;
+  m.V.resize(ringVertices + 2, 3);
+  for (int r = 1; r < rings; ++r) {
+    const double theta = std::numbers::pi * r / rings;
+    for (int s = 0; s < segments; ++s) {
+      const double phi = 2.0 * std::numbers::pi * s / segments;
+      m.V.row((r - 1) * segments + s) =
+          (centre + radius * Eigen::Vector3d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                                             std::cos(theta)))
+              .transpose();
+    }
+  }
+  const int north = ringVertices, south = ringVertices + 1;
+  m.V.row(north) = (centre + Eigen::Vector3d(0, 0, radius)).transpose();
+  m.V.row(south) = (centre - Eigen::Vector3d(0, 0, radius)).transpose();
+  std::vector<Eigen::RowVector3i> faces;
+  const auto at = [&](int r, int s) { return (r - 1) * segments + (s % segments); };
+  for (int s = 0; s < segments; ++s) {
+    faces.emplace_back(north, at(1, s), at(1, s + 1));
+    faces.emplace_back(south, at(rings - 1, s + 1), at(rings - 1, s));
+    for (int r = 1; r + 1 < rings; ++r) {
+      faces.emplace_back(at(r, s), at(r + 1, s), at(r + 1, s + 1));
+      faces.emplace_back(at(r, s), at(r + 1, s + 1), at(r, s + 1));
+    }
+  }
+  m.F.resize(static_cast<Eigen::Index>(faces.size()), 3);
+  for (std::size_t f = 0; f < faces.size(); ++f) m.F.row(static_cast<Eigen::Index>(f)) = faces[f];
+  return m;
+}
+
+TriMesh openDisc(double radius, int segments) {
+  TriMesh m;
+  m.V.resize(segments + 1, 3);
+  m.V.row(0).setZero();
+  for (int s = 0; s < segments; ++s) {
+    const double phi = 2.0 * std::numbers::pi * s / segments;
+    m.V.row(s + 1) << radius * std::cos(phi), radius * std::sin(phi), 0.0;
+  }
+  m.F.resize(segments, 3);
+  for (int s = 0; s < segments; ++s) m.F.row(s) << 0, s + 1, (s + 1) % segments + 1;
+  return m;
+}
+
+TriMesh bowTie() {
+  TriMesh m;
+  m.V.resize(5, 3);
+  m.V << 0, 0, 0, 10, -5, 0, 10, 5, 0, -10, 5, 0, -10, -5, 0;
+  m.F.resize(2, 3);
+  m.F << 0, 1, 2, 0, 3, 4;
+  return m;
+}
+
+TriMesh fin() {
+  TriMesh m;
+  m.V.resize(5, 3);
+  m.V << 0, 0, 0, 0, 0, 10, 10, 0, 0, -10, 0, 0, 0, 10, 0;
+  m.F.resize(3, 3);
+  m.F << 0, 1, 2, 1, 0, 3, 0, 1, 4;
+  return m;
+}
+
+TriMesh cubeWithFlippedFaces() {
+  TriMesh m = cube();
+  for (int f : {0, 5, 9}) m.F.row(f) = Eigen::RowVector3i(m.F(f, 0), m.F(f, 2), m.F(f, 1));
+  return m;
+}
+
+TriMesh cubeWithDegenerateSlivers() {
+  TriMesh m = cube();
+  m.V.conservativeResize(9, 3);
+  m.V.row(8) << 5, 0, 0;  // on the edge from vertex 0 to vertex 1
+  m.F.conservativeResize(14, 3);
+  m.F.row(12) << 0, 0, 1;  // repeated index
+  m.F.row(13) << 0, 8, 1;  // collinear corners
+  return m;
+}
+
+TriMesh triangleSoup(const TriMesh& mesh) {
+  TriMesh soup;
+  soup.V.resize(mesh.F.rows() * 3, 3);
+  soup.F.resize(mesh.F.rows(), 3);
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+    for (int c = 0; c < 3; ++c) {
+      soup.V.row(3 * f + c) = mesh.V.row(mesh.F(f, c));
+      soup.F(f, c) = static_cast<int>(3 * f + c);
+    }
+  return soup;
+}
+
+Volume ballVolume(double radius, const Eigen::Vector3d& spacing, const std::array<int, 3>& size,
+                  const Eigen::Vector3d& centre) {
+  Volume v;
+  v.size = size;
+  v.spacing = spacing;
+  v.type = ScalarType::Float32;
+  v.data.resize(v.voxelCount() * sizeof(float));
+  for (int k = 0; k < size[2]; ++k)
+    for (int j = 0; j < size[1]; ++j)
+      for (int i = 0; i < size[0]; ++i) {
+        const float inside = static_cast<float>(radius - (v.position(Eigen::Vector3d(i, j, k)) - centre).norm());
+        std::memcpy(v.data.data() + v.index(i, j, k) * sizeof(float), &inside, sizeof(float));
+      }
+  return v;
+}
+
+}  // namespace calvaria::testing

@@ -1,0 +1,42 @@
+#pragma once
+// Small meshes made by code, shared by every test and benchmark: each has known, exact properties.
+
+#include "calvaria/planning/tri_mesh.hpp"
+#include "calvaria/planning/volume.hpp"
+
+namespace calvaria::testing {
+
+// Regular tetrahedron-like corner tetrahedron (0,0,0), (a,0,0), (0,a,0), (0,0,a): volume a³/6.
+TriMesh tetrahedron(double a = 10.0);
+
+// Axis-aligned cube of the given edge length with one corner at the origin, 12 outward triangles.
+TriMesh cube(double edge = 10.0);
+
+// UV sphere of `radius` about `centre` with `rings` latitude bands and `segments` longitude steps.
+TriMesh uvSphere(double radius = 10.0, int rings = 32, int segments = 64,
+                 const Eigen::Vector3d& centre = Eigen::Vector3d::Zero());
+
+// Flat disc in z = 0 with one boundary loop of `segments` vertices, fanned from its centre.
+TriMesh openDisc(double radius = 10.0, int segments = 24);
+
+// Two triangles that touch at one vertex only (a non-manifold vertex, manifold edges).
+TriMesh bowTie();
+
+// Three triangles sharing one edge (a non-manifold edge).
+TriMesh fin();
+
+// The cube with faces 0, 5 and 9 flipped.
+TriMesh cubeWithFlippedFaces();
+
+// The cube plus two zero-area slivers: one with a repeated index, one with collinear corners.
+TriMesh cubeWithDegenerateSlivers();
+
+// Triangle soup: every face has its own three corners, as STL stores them.
+TriMesh triangleSoup(const TriMesh& mesh);
+
+// A float volume holding the signed "inside-ness" radius - |x - centre| of a ball (mm), so that the
+// iso-surface at 0 is the sphere of that radius.
+Volume ballVolume(double radius, const Eigen::Vector3d& spacing, const std::array<int, 3>& size,
+                  const Eigen::Vector3d& centre);
+
+}  // namespace calvaria::testing
