@@ -1,0 +1,10 @@
+# Google Benchmark programs. Build the release preset and run, e.g.:
+#   build/release/bench/mesh_io_bench
+find_package(benchmark REQUIRED)
+
+add_executable(mesh_io_bench mesh_io_bench.cpp)
+target_link_libraries(mesh_io_bench PRIVATE calvaria::planning calvaria_test_support benchmark::benchmark calvaria_options)
+
+add_executable(mesh_from_volume_bench mesh_from_volume_bench.cpp)
+target_compile_definitions(mesh_from_volume_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+target_link_libraries(mesh_from_volume_bench PRIVATE calvaria::planning benchmark::benchmark calvaria_options)

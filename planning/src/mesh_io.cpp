@@ -32,7 +32,8 @@ MeshFormat meshFormatOf(const std::filesystem::path& path) {
 
 TriMesh readMesh(const std::filesystem::path& path) {
   const MeshFormat format = meshFormatOf(path);
-  const std::string bytes = readFileBytes(path);
+  const MappedFile file(path);
+  const std::string_view bytes = file.bytes();
   TriMesh mesh;
   switch (format) {
     case MeshFormat::Stl: mesh = parseStl(bytes, path); break;

@@ -2,6 +2,7 @@
 // that the mesh has topology. A binary file whose 80-byte header happens to start with "solid" (many
 // exporters write that) is recognised by its size: 84 + 50 bytes per triangle.
 
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cmath>
@@ -10,7 +11,6 @@
 
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/mesh_io.hpp"
-#include "calvaria/planning/mesh_repair.hpp"
 #include "text_scanner.hpp"
 
 namespace calvaria {
@@ -34,30 +34,100 @@ bool looksLikeText(std::string_view bytes) {
   return head.find("facet") != std::string_view::npos || head.find("endsolid") != std::string_view::npos;
 }
 
-TriMesh weldedTriangleSoup(Eigen::MatrixX3d&& corners, const std::filesystem::path& name) {
-  TriMesh soup;
-  soup.V = std::move(corners);
-  const Eigen::Index triangles = soup.V.rows() / 3;
-  soup.F.resize(triangles, 3);
-  for (Eigen::Index t = 0; t < triangles; ++t) soup.F.row(t) << int(3 * t), int(3 * t + 1), int(3 * t + 2);
-  for (Eigen::Index v = 0; v < soup.V.rows(); ++v)
-    if (!soup.V.row(v).allFinite())
-      throw FileError(name, "triangle " + std::to_string(v / 3) + " has a non-finite (NaN or infinite) coordinate");
-  return weldVertices(soup, 0.0, /*keepCollapsedFaces=*/true).mesh;
-}
+// Welds STL corners as they are read: each corner's three float bit patterns are the key of an
+// open-addressing table that stores keys inline, so a million triangles weld without a triangle soup
+// in memory and without chasing pointers. Only bit-identical corners merge (-0 and +0 count as one).
+class CornerWelder {
+ public:
+  CornerWelder(std::size_t triangles, const std::filesystem::path& name) : name_(name) {
+    resize(std::bit_ceil(std::max<std::size_t>(64, triangles)));  // a closed mesh has about F/2 vertices
+    faces_.reserve(3 * triangles);
+  }
+
+  void addTriangle(const float* xyz, std::size_t triangle) {
+    for (int c = 0; c < 3; ++c) {
+      const float* p = xyz + 3 * c;
+      if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+        throw FileError(name_, "triangle " + std::to_string(triangle) + " has a non-finite (NaN or infinite) coordinate");
+      faces_.push_back(indexOf(p));
+    }
+  }
+
+  TriMesh finish() {
+    TriMesh mesh;
+    const auto count = static_cast<Eigen::Index>(positions_.size() / 3);
+    mesh.V = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>>(positions_.data(), count, 3)
+                 .cast<double>();
+    mesh.F = Eigen::Map<const Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>>(
+        faces_.data(), static_cast<Eigen::Index>(faces_.size() / 3), 3);
+    return mesh;
+  }
+
+ private:
+  struct Slot {
+    std::uint32_t key[3];
+    int index;  // -1: empty
+  };
+
+  static std::uint32_t bitsOf(float value) { return std::bit_cast<std::uint32_t>(value + 0.0f); }  // folds -0 into +0
+
+  static std::uint64_t hash(const std::uint32_t* key) {
+    std::uint64_t h = (std::uint64_t(key[0]) << 32 | key[1]) * 0x9e3779b97f4a7c15ull;
+    h ^= (h >> 29) ^ (std::uint64_t(key[2]) * 0xbf58476d1ce4e5b9ull);
+    h *= 0x94d049bb133111ebull;
+    return h ^ (h >> 32);
+  }
+
+  int indexOf(const float* p) {
+    const std::uint32_t key[3] = {bitsOf(p[0]), bitsOf(p[1]), bitsOf(p[2])};
+    std::size_t slot = hash(key) & mask_;
+    while (true) {
+      Slot& s = slots_[slot];
+      if (s.index < 0) break;
+      if (s.key[0] == key[0] && s.key[1] == key[1] && s.key[2] == key[2]) return s.index;
+      slot = (slot + 1) & mask_;
+    }
+    const int index = static_cast<int>(positions_.size() / 3);
+    slots_[slot] = {{key[0], key[1], key[2]}, index};
+    positions_.insert(positions_.end(), {p[0] + 0.0f, p[1] + 0.0f, p[2] + 0.0f});
+    if (2 * positions_.size() / 3 > slots_.size()) grow();  // keep the load below one half
+    return index;
+  }
+
+  void resize(std::size_t capacity) {
+    slots_.assign(capacity, Slot{{0, 0, 0}, -1});
+    mask_ = capacity - 1;
+  }
+
+  void grow() {
+    std::vector<Slot> old = std::move(slots_);
+    resize(2 * old.size());
+    for (const Slot& s : old) {
+      if (s.index < 0) continue;
+      std::size_t slot = hash(s.key) & mask_;
+      while (slots_[slot].index >= 0) slot = (slot + 1) & mask_;
+      slots_[slot] = s;
+    }
+  }
+
+  const std::filesystem::path& name_;
+  std::vector<Slot> slots_;
+  std::size_t mask_ = 0;
+  std::vector<float> positions_;
+  std::vector<int> faces_;
+};
 
 TriMesh parseBinaryStl(std::string_view bytes, const std::filesystem::path& name) {
   std::uint32_t count = 0;
   std::memcpy(&count, bytes.data() + kHeaderBytes, sizeof count);
-  Eigen::MatrixX3d corners(static_cast<Eigen::Index>(count) * 3, 3);
+  CornerWelder welder(count, name);
   const char* record = bytes.data() + kHeaderBytes + 4;
   for (std::uint32_t t = 0; t < count; ++t, record += kTriangleBytes) {
     float xyz[9];
     std::memcpy(xyz, record + 12, sizeof xyz);  // skip the stored normal: it is recomputed from the corners
-    for (int c = 0; c < 3; ++c)
-      corners.row(3 * Eigen::Index(t) + c) << xyz[3 * c], xyz[3 * c + 1], xyz[3 * c + 2];
+    welder.addTriangle(xyz, t);
   }
-  return weldedTriangleSoup(std::move(corners), name);
+  return welder.finish();
 }
 
 TriMesh parseAsciiStl(std::string_view bytes, const std::filesystem::path& name) {
@@ -86,10 +156,14 @@ TriMesh parseAsciiStl(std::string_view bytes, const std::filesystem::path& name)
     in.expect("endloop");
     in.expect("endfacet");
   }
-  Eigen::MatrixX3d corners(static_cast<Eigen::Index>(values.size() / 3), 3);
-  for (Eigen::Index v = 0; v < corners.rows(); ++v)
-    corners.row(v) << values[3 * v], values[3 * v + 1], values[3 * v + 2];
-  return weldedTriangleSoup(std::move(corners), name);
+  // Text STL is read as float, like binary STL, so that both weld the same way.
+  CornerWelder welder(values.size() / 9, name);
+  for (std::size_t t = 0; t < values.size() / 9; ++t) {
+    float xyz[9];
+    for (int k = 0; k < 9; ++k) xyz[k] = static_cast<float>(values[9 * t + k]);
+    welder.addTriangle(xyz, t);
+  }
+  return welder.finish();
 }
 
 void appendFloat(std::string& out, float value) {

@@ -12,6 +12,22 @@ namespace calvaria {
 // The whole file as bytes. Throws FileError when it cannot be opened or read.
 std::string readFileBytes(const std::filesystem::path& path);
 
+// A file mapped read-only into memory: large meshes are parsed in place, without copying them into a
+// freshly allocated buffer first (on virtual machines the page faults of that copy cost more than
+// the parse). Throws FileError when the file cannot be opened.
+class MappedFile {
+ public:
+  explicit MappedFile(const std::filesystem::path& path);
+  ~MappedFile();
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  std::string_view bytes() const { return {data_, size_}; }
+
+ private:
+  const char* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
 // Replaces `path` with `bytes` atomically, creating missing parent folders. Throws FileError.
 void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes);
 
