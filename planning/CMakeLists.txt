@@ -9,6 +9,7 @@ add_library(planning
   src/obj_io.cpp
   src/ply_io.cpp
   src/volume.cpp
+  src/volume_filter.cpp
   src/nrrd_io.cpp
   src/metaimage_io.cpp
   src/mesh_from_volume.cpp

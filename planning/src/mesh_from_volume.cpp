@@ -9,6 +9,7 @@
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/mesh_repair.hpp"
 #include "calvaria/planning/mesh_topology.hpp"
+#include "calvaria/planning/volume_filter.hpp"
 
 namespace calvaria {
 namespace {
@@ -192,7 +193,10 @@ std::vector<double> componentVolumes(const TriMesh& mesh, const Components& comp
 MeshFromVolumeResult meshFromVolume(const Volume& volume, const MeshFromVolumeOptions& options) {
   if (!std::isfinite(options.iso)) throw Error("mesh-from-volume: the iso value must be a finite number");
   MeshFromVolumeResult result;
-  result.mesh = TetrahedraMarcher(volume, options.iso).run(options.progress);
+  if (options.smoothingSigmaMm > 0.0)
+    result.mesh = TetrahedraMarcher(gaussianSmoothed(volume, options.smoothingSigmaMm), options.iso).run(options.progress);
+  else
+    result.mesh = TetrahedraMarcher(volume, options.iso).run(options.progress);
   if (result.mesh.F.rows() == 0)
     throw Error("no voxel is above the iso value " + std::to_string(options.iso) + ": the surface is empty");
 

@@ -166,6 +166,8 @@ Product readProduct(const Json& json, const std::string& path, const std::filesy
     product.input = r.string("input");
     product.file = outputFileName(r, product.id + ".stl");
     product.iso = r.number("iso", product.iso);
+    product.smoothingSigmaMm = r.number("smoothing_sigma_mm", product.smoothingSigmaMm);
+    if (product.smoothingSigmaMm < 0) r.fail(r.at("smoothing_sigma_mm"), "must not be negative");
     product.largestComponentOnly = r.boolean("largest_component_only", product.largestComponentOnly);
     product.minComponentVolumeMm3 = r.number("min_component_volume_mm3", product.minComponentVolumeMm3);
     if (product.minComponentVolumeMm3 < 0) r.fail(r.at("min_component_volume_mm3"), "must not be negative");
@@ -315,6 +317,7 @@ std::string formatPlan(const Plan& plan) {
         product);
     if (const auto* m = std::get_if<MeshFromVolumeProduct>(&product)) {
       j["iso"] = m->iso;
+      j["smoothing_sigma_mm"] = m->smoothingSigmaMm;
       j["largest_component_only"] = m->largestComponentOnly;
       j["min_component_volume_mm3"] = m->minComponentVolumeMm3;
     }

@@ -103,3 +103,40 @@ TEST(MeshFromVolume, BundledSkullMaskGivesAWatertightSkull) {
 
 }  // namespace
 }  // namespace calvaria
+
+namespace calvaria {
+namespace {
+
+TEST(MeshFromVolume, SmoothingAMaskRemovesStairsAndKeepsTheBall) {
+  // A binary 12 mm ball at 1 mm voxels: without smoothing, vertices sit on voxel stairs up to half a
+  // voxel off the sphere; Gaussian smoothing (sigma 1 mm) then iso 0.5 brings the RMS distance to the
+  // sphere under 0.15 mm. Smoothing moves a curved surface inward by about sigma²/r (0.08 mm here, a 2 %
+  // volume loss), so the volume is asserted within 3 %.
+  const double r = 12.0;
+  const Eigen::Vector3d centre(15.2, 14.9, 15.1);
+  const Volume ball = testing::ballVolume(r, Eigen::Vector3d::Ones(), {30, 30, 30}, centre);
+  Volume mask = ball;
+  mask.type = ScalarType::UInt8;
+  mask.data.assign(mask.voxelCount(), std::byte{0});
+  for (std::size_t v = 0; v < mask.voxelCount(); ++v)
+    if (ball.value(v) > 0.0) mask.data[v] = std::byte{1};
+  const auto rmsOffSphere = [&](const TriMesh& mesh) {
+    double sum = 0.0;
+    for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) {
+      const double d = (mesh.V.row(v).transpose() - centre).norm() - r;
+      sum += d * d;
+    }
+    return std::sqrt(sum / static_cast<double>(mesh.V.rows()));
+  };
+  MeshFromVolumeOptions options = withIso(0.5);
+  const TriMesh stairs = meshFromVolume(mask, options).mesh;
+  options.smoothingSigmaMm = 1.0;
+  const TriMesh smooth = meshFromVolume(mask, options).mesh;
+  EXPECT_TRUE(meshStatistics(smooth).watertight);
+  EXPECT_LT(rmsOffSphere(smooth), 0.15);
+  EXPECT_LT(rmsOffSphere(smooth), rmsOffSphere(stairs));
+  EXPECT_NEAR(signedVolume(smooth), ballVolumeMm3(r), 0.03 * ballVolumeMm3(r));
+}
+
+}  // namespace
+}  // namespace calvaria

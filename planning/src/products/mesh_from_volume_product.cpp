@@ -10,6 +10,7 @@ ReportJson makeMeshFromVolume(const MeshFromVolumeProduct& product, const Produc
   const Volume volume = readVolume(resolveInputPath(context.planFile, input));
   MeshFromVolumeOptions options;
   options.iso = product.iso;
+  options.smoothingSigmaMm = product.smoothingSigmaMm;
   options.largestComponentOnly = product.largestComponentOnly;
   options.minComponentVolume = product.minComponentVolumeMm3;
   options.progress = [&](double f) {
@@ -20,6 +21,7 @@ ReportJson makeMeshFromVolume(const MeshFromVolumeProduct& product, const Produc
 
   ReportJson entry;
   entry["parameters"] = {{"iso", product.iso},
+                         {"smoothing_sigma_mm", product.smoothingSigmaMm},
                          {"largest_component_only", product.largestComponentOnly},
                          {"min_component_volume_mm3", product.minComponentVolumeMm3}};
   entry["volume"] = {{"size", volume.size},

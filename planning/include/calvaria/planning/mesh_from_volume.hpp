@@ -16,6 +16,7 @@ namespace calvaria {
 
 struct MeshFromVolumeOptions {
   double iso = 0.5;                   // voxels with value > iso are inside (bone)
+  double smoothingSigmaMm = 0.0;      // > 0: Gaussian-smooth first (see volume_filter.hpp); masks need it
   bool largestComponentOnly = false;  // keep only the component that encloses the most volume
   double minComponentVolume = 0.0;    // mm³: drop components enclosing less (fragments, specks, voids)
   std::function<void(double)> progress;  // called with the fraction done, 0..1

@@ -51,6 +51,7 @@ struct MeshFromVolumeProduct {
   std::string input;  // id of a volume input
   std::string file;
   double iso = 0.5;
+  double smoothingSigmaMm = 0.0;
   bool largestComponentOnly = true;
   double minComponentVolumeMm3 = 0.0;
 };
