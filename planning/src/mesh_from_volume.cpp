@@ -60,11 +60,7 @@ class TetrahedraMarcher {
       std::fill(slabs_[1].begin(), slabs_[1].end(), -1);
       if (progress) progress(double(k + 2) / double(nz + 1));
     }
-    TriMesh mesh;
-    mesh.V = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(
-        positions_.data(), static_cast<Eigen::Index>(positions_.size() / 3), 3);
-    mesh.F = Eigen::Map<const Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>>(
-        faces_.data(), static_cast<Eigen::Index>(faces_.size() / 3), 3);
+    TriMesh mesh = meshFromArrays(positions_, faces_);
     // Orientation was decided in voxel space; a mirroring voxel-to-patient map turns it inside out.
     if (toPatient_.determinant() < 0.0) mesh.F.col(1).swap(mesh.F.col(2));
     return mesh;

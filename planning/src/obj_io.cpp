@@ -6,19 +6,10 @@
 
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/mesh_io.hpp"
+#include "number_text.hpp"
 #include "text_scanner.hpp"
 
 namespace calvaria {
-namespace {
-
-void appendDouble(std::string& out, double value) {
-  char buffer[32];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);  // shortest round-trip form
-  out.append(buffer, end);
-}
-
-}  // namespace
-
 TriMesh parseObj(std::string_view bytes, const std::filesystem::path& name) {
   detail::TextScanner in(bytes, name);
   std::vector<double> positions;
@@ -48,12 +39,7 @@ TriMesh parseObj(std::string_view bytes, const std::filesystem::path& name) {
     }
     in.skipLine();  // the rest of a `v` line (w, colours) and every other statement
   }
-  TriMesh mesh;
-  mesh.V = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(
-      positions.data(), static_cast<Eigen::Index>(positions.size() / 3), 3);
-  mesh.F = Eigen::Map<const Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>>(
-      faces.data(), static_cast<Eigen::Index>(faces.size() / 3), 3);
-  return mesh;
+  return meshFromArrays(positions, faces);
 }
 
 std::string formatObj(const TriMesh& mesh) {
@@ -63,7 +49,7 @@ std::string formatObj(const TriMesh& mesh) {
     out += 'v';
     for (int k = 0; k < 3; ++k) {
       out += ' ';
-      appendDouble(out, mesh.V(v, k));
+      detail::appendShortest(out, mesh.V(v, k));
     }
     out += '\n';
   }

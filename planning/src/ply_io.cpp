@@ -14,6 +14,7 @@
 
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/mesh_io.hpp"
+#include "number_text.hpp"
 #include "text_scanner.hpp"
 
 namespace calvaria {
@@ -218,12 +219,7 @@ TriMesh parsePly(std::string_view bytes, const std::filesystem::path& name) {
       }
     }
   }
-  TriMesh mesh;
-  mesh.V = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(
-      positions.data(), static_cast<Eigen::Index>(positions.size() / 3), 3);
-  mesh.F = Eigen::Map<const Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>>(
-      faces.data(), static_cast<Eigen::Index>(faces.size() / 3), 3);
-  return mesh;
+  return meshFromArrays(positions, faces);
 }
 
 std::string formatPly(const TriMesh& mesh, bool ascii) {
@@ -233,10 +229,9 @@ std::string formatPly(const TriMesh& mesh, bool ascii) {
          "\nproperty double x\nproperty double y\nproperty double z\nelement face " + std::to_string(mesh.F.rows()) +
          "\nproperty list uchar int vertex_indices\nend_header\n";
   if (ascii) {
-    char buffer[32];
     for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) {
       for (int k = 0; k < 3; ++k) {
-        out.append(buffer, std::to_chars(buffer, buffer + sizeof buffer, mesh.V(v, k)).ptr);
+        detail::appendShortest(out, mesh.V(v, k));
         out += k < 2 ? ' ' : '\n';
       }
     }

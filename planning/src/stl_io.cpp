@@ -11,6 +11,7 @@
 
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/mesh_io.hpp"
+#include "number_text.hpp"
 #include "text_scanner.hpp"
 
 namespace calvaria {
@@ -166,12 +167,6 @@ TriMesh parseAsciiStl(std::string_view bytes, const std::filesystem::path& name)
   return welder.finish();
 }
 
-void appendFloat(std::string& out, float value) {
-  char buffer[32];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, end);
-}
-
 }  // namespace
 
 TriMesh parseStl(std::string_view bytes, const std::filesystem::path& name) {
@@ -198,14 +193,14 @@ std::string formatStl(const TriMesh& mesh, bool ascii) {
     for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
       out += "  facet normal ";
       for (int k = 0; k < 3; ++k) {
-        appendFloat(out, static_cast<float>(normals(f, k)));
+        detail::appendShortest(out, static_cast<float>(normals(f, k)));
         out += k < 2 ? ' ' : '\n';
       }
       out += "    outer loop\n";
       for (int c = 0; c < 3; ++c) {
         out += "      vertex ";
         for (int k = 0; k < 3; ++k) {
-          appendFloat(out, static_cast<float>(mesh.V(mesh.F(f, c), k)));
+          detail::appendShortest(out, static_cast<float>(mesh.V(mesh.F(f, c), k)));
           out += k < 2 ? ' ' : '\n';
         }
       }

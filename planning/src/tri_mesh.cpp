@@ -15,6 +15,15 @@ Eigen::Vector3d doubleAreaVector(const TriMesh& mesh, Eigen::Index f) {
 
 }  // namespace
 
+TriMesh meshFromArrays(const std::vector<double>& xyz, const std::vector<int>& faces) {
+  TriMesh mesh;
+  mesh.V = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(
+      xyz.data(), static_cast<Eigen::Index>(xyz.size() / 3), 3);
+  mesh.F = Eigen::Map<const Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>>(
+      faces.data(), static_cast<Eigen::Index>(faces.size() / 3), 3);
+  return mesh;
+}
+
 Eigen::MatrixX3d faceNormals(const TriMesh& mesh) {
   Eigen::MatrixX3d N(mesh.F.rows(), 3);
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {

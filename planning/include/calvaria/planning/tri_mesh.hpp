@@ -5,6 +5,7 @@
 //   F  #F by 3 vertex indices per triangle, counter-clockwise seen from outside
 
 #include <Eigen/Core>
+#include <vector>
 
 namespace calvaria {
 
@@ -22,6 +23,10 @@ struct BoundingBox {
   Eigen::Vector3d max = Eigen::Vector3d::Zero();
   Eigen::Vector3d size() const { return max - min; }
 };
+
+// A mesh from flat arrays as readers and extractors collect them: x, y, z per vertex and three indices
+// per face.
+TriMesh meshFromArrays(const std::vector<double>& xyz, const std::vector<int>& faces);
 
 // Unit normal of each face (#F by 3); zero for degenerate faces.
 Eigen::MatrixX3d faceNormals(const TriMesh& mesh);
