@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -23,6 +24,9 @@ class TerminalProgress {
     const auto elapsed = std::chrono::steady_clock::now() - start_;
     if (elapsed < std::chrono::seconds(1)) return;
     const int percent = static_cast<int>(100.0 * std::min(1.0, std::max(0.0, fraction)));
+    if (percent == shownPercent_ && detail == shownDetail_) return;
+    shownPercent_ = percent;
+    shownDetail_ = detail;
     std::fprintf(stderr, "\r%s%s%s %3d%%", label_.c_str(), detail.empty() ? "" : " ", detail.c_str(), percent);
     std::fflush(stderr);
     shown_ = true;
@@ -39,6 +43,8 @@ class TerminalProgress {
   std::string label_;
   bool enabled_;
   bool shown_ = false;
+  int shownPercent_ = -1;
+  std::string shownDetail_;
   std::chrono::steady_clock::time_point start_;
 };
 
