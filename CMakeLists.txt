@@ -42,6 +42,8 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)  # the dev preset is Debug on purpose
+find_package(CGAL 5.5 REQUIRED)
 
 add_subdirectory(planning)
 add_subdirectory(interaction)

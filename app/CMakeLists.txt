@@ -6,6 +6,7 @@ add_executable(calvaria
   info_command.cpp
   convert_command.cpp
   mesh_from_volume_command.cpp
+  defect_command.cpp
   run_command.cpp
 )
 target_compile_definitions(calvaria PRIVATE CALVARIA_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")

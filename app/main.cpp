@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   calvaria::app::addInfoCommand(app);
   calvaria::app::addConvertCommand(app);
   calvaria::app::addMeshFromVolumeCommand(app);
+  calvaria::app::addDefectCommand(app);
   calvaria::app::addRunCommand(app);
   calvaria::app::addDemoCommand(app);
   try {

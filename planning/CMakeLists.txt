@@ -14,13 +14,18 @@ add_library(planning
   src/metaimage_io.cpp
   src/mesh_from_volume.cpp
   src/sha256.cpp
+  src/primitive_meshes.cpp
+  src/mesh_boolean.cpp
+  src/defect.cpp
   src/plan_json.cpp
   src/plan_run.cpp
   src/products/clean_mesh_product.cpp
   src/products/mesh_from_volume_product.cpp
 )
 add_library(calvaria::planning ALIAS planning)
+# GCC 12 reports false -Wmaybe-uninitialized positives inside CGAL's filtered predicates.
+set_source_files_properties(src/mesh_boolean.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 target_include_directories(planning PUBLIC include PRIVATE src)
 target_link_libraries(planning
   PUBLIC Eigen3::Eigen
-  PRIVATE calvaria_options Teem::teem ZLIB::ZLIB OpenSSL::Crypto nlohmann_json::nlohmann_json)
+  PRIVATE calvaria_options Teem::teem ZLIB::ZLIB OpenSSL::Crypto nlohmann_json::nlohmann_json CGAL::CGAL fmt::fmt)

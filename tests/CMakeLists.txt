@@ -19,6 +19,8 @@ add_executable(planning_tests
   planning/mesh_from_volume_test.cpp
   planning/plan_test.cpp
   planning/plan_run_test.cpp
+  planning/mesh_boolean_test.cpp
+  planning/defect_test.cpp
 )
 target_compile_definitions(planning_tests PRIVATE CALVARIA_TEST_DATA="${CALVARIA_TEST_DATA}"
                            CALVARIA_ASSETS="${CALVARIA_ASSETS}")

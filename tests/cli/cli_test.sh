@@ -69,6 +69,16 @@ check "mesh-from-volume" 0 "$calvaria" mesh-from-volume "$data/good/mask_gzip.nr
 check "mesh-from-volume ct" 0 "$calvaria" mesh-from-volume "$assets/ct/headsq.mhd" --iso 1150 \
   --min-component-volume 1000 --out "$work/ct.ply" && contains "ct watertight" "$work/out" "watertight       yes"
 
+# defect: a cylindrical craniectomy in the left parietal region of the bundled skull.
+check "defect" 0 "$calvaria" defect "$assets/meshes/skull_low_resolution.obj" --center 60,10,150 --radius 25 \
+  --out "$work/defective.stl" --piece "$work/piece.stl" && contains "defect watertight" "$work/out" "watertight" &&
+  check "defect piece" 0 "$calvaria" info "$work/piece.stl" && contains "piece watertight" "$work/out" "watertight       yes"
+check "defect off the bone" 2 "$calvaria" defect "$assets/meshes/skull_low_resolution.obj" --center 400,0,0 \
+  --radius 10 --out "$work/d2.stl" --piece "$work/p2.stl" && contains "defect off the bone" "$work/err" "does not cut the skull"
+[[ ! -e "$work/d2.stl" && ! -e "$work/p2.stl" ]] || { echo "FAIL a failed defect wrote output"; failed=$((failed + 1)); }
+check "defect bad centre" 2 "$calvaria" defect "$assets/meshes/skull_low_resolution.obj" --center 1,2 --radius 10 \
+  --out "$work/d3.stl" --piece "$work/p3.stl"
+
 # run: a plan in a folder of its own, twice, byte-identical.
 mkdir -p "$work/plan"
 cp "$data/good/cube_ascii.stl" "$work/plan/cube.stl"

@@ -1,5 +1,7 @@
 #include "synthetic_meshes.hpp"
 
+#include "calvaria/planning/primitive_meshes.hpp"
+
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -25,35 +27,20 @@ TriMesh cube(double e) {
 }
 
 TriMesh uvSphere(double radius, int rings, int segments, const Eigen::Vector3d& centre) {
-  TriMesh m;
-  const int ringVertices = (rings - 1) * segments;
-  m.V.resize(ringVertices + 2, 3);
-  for (int r = 1; r < rings; ++r) {
-    const double theta = std::numbers::pi * r / rings;
-    for (int s = 0; s < segments; ++s) {
-      const double phi = 2.0 * std::numbers::pi * s / segments;
-      m.V.row((r - 1) * segments + s) =
-          (centre + radius * Eigen::Vector3d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
-                                             std::cos(theta)))
-              .transpose();
-    }
-  }
-  const int north = ringVertices, south = ringVertices + 1;
-  m.V.row(north) = (centre + Eigen::Vector3d(0, 0, radius)).transpose();
-  m.V.row(south) = (centre - Eigen::Vector3d(0, 0, radius)).transpose();
-  std::vector<Eigen::RowVector3i> faces;
-  const auto at = [&](int r, int s) { return (r - 1) * segments + (s % segments); };
-  for (int s = 0; s < segments; ++s) {
-    faces.emplace_back(north, at(1, s), at(1, s + 1));
-    faces.emplace_back(south, at(rings - 1, s + 1), at(rings - 1, s));
-    for (int r = 1; r + 1 < rings; ++r) {
-      faces.emplace_back(at(r, s), at(r + 1, s), at(r + 1, s + 1));
-      faces.emplace_back(at(r, s), at(r + 1, s + 1), at(r, s + 1));
-    }
-  }
-  m.F.resize(static_cast<Eigen::Index>(faces.size()), 3);
-  for (std::size_t f = 0; f < faces.size(); ++f) m.F.row(static_cast<Eigen::Index>(f)) = faces[f];
-  return m;
+  return sphereMesh(centre, radius, rings, segments);
+}
+
+TriMesh sphericalShell(double outerRadius, double innerRadius, int rings, int segments) {
+  TriMesh shell = uvSphere(outerRadius, rings, segments);
+  TriMesh inner = uvSphere(innerRadius, rings, segments);
+  inner.F.col(1).swap(inner.F.col(2));
+  const Eigen::Index offset = shell.V.rows();
+  shell.V.conservativeResize(offset + inner.V.rows(), 3);
+  shell.V.bottomRows(inner.V.rows()) = inner.V;
+  const Eigen::Index faces = shell.F.rows();
+  shell.F.conservativeResize(faces + inner.F.rows(), 3);
+  shell.F.bottomRows(inner.F.rows()) = inner.F.array() + static_cast<int>(offset);
+  return shell;
 }
 
 TriMesh openDisc(double radius, int segments) {

@@ -31,6 +31,9 @@ TriMesh cubeWithFlippedFaces();
 // The cube plus two zero-area slivers: one with a repeated index, one with collinear corners.
 TriMesh cubeWithDegenerateSlivers();
 
+// A spherical "skull" shell: the outer sphere and the inner one facing inward, bone between them.
+TriMesh sphericalShell(double outerRadius, double innerRadius, int rings = 96, int segments = 192);
+
 // Triangle soup: every face has its own three corners, as STL stores them.
 TriMesh triangleSoup(const TriMesh& mesh);
 

@@ -1,0 +1,60 @@
+#include <cstdio>
+#include <sstream>
+
+#include "calvaria/planning/defect.hpp"
+#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/mesh_io.hpp"
+#include "calvaria/planning/mesh_topology.hpp"
+#include "commands.hpp"
+
+namespace calvaria::app {
+namespace {
+
+Eigen::Vector3d parsePoint(const std::string& text, const char* option) {
+  std::stringstream in(text);
+  Eigen::Vector3d p;
+  char comma1 = 0, comma2 = 0;
+  if (!(in >> p.x() >> comma1 >> p.y() >> comma2 >> p.z()) || comma1 != ',' || comma2 != ',' || !in.eof() ||
+      !p.allFinite())
+    throw Error(std::string(option) + ": expected three finite numbers X,Y,Z in mm, got '" + text + "'");
+  return p;
+}
+
+}  // namespace
+
+void addDefectCommand(CLI::App& app) {
+  auto* command = app.add_subcommand("defect", "Cut a craniectomy defect into a skull, keeping the removed piece");
+  command->footer(
+      "Removes the bone inside a cylinder (a saw cut perpendicular to the bone, along the surface normal at\n"
+      "the centre) or a sphere, through the full bone thickness, closes the cut faces, and writes the removed\n"
+      "bone as ground truth for implant design. Example:\n"
+      "  calvaria defect skull.stl --center 60,10,120 --radius 25 --out defective.stl --piece piece.stl");
+  static std::string input, output, piece, centre, shape = "cylinder";
+  static double radius = 20.0;
+  command->add_option("SKULL", input, "watertight skull mesh (.stl, .obj, .ply)")->required();
+  command->add_option("--center", centre, "defect centre X,Y,Z in mm (LPS), on the outer bone surface")->required();
+  command->add_option("--radius", radius, "defect radius in mm")->check(CLI::PositiveNumber)->required();
+  command->add_option("--shape", shape, "cylinder (default) or sphere")->check(CLI::IsMember({"cylinder", "sphere"}));
+  command->add_option("--out", output, "the skull with the defect")->required();
+  command->add_option("--piece", piece, "the removed bone piece")->required();
+  command->callback([] {
+    meshFormatOf(output);
+    meshFormatOf(piece);
+    DefectSpec spec;
+    spec.centre = parsePoint(centre, "--center");
+    spec.radius = radius;
+    spec.shape = shape == "sphere" ? DefectShape::Sphere : DefectShape::Cylinder;
+    const DefectResult result = makeDefect(readMesh(input), spec);
+    // Both or neither: the piece is written only once the defective skull is safely on disk.
+    writeMesh(output, result.defective);
+    writeMesh(piece, result.piece);
+    const MeshStatistics skull = meshStatistics(result.defective);
+    std::printf("%s: %zu triangles, %s\n%s: %.2f mm³ (%.2f cm³) of bone removed\n", output.c_str(), skull.faces,
+                skull.watertight ? "watertight" : "NOT watertight", piece.c_str(), result.removedVolume,
+                result.removedVolume / 1000.0);
+    if (spec.shape == DefectShape::Cylinder)
+      std::printf("cut axis (surface normal): (%.3f, %.3f, %.3f)\n", result.axis.x(), result.axis.y(), result.axis.z());
+  });
+}
+
+}  // namespace calvaria::app
