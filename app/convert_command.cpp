@@ -4,6 +4,7 @@
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/mesh_io.hpp"
 #include "calvaria/planning/mesh_repair.hpp"
+#include "calvaria/planning/mesh_simplify.hpp"
 #include "commands.hpp"
 #include "mesh_summary.hpp"
 
@@ -46,6 +47,7 @@ void addConvertCommand(CLI::App& app) {
   static std::string input, output, axes;
   static double scale = 1.0, weld = -1.0;
   static bool ascii = false;
+  static std::size_t triangles = 0;
   command->add_option("IN", input, "input mesh (.stl, .obj, .ply)")->required();
   command->add_option("OUT", output, "output mesh (.stl, .obj, .ply)")->required();
   command->add_flag("--ascii", ascii, "write text STL or PLY instead of binary");
@@ -53,12 +55,14 @@ void addConvertCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   command->add_option("--axes", axes, "reorder and flip axes, e.g. x,-z,y");
   command->add_option("--weld", weld, "merge vertices closer than this many mm")->check(CLI::NonNegativeNumber);
+  command->add_option("--triangles", triangles, "simplify a watertight mesh to at most this many triangles");
   command->callback([] {
     TriMesh mesh = readMesh(input);
     meshFormatOf(output);  // reject an unknown output extension before doing any work
     const Eigen::Matrix3d R = axes.empty() ? Eigen::Matrix3d::Identity() : parseAxes(axes);
     transformMesh(mesh, R, Eigen::Vector3d::Zero(), scale);
     if (weld >= 0.0) mesh = weldVertices(mesh, weld).mesh;
+    if (triangles > 0) mesh = simplifyMesh(mesh, triangles);
     writeMesh(output, mesh, MeshWriteOptions{ascii});
     std::printf("%s\n%s", output.c_str(), describeMesh(meshStatistics(mesh)).c_str());
   });

@@ -20,10 +20,12 @@ void addMeshFromVolumeCommand(CLI::App& app) {
   static std::string input, output;
   static double iso = 0.5, minVolume = 0.0, smooth = 0.0;
   static bool largest = false;
+  static std::size_t triangles = 0;
   command->add_option("VOLUME", input, "volume (.nrrd, .nhdr, .mhd, .mha)")->required();
   command->add_option("--iso", iso, "threshold: voxel values above it are inside (default 0.5, for masks)");
   command->add_option("--smooth", smooth, "Gaussian smoothing sigma in mm before extraction (0: none; 0.5-1 for masks)")
       ->check(CLI::NonNegativeNumber);
+  command->add_option("--triangles", triangles, "simplify to at most this many triangles (0: keep all)");
   command->add_option("--out", output, "output mesh (.stl, .obj, .ply)")->required();
   command->add_flag("--largest-component", largest, "keep only the piece that encloses the most volume");
   command->add_option("--min-component-volume", minVolume, "drop pieces enclosing less than this many mm³")
@@ -37,6 +39,7 @@ void addMeshFromVolumeCommand(CLI::App& app) {
     options.iso = iso;
     options.largestComponentOnly = largest;
     options.smoothingSigmaMm = smooth;
+    options.targetTriangles = triangles;
     options.minComponentVolume = minVolume;
     options.progress = [&](double f) { progress.update(f); };
     const MeshFromVolumeResult result = meshFromVolume(volume, options);

@@ -15,7 +15,9 @@ add_library(planning
   src/mesh_from_volume.cpp
   src/sha256.cpp
   src/primitive_meshes.cpp
+  src/cgal_surface_mesh.cpp
   src/mesh_boolean.cpp
+  src/mesh_simplify.cpp
   src/defect.cpp
   src/plan_json.cpp
   src/plan_run.cpp
@@ -24,7 +26,7 @@ add_library(planning
 )
 add_library(calvaria::planning ALIAS planning)
 # GCC 12 reports false -Wmaybe-uninitialized positives inside CGAL's filtered predicates.
-set_source_files_properties(src/mesh_boolean.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+set_source_files_properties(src/mesh_boolean.cpp src/mesh_simplify.cpp src/cgal_surface_mesh.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 target_include_directories(planning PUBLIC include PRIVATE src)
 target_link_libraries(planning
   PUBLIC Eigen3::Eigen

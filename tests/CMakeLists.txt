@@ -20,6 +20,7 @@ add_executable(planning_tests
   planning/plan_test.cpp
   planning/plan_run_test.cpp
   planning/mesh_boolean_test.cpp
+  planning/mesh_simplify_test.cpp
   planning/defect_test.cpp
 )
 target_compile_definitions(planning_tests PRIVATE CALVARIA_TEST_DATA="${CALVARIA_TEST_DATA}"

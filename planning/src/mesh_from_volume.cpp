@@ -8,6 +8,7 @@
 
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/mesh_repair.hpp"
+#include "calvaria/planning/mesh_simplify.hpp"
 #include "calvaria/planning/mesh_topology.hpp"
 #include "calvaria/planning/volume_filter.hpp"
 
@@ -218,6 +219,7 @@ MeshFromVolumeResult meshFromVolume(const Volume& volume, const MeshFromVolumeOp
     removeFaces(result.mesh, dropped);
     removeUnusedVertices(result.mesh);
   }
+  if (options.targetTriangles > 0) result.mesh = simplifyMesh(result.mesh, options.targetTriangles);
   return result;
 }
 

@@ -171,6 +171,11 @@ Product readProduct(const Json& json, const std::string& path, const std::filesy
     product.largestComponentOnly = r.boolean("largest_component_only", product.largestComponentOnly);
     product.minComponentVolumeMm3 = r.number("min_component_volume_mm3", product.minComponentVolumeMm3);
     if (product.minComponentVolumeMm3 < 0) r.fail(r.at("min_component_volume_mm3"), "must not be negative");
+    if (r.has("target_triangles")) {
+      product.targetTriangles = r.integer("target_triangles");
+      if (product.targetTriangles != 0 && product.targetTriangles < 4)
+        r.fail(r.at("target_triangles"), "must be 0 (no simplification) or at least 4");
+    }
     r.finish();
     return product;
   }
@@ -320,6 +325,7 @@ std::string formatPlan(const Plan& plan) {
       j["smoothing_sigma_mm"] = m->smoothingSigmaMm;
       j["largest_component_only"] = m->largestComponentOnly;
       j["min_component_volume_mm3"] = m->minComponentVolumeMm3;
+      j["target_triangles"] = m->targetTriangles;
     }
     json["products"].push_back(j);
   }

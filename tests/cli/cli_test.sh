@@ -59,6 +59,11 @@ check "convert ascii stl" 0 "$calvaria" convert "$work/skull.stl" "$work/skull_a
   contains "ascii stl is text" "$work/skull_ascii.stl" "facet normal"
 check "convert scale" 0 "$calvaria" convert "$data/good/cube_ascii.stl" "$work/cube2.stl" --scale 2 --axes y,x,-z &&
   contains "scale and mirror keep volume positive" "$work/out" "8000.00 mm³"
+check "convert simplify" 0 "$calvaria" convert "$assets/meshes/skull_low_resolution.obj" "$work/skull_2k.ply" --triangles 2000 &&
+  contains "simplified watertight" "$work/out" "watertight       yes" &&
+  { count=$(awk '/triangles/ {print $2; exit}' "$work/out")
+    if [[ $count -le 2000 && $count -ge 1900 ]]; then passed=$((passed + 1)); else
+      echo "FAIL simplified to $count triangles, expected 1900..2000"; failed=$((failed + 1)); fi; }
 check "convert bad axes" 2 "$calvaria" convert "$data/good/cube_ascii.stl" "$work/x.stl" --axes x,x,z
 check "convert bad extension" 2 "$calvaria" convert "$data/good/cube_ascii.stl" "$work/x.3ds"
 [[ ! -e "$work/x.3ds" && ! -e "$work/x.stl" ]] || { echo "FAIL a failed convert wrote output"; failed=$((failed + 1)); }

@@ -27,7 +27,7 @@ class PlanRun : public ::testing::Test {
     plan_.inputs = {{"cube", InputKind::Mesh, "inputs/cube.stl", sha256OfFile(folder_ / "inputs" / "cube.stl")},
                     {"mask", InputKind::Volume, "inputs/mask.nrrd", sha256OfFile(folder_ / "inputs" / "mask.nrrd")}};
     plan_.products = {CleanMeshProduct{"cube-clean", "cube", "cube.ply"},
-                      MeshFromVolumeProduct{"mask-surface", "mask", "mask.stl", 11.5, 0.0, false, 0.0}};
+                      MeshFromVolumeProduct{"mask-surface", "mask", "mask.stl", 11.5, 0.0, false, 0.0, 0}};
     planFile_ = folder_ / "plan.json";
     savePlan(plan_, planFile_);
   }

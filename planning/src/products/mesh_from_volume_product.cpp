@@ -13,6 +13,7 @@ ReportJson makeMeshFromVolume(const MeshFromVolumeProduct& product, const Produc
   options.smoothingSigmaMm = product.smoothingSigmaMm;
   options.largestComponentOnly = product.largestComponentOnly;
   options.minComponentVolume = product.minComponentVolumeMm3;
+  options.targetTriangles = static_cast<std::size_t>(product.targetTriangles);
   options.progress = [&](double f) {
     if (context.progress) context.progress(0.9 * f);
   };
@@ -23,7 +24,8 @@ ReportJson makeMeshFromVolume(const MeshFromVolumeProduct& product, const Produc
   entry["parameters"] = {{"iso", product.iso},
                          {"smoothing_sigma_mm", product.smoothingSigmaMm},
                          {"largest_component_only", product.largestComponentOnly},
-                         {"min_component_volume_mm3", product.minComponentVolumeMm3}};
+                         {"min_component_volume_mm3", product.minComponentVolumeMm3},
+                         {"target_triangles", product.targetTriangles}};
   entry["volume"] = {{"size", volume.size},
                      {"spacing_mm", {volume.spacing.x(), volume.spacing.y(), volume.spacing.z()}},
                      {"scalar_type", scalarTypeName(volume.type)}};

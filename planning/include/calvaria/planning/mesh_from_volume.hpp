@@ -19,6 +19,7 @@ struct MeshFromVolumeOptions {
   double smoothingSigmaMm = 0.0;      // > 0: Gaussian-smooth first (see volume_filter.hpp); masks need it
   bool largestComponentOnly = false;  // keep only the component that encloses the most volume
   double minComponentVolume = 0.0;    // mm³: drop components enclosing less (fragments, specks, voids)
+  std::size_t targetTriangles = 0;    // > 0: simplify to at most this many triangles (mesh_simplify.hpp)
   std::function<void(double)> progress;  // called with the fraction done, 0..1
 };
 

@@ -54,6 +54,7 @@ struct MeshFromVolumeProduct {
   double smoothingSigmaMm = 0.0;
   bool largestComponentOnly = true;
   double minComponentVolumeMm3 = 0.0;
+  long long targetTriangles = 0;  // 0: keep every triangle of the extraction
 };
 
 using Product = std::variant<CleanMeshProduct, MeshFromVolumeProduct>;
