@@ -19,6 +19,8 @@ add_library(planning
   src/mesh_boolean.cpp
   src/mesh_simplify.cpp
   src/defect.cpp
+  src/surface_sampling.cpp
+  src/symmetry_plane.cpp
   src/plan_json.cpp
   src/plan_run.cpp
   src/products/clean_mesh_product.cpp

@@ -22,6 +22,7 @@ add_executable(planning_tests
   planning/mesh_boolean_test.cpp
   planning/mesh_simplify_test.cpp
   planning/defect_test.cpp
+  planning/symmetry_plane_test.cpp
 )
 target_compile_definitions(planning_tests PRIVATE CALVARIA_TEST_DATA="${CALVARIA_TEST_DATA}"
                            CALVARIA_ASSETS="${CALVARIA_ASSETS}")

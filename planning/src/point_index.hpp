@@ -1,0 +1,42 @@
+#pragma once
+// Internal: nearest-neighbour queries on a point set (nanoflann k-d tree).
+
+#include <nanoflann.hpp>
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+namespace calvaria::detail {
+
+class PointIndex {
+ public:
+  explicit PointIndex(const Eigen::MatrixX3d& points) : cloud_{points}, tree_(3, cloud_, {16}) { tree_.buildIndex(); }
+
+  // Index of the closest point and its squared distance.
+  std::pair<Eigen::Index, double> closest(const Eigen::Vector3d& query) const {
+    std::size_t index = 0;
+    double squared = 0.0;
+    tree_.knnSearch(query.data(), 1, &index, &squared);
+    return {static_cast<Eigen::Index>(index), squared};
+  }
+
+ private:
+  struct Cloud {
+    const Eigen::MatrixX3d& points;
+    std::size_t kdtree_get_point_count() const { return static_cast<std::size_t>(points.rows()); }
+    double kdtree_get_pt(std::size_t i, std::size_t d) const {
+      return points(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(d));
+    }
+    template <class Box>
+    bool kdtree_get_bbox(Box&) const {
+      return false;
+    }
+  };
+  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 3, std::size_t>;
+
+  Cloud cloud_;
+  Tree tree_;
+};
+
+}  // namespace calvaria::detail

@@ -1,0 +1,143 @@
+#include "calvaria/planning/symmetry_plane.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <numeric>
+
+#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/surface_sampling.hpp"
+#include "point_index.hpp"
+
+namespace calvaria {
+namespace {
+
+// Faces whose centroid lies in the excluded region (a known defect) take no part.
+std::vector<bool> excludedFaces(const TriMesh& skull, const SymmetryPlaneOptions& options) {
+  std::vector<bool> excluded(static_cast<std::size_t>(skull.F.rows()), false);
+  if (!options.excludeCentre) return excluded;
+  for (Eigen::Index f = 0; f < skull.F.rows(); ++f) {
+    const Eigen::Vector3d centroid =
+        (skull.V.row(skull.F(f, 0)) + skull.V.row(skull.F(f, 1)) + skull.V.row(skull.F(f, 2))).transpose() / 3.0;
+    excluded[static_cast<std::size_t>(f)] = (centroid - *options.excludeCentre).norm() < options.excludeRadius;
+  }
+  return excluded;
+}
+
+// The plane of an improper rigid motion x -> A x + t that is close to a reflection: its normal is the
+// eigenvector of A's symmetric part closest to eigenvalue -1, its offset half the translation along it.
+Plane planeOfReflection(const Eigen::Matrix3d& A, const Eigen::Vector3d& t, const Eigen::Vector3d& previousNormal) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(0.5 * (A + A.transpose()));
+  Eigen::Vector3d normal = eigen.eigenvectors().col(0);  // eigenvalues ascending: the first is nearest -1
+  if (normal.dot(previousNormal) < 0.0) normal = -normal;
+  Plane plane;
+  plane.normal = normal;
+  plane.point = 0.5 * normal.dot(t) * normal;
+  return plane;
+}
+
+// The rigid motion (R, t) that best moves `from` onto the tangent planes of its partners, to first
+// order in the rotation (point-to-plane ICP): it slides along symmetric surfaces instead of sticking.
+std::pair<Eigen::Matrix3d, Eigen::Vector3d> pointToPlaneStep(const Eigen::MatrixX3d& from, const Eigen::MatrixX3d& to,
+                                                             const Eigen::MatrixX3d& normals) {
+  const Eigen::RowVector3d centre = from.colwise().mean();  // solve about the centroid for conditioning
+  Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
+  for (Eigen::Index i = 0; i < from.rows(); ++i) {
+    const Eigen::Vector3d p = (from.row(i) - centre).transpose(), q = (to.row(i) - centre).transpose();
+    const Eigen::Vector3d n = normals.row(i).transpose();
+    Eigen::Matrix<double, 6, 1> J;
+    J << p.cross(n), n;
+    H += J * J.transpose();
+    g += J * n.dot(q - p);
+  }
+  const Eigen::Matrix<double, 6, 1> x = H.ldlt().solve(g);
+  const Eigen::Vector3d omega = x.head<3>();
+  const Eigen::Matrix3d R = omega.norm() > 0 ? Eigen::AngleAxisd(omega.norm(), omega.normalized()).toRotationMatrix()
+                                             : Eigen::Matrix3d::Identity();
+  // x' = R (x - c) + c + t
+  const Eigen::Vector3d t = x.tail<3>() + centre.transpose() - R * centre.transpose();
+  return {R, t};
+}
+
+SymmetryPlaneResult runMirrorIcp(const Eigen::MatrixX3d& samples, const detail::PointIndex& index,
+                                 const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3d& targetNormals, Plane plane,
+                                 const SymmetryPlaneOptions& options) {
+  SymmetryPlaneResult result;
+  const auto n = static_cast<std::size_t>(samples.rows());
+  std::vector<double> distances(n);
+  std::vector<Eigen::Index> partner(n);
+  std::vector<std::size_t> order(n);
+  for (int iteration = 0; iteration < options.maxIterations; ++iteration) {
+    result.iterations = iteration + 1;
+    Eigen::MatrixX3d mirrored(samples.rows(), 3);
+    for (Eigen::Index i = 0; i < samples.rows(); ++i) {
+      mirrored.row(i) = plane.reflect(samples.row(i).transpose()).transpose();
+      const auto [closest, squared] = index.closest(mirrored.row(i).transpose());
+      partner[static_cast<std::size_t>(i)] = closest;
+      distances[static_cast<std::size_t>(i)] = squared;
+    }
+    // Trim: only the best-matching pairs steer, so a defect or an asymmetric fragment does not.
+    std::iota(order.begin(), order.end(), 0);
+    const std::size_t inliers = std::max<std::size_t>(3, static_cast<std::size_t>(options.inlierFraction * double(n)));
+    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(inliers - 1), order.end(),
+                     [&](std::size_t a, std::size_t b) { return distances[a] < distances[b]; });
+    Eigen::MatrixX3d from(static_cast<Eigen::Index>(inliers), 3), to(static_cast<Eigen::Index>(inliers), 3),
+        normals(static_cast<Eigen::Index>(inliers), 3);
+    double sum = 0.0;
+    for (std::size_t k = 0; k < inliers; ++k) {
+      const auto row = static_cast<Eigen::Index>(k);
+      from.row(row) = mirrored.row(static_cast<Eigen::Index>(order[k]));
+      to.row(row) = vertices.row(partner[order[k]]);
+      normals.row(row) = targetNormals.row(partner[order[k]]);
+      const double along = (from.row(row) - to.row(row)).dot(normals.row(row));
+      sum += along * along;
+    }
+    result.rmsDistance = std::sqrt(sum / double(inliers));
+    const auto [R, shift] = pointToPlaneStep(from, to, normals);  // rigid: mirrored -> partners' tangent planes
+    const Eigen::Matrix3d A = R * plane.reflectionLinear();
+    const Eigen::Vector3d t = R * plane.reflectionTranslation() + shift;
+    const Plane next = planeOfReflection(A, t, plane.normal);
+    const double turned = std::acos(std::clamp(next.normal.dot(plane.normal), -1.0, 1.0));
+    const double moved = std::abs(plane.signedDistance(next.point));
+    plane = next;
+    if (turned < 1e-6 && moved < 1e-5) break;
+  }
+  result.plane = plane;
+  return result;
+}
+
+}  // namespace
+
+SymmetryPlaneResult estimateSymmetryPlane(const TriMesh& skull, const SymmetryPlaneOptions& options) {
+  if (skull.V.rows() < 10) throw Error("symmetry plane: the skull mesh has too few vertices");
+  // Both sides are spread evenly by area: a densely meshed cut face must not outweigh the vault.
+  const std::vector<bool> excluded = excludedFaces(skull, options);
+  const Eigen::MatrixX3d samples = sampleSurface(skull, options.samples, &excluded);
+  if (samples.rows() < 10) throw Error("symmetry plane: the excluded region leaves too little bone to compare");
+  std::vector<int> targetFaces;
+  const Eigen::MatrixX3d targets = sampleSurface(skull, 8 * options.samples, nullptr, &targetFaces);
+  const Eigen::MatrixX3d faceNormal = faceNormals(skull);
+  Eigen::MatrixX3d targetNormals(targets.rows(), 3);
+  for (Eigen::Index i = 0; i < targets.rows(); ++i) targetNormals.row(i) = faceNormal.row(targetFaces[static_cast<std::size_t>(i)]);
+  const detail::PointIndex index(targets);
+
+  std::vector<Plane> starts;
+  if (options.initial) {
+    starts.push_back(*options.initial);
+  } else {
+    const Eigen::RowVector3d centre = samples.colwise().mean();
+    const Eigen::MatrixX3d centred = samples.rowwise() - centre;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca(centred.transpose() * centred);
+    for (int axis = 0; axis < 3; ++axis) starts.push_back(Plane{centre.transpose(), pca.eigenvectors().col(axis)});
+  }
+  SymmetryPlaneResult best;
+  best.rmsDistance = std::numeric_limits<double>::infinity();
+  for (const Plane& start : starts) {
+    const SymmetryPlaneResult run = runMirrorIcp(samples, index, targets, targetNormals, start, options);
+    if (run.rmsDistance < best.rmsDistance) best = run;
+  }
+  return best;
+}
+
+}  // namespace calvaria
