@@ -21,6 +21,7 @@ add_library(planning
   src/defect.cpp
   src/surface_sampling.cpp
   src/symmetry_plane.cpp
+  src/template_surface.cpp
   src/plan_json.cpp
   src/plan_run.cpp
   src/products/clean_mesh_product.cpp

@@ -23,7 +23,10 @@ add_executable(planning_tests
   planning/mesh_simplify_test.cpp
   planning/defect_test.cpp
   planning/symmetry_plane_test.cpp
+  planning/template_surface_test.cpp
 )
+# Tests of internal helpers (the point index) see the core's private headers.
+target_include_directories(planning_tests PRIVATE "${PROJECT_SOURCE_DIR}/planning/src")
 target_compile_definitions(planning_tests PRIVATE CALVARIA_TEST_DATA="${CALVARIA_TEST_DATA}"
                            CALVARIA_ASSETS="${CALVARIA_ASSETS}")
 target_link_libraries(planning_tests PRIVATE calvaria_test_support calvaria::planning GTest::gtest_main

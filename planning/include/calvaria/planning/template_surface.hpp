@@ -1,0 +1,50 @@
+#pragma once
+// Template surfaces for implant design (implant paper, step 1): what the bone looked like before the
+// defect. Two ways are computed here: the skull mirrored through its mid-sagittal plane and fitted
+// onto the bone around the defect (one-sided defects), and a least-squares sphere through the bone
+// around the defect (defects at or across the midline, where mirroring has nothing to copy).
+
+#include <Eigen/Geometry>
+
+#include "calvaria/planning/plane.hpp"
+#include "calvaria/planning/tri_mesh.hpp"
+
+namespace calvaria {
+
+// Where the defect is and which bone around it the template must agree with.
+struct DefectRegion {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // mm, LPS
+  double radius = 20.0;                              // mm: the defect lies within this distance of the centre
+  double ringWidth = 20.0;                           // mm of surrounding bone used to fit the template
+};
+
+struct MirroredTemplate {
+  TriMesh mesh;                    // the mirrored skull after the fit, outward facing
+  Eigen::Isometry3d fit = Eigen::Isometry3d::Identity();  // applied after the mirroring
+  double rmsOnRing = 0.0;          // mm, point-to-plane, template vs. bone on the surrounding ring
+  int iterations = 0;
+};
+
+// Mirrors `skull` through `plane`, then rigidly fits the mirrored copy onto the skull using only the
+// bone on the ring around the defect (trimmed point-to-plane ICP), so that a slightly asymmetric skull
+// still gives a template that meets the defect border.
+MirroredTemplate mirroredTemplate(const TriMesh& skull, const Plane& plane, const DefectRegion& region);
+
+struct SphereFit {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+  double rmsResidual = 0.0;  // mm
+};
+
+// The sphere nearest in the least-squares sense to the points (algebraic fit, then Gauss-Newton on
+// the geometric distances). Throws Error for fewer than 4 points or points on a plane.
+SphereFit fitSphere(const Eigen::MatrixX3d& points);
+
+// The sphere fitted to the bone on the ring around the defect, as a closed mesh (about 1 mm edges).
+struct SphereTemplate {
+  TriMesh mesh;
+  SphereFit sphere;
+};
+SphereTemplate sphereTemplate(const TriMesh& skull, const DefectRegion& region);
+
+}  // namespace calvaria

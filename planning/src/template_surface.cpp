@@ -1,0 +1,161 @@
+#include "calvaria/planning/template_surface.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+
+#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/primitive_meshes.hpp"
+#include "calvaria/planning/surface_sampling.hpp"
+#include "point_index.hpp"
+#include "point_to_plane.hpp"
+
+namespace calvaria {
+namespace {
+
+constexpr std::size_t kRingSamples = 6000;
+
+// Faces whose centroid lies outside the ring [inner, outer) around the centre are masked out.
+std::vector<bool> outsideRing(const TriMesh& mesh, const Eigen::Vector3d& centre, double inner, double outer) {
+  std::vector<bool> masked(static_cast<std::size_t>(mesh.F.rows()));
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+    const Eigen::Vector3d c = (mesh.V.row(mesh.F(f, 0)) + mesh.V.row(mesh.F(f, 1)) + mesh.V.row(mesh.F(f, 2))).transpose() / 3.0;
+    const double d = (c - centre).norm();
+    masked[static_cast<std::size_t>(f)] = d < inner || d >= outer;
+  }
+  return masked;
+}
+
+void requireSamples(const Eigen::MatrixX3d& samples, const DefectRegion& region, const char* what) {
+  if (samples.rows() < 50)
+    throw Error(fmt::format("{}: no bone on the ring {:.0f}-{:.0f} mm around ({:.1f}, {:.1f}, {:.1f}); is the defect centre "
+                            "on the skull?",
+                            what, region.radius, region.radius + region.ringWidth, region.centre.x(), region.centre.y(),
+                            region.centre.z()));
+}
+
+}  // namespace
+
+MirroredTemplate mirroredTemplate(const TriMesh& skull, const Plane& plane, const DefectRegion& region) {
+  MirroredTemplate result;
+  result.mesh = skull;
+  transformMesh(result.mesh, plane.reflectionLinear(), plane.reflectionTranslation());
+
+  // Target: the skull's bone on the ring, with normals. Source: the mirrored copy on a slightly
+  // narrower ring, so that every source point has bone to land on after a small motion.
+  const double inner = region.radius, outer = region.radius + region.ringWidth;
+  std::vector<bool> targetMask = outsideRing(skull, region.centre, inner - 2.0, outer + 2.0);
+  std::vector<int> targetFaces;
+  const Eigen::MatrixX3d targets = sampleSurface(skull, 8 * kRingSamples, &targetMask, &targetFaces);
+  requireSamples(targets, region, "mirrored template");
+  const Eigen::MatrixX3d skullNormals = faceNormals(skull);
+  Eigen::MatrixX3d targetNormals(targets.rows(), 3);
+  for (Eigen::Index i = 0; i < targets.rows(); ++i) targetNormals.row(i) = skullNormals.row(targetFaces[static_cast<std::size_t>(i)]);
+  const detail::PointIndex index(targets);
+
+  std::vector<bool> sourceMask = outsideRing(result.mesh, region.centre, inner, outer);
+  Eigen::MatrixX3d source = sampleSurface(result.mesh, kRingSamples, &sourceMask);
+  requireSamples(source, region, "mirrored template");
+
+  const auto n = static_cast<std::size_t>(source.rows());
+  std::vector<std::size_t> order(n);
+  std::vector<double> along(n);
+  std::vector<Eigen::Index> partner(n);
+  for (int iteration = 0; iteration < 60; ++iteration) {
+    result.iterations = iteration + 1;
+    for (std::size_t i = 0; i < n; ++i) {
+      partner[i] = index.closest(source.row(static_cast<Eigen::Index>(i)).transpose()).first;
+      along[i] = std::abs((source.row(static_cast<Eigen::Index>(i)) - targets.row(partner[i])).dot(targetNormals.row(partner[i])));
+    }
+    // The worst 10 % are left out: bone that really is asymmetric, or the far edge of the ring.
+    std::iota(order.begin(), order.end(), 0);
+    const std::size_t inliers = std::max<std::size_t>(10, n * 9 / 10);
+    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(inliers - 1), order.end(),
+                     [&](std::size_t a, std::size_t b) { return along[a] < along[b]; });
+    Eigen::MatrixX3d from(static_cast<Eigen::Index>(inliers), 3), to(static_cast<Eigen::Index>(inliers), 3),
+        normals(static_cast<Eigen::Index>(inliers), 3);
+    double sum = 0.0;
+    for (std::size_t k = 0; k < inliers; ++k) {
+      const auto row = static_cast<Eigen::Index>(k);
+      from.row(row) = source.row(static_cast<Eigen::Index>(order[k]));
+      to.row(row) = targets.row(partner[order[k]]);
+      normals.row(row) = targetNormals.row(partner[order[k]]);
+      sum += along[order[k]] * along[order[k]];
+    }
+    result.rmsOnRing = std::sqrt(sum / double(inliers));
+    const auto [R, t] = detail::pointToPlaneStep(from, to, normals);
+    source = ((source * R.transpose()).rowwise() + t.transpose()).eval();
+    Eigen::Isometry3d step = Eigen::Isometry3d::Identity();
+    step.linear() = R;
+    step.translation() = t;
+    result.fit = step * result.fit;
+    if (Eigen::AngleAxisd(R).angle() < 1e-7 && t.norm() < 1e-6) break;
+  }
+  transformMesh(result.mesh, result.fit.linear(), result.fit.translation());
+  return result;
+}
+
+SphereFit fitSphere(const Eigen::MatrixX3d& points) {
+  if (points.rows() < 4) throw Error("sphere fit: needs at least 4 points");
+  // Algebraic fit: |p|² = 2 c·p + (r² - |c|²) is linear in c and the constant.
+  const Eigen::RowVector3d mean = points.colwise().mean();
+  const Eigen::MatrixX3d P = points.rowwise() - mean;  // centred for conditioning
+  Eigen::MatrixXd A(P.rows(), 4);
+  Eigen::VectorXd b(P.rows());
+  A.leftCols<3>() = 2.0 * P;
+  A.col(3).setOnes();
+  b = P.rowwise().squaredNorm();
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  if (svd.singularValues()(3) < 1e-9 * svd.singularValues()(0))
+    throw Error("sphere fit: the points lie on a plane or a line; no sphere is determined");
+  const Eigen::Vector4d x = svd.solve(b);
+  Eigen::Vector3d c = x.head<3>();
+  double r = std::sqrt(std::max(0.0, x(3) + c.squaredNorm()));
+  // Gauss-Newton on the geometric residuals |p - c| - r.
+  for (int iteration = 0; iteration < 20; ++iteration) {
+    Eigen::MatrixXd J(P.rows(), 4);
+    Eigen::VectorXd residual(P.rows());
+    for (Eigen::Index i = 0; i < P.rows(); ++i) {
+      const Eigen::Vector3d d = P.row(i).transpose() - c;
+      const double length = std::max(d.norm(), 1e-12);
+      residual(i) = length - r;
+      J.row(i) << -(d / length).transpose(), -1.0;
+    }
+    const Eigen::Vector4d delta = (J.transpose() * J).ldlt().solve(-J.transpose() * residual);
+    c += delta.head<3>();
+    r += delta(3);
+    if (delta.norm() < 1e-10) break;
+  }
+  SphereFit fit;
+  fit.centre = c + mean.transpose();
+  fit.radius = r;
+  fit.rmsResidual = std::sqrt(((P.rowwise() - c.transpose()).rowwise().norm().array() - r).square().mean());
+  return fit;
+}
+
+SphereTemplate sphereTemplate(const TriMesh& skull, const DefectRegion& region) {
+  std::vector<bool> mask = outsideRing(skull, region.centre, region.radius, region.radius + region.ringWidth);
+  // Only the outer table: on the ring, faces whose normal points towards the skull's centre are the
+  // inner table, and a sphere through both tables would lie inside the bone.
+  const Eigen::MatrixX3d normals = faceNormals(skull);
+  const BoundingBox box = boundingBox(skull);
+  const Eigen::Vector3d skullCentre = 0.5 * (box.min + box.max);
+  for (Eigen::Index f = 0; f < skull.F.rows(); ++f) {
+    if (mask[static_cast<std::size_t>(f)]) continue;
+    const Eigen::Vector3d c = (skull.V.row(skull.F(f, 0)) + skull.V.row(skull.F(f, 1)) + skull.V.row(skull.F(f, 2))).transpose() / 3.0;
+    if (normals.row(f).dot(c - skullCentre) <= 0.0) mask[static_cast<std::size_t>(f)] = true;
+  }
+  const Eigen::MatrixX3d samples = sampleSurface(skull, kRingSamples, &mask);
+  requireSamples(samples, region, "sphere template");
+  SphereTemplate result;
+  result.sphere = fitSphere(samples);
+  const int segments = std::max(64, static_cast<int>(std::ceil(2.0 * std::numbers::pi * result.sphere.radius / 1.0)));
+  result.mesh = sphereMesh(result.sphere.centre, result.sphere.radius, segments / 2, segments);
+  return result;
+}
+
+}  // namespace calvaria
