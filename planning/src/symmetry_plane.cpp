@@ -99,22 +99,35 @@ SymmetryPlaneResult estimateSymmetryPlane(const TriMesh& skull, const SymmetryPl
   for (Eigen::Index i = 0; i < targets.rows(); ++i) targetNormals.row(i) = faceNormal.row(targetFaces[static_cast<std::size_t>(i)]);
   const detail::PointIndex index(targets);
 
-  std::vector<Plane> starts;
-  if (options.initial) {
-    starts.push_back(*options.initial);
-  } else {
-    const Eigen::RowVector3d centre = samples.colwise().mean();
-    const Eigen::MatrixX3d centred = samples.rowwise() - centre;
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca(centred.transpose() * centred);
-    for (int axis = 0; axis < 3; ++axis) starts.push_back(Plane{centre.transpose(), pca.eigenvectors().col(axis)});
-  }
+  if (options.initial) return runMirrorIcp(samples, index, targets, targetNormals, *options.initial, options);
+
+  // Mirror ICP only converges from within about 20° of the answer. A defect tilts the principal axes
+  // of a skull whose width and height are alike by more than that, so the search starts from the
+  // principal axes and 13 evenly spread directions, each run briefly on a tenth of the samples; the
+  // best start is then refined on all of them.
+  const Eigen::RowVector3d centre = samples.colwise().mean();
+  const Eigen::MatrixX3d centred = samples.rowwise() - centre;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca(centred.transpose() * centred);
+  std::vector<Eigen::Vector3d> directions = {pca.eigenvectors().col(0), pca.eigenvectors().col(1), pca.eigenvectors().col(2)};
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z) {
+        const Eigen::Vector3d d(x, y, z);
+        // One of each opposite pair: the first non-zero coordinate positive.
+        if (d.isZero() || (x < 0) || (x == 0 && y < 0) || (x == 0 && y == 0 && z < 0)) continue;
+        directions.push_back(d.normalized());
+      }
+  Eigen::MatrixX3d coarse(samples.rows() / 10, 3);
+  for (Eigen::Index i = 0; i < coarse.rows(); ++i) coarse.row(i) = samples.row(10 * i);
+  SymmetryPlaneOptions brief = options;
+  brief.maxIterations = 15;
   SymmetryPlaneResult best;
   best.rmsDistance = std::numeric_limits<double>::infinity();
-  for (const Plane& start : starts) {
-    const SymmetryPlaneResult run = runMirrorIcp(samples, index, targets, targetNormals, start, options);
+  for (const Eigen::Vector3d& normal : directions) {
+    const SymmetryPlaneResult run = runMirrorIcp(coarse, index, targets, targetNormals, Plane{centre.transpose(), normal}, brief);
     if (run.rmsDistance < best.rmsDistance) best = run;
   }
-  return best;
+  return runMirrorIcp(samples, index, targets, targetNormals, best.plane, options);
 }
 
 }  // namespace calvaria

@@ -27,8 +27,9 @@ struct SymmetryPlaneResult {
 
 // Mirror ICP: reflect the samples through the current plane, pair each with its closest surface
 // sample, fit the rigid motion that best moves the mirrored samples onto their partners' tangent
-// planes (point-to-plane), and read the new plane off the composed improper motion. Without an initial plane, each principal axis of the
-// vertices starts a run and the run with the smallest residual wins.
+// planes (point-to-plane), and read the new plane off the composed improper motion. Without an
+// initial plane, short runs from the principal axes and 13 spread directions pick the start, so the
+// skull may come in any pose.
 SymmetryPlaneResult estimateSymmetryPlane(const TriMesh& skull, const SymmetryPlaneOptions& options = {});
 
 }  // namespace calvaria
