@@ -8,3 +8,7 @@ target_link_libraries(mesh_io_bench PRIVATE calvaria::planning calvaria_test_sup
 add_executable(mesh_from_volume_bench mesh_from_volume_bench.cpp)
 target_compile_definitions(mesh_from_volume_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(mesh_from_volume_bench PRIVATE calvaria::planning benchmark::benchmark calvaria_options)
+
+add_executable(implant_template_bench implant_template_bench.cpp)
+target_compile_definitions(implant_template_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+target_link_libraries(implant_template_bench PRIVATE calvaria::planning benchmark::benchmark calvaria_options)
