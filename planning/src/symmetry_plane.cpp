@@ -41,37 +41,16 @@ SymmetryPlaneResult runMirrorIcp(const Eigen::MatrixX3d& samples, const detail::
                                  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3d& targetNormals, Plane plane,
                                  const SymmetryPlaneOptions& options) {
   SymmetryPlaneResult result;
-  const auto n = static_cast<std::size_t>(samples.rows());
-  std::vector<double> distances(n);
-  std::vector<Eigen::Index> partner(n);
-  std::vector<std::size_t> order(n);
   for (int iteration = 0; iteration < options.maxIterations; ++iteration) {
     result.iterations = iteration + 1;
     Eigen::MatrixX3d mirrored(samples.rows(), 3);
-    for (Eigen::Index i = 0; i < samples.rows(); ++i) {
-      mirrored.row(i) = plane.reflect(samples.row(i).transpose()).transpose();
-      const auto [closest, squared] = index.closest(mirrored.row(i).transpose());
-      partner[static_cast<std::size_t>(i)] = closest;
-      distances[static_cast<std::size_t>(i)] = squared;
-    }
-    // Trim: only the best-matching pairs steer, so a defect or an asymmetric fragment does not.
-    std::iota(order.begin(), order.end(), 0);
-    const std::size_t inliers = std::max<std::size_t>(3, static_cast<std::size_t>(options.inlierFraction * double(n)));
-    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(inliers - 1), order.end(),
-                     [&](std::size_t a, std::size_t b) { return distances[a] < distances[b]; });
-    Eigen::MatrixX3d from(static_cast<Eigen::Index>(inliers), 3), to(static_cast<Eigen::Index>(inliers), 3),
-        normals(static_cast<Eigen::Index>(inliers), 3);
-    double sum = 0.0;
-    for (std::size_t k = 0; k < inliers; ++k) {
-      const auto row = static_cast<Eigen::Index>(k);
-      from.row(row) = mirrored.row(static_cast<Eigen::Index>(order[k]));
-      to.row(row) = vertices.row(partner[order[k]]);
-      normals.row(row) = targetNormals.row(partner[order[k]]);
-      const double along = (from.row(row) - to.row(row)).dot(normals.row(row));
-      sum += along * along;
-    }
-    result.rmsDistance = std::sqrt(sum / double(inliers));
-    const auto [R, shift] = detail::pointToPlaneStep(from, to, normals);  // rigid: mirrored -> partners' tangent planes
+    for (Eigen::Index i = 0; i < samples.rows(); ++i) mirrored.row(i) = plane.reflect(samples.row(i).transpose()).transpose();
+    // Rigid: mirrored samples -> the skull's tangent planes.
+    const detail::TrimmedStep step =
+        detail::trimmedPointToPlaneStep(mirrored, index, vertices, targetNormals, options.inlierFraction);
+    result.rmsDistance = step.rms;
+    const Eigen::Matrix3d& R = step.rotation;
+    const Eigen::Vector3d& shift = step.translation;
     const Eigen::Matrix3d A = R * plane.reflectionLinear();
     const Eigen::Vector3d t = R * plane.reflectionTranslation() + shift;
     const Plane next = planeOfReflection(A, t, plane.normal);

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <numeric>
 
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/primitive_meshes.hpp"
@@ -61,33 +60,13 @@ MirroredTemplate mirroredTemplate(const TriMesh& skull, const Plane& plane, cons
   Eigen::MatrixX3d source = sampleSurface(result.mesh, kRingSamples, &sourceMask);
   requireSamples(source, region, "mirrored template");
 
-  const auto n = static_cast<std::size_t>(source.rows());
-  std::vector<std::size_t> order(n);
-  std::vector<double> along(n);
-  std::vector<Eigen::Index> partner(n);
   for (int iteration = 0; iteration < 60; ++iteration) {
     result.iterations = iteration + 1;
-    for (std::size_t i = 0; i < n; ++i) {
-      partner[i] = index.closest(source.row(static_cast<Eigen::Index>(i)).transpose()).first;
-      along[i] = std::abs((source.row(static_cast<Eigen::Index>(i)) - targets.row(partner[i])).dot(targetNormals.row(partner[i])));
-    }
     // The worst 10 % are left out: bone that really is asymmetric, or the far edge of the ring.
-    std::iota(order.begin(), order.end(), 0);
-    const std::size_t inliers = std::max<std::size_t>(10, n * 9 / 10);
-    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(inliers - 1), order.end(),
-                     [&](std::size_t a, std::size_t b) { return along[a] < along[b]; });
-    Eigen::MatrixX3d from(static_cast<Eigen::Index>(inliers), 3), to(static_cast<Eigen::Index>(inliers), 3),
-        normals(static_cast<Eigen::Index>(inliers), 3);
-    double sum = 0.0;
-    for (std::size_t k = 0; k < inliers; ++k) {
-      const auto row = static_cast<Eigen::Index>(k);
-      from.row(row) = source.row(static_cast<Eigen::Index>(order[k]));
-      to.row(row) = targets.row(partner[order[k]]);
-      normals.row(row) = targetNormals.row(partner[order[k]]);
-      sum += along[order[k]] * along[order[k]];
-    }
-    result.rmsOnRing = std::sqrt(sum / double(inliers));
-    const auto [R, t] = detail::pointToPlaneStep(from, to, normals);
+    const detail::TrimmedStep icp = detail::trimmedPointToPlaneStep(source, index, targets, targetNormals, 0.9);
+    result.rmsOnRing = icp.rms;
+    const Eigen::Matrix3d& R = icp.rotation;
+    const Eigen::Vector3d& t = icp.translation;
     source = ((source * R.transpose()).rowwise() + t.transpose()).eval();
     Eigen::Isometry3d step = Eigen::Isometry3d::Identity();
     step.linear() = R;

@@ -24,6 +24,14 @@ TriMesh meshFromArrays(const std::vector<double>& xyz, const std::vector<int>& f
   return mesh;
 }
 
+void appendMesh(TriMesh& mesh, const TriMesh& other) {
+  const Eigen::Index vertices = mesh.V.rows(), faces = mesh.F.rows();
+  mesh.V.conservativeResize(vertices + other.V.rows(), 3);
+  mesh.V.bottomRows(other.V.rows()) = other.V;
+  mesh.F.conservativeResize(faces + other.F.rows(), 3);
+  mesh.F.bottomRows(other.F.rows()) = other.F.array() + static_cast<int>(vertices);
+}
+
 Eigen::MatrixX3d faceNormals(const TriMesh& mesh) {
   Eigen::MatrixX3d N(mesh.F.rows(), 3);
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {

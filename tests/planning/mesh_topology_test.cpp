@@ -55,12 +55,8 @@ TEST(MeshTopology, FlippedFacesAreInconsistentEdges) {
 TEST(MeshTopology, ComponentsAreNumberedLargestFirst) {
   TriMesh both = testing::tetrahedron();
   const TriMesh sphere = testing::uvSphere(5.0, 8, 16, Eigen::Vector3d(50, 0, 0));
-  const Eigen::Index offset = both.V.rows();
-  both.V.conservativeResize(offset + sphere.V.rows(), 3);
-  both.V.bottomRows(sphere.V.rows()) = sphere.V;
   const Eigen::Index faces = both.F.rows();
-  both.F.conservativeResize(faces + sphere.F.rows(), 3);
-  both.F.bottomRows(sphere.F.rows()) = sphere.F.array() + static_cast<int>(offset);
+  appendMesh(both, sphere);
   const Components components = connectedComponents(both);
   ASSERT_EQ(components.count, 2);
   EXPECT_EQ(components.faceCounts[0], static_cast<std::size_t>(sphere.F.rows()));

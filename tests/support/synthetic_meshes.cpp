@@ -34,12 +34,7 @@ TriMesh sphericalShell(double outerRadius, double innerRadius, int rings, int se
   TriMesh shell = uvSphere(outerRadius, rings, segments);
   TriMesh inner = uvSphere(innerRadius, rings, segments);
   inner.F.col(1).swap(inner.F.col(2));
-  const Eigen::Index offset = shell.V.rows();
-  shell.V.conservativeResize(offset + inner.V.rows(), 3);
-  shell.V.bottomRows(inner.V.rows()) = inner.V;
-  const Eigen::Index faces = shell.F.rows();
-  shell.F.conservativeResize(faces + inner.F.rows(), 3);
-  shell.F.bottomRows(inner.F.rows()) = inner.F.array() + static_cast<int>(offset);
+  appendMesh(shell, inner);
   return shell;
 }
 

@@ -28,6 +28,9 @@ struct BoundingBox {
 // per face.
 TriMesh meshFromArrays(const std::vector<double>& xyz, const std::vector<int>& faces);
 
+// Adds `other`'s vertices and faces to `mesh` (as separate components).
+void appendMesh(TriMesh& mesh, const TriMesh& other);
+
 // Unit normal of each face (#F by 3); zero for degenerate faces.
 Eigen::MatrixX3d faceNormals(const TriMesh& mesh);
 
