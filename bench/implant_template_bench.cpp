@@ -43,11 +43,13 @@ const calvaria::TriMesh& defectiveSkull() {
 }
 
 void BM_CutDefect(benchmark::State& state) {
+  skull();  // made once, outside the timing
   for (auto _ : state) benchmark::DoNotOptimize(calvaria::makeDefect(skull(), parietalDefect()).removedVolume);
 }
 BENCHMARK(BM_CutDefect)->Unit(benchmark::kMillisecond);
 
 void BM_SymmetryPlane(benchmark::State& state) {
+  defectiveSkull();  // made once, outside the timing
   calvaria::SymmetryPlaneOptions options;
   options.excludeCentre = parietalDefect().centre;
   options.excludeRadius = parietalDefect().radius + 5.0;
