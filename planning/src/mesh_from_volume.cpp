@@ -189,11 +189,18 @@ std::vector<double> componentVolumes(const TriMesh& mesh, const Components& comp
 
 MeshFromVolumeResult meshFromVolume(const Volume& volume, const MeshFromVolumeOptions& options) {
   if (!std::isfinite(options.iso)) throw Error("mesh-from-volume: the iso value must be a finite number");
+  // Progress: extraction is the whole job, or its first fifth when the simplification follows.
+  const double extractionShare = options.targetTriangles > 0 ? 0.2 : 1.0;
+  const auto report = [&](double begin, double share) {
+    return [&options, begin, share](double f) {
+      if (options.progress) options.progress(begin + share * f);
+    };
+  };
   MeshFromVolumeResult result;
   if (options.smoothingSigmaMm > 0.0)
-    result.mesh = TetrahedraMarcher(gaussianSmoothed(volume, options.smoothingSigmaMm), options.iso).run(options.progress);
+    result.mesh = TetrahedraMarcher(gaussianSmoothed(volume, options.smoothingSigmaMm), options.iso).run(report(0.0, extractionShare));
   else
-    result.mesh = TetrahedraMarcher(volume, options.iso).run(options.progress);
+    result.mesh = TetrahedraMarcher(volume, options.iso).run(report(0.0, extractionShare));
   if (result.mesh.F.rows() == 0)
     throw Error("no voxel is above the iso value " + std::to_string(options.iso) + ": the surface is empty");
 
@@ -219,7 +226,8 @@ MeshFromVolumeResult meshFromVolume(const Volume& volume, const MeshFromVolumeOp
     removeFaces(result.mesh, dropped);
     removeUnusedVertices(result.mesh);
   }
-  if (options.targetTriangles > 0) result.mesh = simplifyMesh(result.mesh, options.targetTriangles);
+  if (options.targetTriangles > 0)
+    result.mesh = simplifyMesh(result.mesh, options.targetTriangles, report(extractionShare, 1.0 - extractionShare));
   return result;
 }
 

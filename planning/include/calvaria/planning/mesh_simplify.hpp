@@ -9,7 +9,6 @@
 
 namespace calvaria {
 
-
 // Collapses edges by quadric error (Garland-Heckbert, CGAL) until at most `targetFaces` triangles
 // remain, refusing collapses that would flip a face. A watertight input stays watertight. `progress`
 // receives the fraction done.
