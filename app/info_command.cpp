@@ -6,15 +6,6 @@
 #include "mesh_summary.hpp"
 
 namespace calvaria::app {
-namespace {
-
-bool isVolumeFile(const std::filesystem::path& path) {
-  const std::string e = path.extension().string();
-  return e == ".nrrd" || e == ".nhdr" || e == ".mhd" || e == ".mha" || e == ".NRRD" || e == ".MHD" || e == ".MHA";
-}
-
-}  // namespace
-
 void addInfoCommand(CLI::App& app) {
   auto* command = app.add_subcommand("info", "Describe a mesh (STL, OBJ, PLY) or a volume (NRRD, MetaImage)");
   command->footer(
@@ -24,7 +15,7 @@ void addInfoCommand(CLI::App& app) {
   static std::string file;
   command->add_option("FILE", file, "mesh or volume file")->required();
   command->callback([] {
-    if (isVolumeFile(file)) {
+    if (isVolumePath(file)) {
       const Volume volume = readVolume(file);
       std::printf("%s\n%s", file.c_str(), describeVolume(volume).c_str());
       return;

@@ -9,7 +9,7 @@
 namespace calvaria::detail {
 
 SurfaceMesh toSurfaceMesh(const TriMesh& mesh, const char* role) {
-  if (!meshStatistics(mesh).watertight)
+  if (!isWatertight(mesh))
     throw Error(std::string(role) + " mesh is not watertight (close it or run clean_mesh first)");
   SurfaceMesh out;
   out.reserve(static_cast<SurfaceMesh::size_type>(mesh.V.rows()), static_cast<SurfaceMesh::size_type>(3 * mesh.F.rows()),

@@ -23,10 +23,15 @@ constexpr std::array<std::array<int, 4>, 6> kTetrahedra = {{
 
 Eigen::Vector3d cornerOffset(int corner) { return Eigen::Vector3d(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1); }
 
-// Padded grid access: indices outside the volume read as `outside`.
+// Padded grid access: indices outside the volume read as the padding value. The padding is the
+// volume's lowest value, or the mirror image of its highest about the iso value if that is lower: a
+// 0/1 mask padded with 0 crosses halfway, as it does inside.
 class PaddedGrid {
  public:
-  PaddedGrid(const Volume& volume, double outside) : volume_(volume), values_(voxelValues(volume)), outside_(outside) {}
+  PaddedGrid(const Volume& volume, double iso) : volume_(volume), values_(voxelValues(volume)) {
+    const auto [lowest, highest] = std::minmax_element(values_.begin(), values_.end());
+    outside_ = std::min(*lowest, 2.0 * iso - *highest);
+  }
 
   double at(int i, int j, int k) const {
     if (i < 0 || j < 0 || k < 0 || i >= volume_.size[0] || j >= volume_.size[1] || k >= volume_.size[2]) return outside_;
@@ -36,7 +41,7 @@ class PaddedGrid {
  private:
   const Volume& volume_;
   std::vector<double> values_;
-  double outside_;
+  double outside_ = 0.0;
 };
 
 class TetrahedraMarcher {
@@ -45,7 +50,7 @@ class TetrahedraMarcher {
       : volume_(volume),
         iso_(iso),
         toPatient_(volume.voxelToPatient()),
-        grid_(volume, outsideValue(volume, iso)),
+        grid_(volume, iso),
         slabWidth_(volume.size[0] + 2),
         slabPoints_(static_cast<std::size_t>(volume.size[0] + 2) * static_cast<std::size_t>(volume.size[1] + 2)) {
     for (auto& slab : slabs_) slab.assign(slabPoints_ * 8, -1);
@@ -68,17 +73,6 @@ class TetrahedraMarcher {
   }
 
  private:
-  // The value of the padding: the volume's lowest value, or the mirror image of its highest about the
-  // iso value if that is lower. A 0/1 mask padded with 0 crosses halfway, as it does inside.
-  static double outsideValue(const Volume& volume, double iso) {
-    double lowest = volume.value(std::size_t{0}), highest = lowest;
-    for (std::size_t v = 0; v < volume.voxelCount(); ++v) {
-      lowest = std::min(lowest, volume.value(v));
-      highest = std::max(highest, volume.value(v));
-    }
-    return std::min(lowest, 2.0 * iso - highest);
-  }
-
   void marchCell(int i, int j, int k) {
     std::array<double, 8> value;
     int insideCount = 0;

@@ -22,8 +22,7 @@ void validate(const TriMesh& mesh, const std::filesystem::path& path) {
 }  // namespace
 
 MeshFormat meshFormatOf(const std::filesystem::path& path) {
-  std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string extension = lowerCaseExtension(path);
   if (extension == ".stl") return MeshFormat::Stl;
   if (extension == ".obj") return MeshFormat::Obj;
   if (extension == ".ply") return MeshFormat::Ply;

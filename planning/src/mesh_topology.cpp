@@ -28,8 +28,15 @@ EdgeTopology edgeTopology(const TriMesh& mesh) {
   return topology;
 }
 
-std::vector<std::vector<int>> boundaryLoops(const TriMesh& mesh) {
-  const std::vector<Edge> boundary = edgeTopology(mesh).boundaryEdges;
+namespace {
+
+bool isWatertight(const TriMesh& mesh, const EdgeTopology& topology) {
+  return mesh.F.rows() > 0 && topology.boundaryEdges.empty() && topology.nonManifoldEdges.empty() &&
+         topology.inconsistentEdges == 0;
+}
+
+// Chains boundary edges (directed as in their faces) into loops.
+std::vector<std::vector<int>> chainLoops(const std::vector<Edge>& boundary) {
   std::unordered_multimap<int, std::size_t> edgesFrom;  // start vertex -> boundary edge
   edgesFrom.reserve(boundary.size());
   for (std::size_t e = 0; e < boundary.size(); ++e) edgesFrom.emplace(boundary[e][0], e);
@@ -57,6 +64,12 @@ std::vector<std::vector<int>> boundaryLoops(const TriMesh& mesh) {
   }
   return loops;
 }
+
+}  // namespace
+
+bool isWatertight(const TriMesh& mesh) { return isWatertight(mesh, edgeTopology(mesh)); }
+
+std::vector<std::vector<int>> boundaryLoops(const TriMesh& mesh) { return chainLoops(edgeTopology(mesh).boundaryEdges); }
 
 Components connectedComponents(const TriMesh& mesh) {
   detail::UnionFind sets(static_cast<std::size_t>(mesh.V.rows()));
@@ -96,12 +109,11 @@ MeshStatistics meshStatistics(const TriMesh& mesh) {
   stats.faces = static_cast<std::size_t>(mesh.F.rows());
   stats.components = connectedComponents(mesh).count;
   stats.boundaryEdges = topology.boundaryEdges.size();
-  stats.boundaryLoops = topology.boundaryEdges.empty() ? 0 : boundaryLoops(mesh).size();
+  stats.boundaryLoops = chainLoops(topology.boundaryEdges).size();
   stats.nonManifoldEdges = topology.nonManifoldEdges.size();
   stats.inconsistentEdges = topology.inconsistentEdges;
   stats.degenerateFaces = degenerateFaces(mesh).size();
-  stats.watertight = stats.faces > 0 && stats.boundaryEdges == 0 && stats.nonManifoldEdges == 0 &&
-                     stats.inconsistentEdges == 0;
+  stats.watertight = isWatertight(mesh, topology);
   stats.bounds = boundingBox(mesh);
   stats.area = surfaceArea(mesh);
   stats.volume = signedVolume(mesh);

@@ -165,9 +165,13 @@ Volume readMetaImage(const std::filesystem::path& path) {
   return volume;
 }
 
+bool isVolumePath(const std::filesystem::path& path) {
+  const std::string extension = lowerCaseExtension(path);
+  return extension == ".nrrd" || extension == ".nhdr" || extension == ".mhd" || extension == ".mha";
+}
+
 Volume readVolume(const std::filesystem::path& path) {
-  std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string extension = lowerCaseExtension(path);
   if (extension == ".nrrd" || extension == ".nhdr") return readNrrd(path);
   if (extension == ".mhd" || extension == ".mha") return readMetaImage(path);
   throw FileError(path, "unknown volume format '" + extension + "' (expected .nrrd, .nhdr, .mhd or .mha)");

@@ -18,9 +18,7 @@ std::vector<bool> excludedFaces(const TriMesh& skull, const SymmetryPlaneOptions
   std::vector<bool> excluded(static_cast<std::size_t>(skull.F.rows()), false);
   if (!options.excludeCentre) return excluded;
   for (Eigen::Index f = 0; f < skull.F.rows(); ++f) {
-    const Eigen::Vector3d centroid =
-        (skull.V.row(skull.F(f, 0)) + skull.V.row(skull.F(f, 1)) + skull.V.row(skull.F(f, 2))).transpose() / 3.0;
-    excluded[static_cast<std::size_t>(f)] = (centroid - *options.excludeCentre).norm() < options.excludeRadius;
+    excluded[static_cast<std::size_t>(f)] = (faceCentroid(skull, f) - *options.excludeCentre).norm() < options.excludeRadius;
   }
   return excluded;
 }

@@ -22,8 +22,7 @@ constexpr std::size_t kRingSamples = 6000;
 std::vector<bool> outsideRing(const TriMesh& mesh, const Eigen::Vector3d& centre, double inner, double outer) {
   std::vector<bool> masked(static_cast<std::size_t>(mesh.F.rows()));
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
-    const Eigen::Vector3d c = (mesh.V.row(mesh.F(f, 0)) + mesh.V.row(mesh.F(f, 1)) + mesh.V.row(mesh.F(f, 2))).transpose() / 3.0;
-    const double d = (c - centre).norm();
+    const double d = (faceCentroid(mesh, f) - centre).norm();
     masked[static_cast<std::size_t>(f)] = d < inner || d >= outer;
   }
   return masked;
@@ -125,8 +124,7 @@ SphereTemplate sphereTemplate(const TriMesh& skull, const DefectRegion& region) 
   const Eigen::Vector3d skullCentre = 0.5 * (box.min + box.max);
   for (Eigen::Index f = 0; f < skull.F.rows(); ++f) {
     if (mask[static_cast<std::size_t>(f)]) continue;
-    const Eigen::Vector3d c = (skull.V.row(skull.F(f, 0)) + skull.V.row(skull.F(f, 1)) + skull.V.row(skull.F(f, 2))).transpose() / 3.0;
-    if (normals.row(f).dot(c - skullCentre) <= 0.0) mask[static_cast<std::size_t>(f)] = true;
+    if (normals.row(f).dot(faceCentroid(skull, f) - skullCentre) <= 0.0) mask[static_cast<std::size_t>(f)] = true;
   }
   const Eigen::MatrixX3d samples = sampleSurface(skull, kRingSamples, &mask);
   requireSamples(samples, region, "sphere template");

@@ -9,6 +9,9 @@
 
 namespace calvaria {
 
+// The file name's extension in lower case, with its dot (".stl"); formats are chosen by it.
+std::string lowerCaseExtension(const std::filesystem::path& path);
+
 // The whole file as bytes. Throws FileError when it cannot be opened or read.
 std::string readFileBytes(const std::filesystem::path& path);
 

@@ -21,6 +21,10 @@ struct EdgeTopology {
 
 EdgeTopology edgeTopology(const TriMesh& mesh);
 
+// Closed, manifold along every edge, consistently oriented and non-empty: edge topology only, without
+// the rest of the statistics.
+bool isWatertight(const TriMesh& mesh);
+
 // Closed loops of boundary vertices, each in the direction of its faces. Boundary vertices shared by
 // more than one loop (a pinch) start a new loop rather than joining two.
 std::vector<std::vector<int>> boundaryLoops(const TriMesh& mesh);

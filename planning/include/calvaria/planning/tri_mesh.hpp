@@ -37,6 +37,11 @@ Eigen::MatrixX3d faceNormals(const TriMesh& mesh);
 // Area-weighted unit normal of each vertex (#V by 3); zero for vertices used by no face.
 Eigen::MatrixX3d vertexNormals(const TriMesh& mesh);
 
+// Centroid of face f, mm.
+inline Eigen::Vector3d faceCentroid(const TriMesh& mesh, Eigen::Index f) {
+  return (mesh.V.row(mesh.F(f, 0)) + mesh.V.row(mesh.F(f, 1)) + mesh.V.row(mesh.F(f, 2))).transpose() / 3.0;
+}
+
 // Area of each face (#F), mm².
 Eigen::VectorXd faceAreas(const TriMesh& mesh);
 

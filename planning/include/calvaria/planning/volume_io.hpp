@@ -10,6 +10,9 @@ namespace calvaria {
 
 Volume readVolume(const std::filesystem::path& path);
 
+// Whether the file name's extension is one of the volume formats above (case-insensitive).
+bool isVolumePath(const std::filesystem::path& path);
+
 Volume readNrrd(const std::filesystem::path& path);
 Volume readMetaImage(const std::filesystem::path& path);
 
