@@ -1,26 +1,13 @@
 #include <cstdio>
-#include <sstream>
 
 #include "calvaria/planning/defect.hpp"
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/mesh_io.hpp"
 #include "calvaria/planning/mesh_topology.hpp"
 #include "commands.hpp"
+#include "point_option.hpp"
 
 namespace calvaria::app {
-namespace {
-
-Eigen::Vector3d parsePoint(const std::string& text, const char* option) {
-  std::stringstream in(text);
-  Eigen::Vector3d p;
-  char comma1 = 0, comma2 = 0;
-  if (!(in >> p.x() >> comma1 >> p.y() >> comma2 >> p.z()) || comma1 != ',' || comma2 != ',' || !in.eof() ||
-      !p.allFinite())
-    throw Error(std::string(option) + ": expected three finite numbers X,Y,Z in mm, got '" + text + "'");
-  return p;
-}
-
-}  // namespace
 
 void addDefectCommand(CLI::App& app) {
   auto* command = app.add_subcommand("defect", "Cut a craniectomy defect into a skull, keeping the removed piece");

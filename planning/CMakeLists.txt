@@ -22,6 +22,15 @@ add_library(planning
   src/surface_sampling.cpp
   src/symmetry_plane.cpp
   src/template_surface.cpp
+  src/surface_index.cpp
+  src/marker_proposal.cpp
+  src/marker_smoothing.cpp
+  src/marker_triangulation.cpp
+  src/self_intersection.cpp
+  src/implant_solid.cpp
+  src/defect_finder.cpp
+  src/implant_design.cpp
+  src/implant_report.cpp
   src/plan_json.cpp
   src/plan_run.cpp
   src/products/clean_mesh_product.cpp
@@ -29,8 +38,8 @@ add_library(planning
 )
 add_library(calvaria::planning ALIAS planning)
 # GCC 12 reports false -Wmaybe-uninitialized positives inside CGAL's filtered predicates.
-set_source_files_properties(src/mesh_boolean.cpp src/mesh_simplify.cpp src/cgal_surface_mesh.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+set_source_files_properties(src/mesh_boolean.cpp src/mesh_simplify.cpp src/cgal_surface_mesh.cpp src/self_intersection.cpp src/marker_triangulation.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 target_include_directories(planning PUBLIC include PRIVATE src)
 target_link_libraries(planning
   PUBLIC Eigen3::Eigen
-  PRIVATE calvaria_options Teem::teem ZLIB::ZLIB OpenSSL::Crypto nlohmann_json::nlohmann_json CGAL::CGAL fmt::fmt)
+  PRIVATE calvaria_options Teem::teem ZLIB::ZLIB OpenSSL::Crypto nlohmann_json::nlohmann_json CGAL::CGAL embree fmt::fmt)

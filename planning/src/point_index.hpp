@@ -21,6 +21,16 @@ class PointIndex {
     return {static_cast<Eigen::Index>(index), squared};
   }
 
+  // Indices of the points within `radius` of the query (the query itself included when it is a point).
+  std::vector<Eigen::Index> within(const Eigen::Vector3d& query, double radius) const {
+    std::vector<std::pair<std::size_t, double>> matches;
+    tree_.radiusSearch(query.data(), radius * radius, matches, nanoflann::SearchParams(32, 0.0f, false));
+    std::vector<Eigen::Index> indices;
+    indices.reserve(matches.size());
+    for (const auto& match : matches) indices.push_back(static_cast<Eigen::Index>(match.first));
+    return indices;
+  }
+
  private:
   struct Cloud {
     const Eigen::MatrixX3d& points;

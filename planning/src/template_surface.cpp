@@ -10,6 +10,7 @@
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/primitive_meshes.hpp"
 #include "calvaria/planning/surface_sampling.hpp"
+#include "bone_tables.hpp"
 #include "point_index.hpp"
 #include "point_to_plane.hpp"
 
@@ -115,7 +116,8 @@ SphereFit fitSphere(const Eigen::MatrixX3d& points) {
   return fit;
 }
 
-SphereTemplate sphereTemplate(const TriMesh& skull, const DefectRegion& region) {
+SphereTemplate sphereTemplate(const SurfaceIndex& skullIndex, const DefectRegion& region) {
+  const TriMesh& skull = skullIndex.mesh();
   std::vector<bool> mask = outsideRing(skull, region.centre, region.radius, region.radius + region.ringWidth);
   // Only the outer table: on the ring, faces whose normal points towards the skull's centre are the
   // inner table, and a sphere through both tables would lie inside the bone.
@@ -130,9 +132,34 @@ SphereTemplate sphereTemplate(const TriMesh& skull, const DefectRegion& region) 
   requireSamples(samples, region, "sphere template");
   SphereTemplate result;
   result.sphere = fitSphere(samples);
-  const int segments = std::max(64, static_cast<int>(std::ceil(2.0 * std::numbers::pi * result.sphere.radius / 1.0)));
-  result.mesh = sphereMesh(result.sphere.centre, result.sphere.radius, segments / 2, segments);
+  const SphereFit& sphere = result.sphere;
+
+  // Bone thickness along the radius, from just outside the outer table down to the inner one.
+  std::vector<double> thickness;
+  for (Eigen::Index i = 0; i < samples.rows(); i += 10) {
+    const Eigen::Vector3d p = samples.row(i).transpose();
+    const Eigen::Vector3d outward = (p - sphere.centre).normalized();
+    const auto hits = skullIndex.allHits(p + 3.0 * outward, -outward, 3.0 + 20.0);
+    const detail::BoneTables tables = detail::boneTablesAlong(hits, outward, 0.0, 6.0, 15.0);
+    if (tables.outer && tables.inner) thickness.push_back(tables.inner->distance - tables.outer->distance);
+  }
+  if (thickness.size() >= 10) {
+    std::nth_element(thickness.begin(), thickness.begin() + static_cast<long>(thickness.size() / 2), thickness.end());
+    result.boneThickness = thickness[thickness.size() / 2];
+  }
+
+  const int segments = std::max(64, static_cast<int>(std::ceil(2.0 * std::numbers::pi * sphere.radius / 1.0)));
+  result.mesh = sphereMesh(sphere.centre, sphere.radius, segments / 2, segments);
+  if (result.boneThickness > 0.0 && result.boneThickness < sphere.radius) {
+    TriMesh inner = sphereMesh(sphere.centre, sphere.radius - result.boneThickness, segments / 2, segments);
+    inner.F.col(1).swap(inner.F.col(2));  // faces into the head
+    appendMesh(result.mesh, inner);
+  }
   return result;
+}
+
+SphereTemplate sphereTemplate(const TriMesh& skull, const DefectRegion& region) {
+  return sphereTemplate(SurfaceIndex(skull), region);
 }
 
 }  // namespace calvaria

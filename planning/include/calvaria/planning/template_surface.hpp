@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include "calvaria/planning/plane.hpp"
+#include "calvaria/planning/surface_index.hpp"
 #include "calvaria/planning/tri_mesh.hpp"
 
 namespace calvaria {
@@ -40,11 +41,16 @@ struct SphereFit {
 // the geometric distances). Throws Error for fewer than 4 points or points on a plane.
 SphereFit fitSphere(const Eigen::MatrixX3d& points);
 
-// The sphere fitted to the bone on the ring around the defect, as a closed mesh (about 1 mm edges).
+// The sphere fitted to the outer table on the ring around the defect, as a shell of the bone's
+// thickness there: the fitted sphere outward, a concentric one `boneThickness` further in facing
+// inward (about 1 mm edges). Without a measurable inner table (a skull given as one surface) the
+// shell is the sphere alone and boneThickness is 0.
 struct SphereTemplate {
   TriMesh mesh;
   SphereFit sphere;
+  double boneThickness = 0.0;  // mm, median over the ring, outer to inner table along the radius
 };
+SphereTemplate sphereTemplate(const SurfaceIndex& skull, const DefectRegion& region);
 SphereTemplate sphereTemplate(const TriMesh& skull, const DefectRegion& region);
 
 }  // namespace calvaria

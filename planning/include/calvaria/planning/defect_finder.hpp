@@ -1,0 +1,33 @@
+#pragma once
+// Finding the defect in a skull without being told where it is. Two kinds of evidence:
+//  - mirror: bone the mirrored skull has and the skull lacks (a one-sided defect), kept only where
+//    the skull has bone all around it, so the cut edge of a partial skull base does not count;
+//  - opening: directions from inside the cranium in which rays leave the head without meeting bone,
+//    apart from the largest such opening (the foramen magnum or the missing skull base). This also
+//    finds defects on the mid-sagittal plane, which mirroring cannot see.
+
+#include <string>
+
+#include "calvaria/planning/plane.hpp"
+#include "calvaria/planning/surface_index.hpp"
+
+namespace calvaria {
+
+struct DefectSearchOptions {
+  double missingDistance = 3.0;  // mm: mirrored bone farther than this from the skull is missing
+  double minimumArea = 150.0;    // mm² of missing outer surface for a defect (a 7 mm hole)
+  std::size_t samples = 40000;   // surface samples for the mirror test
+  int rayDirections = 12000;     // directions for the opening test
+};
+
+struct FoundDefect {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // mm, LPS, near the missing bone
+  double radius = 0.0;                               // mm, rough
+  std::string evidence;                              // "mirror" or "opening"
+  double area = 0.0;                                 // mm² (mirror) or solid angle in sr (opening)
+};
+
+// Throws Error when no defect is found, saying how to give the centre instead.
+FoundDefect findDefect(const SurfaceIndex& skull, const Plane& symmetryPlane, const DefectSearchOptions& options = {});
+
+}  // namespace calvaria

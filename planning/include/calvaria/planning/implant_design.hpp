@@ -1,0 +1,61 @@
+#pragma once
+// Cranial implant design, the whole workflow of the implant paper on a skull with a defect: find the
+// defect, choose and fit a template surface, place the four kinds of markers, smooth them, triangulate
+// the outside and the inside surface, and join them into a printable solid. Every step can be
+// overridden (defect centre, template method or mesh, symmetry plane, markers, parameters), which is
+// what the plan and the interactive tools do.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "calvaria/planning/defect_finder.hpp"
+#include "calvaria/planning/implant_markers.hpp"
+#include "calvaria/planning/implant_solid.hpp"
+#include "calvaria/planning/marker_smoothing.hpp"
+#include "calvaria/planning/plane.hpp"
+#include "calvaria/planning/tri_mesh.hpp"
+
+namespace calvaria {
+
+enum class TemplateMethod {
+  Automatic,  // mirroring for a one-sided defect, the sphere where the defect reaches the midline
+  Mirror,     // the skull mirrored through its mid-sagittal plane, fitted onto the bone around the defect
+  Sphere,     // a sphere fitted to the outer table around the defect, as a shell of the bone's thickness
+  Mesh,       // a template mesh the user gives (a healthy scan, a statistical model)
+};
+const char* templateMethodName(TemplateMethod method);  // "auto", "mirror", "sphere", "mesh"
+
+struct ImplantDesignOptions {
+  TemplateMethod templateMethod = TemplateMethod::Automatic;
+  std::optional<TriMesh> templateMesh;            // for TemplateMethod::Mesh
+  std::optional<Eigen::Vector3d> defectCentre;    // a hint; otherwise the defect is found
+  std::optional<Plane> symmetryPlane;             // otherwise estimated
+  std::optional<std::vector<ImplantMarker>> markers;  // placed markers; otherwise proposed
+  double templateRingWidth = 20.0;  // mm of bone around the defect the template is fitted to
+  double midlineMargin = 10.0;      // mm: a defect border this close to the symmetry plane counts as midline
+  MarkerProposalOptions proposal;
+  MarkerSmoothingOptions smoothing;
+  ImplantSolidOptions solid;
+  DefectSearchOptions search;
+};
+
+struct ImplantDesign {
+  ImplantSolid solid;
+  DefectPatch patch;
+  double defectRadius = 0.0;                 // mm, largest distance of the outer border from the axis
+  std::optional<FoundDefect> found;          // how the defect was found, when it was not given
+  std::optional<Plane> symmetryPlane;
+  TemplateMethod templateMethod = TemplateMethod::Mirror;  // the one used
+  std::string templateReason;                // why that one
+  TriMesh templateMesh;                      // as fitted, for display
+  double templateFitRms = 0.0;               // mm, template vs. bone around the defect
+  double medianBoneThickness = 0.0;          // mm, around the defect
+  std::vector<ImplantMarker> markers;        // as placed
+  std::vector<ImplantMarker> smoothedMarkers;
+  double borderDistanceMean = 0.0, borderDistanceMax = 0.0;  // mm, implant's outer border to the skull
+};
+
+ImplantDesign designImplant(const TriMesh& skull, const ImplantDesignOptions& options = {});
+
+}  // namespace calvaria

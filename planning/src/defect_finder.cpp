@@ -1,0 +1,131 @@
+#include "calvaria/planning/defect_finder.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <optional>
+
+#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/surface_sampling.hpp"
+#include "point_index.hpp"
+#include "union_find.hpp"
+
+namespace calvaria {
+namespace {
+
+// Groups points closer than `reach` to one another; the groups, largest first.
+std::vector<std::vector<Eigen::Index>> clusters(const Eigen::MatrixX3d& points, double reach) {
+  std::vector<std::vector<Eigen::Index>> groups;
+  if (points.rows() == 0) return groups;
+  const detail::PointIndex index(points);
+  detail::UnionFind sets(static_cast<std::size_t>(points.rows()));
+  for (Eigen::Index i = 0; i < points.rows(); ++i)
+    for (Eigen::Index j : index.within(points.row(i).transpose(), reach)) sets.unite(static_cast<int>(i), static_cast<int>(j));
+  std::map<int, std::vector<Eigen::Index>> byRoot;
+  for (Eigen::Index i = 0; i < points.rows(); ++i) byRoot[sets.find(static_cast<int>(i))].push_back(i);
+  for (auto& [root, members] : byRoot) groups.push_back(std::move(members));
+  std::sort(groups.begin(), groups.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
+  return groups;
+}
+
+Eigen::Vector3d meanOf(const Eigen::MatrixX3d& points, const std::vector<Eigen::Index>& members) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (Eigen::Index i : members) sum += points.row(i).transpose();
+  return sum / static_cast<double>(members.size());
+}
+
+std::optional<FoundDefect> mirrorEvidence(const SurfaceIndex& skull, const Plane& plane, const DefectSearchOptions& options) {
+  const TriMesh& mesh = skull.mesh();
+  const Eigen::MatrixX3d samples = sampleSurface(mesh, options.samples);
+  const double areaPerSample = surfaceArea(mesh) / static_cast<double>(samples.rows());
+  Eigen::MatrixX3d mirrored(samples.rows(), 3);
+  std::vector<bool> missing(static_cast<std::size_t>(samples.rows()));
+  std::vector<Eigen::Index> missingRows;
+  for (Eigen::Index i = 0; i < samples.rows(); ++i) {
+    mirrored.row(i) = plane.reflect(samples.row(i).transpose()).transpose();
+    missing[static_cast<std::size_t>(i)] = !skull.closestPoint(mirrored.row(i).transpose(), options.missingDistance).has_value();
+    if (missing[static_cast<std::size_t>(i)]) missingRows.push_back(i);
+  }
+  Eigen::MatrixX3d missingPoints(static_cast<Eigen::Index>(missingRows.size()), 3);
+  for (std::size_t k = 0; k < missingRows.size(); ++k) missingPoints.row(static_cast<Eigen::Index>(k)) = mirrored.row(missingRows[k]);
+  const double spacing = std::sqrt(areaPerSample);
+  const detail::PointIndex mirroredIndex(mirrored);
+
+  for (const auto& group : clusters(missingPoints, 2.0 * spacing)) {
+    // Both tables are missing in a defect: half the samples are the outer surface.
+    const double area = 0.5 * static_cast<double>(group.size()) * areaPerSample;
+    if (area < options.minimumArea) break;
+    const Eigen::Vector3d centre = meanOf(missingPoints, group);
+    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+    double radius = 0.0;
+    for (Eigen::Index i : group) {
+      const Eigen::Vector3d d = missingPoints.row(i).transpose() - centre;
+      scatter += d * d.transpose();
+      radius = std::max(radius, d.norm());
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
+    const Eigen::Vector3d normal = eigen.eigenvectors().col(0), across = eigen.eigenvectors().col(2);
+    const Eigen::Vector3d other = normal.cross(across);
+    // Enclosed: mirrored bone that the skull does have, on at least 10 of 12 sides of the hole.
+    constexpr int kSides = 12;
+    std::vector<bool> sideHasBone(kSides, false);
+    for (Eigen::Index j : mirroredIndex.within(centre, radius + 15.0)) {
+      const Eigen::Vector3d d = mirrored.row(j).transpose() - centre;
+      if (missing[static_cast<std::size_t>(j)] || d.norm() < radius + 2.0) continue;
+      const double angle = std::atan2(d.dot(other), d.dot(across)) + std::numbers::pi;
+      sideHasBone[static_cast<std::size_t>(std::min(kSides - 1, static_cast<int>(angle / (2.0 * std::numbers::pi) * kSides)))] = true;
+    }
+    if (std::count(sideHasBone.begin(), sideHasBone.end(), true) < kSides - 2) continue;
+    return FoundDefect{centre, radius, "mirror", area};
+  }
+  return std::nullopt;
+}
+
+std::optional<FoundDefect> openingEvidence(const SurfaceIndex& skull, const DefectSearchOptions& options) {
+  const BoundingBox box = boundingBox(skull.mesh());
+  const Eigen::Vector3d origin = 0.5 * (box.min + box.max);
+  const int n = options.rayDirections;
+  Eigen::MatrixX3d open(0, 3);
+  std::vector<Eigen::Vector3d> openDirections;
+  std::vector<double> hitDistances;
+  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+  for (int k = 0; k < n; ++k) {  // a Fibonacci sphere: directions spread evenly
+    const double z = 1.0 - (2.0 * k + 1.0) / n, r = std::sqrt(1.0 - z * z);
+    const Eigen::Vector3d d(r * std::cos(golden * k), r * std::sin(golden * k), z);
+    if (const auto hit = skull.firstHit(origin, d))
+      hitDistances.push_back(hit->distance);
+    else
+      openDirections.push_back(d);
+  }
+  if (openDirections.empty() || hitDistances.empty()) return std::nullopt;
+  Eigen::MatrixX3d points(static_cast<Eigen::Index>(openDirections.size()), 3);
+  for (std::size_t k = 0; k < openDirections.size(); ++k) points.row(static_cast<Eigen::Index>(k)) = openDirections[k];
+  const double spacing = std::sqrt(4.0 * std::numbers::pi / n);
+  const auto groups = clusters(points, 1.8 * spacing);
+  std::nth_element(hitDistances.begin(), hitDistances.begin() + static_cast<long>(hitDistances.size() / 2), hitDistances.end());
+  const double reach = hitDistances[hitDistances.size() / 2];
+  for (std::size_t g = 1; g < groups.size(); ++g) {  // the largest opening is the head's own
+    const double solidAngle = static_cast<double>(groups[g].size()) * 4.0 * std::numbers::pi / n;
+    if (solidAngle * reach * reach < options.minimumArea) break;
+    const Eigen::Vector3d direction = meanOf(points, groups[g]).normalized();
+    return FoundDefect{origin + reach * direction, reach * std::sqrt(solidAngle / std::numbers::pi), "opening", solidAngle};
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+FoundDefect findDefect(const SurfaceIndex& skull, const Plane& symmetryPlane, const DefectSearchOptions& options) {
+  if (auto found = mirrorEvidence(skull, symmetryPlane, options)) return *found;
+  if (auto found = openingEvidence(skull, options)) return *found;
+  throw Error(fmt::format("no defect found: the skull's mirror image has no bone it lacks (over {:.0f} mm²) and there is no "
+                          "opening in the vault besides the skull base; give the defect centre with --defect-center X,Y,Z",
+                          options.minimumArea));
+}
+
+}  // namespace calvaria

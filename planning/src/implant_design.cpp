@@ -1,0 +1,162 @@
+#include "calvaria/planning/implant_design.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/surface_sampling.hpp"
+#include "calvaria/planning/symmetry_plane.hpp"
+#include "calvaria/planning/template_surface.hpp"
+
+namespace calvaria {
+namespace {
+
+// The patch frame at a point near the defect: the sphere through the outer table around it gives the
+// outward axis, and the point is moved along it onto that sphere.
+DefectPatch patchFromSphere(const SphereFit& sphere, const Eigen::Vector3d& near) {
+  const Eigen::Vector3d axis = (near - sphere.centre).normalized();
+  return DefectPatch::from(sphere.centre + sphere.radius * axis, axis);
+}
+
+// Centres the patch on the defect: walks the border once with the sphere as template and moves the
+// centre to the border's centroid, twice. Returns the frame and the border's largest radius.
+std::pair<DefectPatch, double> locateDefect(const SurfaceIndex& skull, Eigen::Vector3d centre, const ImplantDesignOptions& options) {
+  double radius = 0.0;
+  DefectPatch patch;
+  for (int pass = 0; pass < 3; ++pass) {
+    // First pass: the defect's size is unknown, so all the bone within 60 mm steers the axis.
+    const DefectRegion region = pass == 0 ? DefectRegion{centre, 2.0, 60.0} : DefectRegion{centre, radius + 2.0, options.templateRingWidth};
+    const SphereTemplate sphere = sphereTemplate(skull, region);
+    patch = patchFromSphere(sphere.sphere, centre);
+    MarkerProposalOptions probe = options.proposal;
+    probe.insideFromTemplate = false;
+    probe.clearance = 0.0;
+    probe.spacing = std::max(probe.spacing, 6.0);  // the border only: coarse is enough
+    probe.tableTolerance = std::max(probe.tableTolerance, 12.0);  // a sphere is only a rough guide to the bone
+    const SurfaceIndex sphereIndex(sphere.mesh);
+    const MarkerProposal border = proposeMarkers(skull, sphereIndex, patch, probe);
+    radius = border.borderRadiusMax;
+    centre = patch.lift(border.borderCentroid, 0.0);
+    if (border.borderCentroid.norm() < 0.5) break;
+  }
+  return {patch, radius};
+}
+
+}  // namespace
+
+const char* templateMethodName(TemplateMethod method) {
+  switch (method) {
+    case TemplateMethod::Automatic: return "auto";
+    case TemplateMethod::Mirror: return "mirror";
+    case TemplateMethod::Sphere: return "sphere";
+    case TemplateMethod::Mesh: return "mesh";
+  }
+  return "?";
+}
+
+ImplantDesign designImplant(const TriMesh& skull, const ImplantDesignOptions& options) {
+  ImplantDesign design;
+  const SurfaceIndex skullIndex(skull);
+  const bool needPlane = options.templateMethod == TemplateMethod::Automatic || options.templateMethod == TemplateMethod::Mirror ||
+                         !options.defectCentre;
+  if (options.symmetryPlane) {
+    design.symmetryPlane = options.symmetryPlane;
+  } else if (needPlane) {
+    SymmetryPlaneOptions planeOptions;
+    if (options.defectCentre) {
+      planeOptions.excludeCentre = options.defectCentre;
+      planeOptions.excludeRadius = 60.0;
+    }
+    design.symmetryPlane = estimateSymmetryPlane(skull, planeOptions).plane;
+  }
+
+  Eigen::Vector3d hint;
+  if (options.defectCentre) {
+    hint = *options.defectCentre;
+    if (!hint.allFinite()) throw Error("implant: the defect centre must be three finite numbers");
+    if (!skullIndex.closestPoint(hint, 60.0))
+      throw Error(fmt::format("implant: the defect centre ({:.1f}, {:.1f}, {:.1f}) is more than 60 mm from the skull", hint.x(),
+                              hint.y(), hint.z()));
+  } else {
+    design.found = findDefect(skullIndex, *design.symmetryPlane, options.search);
+    hint = design.found->centre;
+  }
+  std::tie(design.patch, design.defectRadius) = locateDefect(skullIndex, hint, options);
+  const DefectRegion region{design.patch.centre, design.defectRadius + 2.0, options.templateRingWidth};
+
+  // The template.
+  TemplateMethod method = options.templateMethod;
+  if (method == TemplateMethod::Automatic) {
+    const double fromPlane = std::abs(design.symmetryPlane->signedDistance(design.patch.centre));
+    if (fromPlane < design.defectRadius + options.midlineMargin) {
+      method = TemplateMethod::Sphere;
+      design.templateReason = fmt::format("the defect reaches within {:.0f} mm of the mid-sagittal plane (its centre is {:.1f} mm "
+                                          "from it, its radius {:.1f} mm): mirroring has nothing to copy",
+                                          options.midlineMargin, fromPlane, design.defectRadius);
+    } else {
+      method = TemplateMethod::Mirror;
+      design.templateReason = fmt::format("one-sided defect: its border stays {:.1f} mm clear of the mid-sagittal plane",
+                                          fromPlane - design.defectRadius);
+    }
+  } else {
+    design.templateReason = "chosen by the user";
+  }
+  design.templateMethod = method;
+  switch (method) {
+    case TemplateMethod::Mirror: {
+      const MirroredTemplate mirrored = mirroredTemplate(skull, *design.symmetryPlane, region);
+      design.templateMesh = mirrored.mesh;
+      design.templateFitRms = mirrored.rmsOnRing;
+      break;
+    }
+    case TemplateMethod::Sphere: {
+      const SphereTemplate sphere = sphereTemplate(skullIndex, region);
+      design.templateMesh = sphere.mesh;
+      design.templateFitRms = sphere.sphere.rmsResidual;
+      break;
+    }
+    case TemplateMethod::Mesh:
+      if (!options.templateMesh || options.templateMesh->empty()) throw Error("implant: the template method is 'mesh' but no template mesh was given");
+      design.templateMesh = *options.templateMesh;
+      break;
+    case TemplateMethod::Automatic: break;
+  }
+  const SurfaceIndex templateIndex(design.templateMesh);
+
+  // Markers: proposed, or the user's, checked against their surfaces.
+  if (options.markers) {
+    checkMarkersOnSurfaces(*options.markers, skullIndex, templateIndex, options.proposal.tableTolerance);
+    design.markers = *options.markers;
+  } else {
+    MarkerProposalOptions proposal = options.proposal;
+    proposal.insideFromTemplate = !options.solid.thickness;
+    const MarkerProposal proposed = proposeMarkers(skullIndex, templateIndex, design.patch, proposal);
+    design.markers = proposed.markers;
+    design.medianBoneThickness = proposed.medianBoneThickness;
+  }
+  design.smoothedMarkers = smoothMarkers(design.markers, design.patch.axis, options.smoothing);
+  design.solid = buildImplantSolid(design.markers, design.smoothedMarkers, design.patch, options.solid);
+
+  // How well the implant's outer border meets the skull: points every 0.5 mm along it.
+  const std::vector<ImplantMarker> border = markersOf(design.smoothedMarkers, MarkerSide::Outside);
+  std::vector<Eigen::Vector3d> loop;
+  for (const ImplantMarker& marker : border)
+    if (marker.kind == MarkerKind::Edge) loop.push_back(marker.position);
+  double sum = 0.0;
+  int count = 0;
+  for (std::size_t k = 0; k < loop.size(); ++k) {
+    const Eigen::Vector3d a = loop[k], b = loop[(k + 1) % loop.size()];
+    const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.5)));
+    for (int s = 0; s < steps; ++s) {
+      const double d = skullIndex.closestPoint(a + (b - a) * (static_cast<double>(s) / steps))->distance;
+      sum += d;
+      ++count;
+      design.borderDistanceMax = std::max(design.borderDistanceMax, d);
+    }
+  }
+  design.borderDistanceMean = count > 0 ? sum / count : 0.0;
+  return design;
+}
+
+}  // namespace calvaria

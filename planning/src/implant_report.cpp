@@ -1,0 +1,54 @@
+#include "calvaria/planning/implant_report.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "calvaria/planning/file_io.hpp"
+
+namespace calvaria {
+namespace {
+
+// Millimetre figures to 0.001 mm: finer digits are noise, and stable text keeps runs byte-identical.
+double rounded(double value, double step = 1e-3) { return std::round(value / step) * step; }
+
+nlohmann::json point(const Eigen::Vector3d& p) { return {rounded(p.x()), rounded(p.y()), rounded(p.z())}; }
+
+}  // namespace
+
+std::string implantReportJson(const ImplantDesign& design, const std::string& implantFile) {
+  nlohmann::ordered_json report;
+  report["file"] = implantFile;
+  report["triangles"] = design.solid.mesh.F.rows();
+  report["volume_mm3"] = rounded(design.solid.volume, 0.01);
+  report["area_mm2"] = rounded(design.solid.area, 0.01);
+  report["outer_area_mm2"] = rounded(design.solid.outerArea, 0.01);
+  report["thickness_mm"] = {{"min", rounded(design.solid.thicknessMin)}, {"max", rounded(design.solid.thicknessMax)}};
+  report["border_to_defect_mm"] = {{"mean", rounded(design.borderDistanceMean)}, {"max", rounded(design.borderDistanceMax)}};
+  report["defect"] = {{"centre", point(design.patch.centre)},
+                      {"axis", {rounded(design.patch.axis.x(), 1e-6), rounded(design.patch.axis.y(), 1e-6), rounded(design.patch.axis.z(), 1e-6)}},
+                      {"border_radius_max_mm", rounded(design.defectRadius)},
+                      {"found_by", design.found ? design.found->evidence : "given"}};
+  nlohmann::ordered_json templateEntry = {{"method", templateMethodName(design.templateMethod)},
+                                          {"reason", design.templateReason},
+                                          {"fit_rms_mm", rounded(design.templateFitRms)}};
+  if (design.symmetryPlane)
+    templateEntry["symmetry_plane"] = {{"point", point(design.symmetryPlane->point)},
+                                       {"normal",
+                                        {rounded(design.symmetryPlane->normal.x(), 1e-6), rounded(design.symmetryPlane->normal.y(), 1e-6),
+                                         rounded(design.symmetryPlane->normal.z(), 1e-6)}}};
+  report["template"] = templateEntry;
+  nlohmann::ordered_json counts;
+  for (MarkerSide side : {MarkerSide::Outside, MarkerSide::Inside})
+    for (MarkerKind kind : {MarkerKind::Edge, MarkerKind::Surface}) {
+      int n = 0;
+      for (const ImplantMarker& marker : design.markers) n += marker.side == side && marker.kind == kind;
+      counts[std::string(markerSideName(side)) + "_" + markerKindName(kind)] = n;
+    }
+  report["markers"] = counts;
+  return report.dump(2) + "\n";
+}
+
+void writeImplantReport(const std::string& path, const ImplantDesign& design, const std::string& implantFile) {
+  writeFileAtomically(path, implantReportJson(design, implantFile));
+}
+
+}  // namespace calvaria

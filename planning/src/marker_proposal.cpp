@@ -1,0 +1,359 @@
+// Automatic marker placement: a defect needs no clicks.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "bone_tables.hpp"
+#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/implant_markers.hpp"
+
+namespace calvaria {
+namespace {
+
+constexpr double kRayStart = 60.0;   // mm above the patch centre where the marker rays start
+constexpr double kRadialStep = 1.0;  // mm between probes when walking out to the border
+constexpr int kBisections = 7;       // refine the border to kRadialStep / 2^7 < 0.01 mm
+constexpr double kSolidRun = 2.0;    // mm of bone that must follow the border (ignores loose specks in the hole)
+
+using Polygon = std::vector<Eigen::Vector2d>;
+
+// Rays parallel to the axis, from above the patch, through a point of the parameter plane.
+class RayProbe {
+ public:
+  RayProbe(const SurfaceIndex& skull, const SurfaceIndex& templateSurface, const DefectPatch& patch,
+           const MarkerProposalOptions& options)
+      : skull_(skull), template_(templateSurface), patch_(patch), options_(options) {}
+
+  // The template's tables under q: nullopt where the template has no surface near the patch there
+  // (a hole in the template must not let the far side of the head stand in). The first face entered
+  // is its outer surface, however it is tilted.
+  std::optional<detail::BoneTables> templateAt(const Eigen::Vector2d& q) const {
+    detail::BoneTables tables = detail::boneTablesAlong(hitsOn(template_, q), patch_.axis, kRayStart - options_.patchDepth,
+                                                        kRayStart + options_.patchDepth, options_.maxBoneThickness);
+    if (!tables.entry) return std::nullopt;
+    tables.outer = tables.entry;
+    return tables;
+  }
+
+  // The skull's tables under q, looking only near the template's outer surface.
+  detail::BoneTables skullAt(const Eigen::Vector2d& q, double templateDistance) const {
+    return detail::boneTablesAlong(hitsOn(skull_, q), patch_.axis, templateDistance - options_.tableTolerance,
+                                   templateDistance + options_.tableTolerance, options_.maxBoneThickness);
+  }
+
+  // The skull's outer (or inner) table under q, near where the template says it should be.
+  std::optional<SurfaceHit> skullTable(const Eigen::Vector2d& q, MarkerSide side) const {
+    const auto expected = templateAt(q);
+    if (!expected) return std::nullopt;
+    const detail::BoneTables tables = skullAt(q, expected->outer->distance);
+    if (side == MarkerSide::Outside) return tables.outer;
+    if (!tables.inner || !expected->inner) return tables.inner;
+    // The inner table must be where the template's is, give or take the tolerance: not deeper bone.
+    if (std::abs(tables.inner->distance - expected->inner->distance) > options_.tableTolerance) return std::nullopt;
+    return tables.inner;
+  }
+
+  std::optional<SurfaceHit> templateTable(const Eigen::Vector2d& q, MarkerSide side) const {
+    const auto tables = templateAt(q);
+    if (!tables) return std::nullopt;
+    return side == MarkerSide::Outside ? tables->outer : tables->inner;
+  }
+
+  Eigen::Vector3d origin(const Eigen::Vector2d& q) const { return patch_.lift(q, kRayStart); }
+
+ private:
+  std::vector<SurfaceHit> hitsOn(const SurfaceIndex& index, const Eigen::Vector2d& q) const {
+    return index.allHits(origin(q), -patch_.axis, kRayStart + 400.0);
+  }
+
+  const SurfaceIndex& skull_;
+  const SurfaceIndex& template_;
+  const DefectPatch& patch_;
+  const MarkerProposalOptions& options_;
+};
+
+Eigen::Vector2d direction(double angle) { return {std::cos(angle), std::sin(angle)}; }
+
+// Walks out from the centre along one direction of the parameter plane to where the skull's table
+// begins, and returns the distance from the centre, refined by bisection.
+double borderDistance(const RayProbe& probe, const Eigen::Vector2d& centre, double angle, MarkerSide side, double limit) {
+  const Eigen::Vector2d d = direction(angle);
+  auto present = [&](double rho) { return probe.skullTable(centre + rho * d, side).has_value(); };
+  double previous = 0.0;
+  for (double rho = kRadialStep; rho <= limit; rho += kRadialStep) {
+    if (!present(rho)) {
+      previous = rho;
+      continue;
+    }
+    bool solid = true;
+    for (double ahead = 0.5; ahead <= kSolidRun && solid; ahead += 0.5) solid = present(rho + ahead);
+    if (!solid) {
+      previous = rho;
+      continue;
+    }
+    double low = previous, high = rho;
+    for (int i = 0; i < kBisections; ++i) {
+      const double middle = 0.5 * (low + high);
+      (present(middle) ? high : low) = middle;
+    }
+    return high;
+  }
+  return -1.0;
+}
+
+// The outer table's border at `count` equal angles about the axis.
+Polygon outerBorder(const RayProbe& probe, int count, const MarkerProposalOptions& options, const DefectPatch& patch) {
+  Polygon polygon;
+  for (int k = 0; k < count; ++k) {
+    const double angle = 2.0 * std::numbers::pi * k / count;
+    const double rho = borderDistance(probe, Eigen::Vector2d::Zero(), angle, MarkerSide::Outside, options.searchRadius);
+    if (rho < 0.0) {
+      const Eigen::Vector3d toward = patch.lift(options.searchRadius * direction(angle), 0.0);
+      throw Error(fmt::format("implant markers: no outer-table bone found within {:.0f} mm of the defect centre toward ({:.1f}, "
+                              "{:.1f}, {:.1f}): the defect is open to the edge of the skull there, or the centre is off",
+                              options.searchRadius, toward.x(), toward.y(), toward.z()));
+    }
+    polygon.push_back(rho * direction(angle));
+  }
+  return polygon;
+}
+
+double perimeter(const Polygon& polygon) {
+  double length = 0.0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) length += (polygon[(i + 1) % polygon.size()] - polygon[i]).norm();
+  return length;
+}
+
+bool insidePolygon(const Polygon& polygon, const Eigen::Vector2d& p) {
+  bool inside = false;
+  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    const Eigen::Vector2d &a = polygon[i], &b = polygon[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+      inside = !inside;
+  }
+  return inside;
+}
+
+double distanceToPolygon(const Polygon& polygon, const Eigen::Vector2d& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Eigen::Vector2d a = polygon[i], b = polygon[(i + 1) % polygon.size()];
+    const double t = std::clamp((p - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-18), 0.0, 1.0);
+    best = std::min(best, (a + t * (b - a) - p).norm());
+  }
+  return best;
+}
+
+// Moves every vertex inward (the polygon is counter-clockwise) by `distance` along its bisector.
+Polygon shrunk(const Polygon& polygon, double distance) {
+  if (distance <= 0.0) return polygon;
+  Polygon result(polygon.size());
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Eigen::Vector2d previous = polygon[(i + polygon.size() - 1) % polygon.size()], next = polygon[(i + 1) % polygon.size()];
+    const Eigen::Vector2d tangent = (next - previous).normalized();
+    result[i] = polygon[i] + distance * Eigen::Vector2d(-tangent.y(), tangent.x());
+  }
+  return result;
+}
+
+// A triangular lattice of `spacing` clipped to the polygon, half a spacing clear of its edges.
+std::vector<Eigen::Vector2d> latticeInside(const Polygon& polygon, double spacing) {
+  Eigen::Vector2d low = polygon.front(), high = polygon.front();
+  for (const Eigen::Vector2d& p : polygon) {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
+  std::vector<Eigen::Vector2d> points;
+  const double rowStep = spacing * std::sqrt(3.0) / 2.0;
+  int row = 0;
+  for (double y = low.y() + 0.5 * rowStep; y < high.y(); y += rowStep, ++row) {
+    for (double x = low.x() + (row % 2 == 0 ? 0.0 : 0.5 * spacing); x < high.x(); x += spacing) {
+      const Eigen::Vector2d p(x, y);
+      if (insidePolygon(polygon, p) && distanceToPolygon(polygon, p) > 0.5 * spacing) points.push_back(p);
+    }
+  }
+  return points;
+}
+
+}  // namespace
+
+const char* markerKindName(MarkerKind kind) { return kind == MarkerKind::Edge ? "edge" : "surface"; }
+const char* markerSideName(MarkerSide side) { return side == MarkerSide::Outside ? "outside" : "inside"; }
+
+std::vector<ImplantMarker> markersOf(const std::vector<ImplantMarker>& markers, MarkerSide side) {
+  std::vector<ImplantMarker> result;
+  for (MarkerKind kind : {MarkerKind::Edge, MarkerKind::Surface})
+    for (const ImplantMarker& marker : markers)
+      if (marker.side == side && marker.kind == kind) result.push_back(marker);
+  return result;
+}
+
+MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& templateSurface, const DefectPatch& patch,
+                              const MarkerProposalOptions& options) {
+  if (!(options.spacing > 0.0)) throw Error(fmt::format("implant markers: the spacing must be positive, not {} mm", options.spacing));
+  if (options.clearance < 0.0) throw Error(fmt::format("implant markers: the clearance must not be negative ({} mm)", options.clearance));
+  const RayProbe probe(skull, templateSurface, patch, options);
+  if (!probe.templateAt(Eigen::Vector2d::Zero()))
+    throw Error("implant markers: the template surface does not pass over the defect centre; it does not cover the defect");
+
+  // A coarse border gives the perimeter, hence how many edge markers make the spacing.
+  const Polygon coarse = outerBorder(probe, 36, options, patch);
+  const int count = std::max(12, static_cast<int>(std::lround(perimeter(coarse) / options.spacing)));
+
+  MarkerProposal proposal;
+  int serial = 0;
+  auto add = [&](MarkerKind kind, MarkerSide side, const Eigen::Vector3d& position) {
+    proposal.markers.push_back({fmt::format("marker-{}", ++serial), kind, side, position});
+  };
+
+  // The outside border and its edge markers.
+  const Polygon border = outerBorder(probe, count, options, patch);
+  proposal.borderRadiusMin = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& p : border) {
+    proposal.borderRadiusMin = std::min(proposal.borderRadiusMin, p.norm());
+    proposal.borderRadiusMax = std::max(proposal.borderRadiusMax, p.norm());
+    proposal.borderCentroid += p / static_cast<double>(border.size());
+  }
+  // Bone thickness a little outside the border, where the skull is whole.
+  std::vector<double> thickness;
+  for (const Eigen::Vector2d& p : border) {
+    const Eigen::Vector2d q = p + 3.0 * p.normalized();
+    if (const auto expected = probe.templateAt(q)) {
+      const detail::BoneTables tables = probe.skullAt(q, expected->outer->distance);
+      if (tables.outer && tables.inner) thickness.push_back(tables.inner->distance - tables.outer->distance);
+    }
+  }
+  if (!thickness.empty()) {
+    std::nth_element(thickness.begin(), thickness.begin() + static_cast<long>(thickness.size() / 2), thickness.end());
+    proposal.medianBoneThickness = thickness[thickness.size() / 2];
+  }
+  auto noSurface = [&](MarkerSide side, const Eigen::Vector2d& q) {
+    const Eigen::Vector3d where = patch.lift(q, 0.0);
+    return Error(fmt::format("implant markers: no {} surface under the border at ({:.1f}, {:.1f}, {:.1f})", markerSideName(side),
+                             where.x(), where.y(), where.z()));
+  };
+  const Polygon outsideBorder = shrunk(border, options.clearance);
+  std::vector<Eigen::Vector3d> outsideEdge;
+  for (std::size_t k = 0; k < border.size(); ++k) {
+    // On the skull's table at the border, or on the template when kept clear of it.
+    const auto hit = options.clearance > 0.0 ? probe.templateTable(outsideBorder[k], MarkerSide::Outside)
+                                             : probe.skullTable(border[k], MarkerSide::Outside);
+    if (!hit) throw noSurface(MarkerSide::Outside, border[k]);
+    outsideEdge.push_back(hit->point);
+  }
+
+  // The inside border: where the inner table begins, but never outside the outer border, so the
+  // implant's side wall does not undercut the bone (where the inner table is missing under the rim,
+  // thin bone lost in the segmentation, the inside follows the template under the outer border).
+  Polygon insideBorder;
+  std::vector<Eigen::Vector3d> insideEdge;
+  if (options.insideFromTemplate) {
+    for (std::size_t k = 0; k < border.size(); ++k) {
+      const double angle = 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(border.size());
+      const double rho = borderDistance(probe, Eigen::Vector2d::Zero(), angle, MarkerSide::Inside, border[k].norm());
+      std::optional<SurfaceHit> hit;
+      Eigen::Vector2d q = border[k];
+      if (rho >= 0.0 && options.clearance <= 0.0) {
+        q = rho * direction(angle);
+        hit = probe.skullTable(q, MarkerSide::Inside);
+      } else {
+        if (rho >= 0.0) q = rho * direction(angle);
+        q -= options.clearance * direction(angle);
+        hit = probe.templateTable(q, MarkerSide::Inside);
+      }
+      insideBorder.push_back(q);
+      // An inner table at or above the outer rim is a flake of the cut edge, not the inner table.
+      if (hit && patch.height(hit->point) > patch.height(outsideEdge[k]) - options.minimumThickness) hit.reset();
+      if (hit)
+        insideEdge.push_back(hit->point);
+      else if (proposal.medianBoneThickness > 0.0)
+        insideEdge.push_back(outsideEdge[k] - proposal.medianBoneThickness * patch.axis);
+      else
+        throw noSurface(MarkerSide::Inside, q);
+    }
+  }
+
+  // The template never fits the skull exactly: its misfit along the axis at the border, measured
+  // under each edge marker, is spread over the defect by inverse-square-distance weights, so the
+  // surface meets the border instead of stepping to it. This is the "fitting of the template into
+  // the defect" that the surface markers do in the paper.
+  auto misfitOf = [&](const std::vector<Eigen::Vector3d>& edge, MarkerSide side) {
+    std::vector<std::pair<Eigen::Vector2d, double>> misfit;
+    if (options.blendTemplateToBorder)
+      for (const Eigen::Vector3d& p : edge)
+        if (const auto beneath = probe.templateTable(patch.flatten(p), side))
+          misfit.emplace_back(patch.flatten(p), patch.height(p) - patch.height(beneath->point));
+    return misfit;
+  };
+  auto misfitAt = [](const std::vector<std::pair<Eigen::Vector2d, double>>& misfit, const Eigen::Vector2d& q) {
+    double sum = 0.0, weights = 0.0;
+    for (const auto& [at, offset] : misfit) {
+      const double w = 1.0 / std::max((q - at).squaredNorm(), 1e-6);
+      sum += w * offset;
+      weights += w;
+    }
+    return weights > 0.0 ? sum / weights : 0.0;
+  };
+  const auto outsideMisfit = misfitOf(outsideEdge, MarkerSide::Outside), insideMisfit = misfitOf(insideEdge, MarkerSide::Inside);
+  // Where the outside surface will be over q: the template there, moved by its misfit.
+  auto outsideHeight = [&](const Eigen::Vector2d& q) -> std::optional<double> {
+    const auto hit = probe.templateTable(q, MarkerSide::Outside);
+    if (!hit) return std::nullopt;
+    return patch.height(hit->point) + misfitAt(outsideMisfit, q);
+  };
+
+  std::vector<MarkerSide> sides{MarkerSide::Outside};
+  if (options.insideFromTemplate) sides.push_back(MarkerSide::Inside);
+  for (MarkerSide side : sides) {
+    const bool outside = side == MarkerSide::Outside;
+    const Polygon& implantBorder = outside ? outsideBorder : insideBorder;
+    const std::vector<Eigen::Vector3d>& edge = outside ? outsideEdge : insideEdge;
+    for (const Eigen::Vector3d& p : edge) add(MarkerKind::Edge, side, p);
+    const auto& misfit = outside ? outsideMisfit : insideMisfit;
+    // Surface markers. A few lattice points may fall in a small hole of the template (thin bone the
+    // segmentation lost); they are left out and the triangulation bridges them.
+    const std::vector<Eigen::Vector2d> lattice = latticeInside(implantBorder, options.spacing);
+    std::size_t uncovered = 0;
+    std::optional<Eigen::Vector2d> firstGap;
+    for (const Eigen::Vector2d& q : lattice) {
+      if (const std::optional<SurfaceHit> hit = probe.templateTable(q, side)) {
+        double h = patch.height(hit->point) + misfitAt(misfit, q);
+        if (!outside)  // keep the inside at least the minimum thickness below the outside
+          if (const auto above = outsideHeight(q)) h = std::min(h, *above - options.minimumThickness);
+        add(MarkerKind::Surface, side, hit->point + (h - patch.height(hit->point)) * patch.axis);
+      } else {
+        ++uncovered;
+        if (!firstGap) firstGap = q;
+      }
+    }
+    if (static_cast<double>(uncovered) > options.maxUncoveredFraction * static_cast<double>(lattice.size())) {
+      const Eigen::Vector3d where = patch.lift(*firstGap, 0.0);
+      throw Error(fmt::format("implant markers: the template has no {} surface over {} of {} places in the defect (first at "
+                              "({:.1f}, {:.1f}, {:.1f})): it does not cover the defect",
+                              markerSideName(side), uncovered, lattice.size(), where.x(), where.y(), where.z()));
+    }
+    if (side == MarkerSide::Outside) proposal.uncoveredOutside = uncovered;
+  }
+  return proposal;
+}
+
+void checkMarkersOnSurfaces(const std::vector<ImplantMarker>& markers, const SurfaceIndex& skull,
+                            const SurfaceIndex& templateSurface, double tolerance) {
+  for (const ImplantMarker& marker : markers) {
+    if (!marker.position.allFinite())
+      throw Error(fmt::format("implant marker {}: its position is not three finite numbers", marker.id));
+    double distance = templateSurface.closestPoint(marker.position, tolerance + 1.0).value_or(SurfacePoint{{}, -1, 1e9}).distance;
+    if (marker.kind == MarkerKind::Edge)
+      distance = std::min(distance, skull.closestPoint(marker.position, tolerance + 1.0).value_or(SurfacePoint{{}, -1, 1e9}).distance);
+    if (distance > tolerance)
+      throw Error(fmt::format("implant marker {} ({} {}) at ({:.1f}, {:.1f}, {:.1f}) is {} from its surface (more than {} mm)",
+                              marker.id, markerSideName(marker.side), markerKindName(marker.kind), marker.position.x(),
+                              marker.position.y(), marker.position.z(),
+                              distance > 1e8 ? fmt::format("over {:.0f} mm", tolerance + 1.0) : fmt::format("{:.2f} mm", distance),
+                              tolerance));
+  }
+}
+
+}  // namespace calvaria
