@@ -12,3 +12,8 @@ target_link_libraries(mesh_from_volume_bench PRIVATE calvaria::planning benchmar
 add_executable(implant_template_bench implant_template_bench.cpp)
 target_compile_definitions(implant_template_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(implant_template_bench PRIVATE calvaria::planning benchmark::benchmark calvaria_options)
+
+# Not a Google Benchmark: prints the implant accuracy table (see the comment at its top).
+add_executable(implant_accuracy implant_accuracy.cpp)
+target_compile_definitions(implant_accuracy PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+target_link_libraries(implant_accuracy PRIVATE calvaria::planning calvaria_options)

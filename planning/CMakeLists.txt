@@ -31,6 +31,7 @@ add_library(planning
   src/defect_finder.cpp
   src/implant_design.cpp
   src/implant_report.cpp
+  src/solid_comparison.cpp
   src/plan_json.cpp
   src/plan_run.cpp
   src/products/clean_mesh_product.cpp

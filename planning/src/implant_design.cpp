@@ -56,6 +56,7 @@ const char* templateMethodName(TemplateMethod method) {
 }
 
 ImplantDesign designImplant(const TriMesh& skull, const ImplantDesignOptions& options) {
+  checkSmoothingOptions(options.smoothing);  // before any work, so a typo is reported at once
   ImplantDesign design;
   const SurfaceIndex skullIndex(skull);
   const bool needPlane = options.templateMethod == TemplateMethod::Automatic || options.templateMethod == TemplateMethod::Mirror ||

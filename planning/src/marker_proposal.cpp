@@ -222,7 +222,9 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& tem
     const Eigen::Vector2d q = p + 3.0 * p.normalized();
     if (const auto expected = probe.templateAt(q)) {
       const detail::BoneTables tables = probe.skullAt(q, expected->outer->distance);
-      if (tables.outer && tables.inner) thickness.push_back(tables.inner->distance - tables.outer->distance);
+      // Along the ray the bone looks thicker where it is tilted: the outer table's normal corrects it.
+      if (tables.outer && tables.inner)
+        thickness.push_back((tables.inner->distance - tables.outer->distance) * std::abs(tables.outer->normal.dot(patch.axis)));
     }
   }
   if (!thickness.empty()) {
@@ -344,14 +346,17 @@ void checkMarkersOnSurfaces(const std::vector<ImplantMarker>& markers, const Sur
   for (const ImplantMarker& marker : markers) {
     if (!marker.position.allFinite())
       throw Error(fmt::format("implant marker {}: its position is not three finite numbers", marker.id));
-    double distance = templateSurface.closestPoint(marker.position, tolerance + 1.0).value_or(SurfacePoint{{}, -1, 1e9}).distance;
-    if (marker.kind == MarkerKind::Edge)
-      distance = std::min(distance, skull.closestPoint(marker.position, tolerance + 1.0).value_or(SurfacePoint{{}, -1, 1e9}).distance);
+    auto distanceTo = [&](const SurfaceIndex& surface) {
+      const auto nearest = surface.closestPoint(marker.position, tolerance + 1.0);
+      return nearest ? nearest->distance : std::numeric_limits<double>::infinity();
+    };
+    double distance = distanceTo(templateSurface);
+    if (marker.kind == MarkerKind::Edge) distance = std::min(distance, distanceTo(skull));
     if (distance > tolerance)
       throw Error(fmt::format("implant marker {} ({} {}) at ({:.1f}, {:.1f}, {:.1f}) is {} from its surface (more than {} mm)",
                               marker.id, markerSideName(marker.side), markerKindName(marker.kind), marker.position.x(),
                               marker.position.y(), marker.position.z(),
-                              distance > 1e8 ? fmt::format("over {:.0f} mm", tolerance + 1.0) : fmt::format("{:.2f} mm", distance),
+                              !std::isfinite(distance) ? fmt::format("over {:.0f} mm", tolerance + 1.0) : fmt::format("{:.2f} mm", distance),
                               tolerance));
   }
 }

@@ -51,13 +51,17 @@ void smoothSide(std::vector<ImplantMarker>& markers, MarkerSide side, const Eige
 
 }  // namespace
 
-std::vector<ImplantMarker> smoothMarkers(const std::vector<ImplantMarker>& markers, const Eigen::Vector3d& axis,
-                                         const MarkerSmoothingOptions& options) {
+void checkSmoothingOptions(const MarkerSmoothingOptions& options) {
   if (!(options.radius > 0.0) || !std::isfinite(options.radius))
     throw Error(fmt::format("marker smoothing: the radius x must be a positive number of mm, not {}", options.radius));
   if (!(options.borderWeight >= 0.0) || !std::isfinite(options.borderWeight))
     throw Error(fmt::format("marker smoothing: the border weight y must not be negative, not {}", options.borderWeight));
   if (options.iterations < 0) throw Error(fmt::format("marker smoothing: iterations must not be negative, not {}", options.iterations));
+}
+
+std::vector<ImplantMarker> smoothMarkers(const std::vector<ImplantMarker>& markers, const Eigen::Vector3d& axis,
+                                         const MarkerSmoothingOptions& options) {
+  checkSmoothingOptions(options);
   std::vector<ImplantMarker> smoothed = markers;
   if (options.iterations == 0) return smoothed;
   smoothSide(smoothed, MarkerSide::Outside, axis.normalized(), options);

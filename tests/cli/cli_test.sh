@@ -81,6 +81,12 @@ check "defect" 0 "$calvaria" defect "$assets/meshes/skull_low_resolution.obj" --
 check "defect off the bone" 2 "$calvaria" defect "$assets/meshes/skull_low_resolution.obj" --center 400,0,0 \
   --radius 10 --out "$work/d2.stl" --piece "$work/p2.stl" && contains "defect off the bone" "$work/err" "does not cut the skull"
 [[ ! -e "$work/d2.stl" && ! -e "$work/p2.stl" ]] || { echo "FAIL a failed defect wrote output"; failed=$((failed + 1)); }
+# implant: an intact skull has no defect to design for; the error says how to give one, nothing is written.
+check "implant without a defect" 2 "$calvaria" implant "$assets/meshes/skull_low_resolution.obj" --out "$work/implant.stl" &&
+  contains "implant without a defect" "$work/err" "--defect-center"
+[[ ! -e "$work/implant.stl" ]] || { echo "FAIL a failed implant wrote output"; failed=$((failed + 1)); }
+check "implant bad smoothing" 2 "$calvaria" implant "$work/defective.stl" --defect-center 60,10,150 --smoothing-radius 0 \
+  --out "$work/implant.stl" && contains "implant bad smoothing" "$work/err" "radius x"
 check "defect bad centre" 2 "$calvaria" defect "$assets/meshes/skull_low_resolution.obj" --center 1,2 --radius 10 \
   --out "$work/d3.stl" --piece "$work/p3.stl"
 

@@ -19,6 +19,9 @@ struct MarkerSmoothingOptions {
   int iterations = 2;         // 0 turns smoothing off
 };
 
+// Throws Error when the radius is not positive, the weight negative or the iterations negative.
+void checkSmoothingOptions(const MarkerSmoothingOptions& options);
+
 // Validates the options (radius > 0, weight ≥ 0, iterations ≥ 0) and returns the smoothed markers;
 // ids, kinds, sides and order are kept. Neighbourhoods are set up once from the placed positions.
 // Each marker moves only along `axis` (the patch axis, its placing ray) to the height of its

@@ -1,0 +1,111 @@
+// Implant accuracy on the bundled CT skull: cuts defects at four sites in two sizes, designs implants
+// with each template method, with and without smoothing, and compares each with the removed bone.
+//
+//   build/release/bench/implant_accuracy
+//
+// Columns: outer-surface deviation (mean, RMS, 95th-percentile Hausdorff, max; mm, both ways between
+// the implant's outside and the removed piece's outer surface), Dice of the solids voxelised at
+// 0.5 mm, and design time after loading (s). "found" rows let the implant find the defect itself.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "calvaria/planning/defect.hpp"
+#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/implant_design.hpp"
+#include "calvaria/planning/mesh_from_volume.hpp"
+#include "calvaria/planning/solid_comparison.hpp"
+#include "calvaria/planning/surface_index.hpp"
+#include "calvaria/planning/symmetry_plane.hpp"
+#include "calvaria/planning/volume_io.hpp"
+
+namespace {
+
+using namespace calvaria;
+
+struct Site {
+  const char* name;
+  Eigen::Vector3d direction;  // from the skull's centre, LPS (x left, y back, z up)
+};
+
+// The outermost bone along a direction from the centre of the skull's bounding box.
+Eigen::Vector3d outerSurfaceToward(const SurfaceIndex& skull, const Eigen::Vector3d& direction) {
+  const BoundingBox box = boundingBox(skull.mesh());
+  const Eigen::Vector3d centre = 0.5 * (box.min + box.max);
+  const std::vector<SurfaceHit> hits = skull.allHits(centre, direction);
+  if (hits.empty()) throw Error("no bone in that direction");
+  return hits.back().point;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+int main() {
+  MeshFromVolumeOptions meshing;
+  meshing.iso = 0.5;
+  meshing.smoothingSigmaMm = 1.0;
+  meshing.largestComponentOnly = true;
+  meshing.targetTriangles = 300000;
+  std::printf("meshing Skull.nrrd as the demo does (smoothing 1 mm, largest piece, 300k triangles)...\n");
+  const TriMesh skull = meshFromVolume(readVolume(std::filesystem::path(CALVARIA_ASSETS) / "volumes" / "Skull.nrrd"), meshing).mesh;
+  const SurfaceIndex skullIndex(skull);
+
+  const std::vector<Site> sites = {{"left parietal", Eigen::Vector3d(0.55, 0.35, 0.75).normalized()},
+                                   {"right fronto-orbital", Eigen::Vector3d(-0.45, -0.9, -0.05).normalized()},
+                                   {"occipital midline", Eigen::Vector3d(0.0, 1.0, 0.15).normalized()},
+                                   {"bifrontal midline", Eigen::Vector3d(0.0, -0.8, 0.6).normalized()}};
+  std::printf("\n%-21s %3s %-13s %-6s %6s %6s %6s %6s %6s %6s  %s\n", "defect", "r", "template", "smooth", "mean", "rms", "hd95",
+              "max", "dice", "time", "notes");
+  for (const Site& site : sites) {
+    for (double radius : {20.0, 45.0}) {
+      DefectSpec spec;
+      spec.centre = outerSurfaceToward(skullIndex, site.direction);
+      spec.radius = radius;
+      spec.cylinderHalfLength = 20.0;  // deeper than the bone, short of other structures
+      DefectResult defect;
+      try {
+        defect = makeDefect(skull, spec);
+      } catch (const Error& error) {
+        std::printf("%-21s %3.0f cannot cut: %s\n", site.name, radius, error.what());
+        continue;
+      }
+      struct Variant {
+        const char* label;
+        TemplateMethod method;
+        bool smooth, hint;
+      };
+      for (const Variant& variant : {Variant{"auto(found)", TemplateMethod::Automatic, true, false},
+                                     Variant{"mirror", TemplateMethod::Mirror, false, true}, Variant{"mirror", TemplateMethod::Mirror, true, true},
+                                     Variant{"sphere", TemplateMethod::Sphere, false, true}, Variant{"sphere", TemplateMethod::Sphere, true, true}}) {
+        ImplantDesignOptions options;
+        options.templateMethod = variant.method;
+        if (variant.hint) options.defectCentre = spec.centre;
+        if (!variant.smooth) options.smoothing.iterations = 0;
+        try {
+          const auto start = std::chrono::steady_clock::now();
+          const ImplantDesign design = designImplant(defect.defective, options);
+          const double seconds = secondsSince(start);
+          const TriMesh truthOuter = outerFacesAlong(defect.piece, design.patch);
+          const SurfaceDeviation deviation = surfaceDeviation(design.solid.outerSurface, truthOuter);
+          const double dice = diceOfSolids(design.solid.mesh, defect.piece, 0.5);
+          std::string notes = std::string("used ") + templateMethodName(design.templateMethod);
+          if (design.found)
+            notes += ", found " + design.found->evidence + " " +
+                     std::to_string(static_cast<int>(std::lround((design.patch.centre - spec.centre).norm()))) + " mm off";
+          std::printf("%-21s %3.0f %-13s %-6s %6.2f %6.2f %6.2f %6.2f %6.3f %6.2f  %s\n", site.name, radius, variant.label,
+                      variant.smooth ? "yes" : "no", deviation.mean, deviation.rms, deviation.hd95, deviation.max, dice, seconds,
+                      notes.c_str());
+        } catch (const Error& error) {
+          std::printf("%-21s %3.0f %-13s %-6s failed: %s\n", site.name, radius, variant.label, variant.smooth ? "yes" : "no", error.what());
+        }
+        std::fflush(stdout);
+      }
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,200 @@
+// Implant design end to end on skull-like shells whose missing bone is known exactly, and each step
+// (markers, smoothing, triangulation, solid) on its own. Tolerances are in mm.
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "calvaria/planning/defect.hpp"
+#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/implant_design.hpp"
+#include "calvaria/planning/marker_smoothing.hpp"
+#include "calvaria/planning/marker_triangulation.hpp"
+#include "calvaria/planning/mesh_topology.hpp"
+#include "calvaria/planning/primitive_meshes.hpp"
+#include "calvaria/planning/solid_comparison.hpp"
+#include "synthetic_meshes.hpp"
+
+namespace calvaria {
+namespace {
+
+// An egg-shaped skull, 7 mm of bone, mirror-symmetric about x = 0 only: longer behind than in front,
+// taller above than below.
+TriMesh eggSkull() {
+  auto egg = [](double shrink) {
+    TriMesh mesh = testing::uvSphere(1.0, 96, 192);
+    for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) {
+      const double x = mesh.V(v, 0), y = mesh.V(v, 1), z = mesh.V(v, 2);
+      mesh.V.row(v) << (70.0 - shrink) * x, ((y > 0 ? 95.0 : 85.0) - shrink) * y, ((z > 0 ? 75.0 : 60.0) - shrink) * z;
+    }
+    return mesh;
+  };
+  TriMesh skull = egg(0.0);
+  TriMesh inner = egg(7.0);
+  inner.F.col(1).swap(inner.F.col(2));
+  appendMesh(skull, inner);
+  return skull;
+}
+
+const TriMesh& egg() {
+  static const TriMesh mesh = eggSkull();
+  return mesh;
+}
+
+struct Case {
+  DefectResult defect;
+  DefectSpec spec;
+};
+
+const Case& leftDefect() {
+  static const Case c = [] {
+    Case made;
+    made.spec.centre = Eigen::Vector3d(54.2, 10.0, 40.0);  // on the outer surface, left side, above the equator
+    made.spec.radius = 22.0;
+    made.defect = makeDefect(egg(), made.spec);
+    return made;
+  }();
+  return c;
+}
+
+TEST(ImplantDesign, MirroredImplantRestoresAOneSidedDefect) {
+  const Case& c = leftDefect();
+  ImplantDesignOptions options;
+  options.defectCentre = c.spec.centre;
+  const ImplantDesign design = designImplant(c.defect.defective, options);
+  EXPECT_EQ(design.templateMethod, TemplateMethod::Mirror);
+  EXPECT_TRUE(isWatertight(design.solid.mesh));
+  EXPECT_NEAR(design.defectRadius, 22.0, 1.0);
+  // Against the removed bone: the outside within 0.3 mm on average, 0.8 mm at the 95th percentile.
+  const SurfaceDeviation deviation = surfaceDeviation(design.solid.outerSurface, outerFacesAlong(c.defect.piece, design.patch));
+  EXPECT_LT(deviation.mean, 0.3);
+  EXPECT_LT(deviation.hd95, 0.8);
+  EXPECT_GT(diceOfSolids(design.solid.mesh, c.defect.piece, 0.5), 0.9);
+  EXPECT_NEAR(design.solid.volume, c.defect.removedVolume, 0.08 * c.defect.removedVolume);
+  EXPECT_LT(design.borderDistanceMax, 0.5);
+  EXPECT_GT(design.solid.thicknessMin, 5.0);  // the bone is 7 mm thick; the border wall is slanted a little
+}
+
+TEST(ImplantDesign, FindsAOneSidedDefectWithoutBeingTold) {
+  const Case& c = leftDefect();
+  const ImplantDesign design = designImplant(c.defect.defective);
+  ASSERT_TRUE(design.found.has_value());
+  EXPECT_EQ(design.found->evidence, "mirror");
+  ImplantDesignOptions told;
+  told.defectCentre = c.spec.centre;
+  // The same patch as when the centre is given: both end on the centroid of the defect border.
+  EXPECT_LT((design.patch.centre - designImplant(c.defect.defective, told).patch.centre).norm(), 0.5);
+  EXPECT_EQ(design.templateMethod, TemplateMethod::Mirror);
+}
+
+TEST(ImplantDesign, SphereImplantRestoresAMidlineDefectOfASphericalSkull) {
+  const TriMesh shell = testing::sphericalShell(80.0, 73.0);
+  DefectSpec spec;
+  spec.centre = Eigen::Vector3d(0.0, 20.0, std::sqrt(80.0 * 80.0 - 400.0));  // on the midline x = 0
+  spec.radius = 30.0;
+  const DefectResult defect = makeDefect(shell, spec);
+  ImplantDesignOptions options;
+  options.defectCentre = spec.centre;
+  options.symmetryPlane = Plane{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()};
+  const ImplantDesign design = designImplant(defect.defective, options);
+  EXPECT_EQ(design.templateMethod, TemplateMethod::Sphere);  // the defect straddles the plane
+  EXPECT_NEAR(design.medianBoneThickness, 7.0, 0.3);
+  const TriMesh truth = outerFacesAlong(defect.piece, design.patch);
+  const SurfaceDeviation deviation = surfaceDeviation(design.solid.outerSurface, truth);
+  // Equation (1) pulls markers on a convex surface inward, about x²/(4R) = 0.11 mm per iteration at
+  // x = 6 mm on this 80 mm sphere; two iterations by default.
+  EXPECT_LT(deviation.mean, 0.3);
+  EXPECT_LT(deviation.hd95, 0.5);
+  EXPECT_GT(diceOfSolids(design.solid.mesh, defect.piece, 0.5), 0.9);
+  options.smoothing.iterations = 0;  // the template itself is exact here
+  EXPECT_LT(surfaceDeviation(designImplant(defect.defective, options).solid.outerSurface, truth).mean, 0.1);
+}
+
+TEST(ImplantDesign, GivenThicknessAndClearanceShapeTheSolid) {
+  const Case& c = leftDefect();
+  ImplantDesignOptions options;
+  options.defectCentre = c.spec.centre;
+  options.solid.thickness = 4.0;
+  options.proposal.clearance = 1.0;
+  const ImplantDesign design = designImplant(c.defect.defective, options);
+  EXPECT_NEAR(design.solid.thicknessMin, 4.0, 0.3);
+  EXPECT_NEAR(design.solid.thicknessMax, 4.0, 0.3);
+  EXPECT_NEAR(design.borderDistanceMean, 1.0, 0.3);  // the gap to the defect wall
+}
+
+TEST(ImplantDesign, SmoothingFollowsEquationOne) {
+  // One free marker amid four edge markers within 3 mm, with weight 3; and one far away marker.
+  const DefectPatch patch = DefectPatch::from(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
+  std::vector<ImplantMarker> markers = {
+      {"e1", MarkerKind::Edge, MarkerSide::Outside, {2, 0, 1}},   {"e2", MarkerKind::Edge, MarkerSide::Outside, {0, 2, 2}},
+      {"e3", MarkerKind::Edge, MarkerSide::Outside, {-2, 0, 3}},  {"e4", MarkerKind::Edge, MarkerSide::Outside, {0, -2, 4}},
+      {"s1", MarkerKind::Surface, MarkerSide::Outside, {0, 0, 2}}, {"s2", MarkerKind::Surface, MarkerSide::Outside, {30, 0, 7}}};
+  MarkerSmoothingOptions options{3.0, 3.0, 1};
+  const std::vector<ImplantMarker> smoothed = smoothMarkers(markers, patch.axis, options);
+  EXPECT_NEAR(smoothed[4].position.z(), (1 + 2 + 3 + 4) / 4.0, 1e-12);  // all neighbours weigh the same: the plain mean
+  EXPECT_DOUBLE_EQ(smoothed[4].position.x(), 0.0);                       // it moves along the axis only
+  EXPECT_EQ(smoothed[5].position, markers[5].position);                  // no neighbours within the radius
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(smoothed[i].position, markers[i].position);  // edge markers are immutable
+  // With a second free marker in reach the edge weight counts: (3·(1+2+3+4) + 1·h) / (3·4 + 1).
+  markers[5].position = {1.0, 1.0, 2.5};
+  const std::vector<ImplantMarker> weighted = smoothMarkers(markers, patch.axis, options);
+  EXPECT_NEAR(weighted[4].position.z(), (3.0 * 10.0 + 2.5) / 13.0, 1e-12);
+  options.radius = 0.0;
+  EXPECT_THROW(smoothMarkers(markers, patch.axis, options), Error);
+}
+
+TEST(ImplantDesign, TriangulationCoversTheBorderAndRefusesBadMarkers) {
+  const DefectPatch patch = DefectPatch::from(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
+  std::vector<ImplantMarker> markers;
+  for (int k = 0; k < 24; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / 24;
+    markers.push_back({"e" + std::to_string(k), MarkerKind::Edge, MarkerSide::Outside, {10 * std::cos(a), 10 * std::sin(a), 0}});
+  }
+  for (int x = -6; x <= 6; x += 3)
+    for (int y = -6; y <= 6; y += 3)
+      markers.push_back({"s" + std::to_string(x) + std::to_string(y), MarkerKind::Surface, MarkerSide::Outside, {double(x), double(y), 0}});
+  Eigen::MatrixX3d positions(static_cast<Eigen::Index>(markers.size()), 3);
+  for (std::size_t i = 0; i < markers.size(); ++i) positions.row(static_cast<Eigen::Index>(i)) = markers[i].position;
+  const MarkerSurface surface = triangulateMarkers(markers, positions, patch);
+  EXPECT_NEAR(surfaceArea(surface.mesh), 12.0 * 100.0 * std::sin(std::numbers::pi / 12.0), 1e-9);  // the 24-gon
+  EXPECT_GT(faceNormals(surface.mesh).col(2).minCoeff(), 0.99);  // facing out (+axis)
+  markers.push_back({"stray", MarkerKind::Surface, MarkerSide::Outside, {15, 0, 0}});
+  positions.conservativeResize(positions.rows() + 1, 3);
+  positions.row(positions.rows() - 1) = markers.back().position;
+  try {
+    triangulateMarkers(markers, positions, patch);
+    FAIL() << "a marker outside the border was accepted";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("stray"), std::string::npos) << error.what();
+  }
+}
+
+TEST(ImplantDesign, BadInputIsRefusedWithTheReason) {
+  auto expectError = [](const TriMesh& skull, const ImplantDesignOptions& options, const std::string& phrase) {
+    try {
+      designImplant(skull, options);
+      ADD_FAILURE() << "no error; expected one saying '" << phrase << "'";
+    } catch (const Error& error) {
+      EXPECT_NE(std::string(error.what()).find(phrase), std::string::npos) << error.what();
+    }
+  };
+  expectError(egg(), {}, "--defect-center");  // an intact skull has no defect
+  ImplantDesignOptions far;
+  far.defectCentre = Eigen::Vector3d(500.0, 0.0, 0.0);
+  expectError(leftDefect().defect.defective, far, "more than 60 mm from the skull");
+  ImplantDesignOptions smoothing;
+  smoothing.defectCentre = leftDefect().spec.centre;
+  smoothing.smoothing.radius = -1.0;
+  expectError(leftDefect().defect.defective, smoothing, "radius x");
+  ImplantDesignOptions elsewhere;  // a template mesh that lies nowhere near the defect
+  elsewhere.defectCentre = leftDefect().spec.centre;
+  elsewhere.templateMethod = TemplateMethod::Mesh;
+  elsewhere.templateMesh = sphereMesh(Eigen::Vector3d(-200.0, 0.0, 0.0), 10.0, 16, 32);
+  expectError(leftDefect().defect.defective, elsewhere, "does not cover the defect");
+  ImplantDesignOptions offSurface;
+  offSurface.defectCentre = leftDefect().spec.centre;
+  offSurface.markers = std::vector<ImplantMarker>{{"marker-7", MarkerKind::Surface, MarkerSide::Outside, {54.2, 10.0, 60.0}}};
+  expectError(leftDefect().defect.defective, offSurface, "marker-7");
+}
+
+}  // namespace
+}  // namespace calvaria
