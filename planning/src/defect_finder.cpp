@@ -12,6 +12,7 @@
 
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/surface_sampling.hpp"
+#include "percentile.hpp"
 #include "point_index.hpp"
 #include "union_find.hpp"
 
@@ -90,7 +91,6 @@ std::optional<FoundDefect> openingEvidence(const SurfaceIndex& skull, const Defe
   const BoundingBox box = boundingBox(skull.mesh());
   const Eigen::Vector3d origin = 0.5 * (box.min + box.max);
   const int n = options.rayDirections;
-  Eigen::MatrixX3d open(0, 3);
   std::vector<Eigen::Vector3d> openDirections;
   std::vector<double> hitDistances;
   const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
@@ -107,8 +107,7 @@ std::optional<FoundDefect> openingEvidence(const SurfaceIndex& skull, const Defe
   for (std::size_t k = 0; k < openDirections.size(); ++k) points.row(static_cast<Eigen::Index>(k)) = openDirections[k];
   const double spacing = std::sqrt(4.0 * std::numbers::pi / n);
   const auto groups = clusters(points, 1.8 * spacing);
-  std::nth_element(hitDistances.begin(), hitDistances.begin() + static_cast<long>(hitDistances.size() / 2), hitDistances.end());
-  const double reach = hitDistances[hitDistances.size() / 2];
+  const double reach = detail::median(hitDistances);
   for (std::size_t g = 1; g < groups.size(); ++g) {  // the largest opening is the head's own
     const double solidAngle = static_cast<double>(groups[g].size()) * 4.0 * std::numbers::pi / n;
     if (solidAngle * reach * reach < options.minimumArea) break;

@@ -140,10 +140,9 @@ ImplantDesign designImplant(const TriMesh& skull, const ImplantDesignOptions& op
   design.solid = buildImplantSolid(design.markers, design.smoothedMarkers, design.patch, options.solid);
 
   // How well the implant's outer border meets the skull: points every 0.5 mm along it.
-  const std::vector<ImplantMarker> border = markersOf(design.smoothedMarkers, MarkerSide::Outside);
-  std::vector<Eigen::Vector3d> loop;
-  for (const ImplantMarker& marker : border)
-    if (marker.kind == MarkerKind::Edge) loop.push_back(marker.position);
+  std::vector<Eigen::Vector3d> loop;  // the outside edge markers, in border order
+  for (const ImplantMarker& marker : design.smoothedMarkers)
+    if (marker.kind == MarkerKind::Edge && marker.side == MarkerSide::Outside) loop.push_back(marker.position);
   double sum = 0.0;
   int count = 0;
   for (std::size_t k = 0; k < loop.size(); ++k) {

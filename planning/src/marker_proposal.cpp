@@ -8,6 +8,7 @@
 #include "bone_tables.hpp"
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/implant_markers.hpp"
+#include "percentile.hpp"
 
 namespace calvaria {
 namespace {
@@ -210,9 +211,7 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& tem
 
   // The outside border and its edge markers.
   const Polygon border = outerBorder(probe, count, options, patch);
-  proposal.borderRadiusMin = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector2d& p : border) {
-    proposal.borderRadiusMin = std::min(proposal.borderRadiusMin, p.norm());
     proposal.borderRadiusMax = std::max(proposal.borderRadiusMax, p.norm());
     proposal.borderCentroid += p / static_cast<double>(border.size());
   }
@@ -227,10 +226,7 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& tem
         thickness.push_back((tables.inner->distance - tables.outer->distance) * std::abs(tables.outer->normal.dot(patch.axis)));
     }
   }
-  if (!thickness.empty()) {
-    std::nth_element(thickness.begin(), thickness.begin() + static_cast<long>(thickness.size() / 2), thickness.end());
-    proposal.medianBoneThickness = thickness[thickness.size() / 2];
-  }
+  proposal.medianBoneThickness = detail::median(thickness);
   auto noSurface = [&](MarkerSide side, const Eigen::Vector2d& q) {
     const Eigen::Vector3d where = patch.lift(q, 0.0);
     return Error(fmt::format("implant markers: no {} surface under the border at ({:.1f}, {:.1f}, {:.1f})", markerSideName(side),
@@ -255,13 +251,11 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& tem
     for (std::size_t k = 0; k < border.size(); ++k) {
       const double angle = 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(border.size());
       const double rho = borderDistance(probe, Eigen::Vector2d::Zero(), angle, MarkerSide::Inside, border[k].norm());
+      Eigen::Vector2d q = (rho >= 0.0 ? rho : border[k].norm()) * direction(angle);
       std::optional<SurfaceHit> hit;
-      Eigen::Vector2d q = border[k];
       if (rho >= 0.0 && options.clearance <= 0.0) {
-        q = rho * direction(angle);
         hit = probe.skullTable(q, MarkerSide::Inside);
       } else {
-        if (rho >= 0.0) q = rho * direction(angle);
         q -= options.clearance * direction(angle);
         hit = probe.templateTable(q, MarkerSide::Inside);
       }
@@ -336,7 +330,6 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& tem
                               "({:.1f}, {:.1f}, {:.1f})): it does not cover the defect",
                               markerSideName(side), uncovered, lattice.size(), where.x(), where.y(), where.z()));
     }
-    if (side == MarkerSide::Outside) proposal.uncoveredOutside = uncovered;
   }
   return proposal;
 }

@@ -7,7 +7,6 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <list>
 
 #include "calvaria/planning/error.hpp"

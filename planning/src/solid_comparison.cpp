@@ -7,6 +7,7 @@
 #include "calvaria/planning/mesh_repair.hpp"
 #include "calvaria/planning/surface_index.hpp"
 #include "calvaria/planning/surface_sampling.hpp"
+#include "percentile.hpp"
 
 namespace calvaria {
 namespace {
@@ -15,13 +16,6 @@ std::vector<double> distancesTo(const Eigen::MatrixX3d& points, const SurfaceInd
   std::vector<double> distances(static_cast<std::size_t>(points.rows()));
   for (Eigen::Index i = 0; i < points.rows(); ++i) distances[static_cast<std::size_t>(i)] = surface.closestPoint(points.row(i).transpose())->distance;
   return distances;
-}
-
-double percentile(std::vector<double> values, double fraction) {
-  if (values.empty()) return 0.0;
-  const auto k = static_cast<std::size_t>(std::min<double>(static_cast<double>(values.size()) - 1.0, fraction * static_cast<double>(values.size())));
-  std::nth_element(values.begin(), values.begin() + static_cast<long>(k), values.end());
-  return values[k];
 }
 
 // Inside-voxel flags on the grid, by the parity of crossings along x through each voxel row.
@@ -58,7 +52,7 @@ SurfaceDeviation surfaceDeviation(const TriMesh& a, const TriMesh& b, std::size_
   const double n = static_cast<double>(ab.size() + ba.size());
   deviation.mean = n > 0 ? sum / n : 0.0;
   deviation.rms = n > 0 ? std::sqrt(squares / n) : 0.0;
-  deviation.hd95 = std::max(percentile(ab, 0.95), percentile(ba, 0.95));
+  deviation.hd95 = std::max(detail::percentile(ab, 0.95), detail::percentile(ba, 0.95));
   return deviation;
 }
 
@@ -79,10 +73,11 @@ double diceOfSolids(const TriMesh& a, const TriMesh& b, double voxel) {
 
 TriMesh outerFacesAlong(const TriMesh& solid, const DefectPatch& patch, double spacing) {
   const SurfaceIndex index(solid);
-  double reach = 0.0;
-  for (Eigen::Index v = 0; v < solid.V.rows(); ++v) reach = std::max(reach, patch.flatten(solid.V.row(v).transpose()).norm());
-  double top = -std::numeric_limits<double>::infinity();
-  for (Eigen::Index v = 0; v < solid.V.rows(); ++v) top = std::max(top, patch.height(solid.V.row(v).transpose()));
+  double reach = 0.0, top = -std::numeric_limits<double>::infinity();
+  for (Eigen::Index v = 0; v < solid.V.rows(); ++v) {
+    reach = std::max(reach, patch.flatten(solid.V.row(v).transpose()).norm());
+    top = std::max(top, patch.height(solid.V.row(v).transpose()));
+  }
   std::vector<bool> seen(static_cast<std::size_t>(solid.F.rows()), false);
   for (double x = -reach; x <= reach; x += spacing)
     for (double y = -reach; y <= reach; y += spacing)

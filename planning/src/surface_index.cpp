@@ -25,12 +25,11 @@ RTCDevice sharedDevice() {
 // A ray context that also carries the list the all-hits filter collects into.
 struct CollectingContext {
   RTCIntersectContext embree;  // first member, so Embree's pointer is ours
-  std::vector<std::pair<float, unsigned>>* hits = nullptr;
+  std::vector<std::pair<float, unsigned>>* hits;
 };
 
 void collectEveryHit(const RTCFilterFunctionNArguments* arguments) {
   auto* context = reinterpret_cast<const CollectingContext*>(arguments->context);
-  if (context->hits == nullptr) return;  // an ordinary first-hit query
   context->hits->emplace_back(RTCRayN_tfar(arguments->ray, arguments->N, 0),
                               RTCHitN_primID(arguments->hit, arguments->N, 0));
   arguments->valid[0] = 0;  // reject, so the traversal goes on to the next face
@@ -116,10 +115,9 @@ std::optional<SurfaceHit> SurfaceIndex::firstHit(const Eigen::Vector3d& origin, 
                                                  double maxDistance, double minDistance) const {
   const Eigen::Vector3d unit = direction.normalized();
   RTCRayHit ray = impl_->makeRay(origin, unit, minDistance, maxDistance);
-  CollectingContext context;
-  rtcInitIntersectContext(&context.embree);
-  context.embree.filter = collectEveryHit;
-  rtcIntersect1(impl_->scene, &context.embree, &ray);
+  RTCIntersectContext context;  // no filter: Embree keeps the nearest hit itself
+  rtcInitIntersectContext(&context);
+  rtcIntersect1(impl_->scene, &context, &ray);
   if (ray.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   return impl_->makeHit(origin, unit, ray.ray.tfar, ray.hit.primID);
 }

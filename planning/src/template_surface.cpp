@@ -11,6 +11,7 @@
 #include "calvaria/planning/primitive_meshes.hpp"
 #include "calvaria/planning/surface_sampling.hpp"
 #include "bone_tables.hpp"
+#include "percentile.hpp"
 #include "point_index.hpp"
 #include "point_to_plane.hpp"
 
@@ -143,10 +144,7 @@ SphereTemplate sphereTemplate(const SurfaceIndex& skullIndex, const DefectRegion
     const detail::BoneTables tables = detail::boneTablesAlong(hits, outward, 0.0, 6.0, 15.0);
     if (tables.outer && tables.inner) thickness.push_back(tables.inner->distance - tables.outer->distance);
   }
-  if (thickness.size() >= 10) {
-    std::nth_element(thickness.begin(), thickness.begin() + static_cast<long>(thickness.size() / 2), thickness.end());
-    result.boneThickness = thickness[thickness.size() / 2];
-  }
+  if (thickness.size() >= 10) result.boneThickness = detail::median(thickness);
 
   const int segments = std::max(64, static_cast<int>(std::ceil(2.0 * std::numbers::pi * sphere.radius / 1.0)));
   result.mesh = sphereMesh(sphere.centre, sphere.radius, segments / 2, segments);

@@ -43,10 +43,9 @@ struct MarkerProposalOptions {
 
 struct MarkerProposal {
   std::vector<ImplantMarker> markers;
-  double borderRadiusMin = 0.0, borderRadiusMax = 0.0;  // mm, outer border from the axis
+  double borderRadiusMax = 0.0;                         // mm, outer border from the axis
   Eigen::Vector2d borderCentroid = Eigen::Vector2d::Zero();  // the outer border's centroid on the patch plane
   double medianBoneThickness = 0.0;                     // mm, outer to inner table just outside the border
-  std::size_t uncoveredOutside = 0;                     // outside surface-marker places the template left bare
 };
 
 // Places markers automatically: edge markers where rays parallel to the axis first meet the outer
