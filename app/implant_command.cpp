@@ -3,8 +3,10 @@
 
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/implant_design.hpp"
+#include "calvaria/planning/implant_plan.hpp"
 #include "calvaria/planning/implant_report.hpp"
 #include "calvaria/planning/mesh_io.hpp"
+#include "calvaria/planning/plan.hpp"
 #include "commands.hpp"
 #include "point_option.hpp"
 
@@ -12,7 +14,8 @@ namespace calvaria::app {
 namespace {
 
 struct ImplantArguments {
-  std::string skull, output, report, templateChoice = "auto", centre;
+  std::string skull, output, report, templateChoice = "auto", centre, plan, designId;
+  bool record = false;
   double spacing = MarkerProposalOptions{}.spacing;
   double clearance = 0.0;
   double thickness = 0.0;
@@ -21,26 +24,52 @@ struct ImplantArguments {
   int iterations = MarkerSmoothingOptions{}.iterations;
 };
 
-void runImplant(const ImplantArguments& arguments) {
+// The plan's implant_design entity named by --design, or its only one.
+ImplantDesignEntity& designEntity(Plan& plan, const std::string& wanted, const std::string& planFile) {
+  ImplantDesignEntity* found = nullptr;
+  int count = 0;
+  for (Entity& entity : plan.entities)
+    if (auto* design = std::get_if<ImplantDesignEntity>(&entity)) {
+      ++count;
+      if (wanted.empty() || design->id == wanted) found = design;
+    }
+  if (!wanted.empty() && !found) throw Error(planFile + ": no implant_design entity with id '" + wanted + "'");
+  if (count == 0) throw Error(planFile + ": the plan has no implant_design entity");
+  if (wanted.empty() && count > 1) throw Error(planFile + ": the plan has " + std::to_string(count) + " implant designs; choose one with --design");
+  return *found;
+}
+
+void runImplant(const ImplantArguments& arguments, const CLI::App& command) {
   meshFormatOf(arguments.output);
+  auto given = [&](const char* option) { return command.count(option) > 0; };
+  if (arguments.record && arguments.plan.empty()) throw Error("--record needs --plan: it records the design in that plan");
+  // The plan's design first; what the command line gives overrides it.
+  Plan plan;
+  ImplantDesignEntity* entity = nullptr;
   ImplantDesignOptions options;
-  if (arguments.templateChoice == "auto")
-    options.templateMethod = TemplateMethod::Automatic;
-  else if (arguments.templateChoice == "mirror")
-    options.templateMethod = TemplateMethod::Mirror;
-  else if (arguments.templateChoice == "sphere")
-    options.templateMethod = TemplateMethod::Sphere;
-  else {
-    options.templateMethod = TemplateMethod::Mesh;
-    options.templateMesh = readMesh(arguments.templateChoice);
+  if (!arguments.plan.empty()) {
+    plan = loadPlan(arguments.plan);
+    entity = &designEntity(plan, arguments.designId, arguments.plan);
+    options = implantDesignOptions(*entity, plan, arguments.plan);
   }
-  if (!arguments.centre.empty()) options.defectCentre = parsePoint(arguments.centre, "--defect-center");
-  options.proposal.spacing = arguments.spacing;
-  options.proposal.clearance = arguments.clearance;
-  if (arguments.thickness > 0.0) options.solid.thickness = arguments.thickness;
-  options.smoothing.radius = arguments.smoothingRadius;
-  options.smoothing.borderWeight = arguments.borderWeight;
-  options.smoothing.iterations = arguments.iterations;
+  if (given("--template")) {
+    if (arguments.templateChoice == "auto" || arguments.templateChoice == "mirror" || arguments.templateChoice == "sphere") {
+      options.templateMethod = templateMethodNamed(arguments.templateChoice);
+    } else {
+      options.templateMethod = TemplateMethod::Mesh;
+      options.templateMesh = readMesh(arguments.templateChoice);
+    }
+  }
+  if (given("--defect-center")) options.defectCentre = parsePoint(arguments.centre, "--defect-center");
+  if (given("--spacing")) options.proposal.spacing = arguments.spacing;
+  if (given("--clearance")) options.proposal.clearance = arguments.clearance;
+  if (given("--thickness")) options.solid.thickness = arguments.thickness;
+  if (given("--smoothing-radius")) options.smoothing.radius = arguments.smoothingRadius;
+  if (given("--border-weight")) options.smoothing.borderWeight = arguments.borderWeight;
+  if (given("--iterations")) options.smoothing.iterations = arguments.iterations;
+  // Markers recorded in the plan belong to the plan's defect; new proposal choices make new markers.
+  if (given("--spacing") || given("--clearance") || given("--thickness") || given("--defect-center") || given("--template"))
+    options.markers.reset();
 
   const TriMesh skull = readMesh(arguments.skull);
   const auto start = std::chrono::steady_clock::now();
@@ -48,6 +77,12 @@ void runImplant(const ImplantArguments& arguments) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   writeMesh(arguments.output, design.solid.mesh);
   if (!arguments.report.empty()) writeImplantReport(arguments.report, design, arguments.output);
+  if (arguments.record) {
+    recordDesign(*entity, design, plan);
+    savePlan(plan, arguments.plan);
+    std::printf("recorded         the defect centre and %zu markers in %s (design %s)\n", entity->markers.size(), arguments.plan.c_str(),
+                entity->id.c_str());
+  }
 
   const Eigen::Vector3d& c = design.patch.centre;
   if (design.found)
@@ -75,8 +110,9 @@ void addImplantCommand(CLI::App& app) {
       "one-sided defect, a sphere where the defect reaches the mid-sagittal plane, or a mesh you give),\n"
       "places edge and surface markers inside and outside, smooths them (Laplacian, within a radius,\n"
       "edge markers fixed), triangulates both surfaces (constrained Delaunay) and writes the closed,\n"
-      "checked implant. Example:\n"
-      "  calvaria implant defective.stl --out implant.stl --report implant.json");
+      "checked implant. Options given here override the plan's design. Examples:\n"
+      "  calvaria implant defective.stl --out implant.stl --report implant.json\n"
+      "  calvaria implant defective.stl --out implant.stl --plan case.plan.json --record");
   static ImplantArguments arguments;
   command->add_option("SKULL", arguments.skull, "skull mesh with the defect (.stl, .obj, .ply)")->required();
   command->add_option("--out", arguments.output, "the implant (.stl, .obj, .ply)")->required();
@@ -87,11 +123,15 @@ void addImplantCommand(CLI::App& app) {
   command->add_option("--clearance", arguments.clearance, "mm gap between implant and defect border (default 0)")
       ->check(CLI::NonNegativeNumber);
   command->add_option("--thickness", arguments.thickness,
-                      "make the implant this thick (mm) instead of following the template's inner table");
+                      "make the implant this thick (mm) instead of following the bone's thickness")
+      ->check(CLI::PositiveNumber);
   command->add_option("--smoothing-radius", arguments.smoothingRadius, "Laplacian smoothing radius x in mm (default 6)");
   command->add_option("--border-weight", arguments.borderWeight, "weight y of the edge markers in smoothing (default 2)");
   command->add_option("--iterations", arguments.iterations, "smoothing iterations, 0 for none (default 2)");
-  command->callback([] { runImplant(arguments); });
+  command->add_option("--plan", arguments.plan, "take the design (centre, template, markers, parameters) from this plan's implant_design");
+  command->add_option("--design", arguments.designId, "which implant_design of the plan (needed when it has several)");
+  command->add_flag("--record", arguments.record, "write the defect centre and the placed markers into the plan (atomically)");
+  command->callback([command] { runImplant(arguments, *command); });
 }
 
 }  // namespace calvaria::app

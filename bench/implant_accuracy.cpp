@@ -5,7 +5,9 @@
 //
 // Columns: outer-surface deviation (mean, RMS, 95th-percentile Hausdorff, max; mm, both ways between
 // the implant's outside and the removed piece's outer surface), Dice of the solids voxelised at
-// 0.5 mm, and design time after loading (s). "found" rows let the implant find the defect itself.
+// 0.5 mm, and design time after loading (s). "found" rows let the implant find the defect itself;
+// the others are given the centre the defect was cut at. "sphere" is the sphere bent onto the ring
+// of bone around the defect (bent_sphere_template.hpp), "plain sphere" the fitted sphere alone.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -66,7 +68,9 @@ int main() {
       DefectSpec spec;
       spec.centre = outerSurfaceToward(skullIndex, site.direction);
       spec.radius = radius;
-      spec.cylinderHalfLength = 20.0;  // deeper than the bone, short of other structures
+      // Through the whole bone at the rim (on a head of about 90 mm radius the outer table drops by
+      // r²/180 there, and the bone is up to 10 mm thick), short of the structures deeper in.
+      spec.cylinderHalfLength = 12.0 + radius * radius / 180.0 + 10.0;
       DefectResult defect;
       try {
         defect = makeDefect(skull, spec);
@@ -77,13 +81,16 @@ int main() {
       struct Variant {
         const char* label;
         TemplateMethod method;
-        bool smooth, hint;
+        bool smooth, hint, bend = true;
       };
       for (const Variant& variant : {Variant{"auto(found)", TemplateMethod::Automatic, true, false},
+                                     Variant{"auto", TemplateMethod::Automatic, true, true},
                                      Variant{"mirror", TemplateMethod::Mirror, false, true}, Variant{"mirror", TemplateMethod::Mirror, true, true},
-                                     Variant{"sphere", TemplateMethod::Sphere, false, true}, Variant{"sphere", TemplateMethod::Sphere, true, true}}) {
+                                     Variant{"sphere", TemplateMethod::Sphere, false, true}, Variant{"sphere", TemplateMethod::Sphere, true, true},
+                                     Variant{"plain sphere", TemplateMethod::Sphere, true, true, false}}) {
         ImplantDesignOptions options;
         options.templateMethod = variant.method;
+        options.bendSphereToRing = variant.bend;
         if (variant.hint) options.defectCentre = spec.centre;
         if (!variant.smooth) options.smoothing.iterations = 0;
         try {

@@ -22,6 +22,8 @@ add_library(planning
   src/surface_sampling.cpp
   src/symmetry_plane.cpp
   src/template_surface.cpp
+  src/thin_plate_spline.cpp
+  src/bent_sphere_template.cpp
   src/surface_index.cpp
   src/marker_proposal.cpp
   src/marker_smoothing.cpp
@@ -36,6 +38,10 @@ add_library(planning
   src/plan_run.cpp
   src/products/clean_mesh_product.cpp
   src/products/mesh_from_volume_product.cpp
+  src/products/defect_product.cpp
+  src/products/implant_product.cpp
+  src/implant_plan.cpp
+  src/implant_marker.cpp
 )
 add_library(calvaria::planning ALIAS planning)
 # GCC 12 reports false -Wmaybe-uninitialized positives inside CGAL's filtered predicates.

@@ -25,6 +25,7 @@ add_executable(planning_tests
   planning/symmetry_plane_test.cpp
   planning/template_surface_test.cpp
   planning/implant_design_test.cpp
+  planning/implant_plan_test.cpp
 )
 # Tests of internal helpers (the point index) see the core's private headers.
 target_include_directories(planning_tests PRIVATE "${PROJECT_SOURCE_DIR}/planning/src")

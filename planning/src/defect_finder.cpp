@@ -57,10 +57,24 @@ std::optional<FoundDefect> mirrorEvidence(const SurfaceIndex& skull, const Plane
   const double spacing = std::sqrt(areaPerSample);
   const detail::PointIndex mirroredIndex(mirrored);
 
+  // The core of a defect: missing points with (nearly) nothing but missing bone around them. The thin
+  // bone that a segmentation loses here and there, and a skull's small asymmetries, are narrow and
+  // drop out; they would otherwise join the defect and pull its centre away.
+  std::vector<Eigen::Index> coreRows;
+  for (Eigen::Index i : missingRows) {
+    const std::vector<Eigen::Index> around = mirroredIndex.within(mirrored.row(i).transpose(), options.coreRadius);
+    const auto missingAround = std::count_if(around.begin(), around.end(), [&](Eigen::Index j) { return missing[static_cast<std::size_t>(j)]; });
+    if (static_cast<double>(missingAround) >= 0.9 * static_cast<double>(around.size())) coreRows.push_back(i);
+  }
+  missingPoints.resize(static_cast<Eigen::Index>(coreRows.size()), 3);
+  for (std::size_t k = 0; k < coreRows.size(); ++k) missingPoints.row(static_cast<Eigen::Index>(k)) = mirrored.row(coreRows[k]);
+
+  // Of the enclosed core clusters, the one with the widest disc of missing bone about its centre: a
+  // craniectomy is a round hole through the bone; what the segmentation lost of thin bone is ragged.
+  std::optional<FoundDefect> best;
   for (const auto& group : clusters(missingPoints, 2.0 * spacing)) {
-    // Both tables are missing in a defect: half the samples are the outer surface.
-    const double area = 0.5 * static_cast<double>(group.size()) * areaPerSample;
-    if (area < options.minimumArea) break;
+    const double area = 0.5 * static_cast<double>(group.size()) * areaPerSample;  // both tables are missing
+    if (area < options.minimumCoreArea) break;
     const Eigen::Vector3d centre = meanOf(missingPoints, group);
     Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
     double radius = 0.0;
@@ -69,6 +83,7 @@ std::optional<FoundDefect> mirrorEvidence(const SurfaceIndex& skull, const Plane
       scatter += d * d.transpose();
       radius = std::max(radius, d.norm());
     }
+    radius += options.coreRadius;
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
     const Eigen::Vector3d normal = eigen.eigenvectors().col(0), across = eigen.eigenvectors().col(2);
     const Eigen::Vector3d other = normal.cross(across);
@@ -82,9 +97,18 @@ std::optional<FoundDefect> mirrorEvidence(const SurfaceIndex& skull, const Plane
       sideHasBone[static_cast<std::size_t>(std::min(kSides - 1, static_cast<int>(angle / (2.0 * std::numbers::pi) * kSides)))] = true;
     }
     if (std::count(sideHasBone.begin(), sideHasBone.end(), true) < kSides - 2) continue;
-    return FoundDefect{centre, radius, "mirror", area};
+    // The widest ball about the centre in which (nearly) all the mirrored bone is missing.
+    double inscribed = 0.0;
+    for (double r = 1.0; r <= radius; r += 1.0) {
+      const std::vector<Eigen::Index> inside = mirroredIndex.within(centre, r);
+      const auto gone = std::count_if(inside.begin(), inside.end(), [&](Eigen::Index j) { return missing[static_cast<std::size_t>(j)]; });
+      if (static_cast<double>(gone) < 0.9 * static_cast<double>(inside.size())) break;
+      inscribed = r;
+    }
+    if (inscribed < options.minimumInscribedRadius) continue;
+    if (!best || inscribed > best->radius) best = FoundDefect{centre, inscribed, "mirror", area};
   }
-  return std::nullopt;
+  return best;
 }
 
 std::optional<FoundDefect> openingEvidence(const SurfaceIndex& skull, const DefectSearchOptions& options) {
@@ -108,10 +132,15 @@ std::optional<FoundDefect> openingEvidence(const SurfaceIndex& skull, const Defe
   const double spacing = std::sqrt(4.0 * std::numbers::pi / n);
   const auto groups = clusters(points, 1.8 * spacing);
   const double reach = detail::median(hitDistances);
-  for (std::size_t g = 1; g < groups.size(); ++g) {  // the largest opening is the head's own
+  // The largest opening is the head's own (the foramen magnum, or the skull base the scan left out):
+  // it points down, whatever the pose. The orbits, the nose and the ears open below the vault too, so
+  // a defect is looked for among the openings in the vault's half, away from the base.
+  const Eigen::Vector3d down = meanOf(points, groups.front()).normalized();
+  for (std::size_t g = 1; g < groups.size(); ++g) {
     const double solidAngle = static_cast<double>(groups[g].size()) * 4.0 * std::numbers::pi / n;
     if (solidAngle * reach * reach < options.minimumArea) break;
     const Eigen::Vector3d direction = meanOf(points, groups[g]).normalized();
+    if (direction.dot(down) > 0.0) continue;
     return FoundDefect{origin + reach * direction, reach * std::sqrt(solidAngle / std::numbers::pi), "opening", solidAngle};
   }
   return std::nullopt;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "calvaria/planning/bent_sphere_template.hpp"
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/surface_sampling.hpp"
 #include "calvaria/planning/symmetry_plane.hpp"
@@ -19,28 +20,35 @@ DefectPatch patchFromSphere(const SphereFit& sphere, const Eigen::Vector3d& near
   return DefectPatch::from(sphere.centre + sphere.radius * axis, axis);
 }
 
-// Centres the patch on the defect: walks the border once with the sphere as template and moves the
-// centre to the border's centroid, twice. Returns the frame and the border's largest radius.
-std::pair<DefectPatch, double> locateDefect(const SurfaceIndex& skull, Eigen::Vector3d centre, const ImplantDesignOptions& options) {
-  double radius = 0.0;
+struct LocatedDefect {
   DefectPatch patch;
+  double radius = 0.0;  // mm, the border's largest distance from the axis
+  TriMesh guide;        // the sphere the border was found near: the border guide of the final proposal
+};
+
+// Centres the patch on the defect: walks the border once with the sphere as template and moves the
+// centre to the border's centroid, twice.
+LocatedDefect locateDefect(const SurfaceIndex& skull, Eigen::Vector3d centre, const ImplantDesignOptions& options) {
+  LocatedDefect located;
+  double& radius = located.radius;
+  DefectPatch& patch = located.patch;
   for (int pass = 0; pass < 3; ++pass) {
     // First pass: the defect's size is unknown, so all the bone within 60 mm steers the axis.
     const DefectRegion region = pass == 0 ? DefectRegion{centre, 2.0, 60.0} : DefectRegion{centre, radius + 2.0, options.templateRingWidth};
     const SphereTemplate sphere = sphereTemplate(skull, region);
     patch = patchFromSphere(sphere.sphere, centre);
     MarkerProposalOptions probe = options.proposal;
-    probe.insideFromTemplate = false;
+    probe.proposeInside = false;
     probe.clearance = 0.0;
     probe.spacing = std::max(probe.spacing, 6.0);  // the border only: coarse is enough
-    probe.tableTolerance = std::max(probe.tableTolerance, 12.0);  // a sphere is only a rough guide to the bone
     const SurfaceIndex sphereIndex(sphere.mesh);
-    const MarkerProposal border = proposeMarkers(skull, sphereIndex, patch, probe);
+    const MarkerProposal border = proposeMarkers(skull, sphereIndex, patch, probe, &sphereIndex);
     radius = border.borderRadiusMax;
     centre = patch.lift(border.borderCentroid, 0.0);
+    located.guide = sphere.mesh;
     if (border.borderCentroid.norm() < 0.5) break;
   }
-  return {patch, radius};
+  return located;
 }
 
 }  // namespace
@@ -83,7 +91,10 @@ ImplantDesign designImplant(const TriMesh& skull, const ImplantDesignOptions& op
     design.found = findDefect(skullIndex, *design.symmetryPlane, options.search);
     hint = design.found->centre;
   }
-  std::tie(design.patch, design.defectRadius) = locateDefect(skullIndex, hint, options);
+  const LocatedDefect located = locateDefect(skullIndex, hint, options);
+  design.patch = located.patch;
+  design.defectRadius = located.radius;
+  const SurfaceIndex guideIndex(located.guide);
   const DefectRegion region{design.patch.centre, design.defectRadius + 2.0, options.templateRingWidth};
 
   // The template.
@@ -112,7 +123,8 @@ ImplantDesign designImplant(const TriMesh& skull, const ImplantDesignOptions& op
       break;
     }
     case TemplateMethod::Sphere: {
-      const SphereTemplate sphere = sphereTemplate(skullIndex, region);
+      const SphereTemplate sphere =
+          options.bendSphereToRing ? bentSphereTemplate(skullIndex, design.patch, region) : sphereTemplate(skullIndex, region);
       design.templateMesh = sphere.mesh;
       design.templateFitRms = sphere.sphere.rmsResidual;
       break;
@@ -131,8 +143,8 @@ ImplantDesign designImplant(const TriMesh& skull, const ImplantDesignOptions& op
     design.markers = *options.markers;
   } else {
     MarkerProposalOptions proposal = options.proposal;
-    proposal.insideFromTemplate = !options.solid.thickness;
-    const MarkerProposal proposed = proposeMarkers(skullIndex, templateIndex, design.patch, proposal);
+    proposal.proposeInside = !options.solid.thickness;
+    const MarkerProposal proposed = proposeMarkers(skullIndex, templateIndex, design.patch, proposal, &guideIndex);
     design.markers = proposed.markers;
     design.medianBoneThickness = proposed.medianBoneThickness;
   }

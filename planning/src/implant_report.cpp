@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "calvaria/planning/file_io.hpp"
+#include "implant_report_object.hpp"
 
 namespace calvaria {
 namespace {
@@ -14,7 +15,9 @@ nlohmann::json point(const Eigen::Vector3d& p) { return {rounded(p.x()), rounded
 
 }  // namespace
 
-std::string implantReportJson(const ImplantDesign& design, const std::string& implantFile) {
+namespace detail {
+
+nlohmann::ordered_json implantReportObject(const ImplantDesign& design, const std::string& implantFile) {
   nlohmann::ordered_json report;
   report["file"] = implantFile;
   report["triangles"] = design.solid.mesh.F.rows();
@@ -44,7 +47,13 @@ std::string implantReportJson(const ImplantDesign& design, const std::string& im
       counts[std::string(markerSideName(side)) + "_" + markerKindName(kind)] = n;
     }
   report["markers"] = counts;
-  return report.dump(2) + "\n";
+  return report;
+}
+
+}  // namespace detail
+
+std::string implantReportJson(const ImplantDesign& design, const std::string& implantFile) {
+  return detail::implantReportObject(design, implantFile).dump(2) + "\n";
 }
 
 void writeImplantReport(const std::string& path, const ImplantDesign& design, const std::string& implantFile) {

@@ -24,19 +24,14 @@ using Polygon = std::vector<Eigen::Vector2d>;
 class RayProbe {
  public:
   RayProbe(const SurfaceIndex& skull, const SurfaceIndex& templateSurface, const DefectPatch& patch,
-           const MarkerProposalOptions& options)
-      : skull_(skull), template_(templateSurface), patch_(patch), options_(options) {}
+           const MarkerProposalOptions& options, const SurfaceIndex* borderGuide)
+      : skull_(skull), template_(templateSurface), guide_(borderGuide ? *borderGuide : templateSurface), patch_(patch), options_(options),
+        guideTolerance_(borderGuide ? options.borderGuideTolerance : options.tableTolerance) {}
 
   // The template's tables under q: nullopt where the template has no surface near the patch there
   // (a hole in the template must not let the far side of the head stand in). The first face entered
   // is its outer surface, however it is tilted.
-  std::optional<detail::BoneTables> templateAt(const Eigen::Vector2d& q) const {
-    detail::BoneTables tables = detail::boneTablesAlong(hitsOn(template_, q), patch_.axis, kRayStart - options_.patchDepth,
-                                                        kRayStart + options_.patchDepth, options_.maxBoneThickness);
-    if (!tables.entry) return std::nullopt;
-    tables.outer = tables.entry;
-    return tables;
-  }
+  std::optional<detail::BoneTables> templateAt(const Eigen::Vector2d& q) const { return surfaceAt(template_, q); }
 
   // The skull's tables under q, looking only near the template's outer surface.
   detail::BoneTables skullAt(const Eigen::Vector2d& q, double templateDistance) const {
@@ -44,16 +39,13 @@ class RayProbe {
                                    templateDistance + options_.tableTolerance, options_.maxBoneThickness);
   }
 
-  // The skull's outer (or inner) table under q, near where the template says it should be.
+  // The skull's outer (or inner) table under q, in the bone that begins near the guide.
   std::optional<SurfaceHit> skullTable(const Eigen::Vector2d& q, MarkerSide side) const {
-    const auto expected = templateAt(q);
-    if (!expected) return std::nullopt;
-    const detail::BoneTables tables = skullAt(q, expected->outer->distance);
-    if (side == MarkerSide::Outside) return tables.outer;
-    if (!tables.inner || !expected->inner) return tables.inner;
-    // The inner table must be where the template's is, give or take the tolerance: not deeper bone.
-    if (std::abs(tables.inner->distance - expected->inner->distance) > options_.tableTolerance) return std::nullopt;
-    return tables.inner;
+    const auto guide = surfaceAt(guide_, q);
+    if (!guide) return std::nullopt;
+    const detail::BoneTables tables = detail::boneTablesAlong(hitsOn(skull_, q), patch_.axis, guide->outer->distance - guideTolerance_,
+                                                              guide->outer->distance + guideTolerance_, options_.maxBoneThickness);
+    return side == MarkerSide::Outside ? tables.outer : tables.inner;
   }
 
   std::optional<SurfaceHit> templateTable(const Eigen::Vector2d& q, MarkerSide side) const {
@@ -64,15 +56,32 @@ class RayProbe {
 
   Eigen::Vector3d origin(const Eigen::Vector2d& q) const { return patch_.lift(q, kRayStart); }
 
+  // How much shorter the bone's true thickness is than its length along the axis under q: the cosine
+  // of the guide's tilt there (the guide is smooth where a stair-stepped skull is not).
+  double tiltCosine(const Eigen::Vector2d& q) const {
+    const auto guide = surfaceAt(guide_, q);
+    return guide ? std::max(0.2, std::abs(guide->outer->normal.dot(patch_.axis))) : 1.0;
+  }
+
  private:
+  std::optional<detail::BoneTables> surfaceAt(const SurfaceIndex& surface, const Eigen::Vector2d& q) const {
+    detail::BoneTables tables = detail::boneTablesAlong(hitsOn(surface, q), patch_.axis, kRayStart - options_.patchDepth,
+                                                        kRayStart + options_.patchDepth, options_.maxBoneThickness);
+    if (!tables.entry) return std::nullopt;
+    tables.outer = tables.entry;
+    return tables;
+  }
+
   std::vector<SurfaceHit> hitsOn(const SurfaceIndex& index, const Eigen::Vector2d& q) const {
     return index.allHits(origin(q), -patch_.axis, kRayStart + 400.0);
   }
 
   const SurfaceIndex& skull_;
   const SurfaceIndex& template_;
+  const SurfaceIndex& guide_;
   const DefectPatch& patch_;
   const MarkerProposalOptions& options_;
+  double guideTolerance_;
 };
 
 Eigen::Vector2d direction(double angle) { return {std::cos(angle), std::sin(angle)}; }
@@ -104,21 +113,45 @@ double borderDistance(const RayProbe& probe, const Eigen::Vector2d& centre, doub
   return -1.0;
 }
 
-// The outer table's border at `count` equal angles about the axis.
-Polygon outerBorder(const RayProbe& probe, int count, const MarkerProposalOptions& options, const DefectPatch& patch) {
+// The outer table's border at `count` equal angles about the axis. A direction without bone is open
+// to a natural opening (the orbit, the skull base) or to the edge of the scan: its border point is
+// interpolated between the nearest closed directions, and the implant follows the template there.
+struct OuterBorder {
   Polygon polygon;
+  std::vector<bool> open;
+  int openCount = 0;
+};
+
+OuterBorder outerBorder(const RayProbe& probe, int count, const MarkerProposalOptions& options, const DefectPatch& patch) {
+  OuterBorder border;
+  std::vector<double> rho(static_cast<std::size_t>(count));
   for (int k = 0; k < count; ++k) {
-    const double angle = 2.0 * std::numbers::pi * k / count;
-    const double rho = borderDistance(probe, Eigen::Vector2d::Zero(), angle, MarkerSide::Outside, options.searchRadius);
-    if (rho < 0.0) {
-      const Eigen::Vector3d toward = patch.lift(options.searchRadius * direction(angle), 0.0);
-      throw Error(fmt::format("implant markers: no outer-table bone found within {:.0f} mm of the defect centre toward ({:.1f}, "
-                              "{:.1f}, {:.1f}): the defect is open to the edge of the skull there, or the centre is off",
-                              options.searchRadius, toward.x(), toward.y(), toward.z()));
-    }
-    polygon.push_back(rho * direction(angle));
+    rho[static_cast<std::size_t>(k)] =
+        borderDistance(probe, Eigen::Vector2d::Zero(), 2.0 * std::numbers::pi * k / count, MarkerSide::Outside, options.searchRadius);
+    border.open.push_back(rho[static_cast<std::size_t>(k)] < 0.0);
+    border.openCount += border.open.back();
   }
-  return polygon;
+  if (border.openCount > options.maxOpenFraction * count) {
+    int first = 0;
+    while (!border.open[static_cast<std::size_t>(first)]) ++first;
+    const Eigen::Vector3d toward = patch.lift(options.searchRadius * direction(2.0 * std::numbers::pi * first / count), 0.0);
+    throw Error(fmt::format("implant markers: no outer-table bone found within {:.0f} mm of the defect centre in {} of {} directions, "
+                            "first toward ({:.1f}, {:.1f}, {:.1f}): the centre is off the defect, or the defect is open to the "
+                            "edge of the skull over more than {:.0f}% of its border",
+                            options.searchRadius, border.openCount, count, toward.x(), toward.y(), toward.z(), 100.0 * options.maxOpenFraction));
+  }
+  for (int k = 0; k < count; ++k) {
+    double r = rho[static_cast<std::size_t>(k)];
+    if (r < 0.0) {
+      int before = 1, after = 1;  // steps to the nearest closed direction on either side
+      while (rho[static_cast<std::size_t>((k - before + count) % count)] < 0.0) ++before;
+      while (rho[static_cast<std::size_t>((k + after) % count)] < 0.0) ++after;
+      const double a = rho[static_cast<std::size_t>((k - before + count) % count)], b = rho[static_cast<std::size_t>((k + after) % count)];
+      r = a + (b - a) * before / static_cast<double>(before + after);
+    }
+    border.polygon.push_back(r * direction(2.0 * std::numbers::pi * k / count));
+  }
+  return border;
 }
 
 double perimeter(const Polygon& polygon) {
@@ -180,8 +213,6 @@ std::vector<Eigen::Vector2d> latticeInside(const Polygon& polygon, double spacin
 
 }  // namespace
 
-const char* markerKindName(MarkerKind kind) { return kind == MarkerKind::Edge ? "edge" : "surface"; }
-const char* markerSideName(MarkerSide side) { return side == MarkerSide::Outside ? "outside" : "inside"; }
 
 std::vector<ImplantMarker> markersOf(const std::vector<ImplantMarker>& markers, MarkerSide side) {
   std::vector<ImplantMarker> result;
@@ -192,15 +223,15 @@ std::vector<ImplantMarker> markersOf(const std::vector<ImplantMarker>& markers, 
 }
 
 MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& templateSurface, const DefectPatch& patch,
-                              const MarkerProposalOptions& options) {
+                              const MarkerProposalOptions& options, const SurfaceIndex* borderGuide) {
   if (!(options.spacing > 0.0)) throw Error(fmt::format("implant markers: the spacing must be positive, not {} mm", options.spacing));
   if (options.clearance < 0.0) throw Error(fmt::format("implant markers: the clearance must not be negative ({} mm)", options.clearance));
-  const RayProbe probe(skull, templateSurface, patch, options);
+  const RayProbe probe(skull, templateSurface, patch, options, borderGuide);
   if (!probe.templateAt(Eigen::Vector2d::Zero()))
     throw Error("implant markers: the template surface does not pass over the defect centre; it does not cover the defect");
 
   // A coarse border gives the perimeter, hence how many edge markers make the spacing.
-  const Polygon coarse = outerBorder(probe, 36, options, patch);
+  const Polygon coarse = outerBorder(probe, 36, options, patch).polygon;
   const int count = std::max(12, static_cast<int>(std::lround(perimeter(coarse) / options.spacing)));
 
   MarkerProposal proposal;
@@ -210,7 +241,9 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& tem
   };
 
   // The outside border and its edge markers.
-  const Polygon border = outerBorder(probe, count, options, patch);
+  const OuterBorder outer = outerBorder(probe, count, options, patch);
+  const Polygon& border = outer.polygon;
+  proposal.openBorderFraction = static_cast<double>(outer.openCount) / count;
   for (const Eigen::Vector2d& p : border) {
     proposal.borderRadiusMax = std::max(proposal.borderRadiusMax, p.norm());
     proposal.borderCentroid += p / static_cast<double>(border.size());
@@ -236,8 +269,8 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& tem
   std::vector<Eigen::Vector3d> outsideEdge;
   for (std::size_t k = 0; k < border.size(); ++k) {
     // On the skull's table at the border, or on the template when kept clear of it.
-    const auto hit = options.clearance > 0.0 ? probe.templateTable(outsideBorder[k], MarkerSide::Outside)
-                                             : probe.skullTable(border[k], MarkerSide::Outside);
+    const auto hit = options.clearance > 0.0 || outer.open[k] ? probe.templateTable(outsideBorder[k], MarkerSide::Outside)
+                                                              : probe.skullTable(border[k], MarkerSide::Outside);
     if (!hit) throw noSurface(MarkerSide::Outside, border[k]);
     outsideEdge.push_back(hit->point);
   }
@@ -247,13 +280,13 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& tem
   // thin bone lost in the segmentation, the inside follows the template under the outer border).
   Polygon insideBorder;
   std::vector<Eigen::Vector3d> insideEdge;
-  if (options.insideFromTemplate) {
+  if (options.proposeInside) {
     for (std::size_t k = 0; k < border.size(); ++k) {
       const double angle = 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(border.size());
       const double rho = borderDistance(probe, Eigen::Vector2d::Zero(), angle, MarkerSide::Inside, border[k].norm());
       Eigen::Vector2d q = (rho >= 0.0 ? rho : border[k].norm()) * direction(angle);
       std::optional<SurfaceHit> hit;
-      if (rho >= 0.0 && options.clearance <= 0.0) {
+      if (rho >= 0.0 && options.clearance <= 0.0 && !outer.open[k]) {
         hit = probe.skullTable(q, MarkerSide::Inside);
       } else {
         q -= options.clearance * direction(angle);
@@ -283,7 +316,8 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& tem
           misfit.emplace_back(patch.flatten(p), patch.height(p) - patch.height(beneath->point));
     return misfit;
   };
-  auto misfitAt = [](const std::vector<std::pair<Eigen::Vector2d, double>>& misfit, const Eigen::Vector2d& q) {
+  // Inverse-square-distance interpolation of values known at border points.
+  auto interpolatedAt = [](const std::vector<std::pair<Eigen::Vector2d, double>>& misfit, const Eigen::Vector2d& q) {
     double sum = 0.0, weights = 0.0;
     for (const auto& [at, offset] : misfit) {
       const double w = 1.0 / std::max((q - at).squaredNorm(), 1e-6);
@@ -297,25 +331,38 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& tem
   auto outsideHeight = [&](const Eigen::Vector2d& q) -> std::optional<double> {
     const auto hit = probe.templateTable(q, MarkerSide::Outside);
     if (!hit) return std::nullopt;
-    return patch.height(hit->point) + misfitAt(outsideMisfit, q);
+    return patch.height(hit->point) + interpolatedAt(outsideMisfit, q);
   };
 
   std::vector<MarkerSide> sides{MarkerSide::Outside};
-  if (options.insideFromTemplate) sides.push_back(MarkerSide::Inside);
+  if (options.proposeInside) sides.push_back(MarkerSide::Inside);
   for (MarkerSide side : sides) {
     const bool outside = side == MarkerSide::Outside;
     const Polygon& implantBorder = outside ? outsideBorder : insideBorder;
     const std::vector<Eigen::Vector3d>& edge = outside ? outsideEdge : insideEdge;
     for (const Eigen::Vector3d& p : edge) add(MarkerKind::Edge, side, p);
     const auto& misfit = outside ? outsideMisfit : insideMisfit;
+    // The bone's true thickness at each inside edge marker, under the outside surface to come.
+    std::vector<std::pair<Eigen::Vector2d, double>> borderThickness;
+    if (!outside && options.insideSurface == InsideSurface::BorderThickness)
+      for (const Eigen::Vector3d& p : edge)
+        if (const auto above = outsideHeight(patch.flatten(p)))
+          borderThickness.emplace_back(patch.flatten(p), (*above - patch.height(p)) * probe.tiltCosine(patch.flatten(p)));
     // Surface markers. A few lattice points may fall in a small hole of the template (thin bone the
     // segmentation lost); they are left out and the triangulation bridges them.
     const std::vector<Eigen::Vector2d> lattice = latticeInside(implantBorder, options.spacing);
     std::size_t uncovered = 0;
     std::optional<Eigen::Vector2d> firstGap;
     for (const Eigen::Vector2d& q : lattice) {
+      if (!borderThickness.empty()) {
+        if (const auto above = outsideHeight(q)) {
+          const double thickness = std::max(options.minimumThickness, interpolatedAt(borderThickness, q) / probe.tiltCosine(q));
+          add(MarkerKind::Surface, side, patch.lift(q, *above - thickness));
+          continue;
+        }
+      }
       if (const std::optional<SurfaceHit> hit = probe.templateTable(q, side)) {
-        double h = patch.height(hit->point) + misfitAt(misfit, q);
+        double h = patch.height(hit->point) + interpolatedAt(misfit, q);
         if (!outside)  // keep the inside at least the minimum thickness below the outside
           if (const auto above = outsideHeight(q)) h = std::min(h, *above - options.minimumThickness);
         add(MarkerKind::Surface, side, hit->point + (h - patch.height(hit->point)) * patch.axis);

@@ -81,6 +81,21 @@ class ObjectReader {
     return p;
   }
 
+  std::optional<double> optionalNumber(const std::string& key) {
+    if (!has(key)) return std::nullopt;
+    return number(key);
+  }
+  std::optional<double> optionalPositive(const std::string& key) {
+    const auto x = optionalNumber(key);
+    if (x && !(*x > 0.0)) fail(at(key), "must be positive");
+    return x;
+  }
+  std::optional<double> optionalNonNegative(const std::string& key) {
+    const auto x = optionalNumber(key);
+    if (x && *x < 0.0) fail(at(key), "must not be negative");
+    return x;
+  }
+
   const Json& list(const std::string& key) {
     const Json& value = field(key);
     if (!value.is_array()) fail(at(key), "expected a list, found " + typeName(value));
@@ -108,13 +123,14 @@ class ObjectReader {
 std::string indexed(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
 
 // A product's output name must stay inside the run's folder.
-std::string outputFileName(ObjectReader& reader, const std::string& fallback) {
-  const std::string name = reader.string("file", fallback);
+std::string outputFileName(ObjectReader& reader, const std::string& key, const std::string& fallback) {
+  const std::string name = reader.string(key, fallback);
   if (name.empty() || name.find('/') != std::string::npos || name.find('\\') != std::string::npos || name == "." ||
       name == ".." || name == "report.json")
-    reader.fail(reader.at("file"), "must be a plain file name inside the output folder, not '" + name + "'");
+    reader.fail(reader.at(key), "must be a plain file name inside the output folder, not '" + name + "'");
   return name;
 }
+std::string outputFileName(ObjectReader& reader, const std::string& fallback) { return outputFileName(reader, "file", fallback); }
 
 PlanInput readInput(const Json& json, const std::string& path, const std::filesystem::path& file) {
   ObjectReader r(json, path, file);
@@ -135,6 +151,67 @@ PlanInput readInput(const Json& json, const std::string& path, const std::filesy
   return input;
 }
 
+ImplantMarker readMarker(const Json& json, const std::string& path, const std::filesystem::path& file) {
+  ObjectReader r(json, path, file);
+  ImplantMarker marker;
+  marker.id = r.string("id");
+  const std::string kind = r.string("kind"), side = r.string("side");
+  if (kind == "edge") marker.kind = MarkerKind::Edge;
+  else if (kind == "surface") marker.kind = MarkerKind::Surface;
+  else r.fail(r.at("kind"), "expected \"edge\" or \"surface\", found \"" + kind + "\"");
+  if (side == "outside") marker.side = MarkerSide::Outside;
+  else if (side == "inside") marker.side = MarkerSide::Inside;
+  else r.fail(r.at("side"), "expected \"outside\" or \"inside\", found \"" + side + "\"");
+  marker.position = r.point("position");
+  r.finish();
+  return marker;
+}
+
+ImplantDesignEntity readImplantDesign(ObjectReader& r, const std::string& path, const std::filesystem::path& file) {
+  ImplantDesignEntity design;
+  design.id = r.string("id");
+  design.name = r.string("name", "");
+  design.skull = r.string("skull");
+  if (r.has("defect_center")) design.defectCentre = r.point("defect_center");
+  design.templateMethod = r.string("template", design.templateMethod);
+  if (design.templateMethod != "auto" && design.templateMethod != "mirror" && design.templateMethod != "sphere" &&
+      design.templateMethod != "mesh")
+    r.fail(r.at("template"), "expected \"auto\", \"mirror\", \"sphere\" or \"mesh\", found \"" + design.templateMethod + "\"");
+  if (design.templateMethod == "mesh") design.templateMesh = r.string("template_mesh");
+  else if (r.has("template_mesh")) r.fail(r.at("template_mesh"), "is only read with \"template\": \"mesh\"");
+  if (r.has("symmetry_plane")) {
+    ObjectReader p(r.field("symmetry_plane"), r.at("symmetry_plane"), file);
+    Plane plane;
+    plane.point = p.point("point");
+    const Eigen::Vector3d normal = p.point("normal");
+    if (normal.norm() < 1e-9) p.fail(p.at("normal"), "must not be the zero vector");
+    plane.normal = normal.normalized();
+    p.finish();
+    design.symmetryPlane = plane;
+  }
+  design.markerSpacingMm = r.optionalPositive("marker_spacing_mm");
+  design.clearanceMm = r.optionalNonNegative("clearance_mm");
+  design.thicknessMm = r.optionalPositive("thickness_mm");
+  if (r.has("smoothing")) {
+    ObjectReader m(r.field("smoothing"), r.at("smoothing"), file);
+    design.smoothingRadiusMm = m.optionalPositive("radius_mm");
+    design.borderWeight = m.optionalNonNegative("border_weight");
+    if (m.has("iterations")) {
+      const long long n = m.integer("iterations");
+      if (n < 0 || n > 1000) m.fail(m.at("iterations"), "must be between 0 and 1000");
+      design.smoothingIterations = static_cast<int>(n);
+    }
+    m.finish();
+  }
+  if (r.has("markers")) {
+    const Json& markers = r.list("markers");
+    for (std::size_t i = 0; i < markers.size(); ++i) design.markers.push_back(readMarker(markers[i], indexed(r.at("markers"), i), file));
+  }
+  (void)path;
+  r.finish();
+  return design;
+}
+
 Entity readEntity(const Json& json, const std::string& path, const std::filesystem::path& file) {
   ObjectReader r(json, path, file);
   const std::string type = r.string("type");
@@ -146,6 +223,7 @@ Entity readEntity(const Json& json, const std::string& path, const std::filesyst
     r.finish();
     return point;
   }
+  if (type == "implant_design") return readImplantDesign(r, path, file);
   r.fail(r.at("type"), "unknown entity type \"" + type + "\"");
 }
 
@@ -179,34 +257,93 @@ Product readProduct(const Json& json, const std::string& path, const std::filesy
     r.finish();
     return product;
   }
+  if (type == "defect") {
+    DefectProduct product;
+    product.id = r.string("id");
+    product.input = r.string("input");
+    product.file = outputFileName(r, product.id + ".stl");
+    product.pieceFile = outputFileName(r, "piece_file", product.id + "_piece.stl");
+    product.centre = r.point("center");
+    product.radius = r.number("radius_mm");
+    if (!(product.radius > 0.0)) r.fail(r.at("radius_mm"), "must be positive");
+    product.shape = r.string("shape", product.shape);
+    if (product.shape != "cylinder" && product.shape != "sphere")
+      r.fail(r.at("shape"), "expected \"cylinder\" or \"sphere\", found \"" + product.shape + "\"");
+    product.depthMm = r.optionalPositive("depth_mm");
+    r.finish();
+    return product;
+  }
+  if (type == "implant") {
+    ImplantProduct product;
+    product.id = r.string("id");
+    product.design = r.string("design");
+    product.file = outputFileName(r, product.id + ".stl");
+    product.compareWith = r.string("compare_with", "");
+    r.finish();
+    return product;
+  }
   r.fail(r.at("type"), "unknown product type \"" + type + "\"");
 }
 
+// The files a product writes into the output folder.
+std::vector<std::pair<std::string, std::string>> outputFiles(const Product& product) {
+  if (const auto* defect = std::get_if<DefectProduct>(&product)) return {{"file", defect->file}, {"piece_file", defect->pieceFile}};
+  return {{"file", std::visit([](const auto& p) { return p.file; }, product)}};
+}
+
 void checkReferences(const Plan& plan, const std::filesystem::path& file) {
-  std::set<std::string> ids, outputs;
+  std::set<std::string> ids, outputs, meshesSoFar;
   const auto claim = [&](const std::string& id, const std::string& where) {
     if (id.empty()) throw PlanError(file, where, "an id must not be empty");
     if (!ids.insert(id).second) throw PlanError(file, where, "the id \"" + id + "\" is used twice");
   };
   for (std::size_t i = 0; i < plan.inputs.size(); ++i) claim(plan.inputs[i].id, indexed("inputs", i) + ".id");
-  for (std::size_t i = 0; i < plan.entities.size(); ++i) claim(entityId(plan.entities[i]), indexed("entities", i) + ".id");
+  for (std::size_t i = 0; i < plan.entities.size(); ++i) {
+    claim(entityId(plan.entities[i]), indexed("entities", i) + ".id");
+    if (const auto* design = std::get_if<ImplantDesignEntity>(&plan.entities[i]))
+      for (std::size_t m = 0; m < design->markers.size(); ++m)
+        claim(design->markers[m].id, indexed(indexed("entities", i) + ".markers", m) + ".id");
+  }
+  for (const PlanInput& input : plan.inputs)
+    if (input.kind == InputKind::Mesh) meshesSoFar.insert(input.id);
+  for (std::size_t i = 0; i < plan.products.size(); ++i) claim(productId(plan.products[i]), indexed("products", i) + ".id");
+
+  auto requireInput = [&](const std::string& id, InputKind wanted, const std::string& where) {
+    const PlanInput* input = plan.findInput(id);
+    if (!input) throw PlanError(file, where, "names no input of this plan: \"" + id + "\"");
+    if (input->kind != wanted)
+      throw PlanError(file, where, "\"" + id + "\" is a " + (input->kind == InputKind::Mesh ? "mesh" : "volume") +
+                                       ", this needs a " + (wanted == InputKind::Mesh ? "mesh" : "volume"));
+  };
+  // A mesh comes from a mesh input or from a product listed earlier that makes one.
+  auto requireMesh = [&](const std::string& id, const std::string& where) {
+    if (meshesSoFar.count(id)) return;
+    if (plan.findProduct(id))
+      throw PlanError(file, where, "\"" + id + "\" is not a mesh made before this product (list it earlier)");
+    requireInput(id, InputKind::Mesh, where);
+  };
   for (std::size_t i = 0; i < plan.products.size(); ++i) {
     const std::string where = indexed("products", i);
-    claim(productId(plan.products[i]), where + ".id");
-    std::visit(
-        [&](const auto& product) {
-          const PlanInput* input = plan.findInput(product.input);
-          if (!input) throw PlanError(file, where + ".input", "names no input of this plan: \"" + product.input + "\"");
-          const InputKind wanted =
-              std::is_same_v<std::decay_t<decltype(product)>, MeshFromVolumeProduct> ? InputKind::Volume : InputKind::Mesh;
-          if (input->kind != wanted)
-            throw PlanError(file, where + ".input",
-                            "\"" + product.input + "\" is a " + (input->kind == InputKind::Mesh ? "mesh" : "volume") +
-                                ", this product needs a " + (wanted == InputKind::Mesh ? "mesh" : "volume"));
-          if (!outputs.insert(product.file).second)
-            throw PlanError(file, where + ".file", "another product already writes \"" + product.file + "\"");
-        },
-        plan.products[i]);
+    const Product& product = plan.products[i];
+    if (const auto* p = std::get_if<CleanMeshProduct>(&product)) requireInput(p->input, InputKind::Mesh, where + ".input");
+    if (const auto* p = std::get_if<MeshFromVolumeProduct>(&product)) requireInput(p->input, InputKind::Volume, where + ".input");
+    if (const auto* p = std::get_if<DefectProduct>(&product)) requireMesh(p->input, where + ".input");
+    if (const auto* p = std::get_if<ImplantProduct>(&product)) {
+      const Entity* entity = plan.findEntity(p->design);
+      if (!entity || !std::holds_alternative<ImplantDesignEntity>(*entity))
+        throw PlanError(file, where + ".design", "names no implant_design entity of this plan: \"" + p->design + "\"");
+      const auto& design = std::get<ImplantDesignEntity>(*entity);
+      requireMesh(design.skull, "entity " + design.id + ".skull (used by " + where + ")");
+      if (design.templateMethod == "mesh") requireInput(design.templateMesh, InputKind::Mesh, "entity " + design.id + ".template_mesh");
+      if (!p->compareWith.empty()) {
+        const Product* truth = plan.findProduct(p->compareWith);
+        if (!truth || !std::holds_alternative<DefectProduct>(*truth) || !meshesSoFar.count(p->compareWith))
+          throw PlanError(file, where + ".compare_with", "names no defect product listed before this one: \"" + p->compareWith + "\"");
+      }
+    }
+    for (const auto& [key, name] : outputFiles(product))
+      if (!outputs.insert(name).second) throw PlanError(file, where + "." + key, "another product already writes \"" + name + "\"");
+    if (!std::holds_alternative<ImplantProduct>(product)) meshesSoFar.insert(productId(product));
   }
 }
 
@@ -215,6 +352,16 @@ void checkReferences(const Plan& plan, const std::filesystem::path& file) {
 const PlanInput* Plan::findInput(const std::string& inputId) const {
   for (const PlanInput& input : inputs)
     if (input.id == inputId) return &input;
+  return nullptr;
+}
+const Product* Plan::findProduct(const std::string& wanted) const {
+  for (const Product& product : products)
+    if (productId(product) == wanted) return &product;
+  return nullptr;
+}
+const Entity* Plan::findEntity(const std::string& wanted) const {
+  for (const Entity& entity : entities)
+    if (entityId(entity) == wanted) return &entity;
   return nullptr;
 }
 
@@ -227,7 +374,9 @@ const std::string& productId(const Product& product) {
   return std::visit([](const auto& p) -> const std::string& { return p.id; }, product);
 }
 std::string productType(const Product& product) {
-  return std::holds_alternative<CleanMeshProduct>(product) ? "clean_mesh" : "mesh_from_volume";
+  static const char* const names[] = {"clean_mesh", "mesh_from_volume", "defect", "implant"};
+  static_assert(std::variant_size_v<Product> == 4, "name every product type");
+  return names[product.index()];
 }
 
 Plan parsePlan(const std::string& text, const std::filesystem::path& file) {
@@ -284,6 +433,77 @@ Plan parsePlan(const std::string& text, const std::filesystem::path& file) {
 
 Plan loadPlan(const std::filesystem::path& file) { return parsePlan(readFileBytes(file), file); }
 
+namespace {
+
+Json pointJson(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
+
+Json entityJson(const Entity& entity) {
+  if (const auto* point = std::get_if<ReferencePoint>(&entity))
+    return {{"type", "reference_point"}, {"id", point->id}, {"name", point->name}, {"position", pointJson(point->position)}};
+  const auto& design = std::get<ImplantDesignEntity>(entity);
+  Json j;
+  j["type"] = "implant_design";
+  j["id"] = design.id;
+  if (!design.name.empty()) j["name"] = design.name;
+  j["skull"] = design.skull;
+  if (design.defectCentre) j["defect_center"] = pointJson(*design.defectCentre);
+  j["template"] = design.templateMethod;
+  if (design.templateMethod == "mesh") j["template_mesh"] = design.templateMesh;
+  if (design.symmetryPlane) j["symmetry_plane"] = {{"point", pointJson(design.symmetryPlane->point)}, {"normal", pointJson(design.symmetryPlane->normal)}};
+  if (design.markerSpacingMm) j["marker_spacing_mm"] = *design.markerSpacingMm;
+  if (design.clearanceMm) j["clearance_mm"] = *design.clearanceMm;
+  if (design.thicknessMm) j["thickness_mm"] = *design.thicknessMm;
+  Json smoothing = Json::object();
+  if (design.smoothingRadiusMm) smoothing["radius_mm"] = *design.smoothingRadiusMm;
+  if (design.borderWeight) smoothing["border_weight"] = *design.borderWeight;
+  if (design.smoothingIterations) smoothing["iterations"] = *design.smoothingIterations;
+  if (!smoothing.empty()) j["smoothing"] = smoothing;
+  if (!design.markers.empty()) {
+    j["markers"] = Json::array();
+    for (const ImplantMarker& marker : design.markers)
+      j["markers"].push_back({{"id", marker.id},
+                              {"kind", markerKindName(marker.kind)},
+                              {"side", markerSideName(marker.side)},
+                              {"position", pointJson(marker.position)}});
+  }
+  return j;
+}
+
+Json productJson(const Product& product) {
+  Json j;
+  j["type"] = productType(product);
+  j["id"] = productId(product);
+  if (const auto* p = std::get_if<ImplantProduct>(&product)) {
+    j["design"] = p->design;
+    j["file"] = p->file;
+    if (!p->compareWith.empty()) j["compare_with"] = p->compareWith;
+    return j;
+  }
+  std::visit(
+      [&](const auto& p) {
+        if constexpr (!std::is_same_v<std::decay_t<decltype(p)>, ImplantProduct>) j["input"] = p.input;
+        j["file"] = p.file;
+      },
+      product);
+  if (const auto* m = std::get_if<MeshFromVolumeProduct>(&product)) {
+    j["iso"] = m->iso;
+    j["smoothing_sigma_mm"] = m->smoothingSigmaMm;
+    j["largest_component_only"] = m->largestComponentOnly;
+    j["min_component_volume_mm3"] = m->minComponentVolumeMm3;
+    j["target_triangles"] = m->targetTriangles;
+  }
+  if (const auto* d = std::get_if<DefectProduct>(&product)) {
+    j["piece_file"] = d->pieceFile;
+    j["center"] = pointJson(d->centre);
+    j["radius_mm"] = d->radius;
+    j["shape"] = d->shape;
+    if (d->depthMm) j["depth_mm"] = *d->depthMm;
+  }
+  return j;
+}
+
+}  // namespace
+
 std::string formatPlan(const Plan& plan) {
   Json json;
   json["calvaria_plan"] = kPlanFormatVersion;
@@ -302,33 +522,9 @@ std::string formatPlan(const Plan& plan) {
   }
   json["parameters"] = {{"weld_tolerance_mm", plan.parameters.weldToleranceMm}};
   json["entities"] = Json::array();
-  for (const Entity& entity : plan.entities) {
-    const auto& point = std::get<ReferencePoint>(entity);
-    json["entities"].push_back({{"type", "reference_point"},
-                                {"id", point.id},
-                                {"name", point.name},
-                                {"position", {point.position.x(), point.position.y(), point.position.z()}}});
-  }
+  for (const Entity& entity : plan.entities) json["entities"].push_back(entityJson(entity));
   json["products"] = Json::array();
-  for (const Product& product : plan.products) {
-    Json j;
-    j["type"] = productType(product);
-    std::visit(
-        [&](const auto& p) {
-          j["id"] = p.id;
-          j["input"] = p.input;
-          j["file"] = p.file;
-        },
-        product);
-    if (const auto* m = std::get_if<MeshFromVolumeProduct>(&product)) {
-      j["iso"] = m->iso;
-      j["smoothing_sigma_mm"] = m->smoothingSigmaMm;
-      j["largest_component_only"] = m->largestComponentOnly;
-      j["min_component_volume_mm3"] = m->minComponentVolumeMm3;
-      j["target_triangles"] = m->targetTriangles;
-    }
-    json["products"].push_back(j);
-  }
+  for (const Product& product : plan.products) json["products"].push_back(productJson(product));
   return json.dump(2) + "\n";
 }
 

@@ -2,6 +2,7 @@
 
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/file_io.hpp"
+#include "calvaria/planning/mesh_io.hpp"
 #include "calvaria/planning/sha256.hpp"
 #include "products/product_makers.hpp"
 
@@ -24,6 +25,12 @@ ReportJson statisticsJson(const MeshStatistics& s) {
             {"max", {s.bounds.max.x(), s.bounds.max.y(), s.bounds.max.z()}}}},
           {"area_mm2", s.area},
           {"volume_mm3", s.volume}};
+}
+
+TriMesh sourceMesh(const std::string& id, const ProductContext& context) {
+  if (context.made)
+    if (const auto made = context.made->find(id); made != context.made->end()) return made->second;
+  return readMesh(resolveInputPath(context.planFile, *context.plan.findInput(id)));
 }
 
 }  // namespace detail
@@ -67,23 +74,29 @@ RunResult runPlan(const Plan& plan, const std::filesystem::path& planFile, const
   }
 
   RunResult result;
+  std::map<std::string, TriMesh> made;  // meshes made so far, for the products that build on them
   detail::ReportJson products = detail::ReportJson::array();
   for (const Product& product : plan.products) {
     const std::string id = productId(product);
     detail::ProductContext context{plan, planFile, outputFolder, [&](double f) {
                                      if (options.progress) options.progress(id, f);
-                                   }};
+                                   },
+                                   &made};
     detail::ReportJson entry;
     entry["id"] = id;
     entry["type"] = productType(product);
     std::visit(
         [&](const auto& p) {
           entry["file"] = p.file;
-          detail::ReportJson made;
-          if constexpr (std::is_same_v<std::decay_t<decltype(p)>, CleanMeshProduct>) made = detail::makeCleanMesh(p, context);
-          else made = detail::makeMeshFromVolume(p, context);
-          for (auto& [key, value] : made.items()) entry[key] = value;
+          using Type = std::decay_t<decltype(p)>;
+          detail::ReportJson figures;
+          if constexpr (std::is_same_v<Type, CleanMeshProduct>) figures = detail::makeCleanMesh(p, context);
+          else if constexpr (std::is_same_v<Type, MeshFromVolumeProduct>) figures = detail::makeMeshFromVolume(p, context);
+          else if constexpr (std::is_same_v<Type, DefectProduct>) figures = detail::makeDefect(p, context);
+          else figures = detail::makeImplant(p, context);
+          for (auto& [key, value] : figures.items()) entry[key] = value;
           result.files.push_back(outputFolder / p.file);
+          if constexpr (std::is_same_v<Type, DefectProduct>) result.files.push_back(outputFolder / p.pieceFile);
         },
         product);
     if (options.progress) options.progress(id, 1.0);

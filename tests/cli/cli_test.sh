@@ -114,6 +114,28 @@ check "demo" 0 "$calvaria" demo --out "$work/demo1" && contains "demo" "$work/ou
   { if diff -r "$work/demo1" "$work/demo2" >/dev/null; then passed=$((passed + 1)); else
       echo "FAIL demo is not deterministic"; failed=$((failed + 1)); fi; }
 contains "demo skull from ct is watertight" "$work/demo1/report.json" '"watertight": true'
+contains "demo implant is measured" "$work/demo1/report.json" '"dice_voxel_0_5_mm"'
+
+# implant on the demo's craniectomy: from the command line, then from a plan that records its markers,
+# which then give the same implant again.
+defective="$work/demo1/skull_with_defect.stl"
+check "implant" 0 "$calvaria" implant "$defective" --defect-center 350.1,-3.7,525.8 --out "$work/implant.stl" \
+  --report "$work/implant.json" && contains "implant report" "$work/implant.json" '"outside_edge"' &&
+  check "implant solid" 0 "$calvaria" info "$work/implant.stl" && contains "implant watertight" "$work/out" "watertight       yes"
+mkdir -p "$work/case"
+cat >"$work/case/plan.json" <<JSON
+{"calvaria_plan": 1, "id": "case", "date": "2026-12-13", "next_entity_number": 2,
+ "inputs": [{"id": "skull", "kind": "mesh", "path": "$defective"}],
+ "entities": [{"type": "implant_design", "id": "implant-design-1", "skull": "skull", "defect_center": [350.1, -3.7, 525.8]}],
+ "products": [{"type": "implant", "id": "implant", "design": "implant-design-1"}]}
+JSON
+check "implant record" 0 "$calvaria" implant "$defective" --plan "$work/case/plan.json" --record --out "$work/recorded.stl" &&
+  contains "implant recorded" "$work/case/plan.json" '"kind": "edge"' &&
+  check "implant from recorded markers" 0 "$calvaria" implant "$defective" --plan "$work/case/plan.json" --out "$work/again.stl" &&
+  { if cmp -s "$work/recorded.stl" "$work/again.stl"; then passed=$((passed + 1)); else
+      echo "FAIL recorded markers gave another implant"; failed=$((failed + 1)); fi; }
+check "implant record without plan" 2 "$calvaria" implant "$defective" --record --out "$work/x.stl" &&
+  contains "implant record without plan" "$work/err" "--record needs --plan"
 
 echo "$passed passed, $failed failed"
 [[ $failed -eq 0 ]]

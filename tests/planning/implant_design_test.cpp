@@ -17,26 +17,8 @@
 namespace calvaria {
 namespace {
 
-// An egg-shaped skull, 7 mm of bone, mirror-symmetric about x = 0 only: longer behind than in front,
-// taller above than below.
-TriMesh eggSkull() {
-  auto egg = [](double shrink) {
-    TriMesh mesh = testing::uvSphere(1.0, 96, 192);
-    for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) {
-      const double x = mesh.V(v, 0), y = mesh.V(v, 1), z = mesh.V(v, 2);
-      mesh.V.row(v) << (70.0 - shrink) * x, ((y > 0 ? 95.0 : 85.0) - shrink) * y, ((z > 0 ? 75.0 : 60.0) - shrink) * z;
-    }
-    return mesh;
-  };
-  TriMesh skull = egg(0.0);
-  TriMesh inner = egg(7.0);
-  inner.F.col(1).swap(inner.F.col(2));
-  appendMesh(skull, inner);
-  return skull;
-}
-
 const TriMesh& egg() {
-  static const TriMesh mesh = eggSkull();
+  static const TriMesh mesh = testing::eggSkull();
   return mesh;
 }
 

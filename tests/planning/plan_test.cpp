@@ -32,10 +32,17 @@ TEST(Plan, DemoPlanLoads) {
   const Plan plan = loadPlan(kDemoPlan);
   EXPECT_EQ(plan.id, "demo-skull");
   EXPECT_EQ(plan.inputs.size(), 3u);
-  EXPECT_EQ(plan.products.size(), 3u);
+  EXPECT_EQ(plan.products.size(), 5u);
   ASSERT_TRUE(plan.inputs[0].sha256.has_value());
   EXPECT_TRUE(std::holds_alternative<MeshFromVolumeProduct>(plan.products[2]));
   EXPECT_EQ(std::get<MeshFromVolumeProduct>(plan.products[2]).iso, 0.5);
+  // The craniectomy cut into the CT skull, and the implant designed for it.
+  ASSERT_TRUE(std::holds_alternative<DefectProduct>(plan.products[3]));
+  EXPECT_EQ(std::get<DefectProduct>(plan.products[3]).input, "skull-from-ct");
+  ASSERT_TRUE(std::holds_alternative<ImplantProduct>(plan.products[4]));
+  const Entity* design = plan.findEntity(std::get<ImplantProduct>(plan.products[4]).design);
+  ASSERT_NE(design, nullptr);
+  EXPECT_EQ(std::get<ImplantDesignEntity>(*design).skull, "skull-with-defect");
 }
 
 TEST(Plan, ErrorsNameTheFieldAtFault) {
@@ -43,7 +50,7 @@ TEST(Plan, ErrorsNameTheFieldAtFault) {
   EXPECT_EQ(errorOf(minimalPlan("", R"({"type": "mesh_from_volume", "id": "s", "input": "v", "iso": "high"})")),
             "plan.json: products[0].iso: expected a number, found a string");
   EXPECT_EQ(errorOf(minimalPlan("", R"({"type": "clean_mesh", "id": "c", "input": "v"})")),
-            "plan.json: products[0].input: \"v\" is a volume, this product needs a mesh");
+            "plan.json: products[0].input: \"v\" is a volume, this needs a mesh");
   EXPECT_EQ(errorOf(minimalPlan("", R"({"type": "clean_mesh", "id": "m", "input": "m"})")),
             "plan.json: products[0].id: the id \"m\" is used twice");
   EXPECT_EQ(errorOf(minimalPlan("", R"({"type": "clean_mesh", "id": "c", "input": "m", "file": "../escape.stl"})")),
@@ -68,7 +75,7 @@ TEST(Plan, SavedPlanReadsBackToTheSameBytes) {
   const std::string text = formatPlan(plan);
   const Plan back = parsePlan(text, "saved.json");
   EXPECT_EQ(formatPlan(back), text);
-  EXPECT_EQ(std::get<ReferencePoint>(back.entities.at(0)).position, Eigen::Vector3d(0.5, -90.25, 120));
+  EXPECT_EQ(std::get<ReferencePoint>(back.entities.back()).position, Eigen::Vector3d(0.5, -90.25, 120));
 }
 
 TEST(Plan, EntityIdsAreNeverReused) {

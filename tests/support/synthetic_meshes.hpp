@@ -34,6 +34,10 @@ TriMesh cubeWithDegenerateSlivers();
 // A spherical "skull" shell: the outer sphere and the inner one facing inward, bone between them.
 TriMesh sphericalShell(double outerRadius, double innerRadius, int rings = 96, int segments = 192);
 
+// An egg-shaped skull shell with 7 mm of bone, mirror-symmetric about x = 0 only: longer behind than
+// in front (95/85 mm), taller above than below (75/60 mm), 70 mm to each side.
+TriMesh eggSkull();
+
 // Triangle soup: every face has its own three corners, as STL stores them.
 TriMesh triangleSoup(const TriMesh& mesh);
 

@@ -19,6 +19,7 @@ ReportJson makeMeshFromVolume(const MeshFromVolumeProduct& product, const Produc
   };
   const MeshFromVolumeResult result = meshFromVolume(volume, options);
   writeMesh(context.outputFolder / product.file, result.mesh);
+  if (context.made) (*context.made)[product.id] = result.mesh;
 
   ReportJson entry;
   entry["parameters"] = {{"iso", product.iso},

@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <map>
+
 #include "calvaria/planning/mesh_topology.hpp"
 #include "calvaria/planning/plan.hpp"
 #include "calvaria/planning/plan_run.hpp"
@@ -17,10 +19,19 @@ struct ProductContext {
   std::filesystem::path planFile;
   std::filesystem::path outputFolder;
   std::function<void(double)> progress;
+  std::map<std::string, TriMesh>* made = nullptr;  // the meshes earlier products of this run made, by product id
+                                                   // (a defect's removed bone under "<id>/piece")
 };
 
+// A mesh input (read from its file) or the mesh an earlier product of the run made.
+TriMesh sourceMesh(const std::string& id, const ProductContext& context);
+
+// Each maker returns the product's report entry and, for products that make a mesh, leaves it in
+// context.made for the products after it.
 ReportJson makeCleanMesh(const CleanMeshProduct& product, const ProductContext& context);
 ReportJson makeMeshFromVolume(const MeshFromVolumeProduct& product, const ProductContext& context);
+ReportJson makeDefect(const DefectProduct& product, const ProductContext& context);
+ReportJson makeImplant(const ImplantProduct& product, const ProductContext& context);
 
 // The figures of a mesh as they appear in every report.
 ReportJson statisticsJson(const MeshStatistics& stats);

@@ -34,6 +34,7 @@ struct ImplantDesignOptions {
   std::optional<std::vector<ImplantMarker>> markers;  // placed markers; otherwise proposed
   double templateRingWidth = 20.0;  // mm of bone around the defect the template is fitted to
   double midlineMargin = 10.0;      // mm: a defect border this close to the symmetry plane counts as midline
+  bool bendSphereToRing = true;     // the sphere template bent onto the ring (bent_sphere_template.hpp)
   MarkerProposalOptions proposal;
   MarkerSmoothingOptions smoothing;
   ImplantSolidOptions solid;

@@ -1,40 +1,35 @@
 #pragma once
-// The four kinds of implant markers (implant paper, section II.C): edge markers on the defect border
-// of the skull and surface markers on the template inside the defect, each for the outside and the
-// inside surface of the implant. Edge markers are immutable under smoothing; each side's edge
-// markers, in order, are the border loop of that surface (counter-clockwise seen from outside).
+// Placing the four kinds of implant markers automatically, and checking placed ones.
 
-#include <string>
 #include <vector>
 
 #include "calvaria/planning/defect_patch.hpp"
+#include "calvaria/planning/implant_marker.hpp"
 #include "calvaria/planning/surface_index.hpp"
 
 namespace calvaria {
 
-enum class MarkerKind { Edge, Surface };
-enum class MarkerSide { Outside, Inside };
-
-struct ImplantMarker {
-  std::string id;  // stable in the plan, e.g. "marker-12"
-  MarkerKind kind = MarkerKind::Surface;
-  MarkerSide side = MarkerSide::Outside;
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // mm, LPS
-};
-
-const char* markerKindName(MarkerKind kind);  // "edge" / "surface"
-const char* markerSideName(MarkerSide side);  // "outside" / "inside"
-
 // The markers of one side, edge markers first in border order.
 std::vector<ImplantMarker> markersOf(const std::vector<ImplantMarker>& markers, MarkerSide side);
+
+// Where the inside surface markers go.
+enum class InsideSurface {
+  BorderThickness,  // under the outside surface by the bone thickness at the border, interpolated across the defect
+  Template,         // on the template's inner table (moved by its misfit at the border)
+};
 
 struct MarkerProposalOptions {
   double spacing = 3.0;           // mm between neighbouring markers (issue default)
   double clearance = 0.0;         // mm the implant border stays inside the defect border
-  bool insideFromTemplate = true; // false: no inside markers (the inside is an offset of the outside)
+  bool proposeInside = true;      // false: no inside markers (the inside is an offset of the outside)
+  // The bone thickness at the border is the better guide: a mirrored template's inner table carries the
+  // other side's diploe and thin spots (bench/implant_accuracy measures both).
+  InsideSurface insideSurface = InsideSurface::BorderThickness;
   double maxBoneThickness = 15.0; // mm below the outer surface searched for the inner table
   double searchRadius = 90.0;     // mm from the centre searched for the defect border
+  double maxOpenFraction = 0.25;  // of the border directions that may find no bone (open to the orbit, the skull base)
   double tableTolerance = 5.0;    // mm the skull's outer table may lie off the template at the border
+  double borderGuideTolerance = 12.0;  // mm it may lie off the border guide, when one is given
   double patchDepth = 35.0;       // mm above and below the patch plane the template surface may lie
   double maxUncoveredFraction = 0.1;  // of the surface-marker places the template may leave bare
   bool blendTemplateToBorder = true;  // move surface markers by the template's misfit at the border
@@ -46,14 +41,18 @@ struct MarkerProposal {
   double borderRadiusMax = 0.0;                         // mm, outer border from the axis
   Eigen::Vector2d borderCentroid = Eigen::Vector2d::Zero();  // the outer border's centroid on the patch plane
   double medianBoneThickness = 0.0;                     // mm, outer to inner table just outside the border
+  double openBorderFraction = 0.0;                      // of the border with no bone: the implant follows the template there
 };
 
 // Places markers automatically: edge markers where rays parallel to the axis first meet the outer
 // (inner) table of the skull, at equal angles about the axis, `spacing` apart; surface markers on a
 // triangular grid of `spacing` inside each border, on the template's outer (inner) table. Throws
 // Error naming the direction when the border is open or the template leaves a gap.
+// The outer border is looked for near `borderGuide` when one is given (a rough surface such as the
+// sphere that located the defect, with the wider borderGuideTolerance), otherwise near the template:
+// a large defect's border must not depend on how well the template fits far from the centre.
 MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& templateSurface, const DefectPatch& patch,
-                              const MarkerProposalOptions& options = {});
+                              const MarkerProposalOptions& options = {}, const SurfaceIndex* borderGuide = nullptr);
 
 // Every marker must lie on the surface it belongs to: edge markers on the skull, surface markers on
 // the template, within `tolerance` mm. Throws Error naming the first marker that does not.

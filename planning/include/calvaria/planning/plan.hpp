@@ -10,6 +10,9 @@
 #include <variant>
 #include <vector>
 
+#include "calvaria/planning/implant_marker.hpp"
+#include "calvaria/planning/plane.hpp"
+
 namespace calvaria {
 
 // The plan format version this build reads and writes. A newer file is refused, never half-read.
@@ -31,7 +34,23 @@ struct ReferencePoint {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // mm, LPS
 };
 
-using Entity = std::variant<ReferencePoint>;
+// The design of a cranial implant (implant_design.hpp) as the user set it up. What is left out is
+// found or proposed when the plan runs, with the planning core's defaults: the defect, the symmetry
+// plane, the markers. Markers placed or moved by a user are kept here with their ids.
+struct ImplantDesignEntity {
+  std::string id;
+  std::string name;
+  std::string skull;  // id of a mesh input, or of an earlier product that makes the skull with the defect
+  std::optional<Eigen::Vector3d> defectCentre;  // mm, LPS: a hint near the middle of the defect
+  std::string templateMethod = "auto";          // "auto", "mirror", "sphere" or "mesh"
+  std::string templateMesh;                     // id of a mesh input, for "mesh"
+  std::optional<Plane> symmetryPlane;
+  std::optional<double> markerSpacingMm, clearanceMm, thicknessMm, smoothingRadiusMm, borderWeight;
+  std::optional<int> smoothingIterations;
+  std::vector<ImplantMarker> markers;  // empty: proposed
+};
+
+using Entity = std::variant<ReferencePoint, ImplantDesignEntity>;
 
 // Parameters a plan may override; the defaults are the values used when a plan says nothing.
 struct PlanParameters {
@@ -57,7 +76,28 @@ struct MeshFromVolumeProduct {
   long long targetTriangles = 0;  // 0: keep every triangle of the extraction
 };
 
-using Product = std::variant<CleanMeshProduct, MeshFromVolumeProduct>;
+// A craniectomy cut into a skull on purpose (defect.hpp): the skull with the hole, and the removed
+// bone as the ground truth an implant is measured against.
+struct DefectProduct {
+  std::string id;
+  std::string input;      // id of a mesh input or of an earlier product that makes a mesh
+  std::string file;       // the skull with the defect
+  std::string pieceFile;  // the removed bone
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double radius = 20.0;
+  std::string shape = "cylinder";   // "cylinder" or "sphere"
+  std::optional<double> depthMm;    // cylinder half length; the core's default when absent
+};
+
+// The implant of an implant_design entity: the solid, and its figures in the report.
+struct ImplantProduct {
+  std::string id;
+  std::string design;  // id of an implant_design entity
+  std::string file;
+  std::string compareWith;  // id of an earlier defect product: report the fit against the bone it removed
+};
+
+using Product = std::variant<CleanMeshProduct, MeshFromVolumeProduct, DefectProduct, ImplantProduct>;
 
 struct Plan {
   std::string id;     // identifies the plan on every printout
@@ -70,6 +110,8 @@ struct Plan {
   unsigned long long nextEntityNumber = 1;  // ids handed out never come back, even after a delete
 
   const PlanInput* findInput(const std::string& id) const;
+  const Product* findProduct(const std::string& id) const;
+  const Entity* findEntity(const std::string& id) const;
   // A fresh id such as "reference-point-7" that no entity has ever had.
   std::string newEntityId(const std::string& prefix);
 };

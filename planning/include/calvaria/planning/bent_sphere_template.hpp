@@ -1,0 +1,26 @@
+#pragma once
+// The sphere template bent onto the bone around the defect. A sphere through a wide ring of bone
+// misses the ring by its fit's residual, several mm around a large defect, because a skull is not a
+// sphere. Here the outer table's heights on the ring, seen along the patch axis, less the sphere's,
+// are carried across the defect by a smoothing thin-plate spline: the template meets the bone around
+// the hole with the bone's own slopes and keeps the sphere's dome in the middle.
+
+#include "calvaria/planning/defect_patch.hpp"
+#include "calvaria/planning/surface_index.hpp"
+#include "calvaria/planning/template_surface.hpp"
+
+namespace calvaria {
+
+struct BentSphereOptions {
+  double smoothing = 100.0;      // thin-plate spline smoothing (mm²): evens out stair steps and ring spurs
+  double gridSpacing = 1.0;      // mm between the template's vertices
+  double guideTolerance = 12.0;  // mm the outer table may lie off the sphere and still be ring bone
+};
+
+// A height field over the patch out to the ring's outer edge, as a shell of the ring's bone
+// thickness (outer surface facing out, inner facing in), like sphereTemplate. `region.radius` is the
+// defect's border radius plus a margin. Throws Error when too little bone is found on the ring.
+SphereTemplate bentSphereTemplate(const SurfaceIndex& skull, const DefectPatch& patch, const DefectRegion& region,
+                                  const BentSphereOptions& options = {});
+
+}  // namespace calvaria
