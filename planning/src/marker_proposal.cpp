@@ -16,6 +16,7 @@ namespace {
 constexpr double kRayStart = 60.0;   // mm above the patch centre where the marker rays start
 constexpr double kRadialStep = 1.0;  // mm between probes when walking out to the border
 constexpr int kBisections = 7;       // refine the border to kRadialStep / 2^7 < 0.01 mm
+constexpr double kRimStep = 0.5;     // mm beyond the border where the edge markers take their height
 constexpr double kSolidRun = 2.0;    // mm of bone that must follow the border (ignores loose specks in the hole)
 
 using Polygon = std::vector<Eigen::Vector2d>;
@@ -268,11 +269,20 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& tem
   const Polygon outsideBorder = shrunk(border, options.clearance);
   std::vector<Eigen::Vector3d> outsideEdge;
   for (std::size_t k = 0; k < border.size(); ++k) {
-    // On the skull's table at the border, or on the template when kept clear of it.
-    const auto hit = options.clearance > 0.0 || outer.open[k] ? probe.templateTable(outsideBorder[k], MarkerSide::Outside)
-                                                              : probe.skullTable(border[k], MarkerSide::Outside);
+    // On the template when kept clear of the border or open there. Otherwise at the border, at the
+    // height of the outer table just beyond it: a ray right at the rim grazes the rounded edge of
+    // the cut, lower by a different amount at each marker, and the implant's edge would be jagged.
+    if (options.clearance > 0.0 || outer.open[k]) {
+      const auto hit = probe.templateTable(outsideBorder[k], MarkerSide::Outside);
+      if (!hit) throw noSurface(MarkerSide::Outside, border[k]);
+      outsideEdge.push_back(hit->point);
+      continue;
+    }
+    const Eigen::Vector2d beyond = border[k] + kRimStep * border[k].normalized();
+    auto hit = probe.skullTable(beyond, MarkerSide::Outside);
+    if (!hit) hit = probe.skullTable(border[k], MarkerSide::Outside);
     if (!hit) throw noSurface(MarkerSide::Outside, border[k]);
-    outsideEdge.push_back(hit->point);
+    outsideEdge.push_back(patch.lift(border[k], patch.height(hit->point)));
   }
 
   // The inside border: where the inner table begins, but never outside the outer border, so the

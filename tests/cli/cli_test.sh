@@ -115,6 +115,18 @@ check "demo" 0 "$calvaria" demo --out "$work/demo1" && contains "demo" "$work/ou
       echo "FAIL demo is not deterministic"; failed=$((failed + 1)); fi; }
 contains "demo skull from ct is watertight" "$work/demo1/report.json" '"watertight": true'
 contains "demo implant is measured" "$work/demo1/report.json" '"dice_voxel_0_5_mm"'
+# The demo's implant against the bone its 30 mm craniectomy removed from the real CT skull: outer
+# surface within 1.0 mm on average and 2.0 mm at the 95th percentile, Dice at least 0.85.
+figure() {  # figure KEY: the number after "KEY": in the demo implant's accuracy block
+  sed -n '/"accuracy"/,$p' "$work/demo1/report.json" | grep -m1 "\"$1\"" | sed 's/.*: *\([0-9.]*\).*/\1/'
+}
+within() {  # within NAME VALUE OP LIMIT
+  if awk -v v="$2" -v l="$4" "BEGIN { exit !(v $3 l) }"; then passed=$((passed + 1)); else
+    echo "FAIL $1: $2 is not $3 $4"; failed=$((failed + 1)); fi
+}
+within "demo implant mean deviation" "$(figure mean)" "<=" 1.0
+within "demo implant HD95" "$(figure hd95)" "<=" 2.0
+within "demo implant Dice" "$(figure dice_voxel_0_5_mm)" ">=" 0.85
 
 # implant on the demo's craniectomy: from the command line, then from a plan that records its markers,
 # which then give the same implant again.
