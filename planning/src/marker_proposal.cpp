@@ -278,11 +278,17 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& tem
       outsideEdge.push_back(hit->point);
       continue;
     }
-    const Eigen::Vector2d beyond = border[k] + kRimStep * border[k].normalized();
-    auto hit = probe.skullTable(beyond, MarkerSide::Outside);
-    if (!hit) hit = probe.skullTable(border[k], MarkerSide::Outside);
+    // Two probes beyond the border, extrapolated back to it, so that the bone's slope adds no bias.
+    const Eigen::Vector2d outward = border[k].normalized();
+    const auto near = probe.skullTable(border[k] + kRimStep * outward, MarkerSide::Outside);
+    const auto far = probe.skullTable(border[k] + 2.0 * kRimStep * outward, MarkerSide::Outside);
+    if (near && far) {
+      outsideEdge.push_back(patch.lift(border[k], 2.0 * patch.height(near->point) - patch.height(far->point)));
+      continue;
+    }
+    const auto hit = probe.skullTable(border[k], MarkerSide::Outside);
     if (!hit) throw noSurface(MarkerSide::Outside, border[k]);
-    outsideEdge.push_back(patch.lift(border[k], patch.height(hit->point)));
+    outsideEdge.push_back(hit->point);
   }
 
   // The inside border: where the inner table begins, but never outside the outer border, so the
