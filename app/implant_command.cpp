@@ -53,8 +53,10 @@ void runImplant(const ImplantArguments& arguments, const CLI::App& command) {
     options = implantDesignOptions(*entity, plan, arguments.plan);
   }
   if (given("--template")) {
-    if (arguments.templateChoice == "auto" || arguments.templateChoice == "mirror" || arguments.templateChoice == "sphere") {
-      options.templateMethod = templateMethodNamed(arguments.templateChoice);
+    // A method by name, or else the file of a template mesh.
+    const std::optional<TemplateMethod> named = templateMethodNamed(arguments.templateChoice);
+    if (named && *named != TemplateMethod::Mesh) {
+      options.templateMethod = *named;
     } else {
       options.templateMethod = TemplateMethod::Mesh;
       options.templateMesh = readMesh(arguments.templateChoice);

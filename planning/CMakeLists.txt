@@ -41,6 +41,7 @@ add_library(planning
   src/products/defect_product.cpp
   src/products/implant_product.cpp
   src/implant_plan.cpp
+  src/template_method.cpp
   src/implant_marker.cpp
 )
 add_library(calvaria::planning ALIAS planning)

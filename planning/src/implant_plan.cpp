@@ -7,15 +7,9 @@
 
 namespace calvaria {
 
-TemplateMethod templateMethodNamed(const std::string& name) {
-  for (TemplateMethod method : {TemplateMethod::Automatic, TemplateMethod::Mirror, TemplateMethod::Sphere, TemplateMethod::Mesh})
-    if (name == templateMethodName(method)) return method;
-  throw Error(fmt::format("unknown template method '{}': expected auto, mirror, sphere or mesh", name));
-}
-
 ImplantDesignOptions implantDesignOptions(const ImplantDesignEntity& entity, const Plan& plan, const std::filesystem::path& planFile) {
   ImplantDesignOptions options;
-  options.templateMethod = templateMethodNamed(entity.templateMethod);
+  options.templateMethod = entity.templateMethod;
   if (options.templateMethod == TemplateMethod::Mesh) {
     const PlanInput* input = plan.findInput(entity.templateMesh);
     if (!input) throw Error(fmt::format("implant design {}: its template mesh '{}' is no input of the plan", entity.id, entity.templateMesh));

@@ -167,17 +167,17 @@ ImplantMarker readMarker(const Json& json, const std::string& path, const std::f
   return marker;
 }
 
-ImplantDesignEntity readImplantDesign(ObjectReader& r, const std::string& path, const std::filesystem::path& file) {
+ImplantDesignEntity readImplantDesign(ObjectReader& r, const std::filesystem::path& file) {
   ImplantDesignEntity design;
   design.id = r.string("id");
   design.name = r.string("name", "");
   design.skull = r.string("skull");
   if (r.has("defect_center")) design.defectCentre = r.point("defect_center");
-  design.templateMethod = r.string("template", design.templateMethod);
-  if (design.templateMethod != "auto" && design.templateMethod != "mirror" && design.templateMethod != "sphere" &&
-      design.templateMethod != "mesh")
-    r.fail(r.at("template"), "expected \"auto\", \"mirror\", \"sphere\" or \"mesh\", found \"" + design.templateMethod + "\"");
-  if (design.templateMethod == "mesh") design.templateMesh = r.string("template_mesh");
+  const std::string method = r.string("template", templateMethodName(design.templateMethod));
+  const std::optional<TemplateMethod> named = templateMethodNamed(method);
+  if (!named) r.fail(r.at("template"), "expected \"auto\", \"mirror\", \"sphere\" or \"mesh\", found \"" + method + "\"");
+  design.templateMethod = *named;
+  if (design.templateMethod == TemplateMethod::Mesh) design.templateMesh = r.string("template_mesh");
   else if (r.has("template_mesh")) r.fail(r.at("template_mesh"), "is only read with \"template\": \"mesh\"");
   if (r.has("symmetry_plane")) {
     ObjectReader p(r.field("symmetry_plane"), r.at("symmetry_plane"), file);
@@ -207,7 +207,6 @@ ImplantDesignEntity readImplantDesign(ObjectReader& r, const std::string& path, 
     const Json& markers = r.list("markers");
     for (std::size_t i = 0; i < markers.size(); ++i) design.markers.push_back(readMarker(markers[i], indexed(r.at("markers"), i), file));
   }
-  (void)path;
   r.finish();
   return design;
 }
@@ -223,8 +222,16 @@ Entity readEntity(const Json& json, const std::string& path, const std::filesyst
     r.finish();
     return point;
   }
-  if (type == "implant_design") return readImplantDesign(r, path, file);
+  if (type == "implant_design") return readImplantDesign(r, file);
   r.fail(r.at("type"), "unknown entity type \"" + type + "\"");
+}
+
+// What every product made from one mesh or volume has: its id, its source and the file it writes.
+template <typename MadeFromInput>
+void readIdInputAndFile(ObjectReader& r, MadeFromInput& product) {
+  product.id = r.string("id");
+  product.input = r.string("input");
+  product.file = outputFileName(r, product.id + ".stl");
 }
 
 Product readProduct(const Json& json, const std::string& path, const std::filesystem::path& file) {
@@ -232,17 +239,13 @@ Product readProduct(const Json& json, const std::string& path, const std::filesy
   const std::string type = r.string("type");
   if (type == "clean_mesh") {
     CleanMeshProduct product;
-    product.id = r.string("id");
-    product.input = r.string("input");
-    product.file = outputFileName(r, product.id + ".stl");
+    readIdInputAndFile(r, product);
     r.finish();
     return product;
   }
   if (type == "mesh_from_volume") {
     MeshFromVolumeProduct product;
-    product.id = r.string("id");
-    product.input = r.string("input");
-    product.file = outputFileName(r, product.id + ".stl");
+    readIdInputAndFile(r, product);
     product.iso = r.number("iso", product.iso);
     product.smoothingSigmaMm = r.number("smoothing_sigma_mm", product.smoothingSigmaMm);
     if (product.smoothingSigmaMm < 0) r.fail(r.at("smoothing_sigma_mm"), "must not be negative");
@@ -259,9 +262,7 @@ Product readProduct(const Json& json, const std::string& path, const std::filesy
   }
   if (type == "defect") {
     DefectProduct product;
-    product.id = r.string("id");
-    product.input = r.string("input");
-    product.file = outputFileName(r, product.id + ".stl");
+    readIdInputAndFile(r, product);
     product.pieceFile = outputFileName(r, "piece_file", product.id + "_piece.stl");
     product.centre = r.point("center");
     product.radius = r.number("radius_mm");
@@ -334,7 +335,7 @@ void checkReferences(const Plan& plan, const std::filesystem::path& file) {
         throw PlanError(file, where + ".design", "names no implant_design entity of this plan: \"" + p->design + "\"");
       const auto& design = std::get<ImplantDesignEntity>(*entity);
       requireMesh(design.skull, "entity " + design.id + ".skull (used by " + where + ")");
-      if (design.templateMethod == "mesh") requireInput(design.templateMesh, InputKind::Mesh, "entity " + design.id + ".template_mesh");
+      if (design.templateMethod == TemplateMethod::Mesh) requireInput(design.templateMesh, InputKind::Mesh, "entity " + design.id + ".template_mesh");
       if (!p->compareWith.empty()) {
         const Product* truth = plan.findProduct(p->compareWith);
         if (!truth || !std::holds_alternative<DefectProduct>(*truth) || !meshesSoFar.count(p->compareWith))
@@ -447,8 +448,8 @@ Json entityJson(const Entity& entity) {
   if (!design.name.empty()) j["name"] = design.name;
   j["skull"] = design.skull;
   if (design.defectCentre) j["defect_center"] = pointJson(*design.defectCentre);
-  j["template"] = design.templateMethod;
-  if (design.templateMethod == "mesh") j["template_mesh"] = design.templateMesh;
+  j["template"] = templateMethodName(design.templateMethod);
+  if (design.templateMethod == TemplateMethod::Mesh) j["template_mesh"] = design.templateMesh;
   if (design.symmetryPlane) j["symmetry_plane"] = {{"point", pointJson(design.symmetryPlane->point)}, {"normal", pointJson(design.symmetryPlane->normal)}};
   if (design.markerSpacingMm) j["marker_spacing_mm"] = *design.markerSpacingMm;
   if (design.clearanceMm) j["clearance_mm"] = *design.clearanceMm;

@@ -14,17 +14,10 @@
 #include "calvaria/planning/implant_solid.hpp"
 #include "calvaria/planning/marker_smoothing.hpp"
 #include "calvaria/planning/plane.hpp"
+#include "calvaria/planning/template_method.hpp"
 #include "calvaria/planning/tri_mesh.hpp"
 
 namespace calvaria {
-
-enum class TemplateMethod {
-  Automatic,  // mirroring for a one-sided defect, the sphere where the defect reaches the midline
-  Mirror,     // the skull mirrored through its mid-sagittal plane, fitted onto the bone around the defect
-  Sphere,     // a sphere fitted to the outer table around the defect, as a shell of the bone's thickness
-  Mesh,       // a template mesh the user gives (a healthy scan, a statistical model)
-};
-const char* templateMethodName(TemplateMethod method);  // "auto", "mirror", "sphere", "mesh"
 
 struct ImplantDesignOptions {
   TemplateMethod templateMethod = TemplateMethod::Automatic;

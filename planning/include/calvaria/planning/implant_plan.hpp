@@ -13,8 +13,6 @@ namespace calvaria {
 // plan's input (relative to the plan file). Throws Error or FileError naming the entity.
 ImplantDesignOptions implantDesignOptions(const ImplantDesignEntity& entity, const Plan& plan, const std::filesystem::path& planFile);
 
-TemplateMethod templateMethodNamed(const std::string& name);  // "auto", "mirror", "sphere", "mesh"; throws Error
-
 // Stores the design's placed markers in the entity with fresh plan ids ("marker-<n>"), and the defect
 // centre and symmetry plane it used, so that running the plan again reproduces the design without
 // a search.

@@ -12,6 +12,7 @@
 
 #include "calvaria/planning/implant_marker.hpp"
 #include "calvaria/planning/plane.hpp"
+#include "calvaria/planning/template_method.hpp"
 
 namespace calvaria {
 
@@ -42,8 +43,8 @@ struct ImplantDesignEntity {
   std::string name;
   std::string skull;  // id of a mesh input, or of an earlier product that makes the skull with the defect
   std::optional<Eigen::Vector3d> defectCentre;  // mm, LPS: a hint near the middle of the defect
-  std::string templateMethod = "auto";          // "auto", "mirror", "sphere" or "mesh"
-  std::string templateMesh;                     // id of a mesh input, for "mesh"
+  TemplateMethod templateMethod = TemplateMethod::Automatic;
+  std::string templateMesh;                     // id of a mesh input, for TemplateMethod::Mesh
   std::optional<Plane> symmetryPlane;
   std::optional<double> markerSpacingMm, clearanceMm, thicknessMm, smoothingRadiusMm, borderWeight;
   std::optional<int> smoothingIterations;
