@@ -26,8 +26,8 @@ struct LocatedDefect {
   TriMesh guide;        // the sphere the border was found near: the border guide of the final proposal
 };
 
-// Centres the patch on the defect: walks the border once with the sphere as template and moves the
-// centre to the border's centroid, twice.
+// Centres the patch on the defect: traces the border near the sphere through the bone around it and
+// moves the centre to the border's centroid, up to three times.
 LocatedDefect locateDefect(const SurfaceIndex& skull, Eigen::Vector3d centre, const ImplantDesignOptions& options) {
   LocatedDefect located;
   double& radius = located.radius;
@@ -38,30 +38,17 @@ LocatedDefect locateDefect(const SurfaceIndex& skull, Eigen::Vector3d centre, co
     const SphereTemplate sphere = sphereTemplate(skull, region);
     patch = patchFromSphere(sphere.sphere, centre);
     MarkerProposalOptions probe = options.proposal;
-    probe.proposeInside = false;
-    probe.clearance = 0.0;
-    probe.spacing = std::max(probe.spacing, 6.0);  // the border only: coarse is enough
-    const SurfaceIndex sphereIndex(sphere.mesh);
-    const MarkerProposal border = proposeMarkers(skull, sphereIndex, patch, probe, &sphereIndex);
-    radius = border.borderRadiusMax;
-    centre = patch.lift(border.borderCentroid, 0.0);
+    probe.spacing = std::max(probe.spacing, 6.0);  // to find the centre and the size, coarse is enough
+    const DefectBorder border = traceDefectBorder(skull, SurfaceIndex(sphere.mesh), patch, probe);
+    radius = border.radiusMax();
+    centre = patch.lift(border.centroid(), 0.0);
     located.guide = sphere.mesh;
-    if (border.borderCentroid.norm() < 0.5) break;
+    if (border.centroid().norm() < 0.5) break;
   }
   return located;
 }
 
 }  // namespace
-
-const char* templateMethodName(TemplateMethod method) {
-  switch (method) {
-    case TemplateMethod::Automatic: return "auto";
-    case TemplateMethod::Mirror: return "mirror";
-    case TemplateMethod::Sphere: return "sphere";
-    case TemplateMethod::Mesh: return "mesh";
-  }
-  return "?";
-}
 
 ImplantDesign designImplant(const TriMesh& skull, const ImplantDesignOptions& options) {
   checkSmoothingOptions(options.smoothing);  // before any work, so a typo is reported at once

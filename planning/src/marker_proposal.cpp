@@ -36,16 +36,14 @@ class RayProbe {
 
   // The skull's tables under q, looking only near the template's outer surface.
   detail::BoneTables skullAt(const Eigen::Vector2d& q, double templateDistance) const {
-    return detail::boneTablesAlong(hitsOn(skull_, q), patch_.axis, templateDistance - options_.tableTolerance,
-                                   templateDistance + options_.tableTolerance, options_.maxBoneThickness);
+    return skullNear(q, templateDistance, options_.tableTolerance);
   }
 
   // The skull's outer (or inner) table under q, in the bone that begins near the guide.
   std::optional<SurfaceHit> skullTable(const Eigen::Vector2d& q, MarkerSide side) const {
     const auto guide = surfaceAt(guide_, q);
     if (!guide) return std::nullopt;
-    const detail::BoneTables tables = detail::boneTablesAlong(hitsOn(skull_, q), patch_.axis, guide->outer->distance - guideTolerance_,
-                                                              guide->outer->distance + guideTolerance_, options_.maxBoneThickness);
+    const detail::BoneTables tables = skullNear(q, guide->outer->distance, guideTolerance_);
     return side == MarkerSide::Outside ? tables.outer : tables.inner;
   }
 
@@ -65,6 +63,11 @@ class RayProbe {
   }
 
  private:
+  // The skull's bone entered within `tolerance` of `distance` along the ray through q.
+  detail::BoneTables skullNear(const Eigen::Vector2d& q, double distance, double tolerance) const {
+    return detail::boneTablesAlong(hitsOn(skull_, q), patch_.axis, distance - tolerance, distance + tolerance, options_.maxBoneThickness);
+  }
+
   std::optional<detail::BoneTables> surfaceAt(const SurfaceIndex& surface, const Eigen::Vector2d& q) const {
     detail::BoneTables tables = detail::boneTablesAlong(hitsOn(surface, q), patch_.axis, kRayStart - options_.patchDepth,
                                                         kRayStart + options_.patchDepth, options_.maxBoneThickness);
@@ -88,10 +91,10 @@ class RayProbe {
 Eigen::Vector2d direction(double angle) { return {std::cos(angle), std::sin(angle)}; }
 
 // Walks out from the centre along one direction of the parameter plane to where the skull's table
-// begins, and returns the distance from the centre, refined by bisection.
-double borderDistance(const RayProbe& probe, const Eigen::Vector2d& centre, double angle, MarkerSide side, double limit) {
+// begins, and returns the distance from the centre, refined by bisection; -1 when no bone is found.
+double borderDistance(const RayProbe& probe, double angle, MarkerSide side, double limit) {
   const Eigen::Vector2d d = direction(angle);
-  auto present = [&](double rho) { return probe.skullTable(centre + rho * d, side).has_value(); };
+  auto present = [&](double rho) { return probe.skullTable(rho * d, side).has_value(); };
   double previous = 0.0;
   for (double rho = kRadialStep; rho <= limit; rho += kRadialStep) {
     if (!present(rho)) {
@@ -117,29 +120,22 @@ double borderDistance(const RayProbe& probe, const Eigen::Vector2d& centre, doub
 // The outer table's border at `count` equal angles about the axis. A direction without bone is open
 // to a natural opening (the orbit, the skull base) or to the edge of the scan: its border point is
 // interpolated between the nearest closed directions, and the implant follows the template there.
-struct OuterBorder {
-  Polygon polygon;
-  std::vector<bool> open;
-  int openCount = 0;
-};
-
-OuterBorder outerBorder(const RayProbe& probe, int count, const MarkerProposalOptions& options, const DefectPatch& patch) {
-  OuterBorder border;
+DefectBorder outerBorder(const RayProbe& probe, int count, const MarkerProposalOptions& options, const DefectPatch& patch) {
+  DefectBorder border;
   std::vector<double> rho(static_cast<std::size_t>(count));
   for (int k = 0; k < count; ++k) {
-    rho[static_cast<std::size_t>(k)] =
-        borderDistance(probe, Eigen::Vector2d::Zero(), 2.0 * std::numbers::pi * k / count, MarkerSide::Outside, options.searchRadius);
+    rho[static_cast<std::size_t>(k)] = borderDistance(probe, 2.0 * std::numbers::pi * k / count, MarkerSide::Outside, options.searchRadius);
     border.open.push_back(rho[static_cast<std::size_t>(k)] < 0.0);
-    border.openCount += border.open.back();
   }
-  if (border.openCount > options.maxOpenFraction * count) {
+  const auto openCount = std::count(border.open.begin(), border.open.end(), true);
+  if (openCount > options.maxOpenFraction * count) {
     int first = 0;
     while (!border.open[static_cast<std::size_t>(first)]) ++first;
     const Eigen::Vector3d toward = patch.lift(options.searchRadius * direction(2.0 * std::numbers::pi * first / count), 0.0);
     throw Error(fmt::format("implant markers: no outer-table bone found within {:.0f} mm of the defect centre in {} of {} directions, "
                             "first toward ({:.1f}, {:.1f}, {:.1f}): the centre is off the defect, or the defect is open to the "
                             "edge of the skull over more than {:.0f}% of its border",
-                            options.searchRadius, border.openCount, count, toward.x(), toward.y(), toward.z(), 100.0 * options.maxOpenFraction));
+                            options.searchRadius, openCount, count, toward.x(), toward.y(), toward.z(), 100.0 * options.maxOpenFraction));
   }
   for (int k = 0; k < count; ++k) {
     double r = rho[static_cast<std::size_t>(k)];
@@ -150,7 +146,7 @@ OuterBorder outerBorder(const RayProbe& probe, int count, const MarkerProposalOp
       const double a = rho[static_cast<std::size_t>((k - before + count) % count)], b = rho[static_cast<std::size_t>((k + after) % count)];
       r = a + (b - a) * before / static_cast<double>(before + after);
     }
-    border.polygon.push_back(r * direction(2.0 * std::numbers::pi * k / count));
+    border.points.push_back(r * direction(2.0 * std::numbers::pi * k / count));
   }
   return border;
 }
@@ -159,6 +155,12 @@ double perimeter(const Polygon& polygon) {
   double length = 0.0;
   for (std::size_t i = 0; i < polygon.size(); ++i) length += (polygon[(i + 1) % polygon.size()] - polygon[i]).norm();
   return length;
+}
+
+// The border with one edge marker every `spacing` mm: a coarse walk gives the perimeter.
+DefectBorder traceBorder(const RayProbe& probe, const MarkerProposalOptions& options, const DefectPatch& patch) {
+  const Polygon coarse = outerBorder(probe, 36, options, patch).points;
+  return outerBorder(probe, std::max(12, static_cast<int>(std::lround(perimeter(coarse) / options.spacing))), options, patch);
 }
 
 bool insidePolygon(const Polygon& polygon, const Eigen::Vector2d& p) {
@@ -214,6 +216,23 @@ std::vector<Eigen::Vector2d> latticeInside(const Polygon& polygon, double spacin
 
 }  // namespace
 
+double DefectBorder::radiusMax() const {
+  double radius = 0.0;
+  for (const Eigen::Vector2d& p : points) radius = std::max(radius, p.norm());
+  return radius;
+}
+
+Eigen::Vector2d DefectBorder::centroid() const {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& p : points) sum += p;
+  return points.empty() ? sum : Eigen::Vector2d(sum / static_cast<double>(points.size()));
+}
+
+DefectBorder traceDefectBorder(const SurfaceIndex& skull, const SurfaceIndex& guide, const DefectPatch& patch,
+                               const MarkerProposalOptions& options) {
+  if (!(options.spacing > 0.0)) throw Error(fmt::format("implant markers: the spacing must be positive, not {} mm", options.spacing));
+  return traceBorder(RayProbe(skull, guide, patch, options, &guide), options, patch);
+}
 
 std::vector<ImplantMarker> markersOf(const std::vector<ImplantMarker>& markers, MarkerSide side) {
   std::vector<ImplantMarker> result;
@@ -231,10 +250,6 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& tem
   if (!probe.templateAt(Eigen::Vector2d::Zero()))
     throw Error("implant markers: the template surface does not pass over the defect centre; it does not cover the defect");
 
-  // A coarse border gives the perimeter, hence how many edge markers make the spacing.
-  const Polygon coarse = outerBorder(probe, 36, options, patch).polygon;
-  const int count = std::max(12, static_cast<int>(std::lround(perimeter(coarse) / options.spacing)));
-
   MarkerProposal proposal;
   int serial = 0;
   auto add = [&](MarkerKind kind, MarkerSide side, const Eigen::Vector3d& position) {
@@ -242,13 +257,8 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& tem
   };
 
   // The outside border and its edge markers.
-  const OuterBorder outer = outerBorder(probe, count, options, patch);
-  const Polygon& border = outer.polygon;
-  proposal.openBorderFraction = static_cast<double>(outer.openCount) / count;
-  for (const Eigen::Vector2d& p : border) {
-    proposal.borderRadiusMax = std::max(proposal.borderRadiusMax, p.norm());
-    proposal.borderCentroid += p / static_cast<double>(border.size());
-  }
+  const DefectBorder outer = traceBorder(probe, options, patch);
+  const Polygon& border = outer.points;
   // Bone thickness a little outside the border, where the skull is whole.
   std::vector<double> thickness;
   for (const Eigen::Vector2d& p : border) {
@@ -299,7 +309,7 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& tem
   if (options.proposeInside) {
     for (std::size_t k = 0; k < border.size(); ++k) {
       const double angle = 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(border.size());
-      const double rho = borderDistance(probe, Eigen::Vector2d::Zero(), angle, MarkerSide::Inside, border[k].norm());
+      const double rho = borderDistance(probe, angle, MarkerSide::Inside, border[k].norm());
       Eigen::Vector2d q = (rho >= 0.0 ? rho : border[k].norm()) * direction(angle);
       std::optional<SurfaceHit> hit;
       if (rho >= 0.0 && options.clearance <= 0.0 && !outer.open[k]) {

@@ -38,11 +38,23 @@ struct MarkerProposalOptions {
 
 struct MarkerProposal {
   std::vector<ImplantMarker> markers;
-  double borderRadiusMax = 0.0;                         // mm, outer border from the axis
-  Eigen::Vector2d borderCentroid = Eigen::Vector2d::Zero();  // the outer border's centroid on the patch plane
-  double medianBoneThickness = 0.0;                     // mm, outer to inner table just outside the border
-  double openBorderFraction = 0.0;                      // of the border with no bone: the implant follows the template there
+  double medianBoneThickness = 0.0;  // mm, outer to inner table just outside the border
 };
+
+// The defect's outer border on the patch plane: where rays parallel to the axis first meet the
+// skull's outer table, at equal angles about the axis (counter-clockwise), `spacing` apart. A
+// direction without bone (open to the orbit or the skull base) is interpolated and marked open.
+struct DefectBorder {
+  std::vector<Eigen::Vector2d> points;
+  std::vector<bool> open;
+  double radiusMax() const;         // mm from the axis
+  Eigen::Vector2d centroid() const;  // on the patch plane
+};
+
+// The border alone, looked for near `guide` (within borderGuideTolerance): what locating a defect
+// needs. Throws Error like proposeMarkers when too much of it is open.
+DefectBorder traceDefectBorder(const SurfaceIndex& skull, const SurfaceIndex& guide, const DefectPatch& patch,
+                               const MarkerProposalOptions& options = {});
 
 // Places markers automatically: edge markers where rays parallel to the axis first meet the outer
 // (inner) table of the skull, at equal angles about the axis, `spacing` apart; surface markers on a
