@@ -28,7 +28,7 @@ std::optional<double> sphereHeight(const SphereFit& sphere, const DefectPatch& p
 
 SphereTemplate bentSphereTemplate(const SurfaceIndex& skull, const DefectPatch& patch, const DefectRegion& region,
                                   const BentSphereOptions& options) {
-  SphereTemplate result = sphereTemplate(skull, region);
+  SphereTemplate result = fitRingSphere(skull, region);
   const SphereFit& sphere = result.sphere;
 
   // The outer table's height on the ring, less the sphere's, on a polar grid of about 2 mm.
@@ -63,15 +63,15 @@ SphereTemplate bentSphereTemplate(const SurfaceIndex& skull, const DefectPatch& 
   const int half = static_cast<int>(std::ceil(reach / options.gridSpacing));
   const int side = 2 * half + 1;
   std::vector<int> index(static_cast<std::size_t>(side) * side, -1);
-  std::vector<Eigen::Vector3d> outer;
+  std::vector<Eigen::Vector3d> vertices;
   for (int j = 0; j < side; ++j)
     for (int i = 0; i < side; ++i) {
       const Eigen::Vector2d q((i - half) * options.gridSpacing, (j - half) * options.gridSpacing);
       if (q.norm() > reach) continue;
       const auto height = sphereHeight(sphere, patch, q);
       if (!height) continue;
-      index[static_cast<std::size_t>(j) * side + i] = static_cast<int>(outer.size());
-      outer.push_back(patch.lift(q, *height + bend(q)));
+      index[static_cast<std::size_t>(j) * side + i] = static_cast<int>(vertices.size());
+      vertices.push_back(patch.lift(q, *height + bend(q)));
     }
   std::vector<Eigen::Vector3i> faces;
   for (int j = 0; j + 1 < side; ++j)
@@ -82,22 +82,19 @@ SphereTemplate bentSphereTemplate(const SurfaceIndex& skull, const DefectPatch& 
       faces.emplace_back(a, b, c);  // counter-clockwise in (u, v): facing along the axis, out of the head
       faces.emplace_back(a, c, d);
     }
-  const bool shell = result.boneThickness > 0.0;
-  const Eigen::Index n = static_cast<Eigen::Index>(outer.size());
-  result.mesh = TriMesh();
-  result.mesh.V.resize(shell ? 2 * n : n, 3);
-  result.mesh.F.resize(static_cast<Eigen::Index>(shell ? 2 * faces.size() : faces.size()), 3);
-  for (Eigen::Index v = 0; v < n; ++v) {
-    const Eigen::Vector3d& p = outer[static_cast<std::size_t>(v)];
-    result.mesh.V.row(v) = p.transpose();
-    if (shell) result.mesh.V.row(n + v) = (p - result.boneThickness * (p - sphere.centre).normalized()).transpose();
-  }
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    const Eigen::Vector3i& t = faces[f];
-    result.mesh.F.row(static_cast<Eigen::Index>(f)) = t.transpose();
-    if (shell)
-      result.mesh.F.row(static_cast<Eigen::Index>(faces.size() + f)) << static_cast<int>(n) + t.x(), static_cast<int>(n) + t.z(),
-          static_cast<int>(n) + t.y();
+  TriMesh& outer = result.mesh;
+  outer.V.resize(static_cast<Eigen::Index>(vertices.size()), 3);
+  for (std::size_t v = 0; v < vertices.size(); ++v) outer.V.row(static_cast<Eigen::Index>(v)) = vertices[v].transpose();
+  outer.F.resize(static_cast<Eigen::Index>(faces.size()), 3);
+  for (std::size_t f = 0; f < faces.size(); ++f) outer.F.row(static_cast<Eigen::Index>(f)) = faces[f].transpose();
+  if (result.boneThickness > 0.0) {
+    TriMesh inner = outer;
+    for (Eigen::Index v = 0; v < inner.V.rows(); ++v) {
+      const Eigen::Vector3d p = inner.V.row(v).transpose();
+      inner.V.row(v) = (p - result.boneThickness * (p - sphere.centre).normalized()).transpose();
+    }
+    inner.F.col(1).swap(inner.F.col(2));  // faces into the head
+    appendMesh(outer, inner);
   }
   return result;
 }

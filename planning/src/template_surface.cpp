@@ -117,7 +117,7 @@ SphereFit fitSphere(const Eigen::MatrixX3d& points) {
   return fit;
 }
 
-SphereTemplate sphereTemplate(const SurfaceIndex& skullIndex, const DefectRegion& region) {
+SphereTemplate fitRingSphere(const SurfaceIndex& skullIndex, const DefectRegion& region) {
   const TriMesh& skull = skullIndex.mesh();
   std::vector<bool> mask = outsideRing(skull, region.centre, region.radius, region.radius + region.ringWidth);
   // Only the outer table: on the ring, faces whose normal points towards the skull's centre are the
@@ -145,7 +145,12 @@ SphereTemplate sphereTemplate(const SurfaceIndex& skullIndex, const DefectRegion
     if (tables.outer && tables.inner) thickness.push_back(tables.inner->distance - tables.outer->distance);
   }
   if (thickness.size() >= 10) result.boneThickness = detail::median(thickness);
+  return result;
+}
 
+SphereTemplate sphereTemplate(const SurfaceIndex& skullIndex, const DefectRegion& region) {
+  SphereTemplate result = fitRingSphere(skullIndex, region);
+  const SphereFit& sphere = result.sphere;
   const int segments = std::max(64, static_cast<int>(std::ceil(2.0 * std::numbers::pi * sphere.radius / 1.0)));
   result.mesh = sphereMesh(sphere.centre, sphere.radius, segments / 2, segments);
   if (result.boneThickness > 0.0 && result.boneThickness < sphere.radius) {

@@ -52,5 +52,7 @@ struct SphereTemplate {
 };
 SphereTemplate sphereTemplate(const SurfaceIndex& skull, const DefectRegion& region);
 SphereTemplate sphereTemplate(const TriMesh& skull, const DefectRegion& region);
+// The fit alone (sphere and bone thickness, no mesh), for templates that mesh it their own way.
+SphereTemplate fitRingSphere(const SurfaceIndex& skull, const DefectRegion& region);
 
 }  // namespace calvaria
