@@ -9,7 +9,11 @@ namespace calvaria {
 namespace {
 
 // Millimetre figures to 0.001 mm: finer digits are noise, and stable text keeps runs byte-identical.
-double rounded(double value, double step = 1e-3) { return std::round(value / step) * step; }
+// Dividing by the whole number 1/step gives the double nearest the decimal, which prints as written.
+double rounded(double value, double step = 1e-3) {
+  const double scale = std::round(1.0 / step);
+  return std::round(value * scale) / scale;
+}
 
 nlohmann::json point(const Eigen::Vector3d& p) { return {rounded(p.x()), rounded(p.y()), rounded(p.z())}; }
 
@@ -48,6 +52,13 @@ nlohmann::ordered_json implantReportObject(const ImplantDesign& design, const st
     }
   report["markers"] = counts;
   return report;
+}
+
+nlohmann::ordered_json implantAccuracyObject(const std::string& comparedWith, const SurfaceDeviation& deviation, double dice) {
+  return {{"compared_with", comparedWith},
+          {"outer_surface_deviation_mm",
+           {{"mean", rounded(deviation.mean)}, {"rms", rounded(deviation.rms)}, {"hd95", rounded(deviation.hd95)}, {"max", rounded(deviation.max)}}},
+          {"dice_voxel_0_5_mm", rounded(dice)}};
 }
 
 }  // namespace detail

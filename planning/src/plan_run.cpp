@@ -27,10 +27,11 @@ ReportJson statisticsJson(const MeshStatistics& s) {
           {"volume_mm3", s.volume}};
 }
 
-TriMesh sourceMesh(const std::string& id, const ProductContext& context) {
-  if (context.made)
-    if (const auto made = context.made->find(id); made != context.made->end()) return made->second;
-  return readMesh(resolveInputPath(context.planFile, *context.plan.findInput(id)));
+const TriMesh& sourceMesh(const std::string& id, const ProductContext& context) {
+  auto found = context.made.find(id);
+  if (found == context.made.end())
+    found = context.made.emplace(id, readMesh(resolveInputPath(context.planFile, *context.plan.findInput(id)))).first;
+  return found->second;
 }
 
 }  // namespace detail
@@ -81,7 +82,7 @@ RunResult runPlan(const Plan& plan, const std::filesystem::path& planFile, const
     detail::ProductContext context{plan, planFile, outputFolder, [&](double f) {
                                      if (options.progress) options.progress(id, f);
                                    },
-                                   &made};
+                                   made};
     detail::ReportJson entry;
     entry["id"] = id;
     entry["type"] = productType(product);

@@ -20,7 +20,6 @@ ReportJson makeCleanMesh(const CleanMeshProduct& product, const ProductContext& 
   if (context.progress) context.progress(0.7);
 
   writeMesh(context.outputFolder / product.file, mesh);
-  if (context.made) (*context.made)[product.id] = mesh;
   ReportJson entry;
   entry["parameters"] = {{"weld_tolerance_mm", tolerance}};
   entry["repairs"] = {{"merged_vertices", weld.mergedVertices},
@@ -31,6 +30,7 @@ ReportJson makeCleanMesh(const CleanMeshProduct& product, const ProductContext& 
                       {"orientable", orientation.orientable}};
   entry["input_statistics"] = statisticsJson(before);
   entry["statistics"] = statisticsJson(meshStatistics(mesh));
+  context.made[product.id] = std::move(mesh);
   return entry;
 }
 

@@ -10,14 +10,10 @@ ReportJson makeDefect(const DefectProduct& product, const ProductContext& contex
   spec.radius = product.radius;
   spec.shape = product.shape == "sphere" ? DefectShape::Sphere : DefectShape::Cylinder;
   if (product.depthMm) spec.cylinderHalfLength = *product.depthMm;
-  const DefectResult defect = makeDefect(sourceMesh(product.input, context), spec);
+  DefectResult defect = makeDefect(sourceMesh(product.input, context), spec);
   if (context.progress) context.progress(0.8);
   writeMesh(context.outputFolder / product.file, defect.defective);
   writeMesh(context.outputFolder / product.pieceFile, defect.piece);
-  if (context.made) {
-    (*context.made)[product.id] = defect.defective;
-    (*context.made)[product.id + "/piece"] = defect.piece;
-  }
 
   ReportJson entry;
   entry["piece_file"] = product.pieceFile;
@@ -29,6 +25,8 @@ ReportJson makeDefect(const DefectProduct& product, const ProductContext& contex
   entry["removed_volume_mm3"] = defect.removedVolume;
   entry["statistics"] = statisticsJson(meshStatistics(defect.defective));
   entry["piece_statistics"] = statisticsJson(meshStatistics(defect.piece));
+  context.made[product.id] = std::move(defect.defective);
+  context.made[product.id + "/piece"] = std::move(defect.piece);
   return entry;
 }
 

@@ -1,5 +1,3 @@
-#include <cmath>
-
 #include "calvaria/planning/implant_plan.hpp"
 #include "calvaria/planning/mesh_io.hpp"
 #include "calvaria/planning/solid_comparison.hpp"
@@ -7,11 +5,6 @@
 #include "product_makers.hpp"
 
 namespace calvaria::detail {
-namespace {
-
-double rounded(double value) { return std::round(value * 1000.0) / 1000.0; }
-
-}  // namespace
 
 ReportJson makeImplant(const ImplantProduct& product, const ProductContext& context) {
   const auto& entity = std::get<ImplantDesignEntity>(*context.plan.findEntity(product.design));
@@ -27,12 +20,10 @@ ReportJson makeImplant(const ImplantProduct& product, const ProductContext& cont
     if (key != "file") entry[key] = value;
   if (!product.compareWith.empty()) {
     // Against the bone the defect removed: what a teacher shows, and how the design is validated.
-    const TriMesh& piece = context.made->at(product.compareWith + "/piece");
-    const SurfaceDeviation deviation = surfaceDeviation(design.solid.outerSurface, outerFacesAlong(piece, design.patch));
-    entry["accuracy"] = {{"compared_with", product.compareWith},
-                         {"outer_surface_deviation_mm",
-                          {{"mean", rounded(deviation.mean)}, {"rms", rounded(deviation.rms)}, {"hd95", rounded(deviation.hd95)}, {"max", rounded(deviation.max)}}},
-                         {"dice_voxel_0_5_mm", rounded(diceOfSolids(design.solid.mesh, piece, 0.5))}};
+    const TriMesh& piece = context.made.at(product.compareWith + "/piece");
+    entry["accuracy"] = implantAccuracyObject(product.compareWith,
+                                              surfaceDeviation(design.solid.outerSurface, outerFacesAlong(piece, design.patch)),
+                                              diceOfSolids(design.solid.mesh, piece, 0.5));
   }
   return entry;
 }

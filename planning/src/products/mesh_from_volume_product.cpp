@@ -17,9 +17,8 @@ ReportJson makeMeshFromVolume(const MeshFromVolumeProduct& product, const Produc
   options.progress = [&](double f) {
     if (context.progress) context.progress(0.9 * f);
   };
-  const MeshFromVolumeResult result = meshFromVolume(volume, options);
+  MeshFromVolumeResult result = meshFromVolume(volume, options);
   writeMesh(context.outputFolder / product.file, result.mesh);
-  if (context.made) (*context.made)[product.id] = result.mesh;
 
   ReportJson entry;
   entry["parameters"] = {{"iso", product.iso},
@@ -33,6 +32,7 @@ ReportJson makeMeshFromVolume(const MeshFromVolumeProduct& product, const Produc
   entry["components_found"] = result.componentsFound;
   entry["components_kept"] = result.componentsKept;
   entry["statistics"] = statisticsJson(meshStatistics(result.mesh));
+  context.made[product.id] = std::move(result.mesh);
   return entry;
 }
 

@@ -19,12 +19,13 @@ struct ProductContext {
   std::filesystem::path planFile;
   std::filesystem::path outputFolder;
   std::function<void(double)> progress;
-  std::map<std::string, TriMesh>* made = nullptr;  // the meshes earlier products of this run made, by product id
-                                                   // (a defect's removed bone under "<id>/piece")
+  // The meshes of this run by id: what earlier products made (a defect's removed bone under
+  // "<id>/piece"), and the mesh inputs read so far.
+  std::map<std::string, TriMesh>& made;
 };
 
-// A mesh input (read from its file) or the mesh an earlier product of the run made.
-TriMesh sourceMesh(const std::string& id, const ProductContext& context);
+// The mesh an earlier product of the run made, or a mesh input (read once).
+const TriMesh& sourceMesh(const std::string& id, const ProductContext& context);
 
 // Each maker returns the product's report entry and, for products that make a mesh, leaves it in
 // context.made for the products after it.
