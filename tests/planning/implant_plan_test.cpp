@@ -12,7 +12,9 @@
 #include "calvaria/planning/mesh_io.hpp"
 #include "calvaria/planning/mesh_topology.hpp"
 #include "calvaria/planning/plan_run.hpp"
+#include "plan_error.hpp"
 #include "synthetic_meshes.hpp"
+#include "test_folder.hpp"
 
 namespace calvaria {
 namespace {
@@ -43,19 +45,12 @@ Plan eggPlan() {
   return plan;
 }
 
-std::string errorOf(const std::string& json) {
-  try {
-    parsePlan(json, "plan.json");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using testing::planErrorOf;
 
 TEST(ImplantPlan, DesignAndProductsReadBackToTheSameBytes) {
   Plan plan = eggPlan();
   auto& design = std::get<ImplantDesignEntity>(plan.entities[0]);
-  design.templateMethod = "sphere";
+  design.templateMethod = TemplateMethod::Sphere;
   design.symmetryPlane = Plane{Eigen::Vector3d(0.5, 0, 0), Eigen::Vector3d::UnitX()};
   design.markerSpacingMm = 2.5;
   design.thicknessMm = 4.0;
@@ -66,7 +61,7 @@ TEST(ImplantPlan, DesignAndProductsReadBackToTheSameBytes) {
   const Plan back = parsePlan(text, "plan.json");
   EXPECT_EQ(formatPlan(back), text);
   const auto& read = std::get<ImplantDesignEntity>(back.entities[0]);
-  EXPECT_EQ(read.templateMethod, "sphere");
+  EXPECT_EQ(read.templateMethod, TemplateMethod::Sphere);
   EXPECT_EQ(read.markerSpacingMm, 2.5);
   EXPECT_EQ(read.smoothingIterations, 0);
   EXPECT_FALSE(read.clearanceMm.has_value());  // not set: the core's default applies
@@ -96,30 +91,30 @@ TEST(ImplantPlan, ReferencesAndValuesAreChecked) {
   auto plan = [&](const std::string& entities, const std::string& products) {
     return head + R"("entities": [)" + entities + R"(], "products": [)" + products + "]}";
   };
-  EXPECT_EQ(errorOf(plan(design, defect + "," + implant)), "no error");
-  EXPECT_NE(errorOf(plan("", defect + "," + implant)).find("products[1].design: names no implant_design entity"), std::string::npos);
-  EXPECT_NE(errorOf(plan(design, implant + "," + defect)).find("not a mesh made before this product"), std::string::npos);
-  EXPECT_NE(errorOf(plan(design, R"({"type": "defect", "id": "cut", "input": "v", "center": [0, 0, 0], "radius_mm": 20})"))
+  EXPECT_EQ(planErrorOf(plan(design, defect + "," + implant)), "no error");
+  EXPECT_NE(planErrorOf(plan("", defect + "," + implant)).find("products[1].design: names no implant_design entity"), std::string::npos);
+  EXPECT_NE(planErrorOf(plan(design, implant + "," + defect)).find("not a mesh made before this product"), std::string::npos);
+  EXPECT_NE(planErrorOf(plan(design, R"({"type": "defect", "id": "cut", "input": "v", "center": [0, 0, 0], "radius_mm": 20})"))
                 .find("\"v\" is a volume"),
             std::string::npos);
-  EXPECT_NE(errorOf(plan(design, R"({"type": "defect", "id": "cut", "input": "m", "center": [0, 0, 0], "radius_mm": -1})"))
+  EXPECT_NE(planErrorOf(plan(design, R"({"type": "defect", "id": "cut", "input": "m", "center": [0, 0, 0], "radius_mm": -1})"))
                 .find("products[0].radius_mm: must be positive"),
             std::string::npos);
-  EXPECT_NE(errorOf(plan(R"({"type": "implant_design", "id": "d", "skull": "cut", "template": "ellipse"})", defect))
+  EXPECT_NE(planErrorOf(plan(R"({"type": "implant_design", "id": "d", "skull": "cut", "template": "ellipse"})", defect))
                 .find("entities[0].template: expected \"auto\""),
             std::string::npos);
-  EXPECT_NE(errorOf(plan(R"({"type": "implant_design", "id": "d", "skull": "cut", "smoothing": {"radius_mm": 0}})", defect))
+  EXPECT_NE(planErrorOf(plan(R"({"type": "implant_design", "id": "d", "skull": "cut", "smoothing": {"radius_mm": 0}})", defect))
                 .find("entities[0].smoothing.radius_mm: must be positive"),
             std::string::npos);
-  EXPECT_NE(errorOf(plan(R"({"type": "implant_design", "id": "d", "skull": "cut", "markers": [{"id": "k", "kind": "edge",
+  EXPECT_NE(planErrorOf(plan(R"({"type": "implant_design", "id": "d", "skull": "cut", "markers": [{"id": "k", "kind": "edge",
                 "side": "outside", "position": [0, 0]}]})",
                          defect))
                 .find("entities[0].markers[0].position: expected a list of 3 numbers"),
             std::string::npos);
-  EXPECT_NE(errorOf(plan(design, defect + R"(, {"type": "implant", "id": "i", "design": "d", "compare_with": "m"})"))
+  EXPECT_NE(planErrorOf(plan(design, defect + R"(, {"type": "implant", "id": "i", "design": "d", "compare_with": "m"})"))
                 .find("compare_with: names no defect product"),
             std::string::npos);
-  EXPECT_NE(errorOf(plan(design, R"({"type": "defect", "id": "cut", "input": "m", "center": [0, 0, 0], "radius_mm": 20,
+  EXPECT_NE(planErrorOf(plan(design, R"({"type": "defect", "id": "cut", "input": "m", "center": [0, 0, 0], "radius_mm": 20,
                 "piece_file": "cut.stl"})"))
                 .find("products[0].piece_file: another product already writes \"cut.stl\""),
             std::string::npos);
@@ -128,10 +123,7 @@ TEST(ImplantPlan, ReferencesAndValuesAreChecked) {
 class ImplantPlanRun : public ::testing::Test {
  protected:
   void SetUp() override {
-    folder_ = fs::temp_directory_path() / ("calvaria_implant_plan_" + std::to_string(::getpid()) + "_" +
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(folder_);
-    fs::create_directories(folder_);
+    folder_ = testing::freshTestFolder("calvaria_implant_plan");
     writeMesh(folder_ / "egg.stl", testing::eggSkull());
     planFile_ = folder_ / "plan.json";
   }

@@ -7,6 +7,7 @@
 #include "calvaria/planning/file_io.hpp"
 #include "calvaria/planning/plan_run.hpp"
 #include "calvaria/planning/sha256.hpp"
+#include "test_folder.hpp"
 
 namespace calvaria {
 namespace {
@@ -16,9 +17,7 @@ namespace fs = std::filesystem;
 class PlanRun : public ::testing::Test {
  protected:
   void SetUp() override {
-    folder_ = fs::temp_directory_path() / ("calvaria_run_" + std::to_string(::getpid()) + "_" +
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(folder_);
+    folder_ = testing::freshTestFolder("calvaria_run");
     fs::create_directories(folder_ / "inputs");
     fs::copy_file(fs::path(CALVARIA_TEST_DATA) / "good" / "cube_ascii.stl", folder_ / "inputs" / "cube.stl");
     fs::copy_file(fs::path(CALVARIA_TEST_DATA) / "good" / "mask_gzip.nrrd", folder_ / "inputs" / "mask.nrrd");

@@ -6,6 +6,7 @@
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/file_io.hpp"
 #include "calvaria/planning/plan.hpp"
+#include "plan_error.hpp"
 
 namespace calvaria {
 namespace {
@@ -19,14 +20,7 @@ std::string minimalPlan(const std::string& extra = "", const std::string& produc
              "products": [)" + products + "]" + extra + "}";
 }
 
-std::string errorOf(const std::string& json) {
-  try {
-    parsePlan(json, "plan.json");
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using testing::planErrorOf;
 
 TEST(Plan, DemoPlanLoads) {
   const Plan plan = loadPlan(kDemoPlan);
@@ -46,25 +40,25 @@ TEST(Plan, DemoPlanLoads) {
 }
 
 TEST(Plan, ErrorsNameTheFieldAtFault) {
-  EXPECT_EQ(errorOf(minimalPlan(R"(, "colour": 1)")), "plan.json: colour: unknown field (not part of plan format version 1)");
-  EXPECT_EQ(errorOf(minimalPlan("", R"({"type": "mesh_from_volume", "id": "s", "input": "v", "iso": "high"})")),
+  EXPECT_EQ(planErrorOf(minimalPlan(R"(, "colour": 1)")), "plan.json: colour: unknown field (not part of plan format version 1)");
+  EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "mesh_from_volume", "id": "s", "input": "v", "iso": "high"})")),
             "plan.json: products[0].iso: expected a number, found a string");
-  EXPECT_EQ(errorOf(minimalPlan("", R"({"type": "clean_mesh", "id": "c", "input": "v"})")),
+  EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "clean_mesh", "id": "c", "input": "v"})")),
             "plan.json: products[0].input: \"v\" is a volume, this needs a mesh");
-  EXPECT_EQ(errorOf(minimalPlan("", R"({"type": "clean_mesh", "id": "m", "input": "m"})")),
+  EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "clean_mesh", "id": "m", "input": "m"})")),
             "plan.json: products[0].id: the id \"m\" is used twice");
-  EXPECT_EQ(errorOf(minimalPlan("", R"({"type": "clean_mesh", "id": "c", "input": "m", "file": "../escape.stl"})")),
+  EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "clean_mesh", "id": "c", "input": "m", "file": "../escape.stl"})")),
             "plan.json: products[0].file: must be a plain file name inside the output folder, not '../escape.stl'");
-  EXPECT_EQ(errorOf(minimalPlan("", R"({"type": "drill_guide", "id": "c"})")),
+  EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "drill_guide", "id": "c"})")),
             "plan.json: products[0].type: unknown product type \"drill_guide\"");
-  EXPECT_EQ(errorOf(minimalPlan(R"(, "entities": [{"type": "reference_point", "id": "n", "name": "Nasion", "position": [1, 2]}])")),
+  EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "reference_point", "id": "n", "name": "Nasion", "position": [1, 2]}])")),
             "plan.json: entities[0].position: expected a list of 3 numbers [x, y, z] in mm");
 }
 
 TEST(Plan, NewerVersionIsRefusedWithAClearMessage) {
   std::string json = minimalPlan();
   json.replace(json.find("\"calvaria_plan\": 1"), 18, "\"calvaria_plan\": 7");
-  EXPECT_EQ(errorOf(json),
+  EXPECT_EQ(planErrorOf(json),
             "plan.json: calvaria_plan: this plan has format version 7, newer than the version 1 this Calvaria reads; "
             "update Calvaria to open it");
 }
