@@ -69,6 +69,7 @@ void BM_MirroredTemplate(benchmark::State& state) {
   for (auto _ : state) {
     const auto result = calvaria::mirroredTemplate(defectiveSkull(), plane, region);
     state.counters["ring_rms_mm"] = result.rmsOnRing;
+    state.counters["iterations"] = result.iterations;
   }
 }
 BENCHMARK(BM_MirroredTemplate)->Unit(benchmark::kMillisecond);

@@ -50,4 +50,4 @@ set_source_files_properties(src/mesh_boolean.cpp src/mesh_simplify.cpp src/cgal_
 target_include_directories(planning PUBLIC include PRIVATE src)
 target_link_libraries(planning
   PUBLIC Eigen3::Eigen
-  PRIVATE calvaria_options Teem::teem ZLIB::ZLIB OpenSSL::Crypto nlohmann_json::nlohmann_json CGAL::CGAL embree fmt::fmt)
+  PRIVATE calvaria_options Teem::teem ZLIB::ZLIB OpenSSL::Crypto nlohmann_json::nlohmann_json CGAL::CGAL embree fmt::fmt Threads::Threads)

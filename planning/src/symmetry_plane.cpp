@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <future>
 #include <numeric>
 
 #include "calvaria/planning/error.hpp"
@@ -61,6 +62,13 @@ SymmetryPlaneResult runMirrorIcp(const Eigen::MatrixX3d& samples, const detail::
   return result;
 }
 
+// Every n-th sample: the samples are spread by area in face order, so this is an evenly spread subset.
+Eigen::MatrixX3d everyNth(const Eigen::MatrixX3d& points, Eigen::Index n) {
+  Eigen::MatrixX3d subset(std::max<Eigen::Index>(points.rows() / n, 1), 3);
+  for (Eigen::Index i = 0; i < subset.rows(); ++i) subset.row(i) = points.row(std::min(n * i, points.rows() - 1));
+  return subset;
+}
+
 }  // namespace
 
 SymmetryPlaneResult estimateSymmetryPlane(const TriMesh& skull, const SymmetryPlaneOptions& options) {
@@ -76,12 +84,23 @@ SymmetryPlaneResult estimateSymmetryPlane(const TriMesh& skull, const SymmetryPl
   for (Eigen::Index i = 0; i < targets.rows(); ++i) targetNormals.row(i) = faceNormal.row(targetFaces[static_cast<std::size_t>(i)]);
   const detail::PointIndex index(targets);
 
-  if (options.initial) return runMirrorIcp(samples, index, targets, targetNormals, *options.initial, options);
+  // Coarse to fine: the plane settles on a quarter of the samples, and a few steps on all of them
+  // only polish it, which costs a fraction of converging on all of them.
+  const auto refine = [&](const Plane& start) {
+    SymmetryPlaneResult settled = runMirrorIcp(everyNth(samples, 4), index, targets, targetNormals, start, options);
+    SymmetryPlaneOptions polish = options;
+    polish.maxIterations = std::min(options.maxIterations, 4);
+    SymmetryPlaneResult result = runMirrorIcp(samples, index, targets, targetNormals, settled.plane, polish);
+    result.iterations += settled.iterations;
+    return result;
+  };
+  if (options.initial) return refine(*options.initial);
 
   // Mirror ICP only converges from within about 20° of the answer. A defect tilts the principal axes
   // of a skull whose width and height are alike by more than that, so the search starts from the
-  // principal axes and 13 evenly spread directions, each run briefly on a tenth of the samples; the
-  // best start is then refined on all of them.
+  // principal axes and 13 evenly spread directions, each run for twelve steps on a twentieth of the
+  // samples (in parallel), and the best is refined. (Ranking the starts after fewer steps is not safe:
+  // with a large region excluded the true plane can start out looking worse than a false one.)
   const Eigen::RowVector3d centre = samples.colwise().mean();
   const Eigen::MatrixX3d centred = samples.rowwise() - centre;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca(centred.transpose() * centred);
@@ -94,17 +113,21 @@ SymmetryPlaneResult estimateSymmetryPlane(const TriMesh& skull, const SymmetryPl
         if (d.isZero() || (x < 0) || (x == 0 && y < 0) || (x == 0 && y == 0 && z < 0)) continue;
         directions.push_back(d.normalized());
       }
-  Eigen::MatrixX3d coarse(samples.rows() / 10, 3);
-  for (Eigen::Index i = 0; i < coarse.rows(); ++i) coarse.row(i) = samples.row(10 * i);
+  const Eigen::MatrixX3d coarse = everyNth(samples, 20);
   SymmetryPlaneOptions brief = options;
-  brief.maxIterations = 15;
+  brief.maxIterations = 12;
+  std::vector<std::future<SymmetryPlaneResult>> runs;
+  for (const Eigen::Vector3d& normal : directions)
+    runs.push_back(std::async(std::launch::async, [&, normal] {
+      return runMirrorIcp(coarse, index, targets, targetNormals, Plane{centre.transpose(), normal}, brief);
+    }));
   SymmetryPlaneResult best;
   best.rmsDistance = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3d& normal : directions) {
-    const SymmetryPlaneResult run = runMirrorIcp(coarse, index, targets, targetNormals, Plane{centre.transpose(), normal}, brief);
-    if (run.rmsDistance < best.rmsDistance) best = run;
+  for (auto& run : runs) {
+    const SymmetryPlaneResult result = run.get();
+    if (result.rmsDistance < best.rmsDistance) best = result;
   }
-  return runMirrorIcp(samples, index, targets, targetNormals, best.plane, options);
+  return refine(best.plane);
 }
 
 }  // namespace calvaria

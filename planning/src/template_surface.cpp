@@ -61,20 +61,28 @@ MirroredTemplate mirroredTemplate(const TriMesh& skull, const Plane& plane, cons
   Eigen::MatrixX3d source = sampleSurface(result.mesh, kRingSamples, &sourceMask);
   requireSamples(source, region, "mirrored template");
 
-  for (int iteration = 0; iteration < 60; ++iteration) {
-    result.iterations = iteration + 1;
-    // The worst 10 % are left out: bone that really is asymmetric, or the far edge of the ring.
-    const detail::TrimmedStep icp = detail::trimmedPointToPlaneStep(source, index, targets, targetNormals, 0.9);
-    result.rmsOnRing = icp.rms;
-    const Eigen::Matrix3d& R = icp.rotation;
-    const Eigen::Vector3d& t = icp.translation;
-    source = ((source * R.transpose()).rowwise() + t.transpose()).eval();
-    Eigen::Isometry3d step = Eigen::Isometry3d::Identity();
-    step.linear() = R;
-    step.translation() = t;
-    result.fit = step * result.fit;
-    if (Eigen::AngleAxisd(R).angle() < 1e-7 && t.norm() < 1e-6) break;
-  }
+  // Coarse to fine: the fit settles on a quarter of the samples; a few steps on all of them polish it.
+  const auto align = [&](Eigen::MatrixX3d& points, int maxIterations) {
+    for (int iteration = 0; iteration < maxIterations; ++iteration) {
+      ++result.iterations;
+      // The worst 10 % are left out: bone that really is asymmetric, or the far edge of the ring.
+      const detail::TrimmedStep icp = detail::trimmedPointToPlaneStep(points, index, targets, targetNormals, 0.9);
+      result.rmsOnRing = icp.rms;
+      const Eigen::Matrix3d& R = icp.rotation;
+      const Eigen::Vector3d& t = icp.translation;
+      points = ((points * R.transpose()).rowwise() + t.transpose()).eval();
+      Eigen::Isometry3d step = Eigen::Isometry3d::Identity();
+      step.linear() = R;
+      step.translation() = t;
+      result.fit = step * result.fit;
+      if (Eigen::AngleAxisd(R).angle() < 1e-7 && t.norm() < 1e-6) break;
+    }
+  };
+  Eigen::MatrixX3d coarse(source.rows() / 4, 3);
+  for (Eigen::Index i = 0; i < coarse.rows(); ++i) coarse.row(i) = source.row(4 * i);
+  align(coarse, 60);
+  source = ((source * result.fit.linear().transpose()).rowwise() + result.fit.translation().transpose()).eval();
+  align(source, 5);
   transformMesh(result.mesh, result.fit.linear(), result.fit.translation());
   return result;
 }
