@@ -9,6 +9,10 @@ add_executable(calvaria
   defect_command.cpp
   implant_command.cpp
   run_command.cpp
+  render_command.cpp
+  picture.cpp
+  picture_size.cpp
+  view_command.cpp
 )
 target_compile_definitions(calvaria PRIVATE CALVARIA_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(calvaria PRIVATE calvaria::planning calvaria::interaction calvaria::renderer calvaria::xr

@@ -13,5 +13,7 @@ void addDefectCommand(CLI::App& app);
 void addImplantCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
+void addRenderCommand(CLI::App& app);
+void addViewCommand(CLI::App& app);
 
 }  // namespace calvaria::app

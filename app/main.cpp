@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   calvaria::app::addImplantCommand(app);
   calvaria::app::addRunCommand(app);
   calvaria::app::addDemoCommand(app);
+  calvaria::app::addRenderCommand(app);
+  calvaria::app::addViewCommand(app);
   try {
     app.parse(argc, argv);
     return 0;

@@ -4,9 +4,11 @@
 #include <cstdio>
 
 #include "asset_location.hpp"
+#include "calvaria/interaction/plan_scene.hpp"
 #include "calvaria/planning/plan.hpp"
 #include "calvaria/planning/plan_run.hpp"
 #include "commands.hpp"
+#include "picture.hpp"
 #include "terminal_progress.hpp"
 
 namespace calvaria::app {
@@ -50,12 +52,23 @@ void addRunCommand(CLI::App& app) {
 
 void addDemoCommand(CLI::App& app) {
   auto* command = app.add_subcommand("demo", "Run the bundled demo plan on the bundled skull data");
-  command->footer("Runs assets/plans/demo.plan.json and prints where its products are.");
+  command->footer(
+      "Runs assets/plans/demo.plan.json, draws the skull with its defect and the implant from the left, from\n"
+      "above and from the front into pictures/ beside the products, and prints where they are.");
   static std::string output = "calvaria-demo";
   command->add_option("--out", output, "folder for the products (default ./calvaria-demo)");
   command->callback([] {
     const std::filesystem::path planFile = assetFolder() / "plans" / "demo.plan.json";
     runAndReport(planFile, output, false);
+    const render::Scene scene = render::planScene(loadPlan(planFile), planFile, output);
+    for (const auto view : {render::AnatomicalView::Left, render::AnatomicalView::Superior, render::AnatomicalView::Anterior}) {
+      const std::filesystem::path picture =
+          std::filesystem::path(output) / "pictures" / ("implant_" + std::string(render::anatomicalViewName(view)) + ".png");
+      PictureOptions options;
+      options.view = view;
+      writePicture(scene, options, picture);
+      std::printf("  %s\n", picture.string().c_str());
+    }
     std::printf("demo products are in %s (see report.json there)\n", std::filesystem::absolute(output).string().c_str());
   });
 }

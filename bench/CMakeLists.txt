@@ -17,3 +17,15 @@ target_link_libraries(implant_template_bench PRIVATE calvaria::planning benchmar
 add_executable(implant_accuracy implant_accuracy.cpp)
 target_compile_definitions(implant_accuracy PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(implant_accuracy PRIVATE calvaria::planning calvaria_options)
+
+# The renderer's frame times against a plain Lambert renderer (see render_bench.cpp).
+set(spirv_files)
+calvaria_shader(lambert.vert lambert.vert)
+calvaria_shader(lambert.frag lambert.frag)
+add_custom_target(calvaria_bench_shaders DEPENDS ${spirv_files})
+add_executable(render_bench render_bench.cpp lambert_baseline.cpp)
+add_dependencies(render_bench calvaria_bench_shaders)
+target_include_directories(render_bench PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
+target_compile_definitions(render_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+target_compile_options(render_bench PRIVATE -Wno-missing-field-initializers)
+target_link_libraries(render_bench PRIVATE calvaria::renderer calvaria::interaction calvaria::planning calvaria_options)

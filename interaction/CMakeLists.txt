@@ -1,4 +1,11 @@
-# The interaction layer (see DESIGN.md); its code arrives with its issue.
-add_library(interaction INTERFACE)
+# The interaction layer (see DESIGN.md): the Scene the renderer draws, the camera, and (with their
+# issue) the tools. No Vulkan, GLFW or OpenXR here.
+find_package(glm REQUIRED)
+add_library(interaction
+  src/camera.cpp
+  src/plan_scene.cpp
+  src/render_interop.cpp
+)
 add_library(calvaria::interaction ALIAS interaction)
-target_link_libraries(interaction INTERFACE calvaria::planning)
+target_include_directories(interaction PUBLIC include)
+target_link_libraries(interaction PUBLIC calvaria::planning glm::glm PRIVATE calvaria_options)

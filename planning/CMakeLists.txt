@@ -21,6 +21,7 @@ add_library(planning
   src/defect.cpp
   src/surface_sampling.cpp
   src/symmetry_plane.cpp
+  src/plane_section.cpp
   src/template_surface.cpp
   src/thin_plate_spline.cpp
   src/bent_sphere_template.cpp

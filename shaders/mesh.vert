@@ -1,16 +1,22 @@
 #version 450
-// Lit triangle meshes: positions and normals in object space, one rigid transform per draw.
+#extension GL_EXT_multiview : require
+#extension GL_GOOGLE_include_directive : require
+// Lit triangle meshes: positions, normals and (for colour maps) scalars in object space, one rigid
+// transform per draw.
+#include "views.glsl"
+#include "draw.glsl"
+
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
+layout(location = 2) in float inScalar;
 
-layout(push_constant) uniform Draw {
-  mat4 model;
-  mat4 viewProjection;
-} draw;
-
-layout(location = 0) out vec3 worldNormal;
+layout(location = 0) out vec3 worldPosition;
+layout(location = 1) out vec4 normalAndScalar;  // packed: every interpolated output costs per pixel
 
 void main() {
-  worldNormal = mat3(draw.model) * inNormal;
-  gl_Position = draw.viewProjection * draw.model * vec4(inPosition, 1.0);
+  const vec4 world = draw.model * vec4(inPosition, 1.0);
+  worldPosition = world.xyz;
+  // Rigid motions only: no inverse transpose needed for the normal.
+  normalAndScalar = vec4(mat3(draw.model) * inNormal, inScalar);
+  gl_Position = views.viewProjection[gl_ViewIndex] * world;
 }

@@ -26,6 +26,7 @@ add_executable(planning_tests
   planning/template_surface_test.cpp
   planning/implant_design_test.cpp
   planning/implant_plan_test.cpp
+  planning/plane_section_test.cpp
 )
 # Tests of internal helpers (the point index) see the core's private headers.
 target_include_directories(planning_tests PRIVATE "${PROJECT_SOURCE_DIR}/planning/src")
@@ -39,3 +40,22 @@ gtest_discover_tests(planning_tests PROPERTIES LABELS planning DISCOVERY_TIMEOUT
 add_test(NAME cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh" "$<TARGET_FILE:calvaria>"
          "${CALVARIA_TEST_DATA}" "${CALVARIA_ASSETS}")
 set_tests_properties(cli PROPERTIES LABELS cli TIMEOUT 900)
+
+# The renderer on Mesa's lavapipe with the validation layer on; golden images in render/expected/.
+add_executable(render_tests
+  render/golden_image.cpp
+  render/offscreen_renderer_test.cpp
+  render/overlay_geometry_test.cpp
+)
+target_compile_definitions(render_tests PRIVATE
+                           CALVARIA_RENDER_EXPECTED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/render/expected"
+                           CALVARIA_RENDER_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}/render_actual")
+target_compile_options(render_tests PRIVATE -Wno-missing-field-initializers)
+target_link_libraries(render_tests PRIVATE calvaria_test_support calvaria::renderer calvaria::interaction calvaria::planning
+                      GTest::gtest_main calvaria_options)
+gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
+
+# The interaction layer: camera, scene building (no GPU).
+add_executable(interaction_tests interaction/camera_test.cpp)
+target_link_libraries(interaction_tests PRIVATE calvaria::interaction GTest::gtest_main calvaria_options)
+gtest_discover_tests(interaction_tests PROPERTIES LABELS interaction DISCOVERY_TIMEOUT 60)

@@ -128,6 +128,45 @@ within "demo implant mean deviation" "$(figure mean)" "<=" 1.0
 within "demo implant HD95" "$(figure hd95)" "<=" 2.0
 within "demo implant Dice" "$(figure dice_voxel_0_5_mm)" ">=" 0.85
 
+# render: the demo's skull with its defect and its implant, as a PNG of the size asked for, the same
+# bytes every time; a bad size, a missing product or another format is bad input.
+check "render" 0 "$calvaria" render "$assets/plans/demo.plan.json" --products "$work/demo1" --view left --size 320x240 \
+  --out "$work/left.png" && contains "render" "$work/out" "320x240, left view, 2 meshes"
+contains "render png size" <(od -An -tx1 -j12 -N12 "$work/left.png" | tr -d ' \n'; echo) "4948445200000140000000f0"
+check "render again" 0 "$calvaria" render "$assets/plans/demo.plan.json" --products "$work/demo1" --view left --size 320x240 \
+  --out "$work/left2.png" && { if cmp -s "$work/left.png" "$work/left2.png"; then passed=$((passed + 1)); else
+    echo "FAIL render is not deterministic"; failed=$((failed + 1)); fi; }
+check "render mesh" 0 "$calvaria" render "$assets/meshes/skull_low_resolution.obj" --view superior --orthographic --size 64x48 \
+  --out "$work/top.png" && contains "render mesh" "$work/out" "64x48, superior view, 1 mesh,"
+check "render bad size" 2 "$calvaria" render "$assets/meshes/skull_low_resolution.obj" --size 320by240 --out "$work/x.png" &&
+  contains "render bad size" "$work/err" "--size: expected WIDTHxHEIGHT"
+check "render not made" 2 "$calvaria" render "$assets/plans/demo.plan.json" --products "$work/nowhere" --out "$work/x.png" &&
+  contains "render not made" "$work/err" "not made yet"
+check "render not png" 2 "$calvaria" render "$assets/meshes/skull_low_resolution.obj" --out "$work/x.jpg"
+[[ ! -e "$work/x.png" && ! -e "$work/x.jpg" ]] || { echo "FAIL a rejected render wrote a picture"; failed=$((failed + 1)); }
+
+# view: the desktop window under a virtual display shows exactly what render draws, before and after
+# the window is resized (the swapchain is made again), with the validation layer watching.
+if command -v xvfb-run >/dev/null; then
+  viewer=(env CALVARIA_VULKAN_VALIDATION=1 xvfb-run -a -s "-screen 0 1280x1024x24" "$calvaria" view)
+  check "view" 0 "${viewer[@]}" "$assets/meshes/skull_low_resolution.obj" --size 320x240 --view left --frames 3 \
+    --screenshot "$work/window.png" && contains "view" "$work/out" "320x240, frame 3, 1 swapchain made" &&
+    check "render as the window" 0 "$calvaria" render "$assets/meshes/skull_low_resolution.obj" --size 320x240 --view left \
+      --out "$work/offscreen.png" &&
+    { if cmp -s "$work/window.png" "$work/offscreen.png"; then passed=$((passed + 1)); else
+        echo "FAIL the window shows another picture than render"; failed=$((failed + 1)); fi; }
+  check "view resized" 0 "${viewer[@]}" "$assets/meshes/skull_low_resolution.obj" --size 320x240 --resize-to 400x300 \
+    --view left --frames 6 --screenshot "$work/resized.png" && contains "view resized" "$work/out" "400x300, frame 6, 2 swapchains made" &&
+    check "render as the resized window" 0 "$calvaria" render "$assets/meshes/skull_low_resolution.obj" --size 400x300 \
+      --view left --out "$work/offscreen2.png" &&
+    { if cmp -s "$work/resized.png" "$work/offscreen2.png"; then passed=$((passed + 1)); else
+        echo "FAIL the resized window shows another picture than render"; failed=$((failed + 1)); fi; }
+else
+  echo "FAIL xvfb-run is missing (scripts/install-deps.sh installs xvfb)"; failed=$((failed + 1))
+fi
+check "view without display" 2 env -u DISPLAY -u WAYLAND_DISPLAY "$calvaria" view "$assets/meshes/skull_low_resolution.obj" --frames 1 &&
+  contains "view without display" "$work/err" "no display"
+
 # implant on the demo's craniectomy: from the command line, then from a plan that records its markers,
 # which then give the same implant again.
 defective="$work/demo1/skull_with_defect.stl"

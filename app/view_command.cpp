@@ -1,0 +1,113 @@
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "calvaria/interaction/camera.hpp"
+#include "calvaria/interaction/plan_scene.hpp"
+#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/file_io.hpp"
+#include "calvaria/renderer/desktop_window.hpp"
+#include "calvaria/renderer/gpu_context.hpp"
+#include "calvaria/renderer/render_error.hpp"
+#include "calvaria/renderer/window_target.hpp"
+#include "commands.hpp"
+#include "picture_size.hpp"
+
+namespace calvaria::app {
+namespace {
+
+// The viewer's mouse and keys: left drag orbits, right or middle drag pans, the wheel zooms; 1-6 the
+// anatomical views (anterior, posterior, left, right, superior, inferior), o orthographic, f fit,
+// Esc or q closes.
+void navigate(render::OrbitCamera& camera, const render::WindowInput& input, const render::Bounds& bounds, float pixelsWide,
+              float pixelsHigh) {
+  if (input.left) camera.orbit(float(input.dragX) * 0.01f, float(input.dragY) * 0.01f);
+  if (input.right || input.middle) {
+    const float millimetresPerPixel = 2.0f * camera.distance() * std::tan(0.5f * glm::radians(30.0f)) / pixelsHigh;
+    camera.pan(glm::vec2(-float(input.dragX), float(input.dragY)) * millimetresPerPixel);
+  }
+  if (input.scroll != 0.0) camera.zoom(std::pow(1.1f, float(input.scroll)));
+  for (const char key : input.typed) {
+    if (key >= '1' && key <= '6') {
+      camera.setView(static_cast<render::AnatomicalView>(key - '1'));
+      camera.fitTo(bounds, pixelsWide / pixelsHigh);
+    }
+    if (key == 'o') camera.setOrthographic(!camera.orthographic());
+    if (key == 'f') camera.fitTo(bounds, pixelsWide / pixelsHigh);
+  }
+}
+
+}  // namespace
+
+void addViewCommand(CLI::App& app) {
+  auto* command = app.add_subcommand("view", "Look at meshes or a plan in a window");
+  command->footer(
+      "Left drag orbits, right or middle drag pans, the wheel zooms; keys 1-6 give the anterior, posterior,\n"
+      "left, right, superior and inferior views, o switches to orthographic, f fits, Esc or q closes.\n"
+      "--frames and --screenshot draw a set number of frames and keep the last one as a PNG (for checks\n"
+      "and documentation). Example:\n"
+      "  calvaria view case.plan.json --products out/ --view left");
+  static std::vector<std::string> inputs;
+  static std::string view = "anterior", size = "1280x960", products, screenshot, resizeTo;
+  static int frames = 0;
+  static bool noVsync = false;
+  command->add_option("INPUT", inputs, "meshes (.stl, .obj, .ply) and plans (.json)")->required();
+  command->add_option("--view", view, "the view to start from")
+      ->check(CLI::IsMember({"anterior", "posterior", "left", "right", "superior", "inferior"}));
+  command->add_option("--size", size, "window size WIDTHxHEIGHT (default 1280x960)");
+  command->add_option("--products", products, "folder where `calvaria run` put the plan's products");
+  command->add_option("--frames", frames, "close after this many frames")->check(CLI::PositiveNumber);
+  command->add_option("--screenshot", screenshot, "write the last frame to this PNG file");
+  command->add_option("--resize-to", resizeTo, "resize the window to WIDTHxHEIGHT after the first frame");
+  command->add_flag("--no-vsync", noVsync, "draw as fast as possible instead of at the display's rate");
+  command->callback([] {
+    if (!screenshot.empty() && std::filesystem::path(screenshot).extension() != ".png")
+      throw Error("--screenshot: " + screenshot + ": the picture must be a .png file");
+    const auto [width, height] = parsePictureSize(size, "--size");
+    std::optional<std::pair<int, int>> resized;
+    if (!resizeTo.empty()) resized = parsePictureSize(resizeTo, "--resize-to");
+    const render::Scene scene = sceneOfInputs(inputs, products, 1.0f);
+
+    // No display is the user's situation to change (exit 2), not a failure of ours.
+    std::optional<render::DesktopWindow> opened;
+    try {
+      opened.emplace("Calvaria", width, height);
+    } catch (const render::RenderError& e) {
+      throw Error(e.what());
+    }
+    render::DesktopWindow& window = *opened;
+    render::GpuContextOptions gpuOptions;
+    gpuOptions.instanceExtensions = render::DesktopWindow::requiredInstanceExtensions();
+    gpuOptions.deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
+    gpuOptions.canPresent = &render::DesktopWindow::canPresent;
+    const render::GpuContext gpu(gpuOptions);
+    render::WindowTarget target(gpu, window.createSurface(gpu.instance()), !noVsync);
+
+    const render::Bounds bounds = render::sceneBounds(scene);
+    render::OrbitCamera camera;
+    camera.setView(*render::anatomicalViewNamed(view));
+    camera.fitTo(bounds, float(width) / float(height));
+    int drawn = 0;
+    while (!window.shouldClose()) {
+      render::pollWindowEvents();
+      const render::WindowInput input = window.takeInput();
+      if (input.escape || input.typed.find('q') != std::string::npos) break;
+      const VkExtent2D framebuffer = window.framebufferSize();
+      navigate(camera, input, bounds, float(std::max(framebuffer.width, 1u)), float(std::max(framebuffer.height, 1u)));
+      const float aspect = float(std::max(framebuffer.width, 1u)) / float(std::max(framebuffer.height, 1u));
+      if (!target.drawFrame(scene, camera.cameraView(aspect), framebuffer)) continue;  // minimised
+      ++drawn;
+      if (drawn == 1 && resized) window.setSize(resized->first, resized->second);
+      if (frames > 0 && drawn >= frames) break;
+    }
+    gpu.checkValidation();
+    if (!screenshot.empty()) {
+      writeFileAtomically(screenshot, render::encodePng(target.screenshot()));
+      std::printf("%s: %ux%u, frame %d, %zu swapchain%s made, drawn on %s\n", screenshot.c_str(), target.extent().width,
+                  target.extent().height, drawn, target.swapchainsMade(), target.swapchainsMade() == 1 ? "" : "s",
+                  gpu.deviceName().c_str());
+    }
+  });
+}
+
+}  // namespace calvaria::app

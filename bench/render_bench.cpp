@@ -1,0 +1,197 @@
+// Frame times of the renderer on lavapipe (or the GPU CALVARIA_GPU names), median of 50 frames after
+// 3 warm-up frames, for the bundled CT skull meshed as the demo does (300,000 triangles) and at
+// 1,000,000 triangles: at 1280x720, and for two eyes of 1832x1920 in one multiview pass. Each row is
+// compared, in the same run, with a plain single-pass Lambert renderer of the same mesh
+// (lambert_baseline.hpp); the renderer with everything switched off should stay within 1.2x of it.
+// The last column is the CPU part of a frame (scene walk, uploads, overlay layout, recording), also
+// for a 20-object scene.
+//   build/release/bench/render_bench [FRAMES [desktop]]
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <glm/gtc/matrix_transform.hpp>
+#include <vector>
+
+#include "calvaria/interaction/camera.hpp"
+#include "calvaria/interaction/render_interop.hpp"
+#include "calvaria/planning/mesh_from_volume.hpp"
+#include "calvaria/planning/plane_section.hpp"
+#include "calvaria/planning/primitive_meshes.hpp"
+#include "calvaria/planning/volume_io.hpp"
+#include "calvaria/renderer/gpu_context.hpp"
+#include "calvaria/renderer/offscreen_renderer.hpp"
+#include "lambert_baseline.hpp"
+
+namespace {
+
+using namespace calvaria;
+
+int frames = 50;
+bool desktopOnly = false;  // second argument "desktop": skip the headset rows
+
+TriMesh ctSkull(long long triangles) {
+  MeshFromVolumeOptions options;
+  options.iso = 0.5;
+  options.smoothingSigmaMm = 1.0;
+  options.largestComponentOnly = true;
+  options.targetTriangles = triangles;
+  return meshFromVolume(readVolume(std::filesystem::path(CALVARIA_ASSETS) / "volumes" / "Skull.nrrd"), options).mesh;
+}
+
+double median(std::vector<double> values) {
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
+struct Measured {
+  double frame = 0.0, cpu = 0.0;  // median milliseconds
+};
+
+Measured measure(const std::function<render::FrameTiming()>& frame) {
+  for (int k = 0; k < 3; ++k) frame();  // the first frames compile shaders and upload
+  std::vector<double> total, cpu;
+  for (int k = 0; k < frames; ++k) {
+    const render::FrameTiming timing = frame();
+    total.push_back(timing.cpuMilliseconds + timing.gpuWaitMilliseconds);
+    cpu.push_back(timing.cpuMilliseconds);
+  }
+  return {median(total), median(cpu)};
+}
+
+void row(const char* name, const Measured& measured, double baseline) {
+  std::printf("  %-38s %9.1f ms  %5.2fx  cpu %6.3f ms\n", name, measured.frame, measured.frame / baseline, measured.cpu);
+}
+
+// The features one at a time on top of a plain opaque skull, then all together.
+struct Feature {
+  const char* name;
+  bool multisample;
+  std::function<void(render::Scene&)> apply;
+};
+
+void addOverlays(render::Scene& scene, const TriMesh& skull) {
+  const Eigen::Vector3d centre = skull.V.colwise().mean().transpose();
+  for (int k = 0; k < 100; ++k)
+    scene.markers.push_back({render::toGlm(centre) + glm::vec3(float(k % 10) * 6.0f - 30.0f, -90.0f, float(k / 10) * 6.0f), {1, 0.2f, 0.2f}, 1.5f});
+  const Plane plane{centre, Eigen::Vector3d::UnitX()};
+  scene.planes.push_back({render::toGlm(centre), glm::vec3(1, 0, 0), 200.0f});
+  for (render::Polyline& curve : render::sectionPolylines(planeSection(skull, plane), {0.3f, 1.0f, 1.0f})) scene.polylines.push_back(curve);
+  scene.labels.push_back({render::toGlm(centre), "30.0 mm"});
+  scene.gizmo = render::Gizmo{render::toGlm(centre), glm::mat3(1.0f), 40.0f, true, 0};
+}
+
+void benchmarkMesh(const render::GpuContext& gpu, const char* title, const TriMesh& skull) {
+  render::Scene plain;
+  plain.meshes.resize(1);
+  const std::shared_ptr<render::MeshData> data = render::meshData(skull);
+  for (Eigen::Index v = 0; v < skull.V.rows(); ++v) data->scalars.push_back(float(skull.V(v, 2)));  // height, for the colour map
+  plain.meshes[0].mesh = data;
+  plain.meshes[0].closed = true;
+  const float low = float(skull.V.col(2).minCoeff()), high = float(skull.V.col(2).maxCoeff());
+  const Eigen::Vector3d centre = skull.V.colwise().mean().transpose();
+
+  const std::vector<Feature> features = {
+      {"renderer, everything off", false, [](render::Scene&) {}},
+      {"+ 4 samples per pixel", true, [](render::Scene&) {}},
+      {"+ see-through bone (35 %)", false, [](render::Scene& s) { s.meshes[0].opacity = 0.35f; }},
+      {"+ section view, capped", false,
+       [&](render::Scene& s) { s.section = render::SectionPlane{render::toGlm(centre), glm::vec3(1, 0, 0)}; }},
+      {"+ colour map with legend", false,
+       [&](render::Scene& s) {
+         s.meshes[0].colouring = render::ScalarColouring{render::ColourMap::Viridis, low, high};
+         s.legend = render::Legend{*s.meshes[0].colouring, "height (mm)"};
+       }},
+      {"+ overlays (100 markers, plane, curve)", false, [&](render::Scene& s) { addOverlays(s, skull); }},
+      {"all of the above", true,
+       [&](render::Scene& s) {
+         s.meshes[0].opacity = 0.35f;
+         s.section = render::SectionPlane{render::toGlm(centre), glm::vec3(1, 0, 0)};
+         s.meshes[0].colouring = render::ScalarColouring{render::ColourMap::Viridis, low, high};
+         s.legend = render::Legend{*s.meshes[0].colouring, "height (mm)"};
+         addOverlays(s, skull);
+       }},
+  };
+
+  render::OrbitCamera orbit;
+  orbit.setView(render::AnatomicalView::Left);
+  orbit.fitTo(render::sceneBounds(plain));
+  std::printf("%s (%lld triangles)\n", title, static_cast<long long>(skull.F.rows()));
+
+  // Desktop: 1280x720.
+  {
+    const render::CameraView view = orbit.cameraView(1280.0f / 720.0f);
+    bench::LambertBaseline baseline(gpu, *plain.meshes[0].mesh, {1280, 720}, 1);
+    const glm::mat4 viewProjection = view.projection * view.view;
+    const Measured base = measure([&] { return render::FrameTiming{0.0, baseline.drawFrame(std::span(&viewProjection, 1))}; });
+    row("1280x720 Lambert baseline", base, base.frame);
+    for (const Feature& feature : features) {
+      render::Scene scene = plain;
+      feature.apply(scene);
+      render::OffscreenRenderer renderer(gpu, feature.multisample);
+      row(feature.name, measure([&] { return renderer.drawFrame(scene, std::span(&view, 1), 1280, 720); }), base.frame);
+    }
+  }
+  // Headset: two eyes of 1832x1920, 64 mm apart.
+  if (!desktopOnly) {
+    const render::CameraView centreView = orbit.cameraView(1832.0f / 1920.0f);
+    std::array<render::CameraView, 2> eyes{centreView, centreView};
+    eyes[0].view = glm::translate(glm::mat4(1.0f), glm::vec3(32.0f, 0, 0)) * centreView.view;
+    eyes[1].view = glm::translate(glm::mat4(1.0f), glm::vec3(-32.0f, 0, 0)) * centreView.view;
+    const std::array<glm::mat4, 2> viewProjections{eyes[0].projection * eyes[0].view, eyes[1].projection * eyes[1].view};
+    bench::LambertBaseline baseline(gpu, *plain.meshes[0].mesh, {1832, 1920}, 2);
+    const Measured base = measure([&] { return render::FrameTiming{0.0, baseline.drawFrame(viewProjections)}; });
+    row("2x1832x1920 Lambert baseline (2 passes)", base, base.frame);
+    for (const Feature* feature : {&features.front(), &features.back()}) {
+      render::Scene scene = plain;
+      feature->apply(scene);
+      render::OffscreenRenderer renderer(gpu, feature->multisample);
+      const std::string name = std::string("multiview: ") + feature->name;
+      row(name.c_str(), measure([&] { return renderer.drawFrame(scene, eyes, 1832, 1920); }), base.frame);
+    }
+  }
+}
+
+// The CPU side of a frame with 20 objects (the skull at 10,000 triangles and 19 implant-sized balls).
+void benchmarkTwentyObjects(const render::GpuContext& gpu) {
+  render::Scene scene;
+  scene.meshes.resize(20);
+  scene.meshes[0].mesh = render::meshData(ctSkull(10000));
+  for (int k = 1; k < 20; ++k) {
+    scene.meshes[k].mesh = render::meshData(sphereMesh(Eigen::Vector3d(30.0 * k, 0.0, 500.0), 12.0, 24, 48));
+    scene.meshes[k].transform = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, float(k)));
+    scene.meshes[k].opacity = k % 2 ? 1.0f : 0.5f;
+  }
+  render::OrbitCamera orbit;
+  orbit.setView(render::AnatomicalView::Anterior);
+  orbit.fitTo(render::sceneBounds(scene));
+  const render::CameraView view = orbit.cameraView(1280.0f / 720.0f);
+  render::OffscreenRenderer renderer(gpu, false);
+  const Measured measured = measure([&] { return renderer.drawFrame(scene, std::span(&view, 1), 1280, 720); });
+  std::printf("20 objects (10 see-through), 1280x720\n  %-38s %9.1f ms          cpu %6.3f ms\n", "renderer", measured.frame, measured.cpu);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc > 1) frames = std::max(1, std::atoi(argv[1]));
+  if (argc > 2) desktopOnly = std::string(argv[2]) == "desktop";
+  const render::GpuContext gpu;
+  std::printf("device: %s; median of %d frames\n", gpu.deviceName().c_str(), frames);
+  {
+    // The device's first second is slower (its threads start, code is compiled): spend it here.
+    render::Scene scene;
+    scene.meshes.resize(1);
+    scene.meshes[0].mesh = render::meshData(sphereMesh(Eigen::Vector3d::Zero(), 50.0, 256, 512));
+    render::OrbitCamera orbit;
+    orbit.fitTo(render::sceneBounds(scene));
+    const render::CameraView view = orbit.cameraView(1280.0f / 720.0f);
+    render::OffscreenRenderer renderer(gpu, false);
+    for (int k = 0; k < 20; ++k) renderer.drawFrame(scene, std::span(&view, 1), 1280, 720);
+  }
+  benchmarkMesh(gpu, "CT skull as the demo meshes it", ctSkull(300000));
+  benchmarkMesh(gpu, "CT skull, finer", ctSkull(1000000));
+  benchmarkTwentyObjects(gpu);
+}

@@ -1,0 +1,73 @@
+#pragma once
+// Move-only owners of Vulkan buffers and images with their memory: no vkDestroy* outside this file.
+
+#include <vulkan/vulkan.h>
+
+#include <cstddef>
+#include <utility>
+
+#include "calvaria/renderer/gpu_context.hpp"
+
+namespace calvaria::render {
+
+class GpuBuffer {
+ public:
+  GpuBuffer() = default;
+  // `memory` host-visible buffers are mapped for their lifetime (mapped()).
+  GpuBuffer(const GpuContext& context, VkDeviceSize size, VkBufferUsageFlags usage, VkMemoryPropertyFlags memory);
+  ~GpuBuffer() { release(); }
+  GpuBuffer(GpuBuffer&& other) noexcept { *this = std::move(other); }
+  GpuBuffer& operator=(GpuBuffer&& other) noexcept;
+
+  VkBuffer handle() const { return buffer_; }
+  VkDeviceSize size() const { return size_; }
+  void* mapped() const { return mapped_; }
+
+ private:
+  void release();
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkBuffer buffer_ = VK_NULL_HANDLE;
+  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  VkDeviceSize size_ = 0;
+  void* mapped_ = nullptr;
+};
+
+// A device-local buffer filled with `bytes` through a staging buffer.
+GpuBuffer uploadBuffer(const GpuContext& context, const void* bytes, VkDeviceSize size, VkBufferUsageFlags usage);
+
+struct GpuImageSpec {
+  std::uint32_t width = 1, height = 1, layers = 1;  // two layers for the two eyes of multiview
+  VkFormat format = VK_FORMAT_R8G8B8A8_SRGB;
+  VkImageUsageFlags usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+};
+
+// A 2D image (array) in device memory with a view over all its layers.
+class GpuImage {
+ public:
+  GpuImage() = default;
+  GpuImage(const GpuContext& context, const GpuImageSpec& spec);
+  ~GpuImage() { release(); }
+  GpuImage(GpuImage&& other) noexcept { *this = std::move(other); }
+  GpuImage& operator=(GpuImage&& other) noexcept;
+
+  VkImage handle() const { return image_; }
+  VkImageView view() const { return view_; }
+  const GpuImageSpec& spec() const { return spec_; }
+
+ private:
+  void release();
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkImage image_ = VK_NULL_HANDLE;
+  VkImageView view_ = VK_NULL_HANDLE;
+  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  GpuImageSpec spec_;
+};
+
+// An image layout transition (synchronization2) over all of an image's layers.
+void transitionImage(VkCommandBuffer commands, VkImage image, VkImageAspectFlags aspect, std::uint32_t layers, VkImageLayout from,
+                     VkImageLayout to, VkPipelineStageFlags2 sourceStage, VkAccessFlags2 sourceAccess,
+                     VkPipelineStageFlags2 destinationStage, VkAccessFlags2 destinationAccess);
+
+}  // namespace calvaria::render

@@ -1,0 +1,40 @@
+#pragma once
+// The Scene's overlays turned into what the overlay pass draws, on the CPU: wide-line segments (the
+// polylines, points, plane outlines and the gizmo), see-through triangles (the plane squares) and
+// flat triangles in pixels (labels and the legend). Kept apart from the GPU so it is tested alone.
+
+#include <glm/glm.hpp>
+#include <vector>
+
+#include "calvaria/interaction/scene.hpp"
+
+namespace calvaria::render {
+
+struct LineSegment {
+  glm::vec3 from, to;  // equal: a square point
+  glm::vec4 colour;    // linear RGB, opacity
+  float width;         // pixels
+};
+
+struct WorldVertex {
+  glm::vec3 position;
+  glm::vec4 colour;
+};
+
+struct ScreenVertex {
+  glm::vec2 pixel;  // from the top-left corner, y down
+  glm::vec4 colour;
+};
+
+struct OverlayGeometry {
+  std::vector<LineSegment> lines;        // hidden by the meshes in front of them
+  std::vector<LineSegment> linesOnTop;   // drawn over everything
+  std::vector<WorldVertex> planeTriangles;
+  std::vector<ScreenVertex> screenTriangles;
+};
+
+// `viewProjection` places the labels (the first view's, with multiview); `width` and `height` are the
+// picture's size in pixels.
+OverlayGeometry overlayGeometry(const Scene& scene, const glm::mat4& viewProjection, int width, int height);
+
+}  // namespace calvaria::render

@@ -1,0 +1,35 @@
+#pragma once
+// Everything that draws a Scene into a target of one format: the frame's uniforms, the mesh pass and
+// the overlay pass, in their order. The offscreen target, the window and the headset's swapchain each
+// hold one and begin and end the rendering around it.
+
+#include <vulkan/vulkan.h>
+
+#include <span>
+
+#include "calvaria/interaction/scene.hpp"
+#include "calvaria/renderer/mesh_pass.hpp"
+#include "calvaria/renderer/overlay_pass.hpp"
+#include "calvaria/renderer/scene_uniforms.hpp"
+
+namespace calvaria::render {
+
+class SceneRenderer {
+ public:
+  SceneRenderer(const GpuContext& context, const TargetFormat& format);
+
+  // Before recording, with the GPU done with this renderer's previous frame: one view, or two for
+  // multiview (the format's view mask then is 0b11).
+  void prepare(const Scene& scene, std::span<const CameraView> views, VkExtent2D extent);
+  // Inside a dynamic-rendering scope of the prepared extent.
+  void record(VkCommandBuffer commands, const Scene& scene) const;
+
+  const MeshPass& meshPass() const { return meshes_; }
+
+ private:
+  SceneUniforms uniforms_;
+  MeshPass meshes_;
+  OverlayPass overlays_;
+};
+
+}  // namespace calvaria::render

@@ -1,0 +1,54 @@
+#pragma once
+// What every draw of a frame shares: the cameras, the lights, the picture size and the section plane,
+// in one uniform buffer, with the descriptor set and the pipeline layout (that set plus the push
+// constants of one draw) that the scene's passes use.
+
+#include <vulkan/vulkan.h>
+
+#include <glm/glm.hpp>
+#include <span>
+
+#include "calvaria/interaction/scene.hpp"
+#include "calvaria/renderer/gpu_context.hpp"
+#include "calvaria/renderer/gpu_resources.hpp"
+
+namespace calvaria::render {
+
+// The push constants of one lit draw (see shaders/draw.glsl).
+struct DrawConstants {
+  glm::mat4 model{1.0f};
+  glm::vec4 colour{1.0f};
+  glm::vec4 backColour{0.0f};  // w: a closed solid
+  glm::vec4 scalars{0.0f};     // colour map, min, max, highlight
+};
+
+class SceneUniforms {
+ public:
+  explicit SceneUniforms(const GpuContext& context);
+  ~SceneUniforms();
+  SceneUniforms(const SceneUniforms&) = delete;
+  SceneUniforms& operator=(const SceneUniforms&) = delete;
+
+  // One view, or two (the eyes) for multiview. The GPU must be done with the previous frame.
+  void write(std::span<const CameraView> views, VkExtent2D extent, const std::optional<SectionPlane>& section);
+  void bind(VkCommandBuffer commands) const;
+
+  VkPipelineLayout layout() const { return pipelineLayout_; }
+  const glm::mat4& viewProjection(std::size_t view) const { return viewProjection_[view]; }
+  const glm::vec3& eye(std::size_t view) const { return eye_[view]; }
+  VkExtent2D extent() const { return extent_; }
+
+ private:
+  void release();
+  VkDevice device_;
+  VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
+  VkPipelineLayout pipelineLayout_ = VK_NULL_HANDLE;
+  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  GpuBuffer buffer_;
+  glm::mat4 viewProjection_[2]{};
+  glm::vec3 eye_[2]{};
+  VkExtent2D extent_{1, 1};
+};
+
+}  // namespace calvaria::render

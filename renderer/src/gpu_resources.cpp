@@ -1,0 +1,141 @@
+#include "calvaria/renderer/gpu_resources.hpp"
+
+#include <cstring>
+
+#include "calvaria/renderer/render_error.hpp"
+
+namespace calvaria::render {
+namespace {
+
+VkDeviceMemory allocate(const GpuContext& context, const VkMemoryRequirements& requirements, VkMemoryPropertyFlags properties) {
+  VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  info.allocationSize = requirements.size;
+  info.memoryTypeIndex = context.memoryType(requirements.memoryTypeBits, properties);
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  CALVARIA_VK(vkAllocateMemory(context.device(), &info, nullptr, &memory));
+  return memory;
+}
+
+}  // namespace
+
+GpuBuffer::GpuBuffer(const GpuContext& context, VkDeviceSize size, VkBufferUsageFlags usage, VkMemoryPropertyFlags memory)
+    : device_(context.device()), size_(size) {
+  VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  info.size = size;
+  info.usage = usage;
+  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  CALVARIA_VK(vkCreateBuffer(device_, &info, nullptr, &buffer_));
+  try {
+    VkMemoryRequirements requirements;
+    vkGetBufferMemoryRequirements(device_, buffer_, &requirements);
+    memory_ = allocate(context, requirements, memory);
+    CALVARIA_VK(vkBindBufferMemory(device_, buffer_, memory_, 0));
+    if (memory & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) CALVARIA_VK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+GpuBuffer& GpuBuffer::operator=(GpuBuffer&& other) noexcept {
+  if (this != &other) {
+    release();
+    std::swap(device_, other.device_);
+    std::swap(buffer_, other.buffer_);
+    std::swap(memory_, other.memory_);
+    std::swap(size_, other.size_);
+    std::swap(mapped_, other.mapped_);
+  }
+  return *this;
+}
+
+void GpuBuffer::release() {
+  if (!device_) return;
+  if (buffer_) vkDestroyBuffer(device_, buffer_, nullptr);
+  if (memory_) vkFreeMemory(device_, memory_, nullptr);  // unmaps too
+  device_ = VK_NULL_HANDLE, buffer_ = VK_NULL_HANDLE, memory_ = VK_NULL_HANDLE, size_ = 0, mapped_ = nullptr;
+}
+
+GpuBuffer uploadBuffer(const GpuContext& context, const void* bytes, VkDeviceSize size, VkBufferUsageFlags usage) {
+  GpuBuffer staging(context, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                    VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+  std::memcpy(staging.mapped(), bytes, static_cast<std::size_t>(size));
+  GpuBuffer buffer(context, size, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  context.submitAndWait([&](VkCommandBuffer commands) {
+    const VkBufferCopy region{0, 0, size};
+    vkCmdCopyBuffer(commands, staging.handle(), buffer.handle(), 1, &region);
+  });
+  return buffer;
+}
+
+GpuImage::GpuImage(const GpuContext& context, const GpuImageSpec& spec) : device_(context.device()), spec_(spec) {
+  VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  info.imageType = VK_IMAGE_TYPE_2D;
+  info.format = spec.format;
+  info.extent = {spec.width, spec.height, 1};
+  info.mipLevels = 1;
+  info.arrayLayers = spec.layers;
+  info.samples = spec.samples;
+  info.tiling = VK_IMAGE_TILING_OPTIMAL;
+  info.usage = spec.usage;
+  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  CALVARIA_VK(vkCreateImage(device_, &info, nullptr, &image_));
+  try {
+    VkMemoryRequirements requirements;
+    vkGetImageMemoryRequirements(device_, image_, &requirements);
+    memory_ = allocate(context, requirements, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    CALVARIA_VK(vkBindImageMemory(device_, image_, memory_, 0));
+    VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    viewInfo.image = image_;
+    viewInfo.viewType = spec.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
+    viewInfo.format = spec.format;
+    viewInfo.subresourceRange = {spec.aspect, 0, 1, 0, spec.layers};
+    CALVARIA_VK(vkCreateImageView(device_, &viewInfo, nullptr, &view_));
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+GpuImage& GpuImage::operator=(GpuImage&& other) noexcept {
+  if (this != &other) {
+    release();
+    std::swap(device_, other.device_);
+    std::swap(image_, other.image_);
+    std::swap(view_, other.view_);
+    std::swap(memory_, other.memory_);
+    std::swap(spec_, other.spec_);
+  }
+  return *this;
+}
+
+void GpuImage::release() {
+  if (!device_) return;
+  if (view_) vkDestroyImageView(device_, view_, nullptr);
+  if (image_) vkDestroyImage(device_, image_, nullptr);
+  if (memory_) vkFreeMemory(device_, memory_, nullptr);
+  device_ = VK_NULL_HANDLE, image_ = VK_NULL_HANDLE, view_ = VK_NULL_HANDLE, memory_ = VK_NULL_HANDLE;
+}
+
+void transitionImage(VkCommandBuffer commands, VkImage image, VkImageAspectFlags aspect, std::uint32_t layers, VkImageLayout from,
+                     VkImageLayout to, VkPipelineStageFlags2 sourceStage, VkAccessFlags2 sourceAccess,
+                     VkPipelineStageFlags2 destinationStage, VkAccessFlags2 destinationAccess) {
+  VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+  barrier.srcStageMask = sourceStage;
+  barrier.srcAccessMask = sourceAccess;
+  barrier.dstStageMask = destinationStage;
+  barrier.dstAccessMask = destinationAccess;
+  barrier.oldLayout = from;
+  barrier.newLayout = to;
+  barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  barrier.image = image;
+  barrier.subresourceRange = {aspect, 0, 1, 0, layers};
+  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dependency.imageMemoryBarrierCount = 1;
+  dependency.pImageMemoryBarriers = &barrier;
+  vkCmdPipelineBarrier2(commands, &dependency);
+}
+
+}  // namespace calvaria::render

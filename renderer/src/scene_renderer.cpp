@@ -1,0 +1,27 @@
+#include "calvaria/renderer/scene_renderer.hpp"
+
+namespace calvaria::render {
+
+SceneRenderer::SceneRenderer(const GpuContext& context, const TargetFormat& format)
+    : uniforms_(context), meshes_(context, uniforms_, format), overlays_(context, uniforms_, format) {}
+
+void SceneRenderer::prepare(const Scene& scene, std::span<const CameraView> views, VkExtent2D extent) {
+  uniforms_.write(views, extent, scene.section);
+  meshes_.prepare(scene);
+  overlays_.prepare(scene);
+}
+
+void SceneRenderer::record(VkCommandBuffer commands, const Scene& scene) const {
+  const VkExtent2D extent = uniforms_.extent();
+  // A viewport of negative height puts +y up, as in OpenGL, and keeps counter-clockwise faces front.
+  const VkViewport viewport{0.0f, float(extent.height), float(extent.width), -float(extent.height), 0.0f, 1.0f};
+  const VkRect2D scissor{{0, 0}, extent};
+  vkCmdSetViewport(commands, 0, 1, &viewport);
+  vkCmdSetScissor(commands, 0, 1, &scissor);
+  uniforms_.bind(commands);
+  meshes_.record(commands, scene);
+  overlays_.recordPlanes(commands);
+  overlays_.recordLinesAndText(commands);
+}
+
+}  // namespace calvaria::render

@@ -1,0 +1,282 @@
+// The offscreen renderer on Mesa's lavapipe with the validation layer on: golden images of each
+// feature at 320x240, plus checks of what the pictures must show that do not depend on the goldens
+// (which side a view looks at, that the inside of a shell is tinted, that a see-through skull shows
+// what is inside it). Any validation error fails the test.
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "calvaria/interaction/camera.hpp"
+#include "calvaria/interaction/render_interop.hpp"
+#include "calvaria/planning/primitive_meshes.hpp"
+#include "calvaria/renderer/gpu_context.hpp"
+#include "calvaria/renderer/offscreen_renderer.hpp"
+#include "calvaria/renderer/render_error.hpp"
+#include "golden_image.hpp"
+#include "synthetic_meshes.hpp"
+
+namespace calvaria::render {
+namespace {
+
+constexpr int kWidth = 320, kHeight = 240;
+
+class OffscreenRendererTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    GpuContextOptions options;
+    options.validation = true;
+    options.deviceNameContains = "llvmpipe";  // the goldens are lavapipe's
+    context_ = new GpuContext(options);
+    renderer_ = new OffscreenRenderer(*context_);
+  }
+  static void TearDownTestSuite() {
+    delete renderer_;
+    delete context_;
+  }
+  void SetUp() override { ASSERT_TRUE(context_->validationEnabled()) << "the validation layer must watch every render test"; }
+  void TearDown() override {
+    for (const std::string& error : context_->validationErrors()) ADD_FAILURE() << "validation: " << error;
+  }
+
+  static std::string driver() {
+    VkPhysicalDeviceVulkan12Properties driverProperties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_PROPERTIES};
+    VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driverProperties, {}};
+    vkGetPhysicalDeviceProperties2(context_->physicalDevice(), &properties);
+    return std::string(properties.properties.deviceName) + " / " + driverProperties.driverInfo;
+  }
+  static void expectGolden(const RgbaImage& image, const std::string& name) {
+    const testing::GoldenComparison comparison = testing::compareWithGolden(image, name, driver());
+    EXPECT_TRUE(comparison.matches) << comparison.message;
+  }
+  static CameraView fitted(const Scene& scene, AnatomicalView view) {
+    OrbitCamera camera;
+    camera.setView(view);
+    camera.fitTo(sceneBounds(scene));
+    return camera.cameraView(float(kWidth) / float(kHeight));
+  }
+
+  static GpuContext* context_;
+  static OffscreenRenderer* renderer_;
+};
+GpuContext* OffscreenRendererTest::context_ = nullptr;
+OffscreenRenderer* OffscreenRendererTest::renderer_ = nullptr;
+
+SceneMesh sceneMesh(const TriMesh& mesh, const glm::vec3& colour, float opacity = 1.0f) {
+  SceneMesh object;
+  object.mesh = meshData(mesh);
+  object.colour = colour;
+  object.opacity = opacity;
+  return object;
+}
+
+// Where the pixels of a colour family lie: their count and mean column.
+struct Blob {
+  int count = 0;
+  double meanX = 0.0;
+};
+template <class Predicate>
+Blob pixelsWhere(const RgbaImage& image, Predicate predicate) {
+  Blob blob;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      if (predicate(image.at(x, y))) ++blob.count, blob.meanX += x;
+  if (blob.count) blob.meanX /= blob.count;
+  return blob;
+}
+bool reddish(const std::uint8_t* p) { return p[0] > 120 && p[1] < 80 && p[2] < 80; }
+bool greenish(const std::uint8_t* p) { return p[1] > 120 && p[0] < 80 && p[2] < 80; }
+bool bluish(const std::uint8_t* p) { return p[2] > 110 && p[0] < 90 && p[1] < 110; }
+
+TEST_F(OffscreenRendererTest, AnatomicalViewsLookAtTheNamedSide) {
+  // A red ball on the patient's left (+x in LPS), a green one in front (-y), around a bone ball.
+  Scene scene;
+  scene.meshes.push_back(sceneMesh(sphereMesh(Eigen::Vector3d::Zero(), 40.0, 32, 64), {0.89f, 0.85f, 0.76f}));
+  scene.meshes.push_back(sceneMesh(sphereMesh(Eigen::Vector3d(60.0, 0.0, 0.0), 15.0, 16, 32), {0.9f, 0.05f, 0.05f}));
+  scene.meshes.push_back(sceneMesh(sphereMesh(Eigen::Vector3d(0.0, -60.0, 0.0), 15.0, 16, 32), {0.05f, 0.9f, 0.05f}));
+
+  // From the front the patient's left is on the viewer's right; the front ball covers the centre.
+  const RgbaImage anterior = renderer_->render(scene, fitted(scene, AnatomicalView::Anterior), kWidth, kHeight);
+  expectGolden(anterior, "views_anterior");
+  EXPECT_GT(pixelsWhere(anterior, reddish).meanX, pixelsWhere(anterior, greenish).meanX + 40.0);
+  // From the left the front (anterior) is on the viewer's left.
+  const RgbaImage left = renderer_->render(scene, fitted(scene, AnatomicalView::Left), kWidth, kHeight);
+  expectGolden(left, "views_left");
+  EXPECT_LT(pixelsWhere(left, greenish).meanX, pixelsWhere(left, reddish).meanX - 40.0);
+  // From above, with the face up (a bird's-eye view over the head), the patient's left is on the
+  // viewer's left.
+  const RgbaImage superior = renderer_->render(scene, fitted(scene, AnatomicalView::Superior), kWidth, kHeight);
+  EXPECT_LT(pixelsWhere(superior, reddish).meanX, pixelsWhere(superior, greenish).meanX - 40.0);
+}
+
+TEST_F(OffscreenRendererTest, InsideOfACutOpenShellIsTinted) {
+  // A spherical shell (outer 50 mm, inner 44 mm) beside a one-layer sphere (a surface scan), both
+  // with their top cut away, seen from above and in front: inside the scan and in the shell's cut
+  // the back faces show.
+  TriMesh shell = testing::sphericalShell(50.0, 44.0, 48, 96);
+  appendMesh(shell, sphereMesh(Eigen::Vector3d(120.0, 0.0, 0.0), 50.0, 48, 96));
+  std::vector<int> top;
+  for (Eigen::Index f = 0; f < shell.F.rows(); ++f)
+    if (faceCentroid(shell, f).z() > 20.0) top.push_back(static_cast<int>(f));
+  TriMesh open;
+  open.V = shell.V;
+  open.F.resize(shell.F.rows() - static_cast<Eigen::Index>(top.size()), 3);
+  for (Eigen::Index f = 0, k = 0, t = 0; f < shell.F.rows(); ++f) {
+    if (t < static_cast<Eigen::Index>(top.size()) && top[static_cast<std::size_t>(t)] == f) {
+      ++t;
+      continue;
+    }
+    open.F.row(k++) = shell.F.row(f);
+  }
+  Scene scene;
+  scene.meshes.push_back(sceneMesh(open, {0.89f, 0.85f, 0.76f}));
+  OrbitCamera camera;
+  camera.setView(AnatomicalView::Superior);
+  camera.fitTo(sceneBounds(scene));
+  camera.orbit(0.0f, glm::radians(30.0f));  // tip the camera toward the front
+  const RgbaImage image = renderer_->render(scene, camera.cameraView(float(kWidth) / kHeight), kWidth, kHeight);
+  expectGolden(image, "shell_inside");
+  // The back faces inside (reddish brown) and the bone outside (ivory) both show.
+  const Blob inside = pixelsWhere(image, [](const std::uint8_t* p) { return p[0] > p[1] + 40 && p[0] > p[2] + 40; });
+  const Blob outside = pixelsWhere(image, [](const std::uint8_t* p) { return p[0] > 120 && p[1] > 110 && p[2] > 80 && p[0] - p[1] < 30; });
+  EXPECT_GT(inside.count, kWidth * kHeight / 50);
+  EXPECT_GT(outside.count, kWidth * kHeight / 20);
+}
+
+TEST_F(OffscreenRendererTest, SeeThroughSkullShowsWhatIsInside) {
+  // A blue implant-sized ball inside a bone ball drawn at 35 % opacity.
+  Scene scene;
+  scene.meshes.push_back(sceneMesh(sphereMesh(Eigen::Vector3d::Zero(), 50.0, 32, 64), {0.89f, 0.85f, 0.76f}, 0.35f));
+  scene.meshes.push_back(sceneMesh(sphereMesh(Eigen::Vector3d::Zero(), 20.0, 16, 32), {0.1f, 0.25f, 0.9f}));
+  const RgbaImage image = renderer_->render(scene, fitted(scene, AnatomicalView::Anterior), kWidth, kHeight);
+  expectGolden(image, "see_through");
+  const std::uint8_t* centre = image.at(kWidth / 2, kHeight / 2);
+  EXPECT_GT(centre[2], centre[0]) << "the inner ball shows through at the centre";
+  // Opaque, the same bone ball hides it.
+  scene.meshes[0].opacity = 1.0f;
+  const RgbaImage opaque = renderer_->render(scene, fitted(scene, AnatomicalView::Anterior), kWidth, kHeight);
+  EXPECT_EQ(pixelsWhere(opaque, bluish).count, 0);
+}
+
+TEST_F(OffscreenRendererTest, StereoDrawsBothEyesInOnePassAsTwoMonoRendersWould) {
+  Scene scene;
+  scene.meshes.push_back(sceneMesh(testing::eggSkull(), {0.89f, 0.85f, 0.76f}));
+  OrbitCamera camera;
+  camera.setView(AnatomicalView::Anterior);
+  camera.fitTo(sceneBounds(scene));
+  const CameraView centre = camera.cameraView(float(kWidth) / kHeight);
+  // Eyes 64 mm apart: each view is the centre view shifted by half of that.
+  std::array<CameraView, 2> eyes{centre, centre};
+  eyes[0].view = glm::translate(glm::mat4(1.0f), glm::vec3(32.0f, 0.0f, 0.0f)) * centre.view;
+  eyes[1].view = glm::translate(glm::mat4(1.0f), glm::vec3(-32.0f, 0.0f, 0.0f)) * centre.view;
+  const std::array<RgbaImage, 2> stereo = renderer_->renderStereo(scene, eyes, kWidth, kHeight);
+  expectGolden(stereo[0], "stereo_left");
+  EXPECT_NE(stereo[0].pixels, stereo[1].pixels);
+  for (int eye = 0; eye < 2; ++eye)
+    EXPECT_EQ(stereo[eye].pixels, renderer_->render(scene, eyes[eye], kWidth, kHeight).pixels) << "eye " << eye;
+}
+
+TEST_F(OffscreenRendererTest, ChangedMeshesAreUploadedAgainAndRemovedOnesDropped) {
+  Scene scene;
+  auto ball = meshData(sphereMesh(Eigen::Vector3d::Zero(), 30.0, 16, 32));
+  scene.meshes.push_back({"ball", ball});
+  scene.meshes.push_back({"box", meshData(testing::cube(40.0))});
+  scene.meshes[1].transform = glm::translate(glm::mat4(1.0f), glm::vec3(60.0f, 0.0f, 0.0f));
+  const CameraView view = fitted(scene, AnatomicalView::Anterior);
+  const RgbaImage before = renderer_->render(scene, view, kWidth, kHeight);
+  EXPECT_EQ(renderer_->monoPass().meshesOnGpu(), 2u);
+
+  // The same MeshData edited in place with a new revision: uploaded again, the picture follows.
+  for (glm::vec3& p : ball->positions) p *= 1.3f;
+  ball->revision = 1;
+  const RgbaImage after = renderer_->render(scene, view, kWidth, kHeight);
+  EXPECT_NE(before.pixels, after.pixels);
+  EXPECT_EQ(renderer_->monoPass().meshesOnGpu(), 2u);
+  // A different MeshData in its place: the old one leaves the GPU.
+  scene.meshes[0].mesh = meshData(sphereMesh(Eigen::Vector3d::Zero(), 30.0, 16, 32));
+  EXPECT_EQ(renderer_->render(scene, view, kWidth, kHeight).pixels, before.pixels);
+  EXPECT_EQ(renderer_->monoPass().meshesOnGpu(), 2u);
+
+  // Hidden meshes are not drawn; removed ones leave the GPU.
+  scene.meshes[1].visible = false;
+  const RgbaImage hidden = renderer_->render(scene, view, kWidth, kHeight);
+  EXPECT_NE(hidden.pixels, after.pixels);
+  scene.meshes.pop_back();
+  renderer_->render(scene, view, kWidth, kHeight);
+  EXPECT_EQ(renderer_->monoPass().meshesOnGpu(), 1u);
+}
+
+TEST_F(OffscreenRendererTest, ColourMapsShowScalarsWithTheirLegend) {
+  // A ball whose scalar is its height: -10 at the bottom to +10 at the top, in the diverging map.
+  auto ball = meshData(sphereMesh(Eigen::Vector3d::Zero(), 40.0, 32, 64));
+  for (const glm::vec3& p : ball->positions) ball->scalars.push_back(p.z / 4.0f);
+  Scene scene;
+  scene.meshes.push_back({"ball", ball});
+  scene.meshes[0].colouring = ScalarColouring{ColourMap::Diverging, -10.0f, 10.0f};
+  scene.legend = Legend{*scene.meshes[0].colouring, "mm"};
+  const RgbaImage image = renderer_->render(scene, fitted(scene, AnatomicalView::Anterior), kWidth, kHeight);
+  expectGolden(image, "colour_map_diverging");
+  // Red above, blue below, on the ball (centre column) and on the legend bar (right edge).
+  for (const int x : {kWidth / 2 - 30, kWidth - 35}) {
+    const std::uint8_t* top = image.at(x, kHeight / 2 - 40);
+    const std::uint8_t* bottom = image.at(x, kHeight / 2 + 40);
+    EXPECT_GT(top[0], top[2] + 40) << "x " << x;
+    EXPECT_GT(bottom[2], bottom[0] + 40) << "x " << x;
+  }
+  scene.meshes[0].colouring = ScalarColouring{ColourMap::Viridis, -10.0f, 10.0f};
+  scene.legend = Legend{*scene.meshes[0].colouring, "thickness (mm)"};
+  expectGolden(renderer_->render(scene, fitted(scene, AnatomicalView::Anterior), kWidth, kHeight), "colour_map_viridis");
+}
+
+TEST_F(OffscreenRendererTest, OverlaysDrawMarkersPlanesWithTheirCurvesLinesPointsLabelsAndTheGizmo) {
+  Scene scene;
+  scene.meshes.push_back(sceneMesh(testing::eggSkull(), {0.89f, 0.85f, 0.76f}));
+  scene.meshes[0].highlight = Highlight::Selected;
+  // The four marker kinds' colours, on the front of the egg.
+  const glm::vec3 kinds[4] = {{1.0f, 0.2f, 0.2f}, {1.0f, 0.8f, 0.1f}, {0.2f, 0.6f, 1.0f}, {0.2f, 0.9f, 0.4f}};
+  for (int k = 0; k < 4; ++k) scene.markers.push_back({glm::vec3(-36.0f + 24.0f * k, -84.0f, 15.0f), kinds[k], 7.0f});
+  // The mid-sagittal cutting plane and where it cuts the bone (both surfaces of the shell).
+  scene.planes.push_back({glm::vec3(0.0f), glm::vec3(1.0f, 0.0f, 0.0f), 170.0f});
+  for (Polyline& curve : sectionPolylines(planeSection(testing::eggSkull(), Plane{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()}),
+                                          {0.3f, 1.0f, 1.0f}))
+    scene.polylines.push_back(std::move(curve));
+  scene.polylines.push_back({{{-60.0f, -70.0f, -30.0f}, {0.0f, -85.0f, -30.0f}, {60.0f, -70.0f, -30.0f}}, false, {1.0f, 0.85f, 0.2f}, 3.0f});
+  scene.points.push_back({{{-40.0f, -80.0f, -50.0f}, {40.0f, -80.0f, -50.0f}}, {1.0f, 1.0f, 1.0f}, 7.0f});
+  scene.labels.push_back({glm::vec3(0.0f, -85.0f, -30.0f), "42.0 mm"});
+  scene.gizmo = Gizmo{glm::vec3(0.0f, -90.0f, 40.0f), glm::mat3(1.0f), 30.0f, true, 2};
+  // From the front and a little to the patient's right and above, so that the plane shows as a square.
+  OrbitCamera camera;
+  camera.setView(AnatomicalView::Anterior);
+  camera.fitTo(sceneBounds(scene));
+  camera.orbit(glm::radians(-35.0f), glm::radians(20.0f));
+  const RgbaImage image = renderer_->render(scene, camera.cameraView(float(kWidth) / kHeight), kWidth, kHeight);
+  expectGolden(image, "overlays");
+  // The blue and the green marker are seen (red and yellow share their colours with the gizmo).
+  EXPECT_GT(pixelsWhere(image, [](const std::uint8_t* p) { return p[2] > 150 && p[2] > p[0] + 60; }).count, 15);
+  EXPECT_GT(pixelsWhere(image, [](const std::uint8_t* p) { return p[1] > 150 && p[1] > p[0] + 60 && p[1] > p[2] + 40; }).count, 15);
+}
+
+TEST_F(OffscreenRendererTest, SectionViewCutsAndCapsClosedSolids) {
+  // The egg skull (a closed shell of 7 mm bone) cut by the mid-sagittal plane, seen from the left:
+  // the cut face of the bone shows in the cap colour; inside it the far half's inner table.
+  Scene scene;
+  scene.meshes.push_back(sceneMesh(testing::eggSkull(), {0.89f, 0.85f, 0.76f}));
+  scene.meshes[0].closed = true;
+  scene.section = SectionPlane{glm::vec3(0.0f), glm::vec3(1.0f, 0.0f, 0.0f), glm::vec3(0.8f, 0.1f, 0.1f)};
+  const RgbaImage image = renderer_->render(scene, fitted(scene, AnatomicalView::Left), kWidth, kHeight);
+  expectGolden(image, "section_capped");
+  // The cap is a ring: red at the rim of the egg's outline, bone (the far inner table) at its centre.
+  const auto capColoured = [](const std::uint8_t* p) { return p[0] > 150 && p[0] > p[1] + 80 && p[0] > p[2] + 80; };
+  EXPECT_GT(pixelsWhere(image, capColoured).count, 500);
+  EXPECT_FALSE(capColoured(image.at(kWidth / 2, kHeight / 2)));
+  // Without the section the same view shows the outside of the shell only.
+  scene.section.reset();
+  EXPECT_EQ(pixelsWhere(renderer_->render(scene, fitted(scene, AnatomicalView::Left), kWidth, kHeight), capColoured).count, 0);
+}
+
+TEST_F(OffscreenRendererTest, ImageSizeOutOfRangeIsAClearError) {
+  Scene scene;
+  EXPECT_THROW(renderer_->render(scene, CameraView{}, 0, 10), RenderError);
+}
+
+}  // namespace
+}  // namespace calvaria::render
