@@ -13,6 +13,7 @@ add_executable(calvaria
   picture.cpp
   picture_size.cpp
   view_command.cpp
+  viewer_panel.cpp
 )
 target_compile_definitions(calvaria PRIVATE CALVARIA_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(calvaria PRIVATE calvaria::planning calvaria::interaction calvaria::renderer calvaria::xr

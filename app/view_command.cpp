@@ -1,3 +1,7 @@
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,13 +16,14 @@
 #include "calvaria/renderer/window_target.hpp"
 #include "commands.hpp"
 #include "picture_size.hpp"
+#include "viewer_panel.hpp"
 
 namespace calvaria::app {
 namespace {
 
 // The viewer's mouse and keys: left drag orbits, right or middle drag pans, the wheel zooms; 1-6 the
 // anatomical views (anterior, posterior, left, right, superior, inferior), o orthographic, f fit,
-// Esc or q closes.
+// h hides the panel, Esc or q closes.
 void navigate(render::OrbitCamera& camera, const render::WindowInput& input, const render::Bounds& bounds, float pixelsWide,
               float pixelsHigh) {
   if (input.left) camera.orbit(float(input.dragX) * 0.01f, float(input.dragY) * 0.01f);
@@ -43,14 +48,15 @@ void addViewCommand(CLI::App& app) {
   auto* command = app.add_subcommand("view", "Look at meshes or a plan in a window");
   command->footer(
       "Left drag orbits, right or middle drag pans, the wheel zooms; keys 1-6 give the anterior, posterior,\n"
-      "left, right, superior and inferior views, o switches to orthographic, f fits, Esc or q closes.\n"
+      "left, right, superior and inferior views, o switches to orthographic, f fits, h hides the panel,\n"
+      "Esc or q closes. The panel sets views, each object's visibility and opacity, and a section plane.\n"
       "--frames and --screenshot draw a set number of frames and keep the last one as a PNG (for checks\n"
       "and documentation). Example:\n"
       "  calvaria view case.plan.json --products out/ --view left");
   static std::vector<std::string> inputs;
   static std::string view = "anterior", size = "1280x960", products, screenshot, resizeTo;
   static int frames = 0;
-  static bool noVsync = false;
+  static bool noVsync = false, hidePanel = false;
   command->add_option("INPUT", inputs, "meshes (.stl, .obj, .ply) and plans (.json)")->required();
   command->add_option("--view", view, "the view to start from")
       ->check(CLI::IsMember({"anterior", "posterior", "left", "right", "superior", "inferior"}));
@@ -60,13 +66,14 @@ void addViewCommand(CLI::App& app) {
   command->add_option("--screenshot", screenshot, "write the last frame to this PNG file");
   command->add_option("--resize-to", resizeTo, "resize the window to WIDTHxHEIGHT after the first frame");
   command->add_flag("--no-vsync", noVsync, "draw as fast as possible instead of at the display's rate");
+  command->add_flag("--hide-panel", hidePanel, "start without the panel (h shows it)");
   command->callback([] {
     if (!screenshot.empty() && std::filesystem::path(screenshot).extension() != ".png")
       throw Error("--screenshot: " + screenshot + ": the picture must be a .png file");
     const auto [width, height] = parsePictureSize(size, "--size");
     std::optional<std::pair<int, int>> resized;
     if (!resizeTo.empty()) resized = parsePictureSize(resizeTo, "--resize-to");
-    const render::Scene scene = sceneOfInputs(inputs, products, 1.0f);
+    render::Scene scene = sceneOfInputs(inputs, products, 1.0f);
 
     // No display is the user's situation to change (exit 2), not a failure of ours.
     std::optional<render::DesktopWindow> opened;
@@ -87,19 +94,42 @@ void addViewCommand(CLI::App& app) {
     render::OrbitCamera camera;
     camera.setView(*render::anatomicalViewNamed(view));
     camera.fitTo(bounds, float(width) / float(height));
+    // The panel: an ImGui context fed by the window's mouse and keys (ImGui's GLFW backend, which
+    // passes the events on to the window's own handlers).
+    IMGUI_CHECKVERSION();
+    ImGuiContext* ui = ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the user's folder
+    ImGui::GetIO().Fonts->Build();         // the font atlas the renderer's ImGui pass uploads
+    ImGui_ImplGlfw_InitForVulkan(window.handle(), true);
+    ViewerPanelState panel;
     int drawn = 0;
+    auto lastFrame = std::chrono::steady_clock::now();
     while (!window.shouldClose()) {
       render::pollWindowEvents();
-      const render::WindowInput input = window.takeInput();
+      render::WindowInput input = window.takeInput();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      const ImGuiIO& io = ImGui::GetIO();
+      if (io.WantCaptureMouse) input.dragX = input.dragY = input.scroll = 0.0, input.left = input.right = input.middle = false;
+      if (io.WantCaptureKeyboard) input.typed.clear();
       if (input.escape || input.typed.find('q') != std::string::npos) break;
+      if (input.typed.find('h') != std::string::npos) hidePanel = !hidePanel;
       const VkExtent2D framebuffer = window.framebufferSize();
-      navigate(camera, input, bounds, float(std::max(framebuffer.width, 1u)), float(std::max(framebuffer.height, 1u)));
-      const float aspect = float(std::max(framebuffer.width, 1u)) / float(std::max(framebuffer.height, 1u));
-      if (!target.drawFrame(scene, camera.cameraView(aspect), framebuffer)) continue;  // minimised
+      const float pixelsWide = float(std::max(framebuffer.width, 1u)), pixelsHigh = float(std::max(framebuffer.height, 1u));
+      navigate(camera, input, bounds, pixelsWide, pixelsHigh);
+      if (!hidePanel) drawViewerPanel(scene, camera, bounds, pixelsWide / pixelsHigh, panel);
+      ImGui::Render();
+      const auto now = std::chrono::steady_clock::now();
+      panel.frameMilliseconds = std::chrono::duration<double, std::milli>(now - lastFrame).count();
+      lastFrame = now;
+      if (!target.drawFrame(scene, camera.cameraView(pixelsWide / pixelsHigh), framebuffer, hidePanel ? nullptr : ImGui::GetDrawData()))
+        continue;  // minimised
       ++drawn;
       if (drawn == 1 && resized) window.setSize(resized->first, resized->second);
       if (frames > 0 && drawn >= frames) break;
     }
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext(ui);
     gpu.checkValidation();
     if (!screenshot.empty()) {
       writeFileAtomically(screenshot, render::encodePng(target.screenshot()));

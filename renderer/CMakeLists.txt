@@ -2,12 +2,14 @@
 find_package(Vulkan REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(imgui REQUIRED IMPORTED_TARGET imgui)
 find_package(glfw3 3.3 REQUIRED)
 add_library(renderer
   src/colour_map.cpp
   src/desktop_window.cpp
   src/gpu_context.cpp
   src/gpu_resources.cpp
+  src/imgui_pass.cpp
   src/mesh_pass.cpp
   src/offscreen_renderer.cpp
   src/overlay_geometry.cpp
@@ -22,7 +24,7 @@ add_library(renderer
 )
 add_library(calvaria::renderer ALIAS renderer)
 target_include_directories(renderer PUBLIC include PRIVATE src "${CALVARIA_SHADER_DIR}")
-target_link_libraries(renderer PUBLIC calvaria::interaction Vulkan::Vulkan PRIVATE PkgConfig::stb glfw calvaria_options)
+target_link_libraries(renderer PUBLIC calvaria::interaction Vulkan::Vulkan PkgConfig::imgui PRIVATE PkgConfig::stb glfw calvaria_options)
 add_dependencies(renderer calvaria_shaders)
 set_source_files_properties(src/shader_code.cpp PROPERTIES OBJECT_DEPENDS "${CALVARIA_SHADER_OUTPUTS}")
 # Vulkan structs are begun as `VkFooInfo info{VK_STRUCTURE_TYPE_FOO_INFO};`, the rest zero: that idiom

@@ -11,8 +11,8 @@ OffscreenRenderer::OffscreenRenderer(const GpuContext& context, bool multisample
   mono_ = std::make_unique<SceneRenderer>(context_, TargetFormat{kSceneColourFormat, kSceneDepthFormat, samples_, 0});
 }
 
-RgbaImage OffscreenRenderer::render(const Scene& scene, const CameraView& camera, int width, int height) {
-  drawFrame(scene, std::span(&camera, 1), width, height);
+RgbaImage OffscreenRenderer::render(const Scene& scene, const CameraView& camera, int width, int height, const ImDrawData* ui) {
+  drawFrame(scene, std::span(&camera, 1), width, height, ui);
   return std::move(readBack(context_, *images_).front());
 }
 
@@ -28,7 +28,8 @@ SceneRenderer& OffscreenRenderer::rendererFor(std::size_t views) {
   return *stereo_;
 }
 
-FrameTiming OffscreenRenderer::drawFrame(const Scene& scene, std::span<const CameraView> views, int width, int height) {
+FrameTiming OffscreenRenderer::drawFrame(const Scene& scene, std::span<const CameraView> views, int width, int height,
+                                         const ImDrawData* ui) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
@@ -39,7 +40,7 @@ FrameTiming OffscreenRenderer::drawFrame(const Scene& scene, std::span<const Cam
   if (!images_ || images_->extent().width != extent.width || images_->extent().height != extent.height || images_->layers() != layers)
     images_.emplace(context_, extent, layers, samples_);
   SceneRenderer& renderer = rendererFor(views.size());
-  renderer.prepare(scene, views, extent);
+  renderer.prepare(scene, views, extent, ui);
   FrameTiming timing;
   Clock::time_point submitted;
   context_.submitAndWait(

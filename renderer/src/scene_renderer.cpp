@@ -3,12 +3,17 @@
 namespace calvaria::render {
 
 SceneRenderer::SceneRenderer(const GpuContext& context, const TargetFormat& format)
-    : uniforms_(context), meshes_(context, uniforms_, format), overlays_(context, uniforms_, format) {}
+    : context_(context), format_(format), uniforms_(context), meshes_(context, uniforms_, format), overlays_(context, uniforms_, format) {}
 
-void SceneRenderer::prepare(const Scene& scene, std::span<const CameraView> views, VkExtent2D extent) {
+void SceneRenderer::prepare(const Scene& scene, std::span<const CameraView> views, VkExtent2D extent, const ImDrawData* ui) {
   uniforms_.write(views, extent, scene.section);
   meshes_.prepare(scene);
   overlays_.prepare(scene);
+  ui_ = ui;
+  if (ui_) {
+    if (!imgui_) imgui_ = std::make_unique<ImGuiPass>(context_, format_);
+    imgui_->prepare(*ui_);
+  }
 }
 
 void SceneRenderer::record(VkCommandBuffer commands, const Scene& scene) const {
@@ -22,6 +27,7 @@ void SceneRenderer::record(VkCommandBuffer commands, const Scene& scene) const {
   meshes_.record(commands, scene);
   overlays_.recordPlanes(commands);
   overlays_.recordLinesAndText(commands);
+  if (ui_) imgui_->record(commands, *ui_, extent);
 }
 
 }  // namespace calvaria::render

@@ -34,6 +34,13 @@ constexpr std::uint32_t kFlatFragment[] = {
 #include "flat.frag.spv.inc"
 };
 
+constexpr std::uint32_t kImguiVertex[] = {
+#include "imgui.vert.spv.inc"
+};
+constexpr std::uint32_t kImguiFragment[] = {
+#include "imgui.frag.spv.inc"
+};
+
 }  // namespace
 
 std::span<const std::uint32_t> meshVertex() { return kMeshVertex; }
@@ -46,5 +53,7 @@ std::span<const std::uint32_t> litSectionFragment() { return kLitSectionFragment
 std::span<const std::uint32_t> litMarkerFragment() { return kLitMarkerFragment; }
 std::span<const std::uint32_t> litMarkerSectionFragment() { return kLitMarkerSectionFragment; }
 std::span<const std::uint32_t> flatFragment() { return kFlatFragment; }
+std::span<const std::uint32_t> imguiVertex() { return kImguiVertex; }
+std::span<const std::uint32_t> imguiFragment() { return kImguiFragment; }
 
 }  // namespace calvaria::render::shader_code

@@ -16,5 +16,7 @@ std::span<const std::uint32_t> litSectionFragment();        // lit.frag with SEC
 std::span<const std::uint32_t> litMarkerFragment();         // lit.frag with MARKER
 std::span<const std::uint32_t> litMarkerSectionFragment();  // lit.frag with MARKER and SECTION_VIEW
 std::span<const std::uint32_t> flatFragment();
+std::span<const std::uint32_t> imguiVertex();
+std::span<const std::uint32_t> imguiFragment();
 
 }  // namespace calvaria::render::shader_code

@@ -126,7 +126,7 @@ void WindowTarget::makeSwapchain(VkExtent2D size) {
   outOfDate_ = false;
 }
 
-bool WindowTarget::drawFrame(const Scene& scene, const CameraView& camera, VkExtent2D framebufferSize) {
+bool WindowTarget::drawFrame(const Scene& scene, const CameraView& camera, VkExtent2D framebufferSize, const ImDrawData* ui) {
   const VkDevice device = context_.device();
   // The previous frame must be done before its uniforms, overlays and meshes are touched again.
   CALVARIA_VK(vkWaitForFences(device, 1, &frameDone_, VK_TRUE, UINT64_MAX));
@@ -143,7 +143,7 @@ bool WindowTarget::drawFrame(const Scene& scene, const CameraView& camera, VkExt
   if (acquired == VK_SUBOPTIMAL_KHR) outOfDate_ = true;  // draw this one, make a new swapchain next time
   else checkVulkan(acquired, "vkAcquireNextImageKHR");
 
-  renderer_->prepare(scene, std::span(&camera, 1), extent_);
+  renderer_->prepare(scene, std::span(&camera, 1), extent_, ui);
   CALVARIA_VK(vkResetFences(device, 1, &frameDone_));
   CALVARIA_VK(vkResetCommandBuffer(commands_, 0));
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};

@@ -149,18 +149,23 @@ check "render not png" 2 "$calvaria" render "$assets/meshes/skull_low_resolution
 # the window is resized (the swapchain is made again), with the validation layer watching.
 if command -v xvfb-run >/dev/null; then
   viewer=(env CALVARIA_VULKAN_VALIDATION=1 xvfb-run -a -s "-screen 0 1280x1024x24" "$calvaria" view)
-  check "view" 0 "${viewer[@]}" "$assets/meshes/skull_low_resolution.obj" --size 320x240 --view left --frames 3 \
+  check "view" 0 "${viewer[@]}" "$assets/meshes/skull_low_resolution.obj" --size 320x240 --view left --frames 3 --hide-panel \
     --screenshot "$work/window.png" && contains "view" "$work/out" "320x240, frame 3, 1 swapchain made" &&
     check "render as the window" 0 "$calvaria" render "$assets/meshes/skull_low_resolution.obj" --size 320x240 --view left \
       --out "$work/offscreen.png" &&
     { if cmp -s "$work/window.png" "$work/offscreen.png"; then passed=$((passed + 1)); else
         echo "FAIL the window shows another picture than render"; failed=$((failed + 1)); fi; }
   check "view resized" 0 "${viewer[@]}" "$assets/meshes/skull_low_resolution.obj" --size 320x240 --resize-to 400x300 \
-    --view left --frames 6 --screenshot "$work/resized.png" && contains "view resized" "$work/out" "400x300, frame 6, 2 swapchains made" &&
+    --hide-panel --view left --frames 6 --screenshot "$work/resized.png" && contains "view resized" "$work/out" "400x300, frame 6, 2 swapchains made" &&
     check "render as the resized window" 0 "$calvaria" render "$assets/meshes/skull_low_resolution.obj" --size 400x300 \
       --view left --out "$work/offscreen2.png" &&
     { if cmp -s "$work/resized.png" "$work/offscreen2.png"; then passed=$((passed + 1)); else
         echo "FAIL the resized window shows another picture than render"; failed=$((failed + 1)); fi; }
+  # With its panel the window shows more than the scene: the panel's pixels differ from render's.
+  check "view with panel" 0 "${viewer[@]}" "$assets/meshes/skull_low_resolution.obj" --size 320x240 --view left --frames 3 \
+    --screenshot "$work/panel.png" &&
+    { if cmp -s "$work/panel.png" "$work/offscreen.png"; then echo "FAIL the window's panel is not drawn"; failed=$((failed + 1));
+      else passed=$((passed + 1)); fi; }
 else
   echo "FAIL xvfb-run is missing (scripts/install-deps.sh installs xvfb)"; failed=$((failed + 1))
 fi

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <imgui.h>
 
 #include "calvaria/interaction/camera.hpp"
 #include "calvaria/interaction/render_interop.hpp"
@@ -271,6 +272,43 @@ TEST_F(OffscreenRendererTest, SectionViewCutsAndCapsClosedSolids) {
   // Without the section the same view shows the outside of the shell only.
   scene.section.reset();
   EXPECT_EQ(pixelsWhere(renderer_->render(scene, fitted(scene, AnatomicalView::Left), kWidth, kHeight), capColoured).count, 0);
+}
+
+TEST_F(OffscreenRendererTest, ImGuiPanelsAreDrawnOverTheScene) {
+  // An ImGui context of its own, the size of the picture, with no settings file.
+  ImGuiContext* ui = ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  io.DisplaySize = ImVec2(float(kWidth), float(kHeight));
+  io.DeltaTime = 1.0f / 60.0f;
+  io.Fonts->Build();  // the font atlas the ImGui pass uploads
+  Scene scene;
+  scene.meshes.push_back(sceneMesh(sphereMesh(Eigen::Vector3d::Zero(), 40.0, 32, 64), {0.89f, 0.85f, 0.76f}));
+  bool visible = true;
+  float opacity = 0.6f;
+  const auto frame = [&] {
+    ImGui::NewFrame();
+    ImGui::SetNextWindowPos(ImVec2(8, 8));
+    ImGui::SetNextWindowSize(ImVec2(190, 90));
+    ImGui::Begin("Objects");
+    ImGui::Checkbox("skull", &visible);
+    ImGui::SliderFloat("opacity", &opacity, 0.0f, 1.0f);
+    ImGui::Text("implant 12.3 cm3");
+    ImGui::End();
+    ImGui::Render();
+    return renderer_->render(scene, fitted(scene, AnatomicalView::Anterior), kWidth, kHeight, ImGui::GetDrawData());
+  };
+  frame();  // ImGui lays a window out on its first frame and draws it from the second
+  const RgbaImage image = frame();
+  ImGui::DestroyContext(ui);
+  expectGolden(image, "imgui_panel");
+  // The panel covers the top-left corner (ImGui's dark window background, not the scene's grey) and
+  // its text is light; the ball still shows beside it.
+  const std::uint8_t* panel = image.at(150, 70);
+  const std::uint8_t* background = image.at(300, 230);
+  EXPECT_NE(panel[0], background[0]);
+  EXPECT_GT(pixelsWhere(image, [](const std::uint8_t* p) { return p[0] > 200 && p[1] > 200 && p[2] > 200; }).count, 50);
+  EXPECT_GT(image.at(kWidth / 2 + 40, kHeight / 2)[0], 150) << "the ball beside the panel";
 }
 
 TEST_F(OffscreenRendererTest, ImageSizeOutOfRangeIsAClearError) {

@@ -65,6 +65,10 @@ class GpuImage {
   GpuImageSpec spec_;
 };
 
+// An RGBA8 texture filled with `rgba` (width * height * 4 bytes) through a staging buffer, ready to be
+// sampled (SHADER_READ_ONLY_OPTIMAL).
+GpuImage uploadImage(const GpuContext& context, const std::uint8_t* rgba, std::uint32_t width, std::uint32_t height);
+
 // An image layout transition (synchronization2) over all of an image's layers.
 void transitionImage(VkCommandBuffer commands, VkImage image, VkImageAspectFlags aspect, std::uint32_t layers, VkImageLayout from,
                      VkImageLayout to, VkPipelineStageFlags2 sourceStage, VkAccessFlags2 sourceAccess,

@@ -27,9 +27,10 @@ class OffscreenRenderer {
   explicit OffscreenRenderer(const GpuContext& context, bool multisample = true);
 
   // Draws one or two views and waits for the GPU, without reading the picture back (benchmarks).
-  FrameTiming drawFrame(const Scene& scene, std::span<const CameraView> views, int width, int height);
+  // `ui`: ImGui panels drawn over the scene.
+  FrameTiming drawFrame(const Scene& scene, std::span<const CameraView> views, int width, int height, const ImDrawData* ui = nullptr);
 
-  RgbaImage render(const Scene& scene, const CameraView& camera, int width, int height);
+  RgbaImage render(const Scene& scene, const CameraView& camera, int width, int height, const ImDrawData* ui = nullptr);
   // Both eyes in one multiview pass; element k is layer k (left eye first).
   std::array<RgbaImage, 2> renderStereo(const Scene& scene, const std::array<CameraView, 2>& eyes, int width, int height);
 

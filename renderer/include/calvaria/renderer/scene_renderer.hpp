@@ -5,9 +5,11 @@
 
 #include <vulkan/vulkan.h>
 
+#include <memory>
 #include <span>
 
 #include "calvaria/interaction/scene.hpp"
+#include "calvaria/renderer/imgui_pass.hpp"
 #include "calvaria/renderer/mesh_pass.hpp"
 #include "calvaria/renderer/overlay_pass.hpp"
 #include "calvaria/renderer/scene_uniforms.hpp"
@@ -19,17 +21,22 @@ class SceneRenderer {
   SceneRenderer(const GpuContext& context, const TargetFormat& format);
 
   // Before recording, with the GPU done with this renderer's previous frame: one view, or two for
-  // multiview (the format's view mask then is 0b11).
-  void prepare(const Scene& scene, std::span<const CameraView> views, VkExtent2D extent);
+  // multiview (the format's view mask then is 0b11). `ui`: ImGui panels drawn last, over everything
+  // (it must stay valid until record()).
+  void prepare(const Scene& scene, std::span<const CameraView> views, VkExtent2D extent, const ImDrawData* ui = nullptr);
   // Inside a dynamic-rendering scope of the prepared extent.
   void record(VkCommandBuffer commands, const Scene& scene) const;
 
   const MeshPass& meshPass() const { return meshes_; }
 
  private:
+  const GpuContext& context_;
+  TargetFormat format_;
   SceneUniforms uniforms_;
   MeshPass meshes_;
   OverlayPass overlays_;
+  std::unique_ptr<ImGuiPass> imgui_;  // made with the first frame that has panels
+  const ImDrawData* ui_ = nullptr;
 };
 
 }  // namespace calvaria::render

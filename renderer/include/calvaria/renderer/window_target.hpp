@@ -29,7 +29,7 @@ class WindowTarget {
 
   // Draws and presents one frame at the window's framebuffer size; false when the window is
   // minimised and nothing was drawn.
-  bool drawFrame(const Scene& scene, const CameraView& camera, VkExtent2D framebufferSize);
+  bool drawFrame(const Scene& scene, const CameraView& camera, VkExtent2D framebufferSize, const ImDrawData* ui = nullptr);
   // The last frame drawn, read back (what the window shows).
   RgbaImage screenshot() const;
 

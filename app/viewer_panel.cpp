@@ -1,0 +1,65 @@
+#include "viewer_panel.hpp"
+
+#include <imgui.h>
+
+#include <array>
+
+namespace calvaria::app {
+
+void drawViewerPanel(render::Scene& scene, render::OrbitCamera& camera, const render::Bounds& bounds, float aspect,
+                     ViewerPanelState& state) {
+  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(360, 0), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Calvaria");
+  ImGui::TextUnformatted("View");
+  constexpr std::array<const char*, 6> names{"Anterior", "Posterior", "Left", "Right", "Superior", "Inferior"};
+  for (int k = 0; k < 6; ++k) {
+    if (k % 3) ImGui::SameLine();
+    if (ImGui::Button(names[k], ImVec2(85, 0))) {
+      camera.setView(static_cast<render::AnatomicalView>(k));
+      camera.fitTo(bounds, aspect);
+    }
+  }
+  bool orthographic = camera.orthographic();
+  if (ImGui::Checkbox("orthographic", &orthographic)) camera.setOrthographic(orthographic);
+  ImGui::SameLine();
+  if (ImGui::Button("fit")) camera.fitTo(bounds, aspect);
+
+  ImGui::Separator();
+  ImGui::TextUnformatted("Objects");
+  for (std::size_t k = 0; k < scene.meshes.size(); ++k) {
+    render::SceneMesh& object = scene.meshes[k];
+    ImGui::PushID(static_cast<int>(k));
+    ImGui::Checkbox("##visible", &object.visible);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(110);
+    ImGui::SliderFloat("##opacity", &object.opacity, 0.05f, 1.0f, "%.2f");
+    ImGui::SameLine();
+    ImGui::TextUnformatted(object.name.c_str());
+    ImGui::PopID();
+  }
+
+  ImGui::Separator();
+  ImGui::Checkbox("section", &state.section);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(110);
+  ImGui::Combo("##axis", &state.sectionAxis, "left-right\0front-back\0up-down\0");
+  const int axis = state.sectionAxis;
+  const float half = 0.5f * (bounds.max[axis] - bounds.min[axis]);
+  ImGui::SliderFloat("offset (mm)", &state.sectionOffset, -half, half, "%.1f");
+  if (state.section) {
+    render::SectionPlane plane;
+    plane.normal = glm::vec3(0.0f);
+    plane.normal[axis] = 1.0f;
+    plane.point = bounds.centre();
+    plane.point[axis] += state.sectionOffset;
+    scene.section = plane;
+  } else {
+    scene.section.reset();
+  }
+  ImGui::Separator();
+  ImGui::Text("%.1f ms a frame", state.frameMilliseconds);
+  ImGui::End();
+}
+
+}  // namespace calvaria::app

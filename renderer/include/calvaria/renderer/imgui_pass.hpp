@@ -1,0 +1,44 @@
+#pragma once
+// Draws Dear ImGui's panels over a scene, inside the same dynamic-rendering scope (the ImGui 1.86
+// Vulkan backend Debian ships needs render passes, so the project draws ImGui's draw data itself):
+// one pipeline, the font atlas as a texture, ImGui's clip rectangles as scissors. The same pass draws
+// panels offscreen (tested by golden images), into the desktop window, and later onto the headset's
+// in-VR menu quad.
+
+#include <vulkan/vulkan.h>
+
+#include "calvaria/renderer/gpu_context.hpp"
+#include "calvaria/renderer/gpu_resources.hpp"
+#include "calvaria/renderer/pipeline_builder.hpp"
+
+struct ImDrawData;
+
+namespace calvaria::render {
+
+class ImGuiPass {
+ public:
+  // Needs a current ImGui context: it uploads that context's font atlas.
+  ImGuiPass(const GpuContext& context, const TargetFormat& format);
+  ~ImGuiPass();
+  ImGuiPass(const ImGuiPass&) = delete;
+  ImGuiPass& operator=(const ImGuiPass&) = delete;
+
+  // Copies the frame's vertices; the GPU must be done with the previous frame.
+  void prepare(const ImDrawData& data);
+  // Inside the dynamic-rendering scope of a picture `extent` in size.
+  void record(VkCommandBuffer commands, const ImDrawData& data, VkExtent2D extent) const;
+
+ private:
+  void release();
+  const GpuContext& context_;
+  VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  VkSampler sampler_ = VK_NULL_HANDLE;
+  GpuImage atlas_;
+  Pipeline pipeline_;
+  GpuBuffer vertices_, indices_;
+};
+
+}  // namespace calvaria::render

@@ -1,0 +1,140 @@
+#include "calvaria/renderer/imgui_pass.hpp"
+
+#include <imgui.h>
+
+#include <cstring>
+
+#include "calvaria/renderer/render_error.hpp"
+#include "shader_code.hpp"
+
+namespace calvaria::render {
+
+ImGuiPass::ImGuiPass(const GpuContext& context, const TargetFormat& format) : context_(context) {
+  const VkDevice device = context_.device();
+  try {
+    unsigned char* pixels = nullptr;
+    int width = 0, height = 0;
+    ImGui::GetIO().Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);
+    atlas_ = uploadImage(context_, pixels, static_cast<std::uint32_t>(width), static_cast<std::uint32_t>(height));
+
+    VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    samplerInfo.magFilter = VK_FILTER_LINEAR;
+    samplerInfo.minFilter = VK_FILTER_LINEAR;
+    samplerInfo.addressModeU = samplerInfo.addressModeV = samplerInfo.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    samplerInfo.maxLod = 1.0f;
+    CALVARIA_VK(vkCreateSampler(device, &samplerInfo, nullptr, &sampler_));
+
+    VkDescriptorSetLayoutBinding binding{};
+    binding.binding = 0;
+    binding.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    binding.descriptorCount = 1;
+    binding.stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT;
+    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    setInfo.bindingCount = 1;
+    setInfo.pBindings = &binding;
+    CALVARIA_VK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout_));
+    const VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT, 0, 4 * sizeof(float)};
+    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layoutInfo.setLayoutCount = 1;
+    layoutInfo.pSetLayouts = &setLayout_;
+    layoutInfo.pushConstantRangeCount = 1;
+    layoutInfo.pPushConstantRanges = &range;
+    CALVARIA_VK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout_));
+
+    const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1};
+    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    poolInfo.maxSets = 1;
+    poolInfo.poolSizeCount = 1;
+    poolInfo.pPoolSizes = &poolSize;
+    CALVARIA_VK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool_));
+    VkDescriptorSetAllocateInfo allocateInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    allocateInfo.descriptorPool = pool_;
+    allocateInfo.descriptorSetCount = 1;
+    allocateInfo.pSetLayouts = &setLayout_;
+    CALVARIA_VK(vkAllocateDescriptorSets(device, &allocateInfo, &set_));
+    const VkDescriptorImageInfo imageInfo{sampler_, atlas_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    write.dstSet = set_;
+    write.dstBinding = 0;
+    write.descriptorCount = 1;
+    write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    write.pImageInfo = &imageInfo;
+    vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+
+    PipelineSpec spec{shader_code::imguiVertex(), shader_code::imguiFragment(),
+                      {{0, sizeof(ImDrawVert), VK_VERTEX_INPUT_RATE_VERTEX}},
+                      {{0, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(ImDrawVert, pos)},
+                       {1, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(ImDrawVert, uv)},
+                       {2, 0, VK_FORMAT_R8G8B8A8_UNORM, offsetof(ImDrawVert, col)}}};
+    spec.depthTest = false;
+    spec.depthWrite = false;
+    spec.blend = true;
+    pipeline_ = buildPipeline(context_, layout_, format, spec);
+  } catch (...) {
+    release();
+    throw;
+  }
+}
+
+ImGuiPass::~ImGuiPass() { release(); }
+
+void ImGuiPass::release() {
+  const VkDevice device = context_.device();
+  pipeline_ = Pipeline();
+  if (pool_) vkDestroyDescriptorPool(device, pool_, nullptr);
+  if (layout_) vkDestroyPipelineLayout(device, layout_, nullptr);
+  if (setLayout_) vkDestroyDescriptorSetLayout(device, setLayout_, nullptr);
+  if (sampler_) vkDestroySampler(device, sampler_, nullptr);
+  pool_ = VK_NULL_HANDLE, layout_ = VK_NULL_HANDLE, setLayout_ = VK_NULL_HANDLE, sampler_ = VK_NULL_HANDLE;
+}
+
+void ImGuiPass::prepare(const ImDrawData& data) {
+  const auto vertexBytes = VkDeviceSize(std::max(data.TotalVtxCount, 1)) * sizeof(ImDrawVert);
+  const auto indexBytes = VkDeviceSize(std::max(data.TotalIdxCount, 1)) * sizeof(ImDrawIdx);
+  const VkMemoryPropertyFlags hostVisible = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+  if (vertices_.size() < vertexBytes) vertices_ = GpuBuffer(context_, vertexBytes * 3 / 2, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, hostVisible);
+  if (indices_.size() < indexBytes) indices_ = GpuBuffer(context_, indexBytes * 3 / 2, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, hostVisible);
+  auto* vertex = static_cast<ImDrawVert*>(vertices_.mapped());
+  auto* index = static_cast<ImDrawIdx*>(indices_.mapped());
+  for (int list = 0; list < data.CmdListsCount; ++list) {
+    const ImDrawList& drawList = *data.CmdLists[list];
+    std::memcpy(vertex, drawList.VtxBuffer.Data, drawList.VtxBuffer.Size * sizeof(ImDrawVert));
+    std::memcpy(index, drawList.IdxBuffer.Data, drawList.IdxBuffer.Size * sizeof(ImDrawIdx));
+    vertex += drawList.VtxBuffer.Size;
+    index += drawList.IdxBuffer.Size;
+  }
+}
+
+void ImGuiPass::record(VkCommandBuffer commands, const ImDrawData& data, VkExtent2D extent) const {
+  if (data.TotalVtxCount == 0) return;
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
+  const VkDeviceSize offset = 0;
+  const VkBuffer vertexBuffer = vertices_.handle();
+  vkCmdBindVertexBuffers(commands, 0, 1, &vertexBuffer, &offset);
+  vkCmdBindIndexBuffer(commands, indices_.handle(), 0, sizeof(ImDrawIdx) == 2 ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32);
+  // ImGui's pixels (y down from DisplayPos) to clip space; the renderer's viewport is flipped, +y up.
+  const float ui[4] = {2.0f / data.DisplaySize.x, -2.0f / data.DisplaySize.y, -1.0f - data.DisplayPos.x * 2.0f / data.DisplaySize.x,
+                       1.0f + data.DisplayPos.y * 2.0f / data.DisplaySize.y};
+  vkCmdPushConstants(commands, layout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof ui, ui);
+  int vertexOffset = 0, indexOffset = 0;
+  for (int list = 0; list < data.CmdListsCount; ++list) {
+    const ImDrawList& drawList = *data.CmdLists[list];
+    for (const ImDrawCmd& command : drawList.CmdBuffer) {
+      // Scissors are in framebuffer pixels from the top-left, like ImGui's clip rectangles.
+      const float x0 = std::max(command.ClipRect.x - data.DisplayPos.x, 0.0f), y0 = std::max(command.ClipRect.y - data.DisplayPos.y, 0.0f);
+      const float x1 = std::min(command.ClipRect.z - data.DisplayPos.x, float(extent.width));
+      const float y1 = std::min(command.ClipRect.w - data.DisplayPos.y, float(extent.height));
+      if (x1 <= x0 || y1 <= y0) continue;
+      const VkRect2D scissor{{int(x0), int(y0)}, {std::uint32_t(x1 - x0), std::uint32_t(y1 - y0)}};
+      vkCmdSetScissor(commands, 0, 1, &scissor);
+      vkCmdDrawIndexed(commands, command.ElemCount, 1, indexOffset + int(command.IdxOffset), vertexOffset + int(command.VtxOffset), 0);
+    }
+    vertexOffset += drawList.VtxBuffer.Size;
+    indexOffset += drawList.IdxBuffer.Size;
+  }
+  const VkRect2D whole{{0, 0}, extent};
+  vkCmdSetScissor(commands, 0, 1, &whole);
+}
+
+}  // namespace calvaria::render
