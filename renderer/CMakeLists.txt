@@ -14,6 +14,7 @@ add_library(renderer
   src/offscreen_renderer.cpp
   src/overlay_geometry.cpp
   src/overlay_pass.cpp
+  src/pass_layout.cpp
   src/pipeline_builder.cpp
   src/rgba_image.cpp
   src/scene_images.cpp

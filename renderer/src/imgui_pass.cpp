@@ -9,7 +9,10 @@
 
 namespace calvaria::render {
 
-ImGuiPass::ImGuiPass(const GpuContext& context, const TargetFormat& format) : context_(context) {
+ImGuiPass::ImGuiPass(const GpuContext& context, const TargetFormat& format)
+    : context_(context),
+      layout_(context.device(), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, VK_SHADER_STAGE_VERTEX_BIT,
+              4 * sizeof(float)) {
   const VkDevice device = context_.device();
   try {
     unsigned char* pixels = nullptr;
@@ -24,42 +27,7 @@ ImGuiPass::ImGuiPass(const GpuContext& context, const TargetFormat& format) : co
     samplerInfo.maxLod = 1.0f;
     CALVARIA_VK(vkCreateSampler(device, &samplerInfo, nullptr, &sampler_));
 
-    VkDescriptorSetLayoutBinding binding{};
-    binding.binding = 0;
-    binding.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    binding.descriptorCount = 1;
-    binding.stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT;
-    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.bindingCount = 1;
-    setInfo.pBindings = &binding;
-    CALVARIA_VK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout_));
-    const VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT, 0, 4 * sizeof(float)};
-    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layoutInfo.setLayoutCount = 1;
-    layoutInfo.pSetLayouts = &setLayout_;
-    layoutInfo.pushConstantRangeCount = 1;
-    layoutInfo.pPushConstantRanges = &range;
-    CALVARIA_VK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout_));
-
-    const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = 1;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &poolSize;
-    CALVARIA_VK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool_));
-    VkDescriptorSetAllocateInfo allocateInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    allocateInfo.descriptorPool = pool_;
-    allocateInfo.descriptorSetCount = 1;
-    allocateInfo.pSetLayouts = &setLayout_;
-    CALVARIA_VK(vkAllocateDescriptorSets(device, &allocateInfo, &set_));
-    const VkDescriptorImageInfo imageInfo{sampler_, atlas_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    write.dstSet = set_;
-    write.dstBinding = 0;
-    write.descriptorCount = 1;
-    write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    write.pImageInfo = &imageInfo;
-    vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+    layout_.writeImage(sampler_, atlas_.view());
 
     PipelineSpec spec{shader_code::imguiVertex(), shader_code::imguiFragment(),
                       {{0, sizeof(ImDrawVert), VK_VERTEX_INPUT_RATE_VERTEX}},
@@ -69,7 +37,7 @@ ImGuiPass::ImGuiPass(const GpuContext& context, const TargetFormat& format) : co
     spec.depthTest = false;
     spec.depthWrite = false;
     spec.blend = true;
-    pipeline_ = buildPipeline(context_, layout_, format, spec);
+    pipeline_ = buildPipeline(context_, layout_.pipelineLayout(), format, spec);
   } catch (...) {
     release();
     throw;
@@ -81,11 +49,8 @@ ImGuiPass::~ImGuiPass() { release(); }
 void ImGuiPass::release() {
   const VkDevice device = context_.device();
   pipeline_ = Pipeline();
-  if (pool_) vkDestroyDescriptorPool(device, pool_, nullptr);
-  if (layout_) vkDestroyPipelineLayout(device, layout_, nullptr);
-  if (setLayout_) vkDestroyDescriptorSetLayout(device, setLayout_, nullptr);
   if (sampler_) vkDestroySampler(device, sampler_, nullptr);
-  pool_ = VK_NULL_HANDLE, layout_ = VK_NULL_HANDLE, setLayout_ = VK_NULL_HANDLE, sampler_ = VK_NULL_HANDLE;
+  sampler_ = VK_NULL_HANDLE;
 }
 
 void ImGuiPass::prepare(const ImDrawData& data) {
@@ -108,7 +73,7 @@ void ImGuiPass::prepare(const ImDrawData& data) {
 void ImGuiPass::record(VkCommandBuffer commands, const ImDrawData& data, VkExtent2D extent) const {
   if (data.TotalVtxCount == 0) return;
   vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
-  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
+  layout_.bind(commands);
   const VkDeviceSize offset = 0;
   const VkBuffer vertexBuffer = vertices_.handle();
   vkCmdBindVertexBuffers(commands, 0, 1, &vertexBuffer, &offset);
@@ -116,7 +81,7 @@ void ImGuiPass::record(VkCommandBuffer commands, const ImDrawData& data, VkExten
   // ImGui's pixels (y down from DisplayPos) to clip space; the renderer's viewport is flipped, +y up.
   const float ui[4] = {2.0f / data.DisplaySize.x, -2.0f / data.DisplaySize.y, -1.0f - data.DisplayPos.x * 2.0f / data.DisplaySize.x,
                        1.0f + data.DisplayPos.y * 2.0f / data.DisplaySize.y};
-  vkCmdPushConstants(commands, layout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof ui, ui);
+  vkCmdPushConstants(commands, layout_.pipelineLayout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof ui, ui);
   int vertexOffset = 0, indexOffset = 0;
   for (int list = 0; list < data.CmdListsCount; ++list) {
     const ImDrawList& drawList = *data.CmdLists[list];

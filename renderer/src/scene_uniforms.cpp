@@ -27,61 +27,12 @@ glm::vec3 keyLightDirection(const glm::mat4& view) {
 
 }  // namespace
 
-SceneUniforms::SceneUniforms(const GpuContext& context) : device_(context.device()) {
-  try {
-    VkDescriptorSetLayoutBinding binding{};
-    binding.binding = 0;
-    binding.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    binding.descriptorCount = 1;
-    binding.stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.bindingCount = 1;
-    setInfo.pBindings = &binding;
-    CALVARIA_VK(vkCreateDescriptorSetLayout(device_, &setInfo, nullptr, &setLayout_));
-
-    const VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(DrawConstants)};
-    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layoutInfo.setLayoutCount = 1;
-    layoutInfo.pSetLayouts = &setLayout_;
-    layoutInfo.pushConstantRangeCount = 1;
-    layoutInfo.pPushConstantRanges = &range;
-    CALVARIA_VK(vkCreatePipelineLayout(device_, &layoutInfo, nullptr, &pipelineLayout_));
-
-    const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = 1;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &poolSize;
-    CALVARIA_VK(vkCreateDescriptorPool(device_, &poolInfo, nullptr, &pool_));
-    VkDescriptorSetAllocateInfo allocateInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    allocateInfo.descriptorPool = pool_;
-    allocateInfo.descriptorSetCount = 1;
-    allocateInfo.pSetLayouts = &setLayout_;
-    CALVARIA_VK(vkAllocateDescriptorSets(device_, &allocateInfo, &set_));
-
-    buffer_ = GpuBuffer(context, sizeof(ViewsBlock), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                        VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-    const VkDescriptorBufferInfo bufferInfo{buffer_.handle(), 0, sizeof(ViewsBlock)};
-    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    write.dstSet = set_;
-    write.dstBinding = 0;
-    write.descriptorCount = 1;
-    write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    write.pBufferInfo = &bufferInfo;
-    vkUpdateDescriptorSets(device_, 1, &write, 0, nullptr);
-  } catch (...) {
-    release();
-    throw;
-  }
-}
-
-SceneUniforms::~SceneUniforms() { release(); }
-
-void SceneUniforms::release() {
-  if (pool_) vkDestroyDescriptorPool(device_, pool_, nullptr);  // frees the set too
-  if (pipelineLayout_) vkDestroyPipelineLayout(device_, pipelineLayout_, nullptr);
-  if (setLayout_) vkDestroyDescriptorSetLayout(device_, setLayout_, nullptr);
-  pool_ = VK_NULL_HANDLE, pipelineLayout_ = VK_NULL_HANDLE, setLayout_ = VK_NULL_HANDLE;
+SceneUniforms::SceneUniforms(const GpuContext& context)
+    : layout_(context.device(), VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
+              VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, sizeof(DrawConstants)),
+      buffer_(context, sizeof(ViewsBlock), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+              VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) {
+  layout_.writeBuffer(buffer_.handle(), sizeof(ViewsBlock));
 }
 
 void SceneUniforms::write(std::span<const CameraView> views, VkExtent2D extent, const std::optional<SectionPlane>& section) {
@@ -105,8 +56,6 @@ void SceneUniforms::write(std::span<const CameraView> views, VkExtent2D extent, 
   std::memcpy(buffer_.mapped(), &block, sizeof block);
 }
 
-void SceneUniforms::bind(VkCommandBuffer commands) const {
-  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &set_, 0, nullptr);
-}
+void SceneUniforms::bind(VkCommandBuffer commands) const { layout_.bind(commands); }
 
 }  // namespace calvaria::render

@@ -9,6 +9,7 @@
 
 #include "calvaria/renderer/gpu_context.hpp"
 #include "calvaria/renderer/gpu_resources.hpp"
+#include "calvaria/renderer/pass_layout.hpp"
 #include "calvaria/renderer/pipeline_builder.hpp"
 
 struct ImDrawData;
@@ -31,10 +32,7 @@ class ImGuiPass {
  private:
   void release();
   const GpuContext& context_;
-  VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
-  VkPipelineLayout layout_ = VK_NULL_HANDLE;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  PassLayout layout_;
   VkSampler sampler_ = VK_NULL_HANDLE;
   GpuImage atlas_;
   Pipeline pipeline_;

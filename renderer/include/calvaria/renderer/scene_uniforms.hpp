@@ -11,6 +11,7 @@
 #include "calvaria/interaction/scene.hpp"
 #include "calvaria/renderer/gpu_context.hpp"
 #include "calvaria/renderer/gpu_resources.hpp"
+#include "calvaria/renderer/pass_layout.hpp"
 
 namespace calvaria::render {
 
@@ -25,26 +26,18 @@ struct DrawConstants {
 class SceneUniforms {
  public:
   explicit SceneUniforms(const GpuContext& context);
-  ~SceneUniforms();
-  SceneUniforms(const SceneUniforms&) = delete;
-  SceneUniforms& operator=(const SceneUniforms&) = delete;
 
   // One view, or two (the eyes) for multiview. The GPU must be done with the previous frame.
   void write(std::span<const CameraView> views, VkExtent2D extent, const std::optional<SectionPlane>& section);
   void bind(VkCommandBuffer commands) const;
 
-  VkPipelineLayout layout() const { return pipelineLayout_; }
+  VkPipelineLayout layout() const { return layout_.pipelineLayout(); }
   const glm::mat4& viewProjection(std::size_t view) const { return viewProjection_[view]; }
   const glm::vec3& eye(std::size_t view) const { return eye_[view]; }
   VkExtent2D extent() const { return extent_; }
 
  private:
-  void release();
-  VkDevice device_;
-  VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
-  VkPipelineLayout pipelineLayout_ = VK_NULL_HANDLE;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  PassLayout layout_;
   GpuBuffer buffer_;
   glm::mat4 viewProjection_[2]{};
   glm::vec3 eye_[2]{};
