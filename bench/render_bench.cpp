@@ -2,7 +2,8 @@
 // 3 warm-up frames, for the bundled CT skull meshed as the demo does (300,000 triangles) and at
 // 1,000,000 triangles: at 1280x720, and for two eyes of 1832x1920 in one multiview pass. Each row is
 // compared, in the same run, with a plain single-pass Lambert renderer of the same mesh
-// (lambert_baseline.hpp); the renderer with everything switched off should stay within 1.2x of it.
+// (lambert_baseline.hpp), their frames alternating; the renderer with everything switched off should
+// stay within 1.2x of it.
 // The last column is the CPU part of a frame (scene walk, uploads, overlay layout, recording), also
 // for a 20-object scene.
 //   build/release/bench/render_bench [FRAMES [desktop]]
@@ -48,6 +49,7 @@ double median(std::vector<double> values) {
 
 struct Measured {
   double frame = 0.0, cpu = 0.0;  // median milliseconds
+  double ratio = 1.0;             // median of the frame-by-frame ratios to the baseline
 };
 
 Measured measure(const std::function<render::FrameTiming()>& frame) {
@@ -61,8 +63,23 @@ Measured measure(const std::function<render::FrameTiming()>& frame) {
   return {median(total), median(cpu)};
 }
 
-void row(const char* name, const Measured& measured, double baseline) {
-  std::printf("  %-38s %9.1f ms  %5.2fx  cpu %6.3f ms\n", name, measured.frame, measured.frame / baseline, measured.cpu);
+// The renderer's frames alternate with the baseline's, so that the machine's drift (this VM's speed
+// varies by tens of percent over minutes) falls on both alike; the ratio is taken frame by frame.
+Measured measureAgainst(const std::function<render::FrameTiming()>& frame, const std::function<double()>& baseline) {
+  for (int k = 0; k < 3; ++k) frame(), baseline();
+  std::vector<double> total, cpu, ratio;
+  for (int k = 0; k < frames; ++k) {
+    const render::FrameTiming timing = frame();
+    const double base = baseline();
+    total.push_back(timing.cpuMilliseconds + timing.gpuWaitMilliseconds);
+    cpu.push_back(timing.cpuMilliseconds);
+    ratio.push_back(total.back() / base);
+  }
+  return {median(total), median(cpu), median(ratio)};
+}
+
+void row(const char* name, const Measured& measured) {
+  std::printf("  %-38s %9.1f ms  %5.2fx  cpu %6.3f ms\n", name, measured.frame, measured.ratio, measured.cpu);
 }
 
 // The features one at a time on top of a plain opaque skull, then all together.
@@ -125,13 +142,13 @@ void benchmarkMesh(const render::GpuContext& gpu, const char* title, const TriMe
     const render::CameraView view = orbit.cameraView(1280.0f / 720.0f);
     bench::LambertBaseline baseline(gpu, *plain.meshes[0].mesh, {1280, 720}, 1);
     const glm::mat4 viewProjection = view.projection * view.view;
-    const Measured base = measure([&] { return render::FrameTiming{0.0, baseline.drawFrame(std::span(&viewProjection, 1))}; });
-    row("1280x720 Lambert baseline", base, base.frame);
+    const auto baseFrame = [&] { return baseline.drawFrame(std::span(&viewProjection, 1)); };
+    row("1280x720 Lambert baseline", measure([&] { return render::FrameTiming{0.0, baseFrame()}; }));
     for (const Feature& feature : features) {
       render::Scene scene = plain;
       feature.apply(scene);
       render::OffscreenRenderer renderer(gpu, feature.multisample);
-      row(feature.name, measure([&] { return renderer.drawFrame(scene, std::span(&view, 1), 1280, 720); }), base.frame);
+      row(feature.name, measureAgainst([&] { return renderer.drawFrame(scene, std::span(&view, 1), 1280, 720); }, baseFrame));
     }
   }
   // Headset: two eyes of 1832x1920, 64 mm apart.
@@ -142,14 +159,14 @@ void benchmarkMesh(const render::GpuContext& gpu, const char* title, const TriMe
     eyes[1].view = glm::translate(glm::mat4(1.0f), glm::vec3(-32.0f, 0, 0)) * centreView.view;
     const std::array<glm::mat4, 2> viewProjections{eyes[0].projection * eyes[0].view, eyes[1].projection * eyes[1].view};
     bench::LambertBaseline baseline(gpu, *plain.meshes[0].mesh, {1832, 1920}, 2);
-    const Measured base = measure([&] { return render::FrameTiming{0.0, baseline.drawFrame(viewProjections)}; });
-    row("2x1832x1920 Lambert baseline (2 passes)", base, base.frame);
+    const auto baseFrame = [&] { return baseline.drawFrame(viewProjections); };
+    row("2x1832x1920 Lambert baseline (2 passes)", measure([&] { return render::FrameTiming{0.0, baseFrame()}; }));
     for (const Feature* feature : {&features.front(), &features.back()}) {
       render::Scene scene = plain;
       feature->apply(scene);
       render::OffscreenRenderer renderer(gpu, feature->multisample);
       const std::string name = std::string("multiview: ") + feature->name;
-      row(name.c_str(), measure([&] { return renderer.drawFrame(scene, eyes, 1832, 1920); }), base.frame);
+      row(name.c_str(), measureAgainst([&] { return renderer.drawFrame(scene, eyes, 1832, 1920); }, baseFrame));
     }
   }
 }

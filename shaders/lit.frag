@@ -21,11 +21,10 @@ layout(location = 0) out vec4 outColour;
 // The headlight shines along the line of sight: one direction for the whole picture, which spares
 // every pixel a normalisation and the vertex shader a position to pass on.
 vec3 shade(vec3 base, vec3 normal) {
-  const vec3 toEye = views.toViewer[gl_ViewIndex].xyz;
-  const vec3 toKey = views.keyLight[gl_ViewIndex].xyz;
-  const float headlight = max(dot(normal, toEye), 0.0);
-  const float key = max(dot(normal, toKey), 0.0);
-  float specular = max(dot(normal, normalize(toKey + toEye)), 0.0);
+  const int view = gl_ViewIndex;
+  const float headlight = max(dot(normal, views.toViewer[view].xyz), 0.0);
+  const float key = max(dot(normal, views.keyLight[view].xyz), 0.0);
+  float specular = max(dot(normal, views.halfway[view].xyz), 0.0);
   specular *= specular, specular *= specular, specular *= specular, specular *= specular, specular *= specular;  // ^32, cheaper than pow
   return base * (0.10 + 0.55 * headlight + 0.40 * key) + 0.10 * specular;
 }

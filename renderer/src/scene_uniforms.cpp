@@ -14,6 +14,7 @@ struct ViewsBlock {
   glm::vec4 eye[2];
   glm::vec4 keyLight[2];
   glm::vec4 toViewer[2];
+  glm::vec4 halfway[2];
   glm::vec4 viewport;
   glm::vec4 section;
   glm::vec4 sectionCap;
@@ -45,6 +46,7 @@ void SceneUniforms::write(std::span<const CameraView> views, VkExtent2D extent, 
     eye_[k] = glm::vec3(block.eye[k]);
     block.keyLight[k] = glm::vec4(keyLightDirection(view.view), 0.0f);
     block.toViewer[k] = glm::vec4(glm::normalize(glm::vec3(glm::inverse(view.view) * glm::vec4(0.0f, 0.0f, 1.0f, 0.0f))), 0.0f);
+    block.halfway[k] = glm::vec4(glm::normalize(glm::vec3(block.toViewer[k]) + glm::vec3(block.keyLight[k])), 0.0f);
   }
   extent_ = extent;
   block.viewport = glm::vec4(float(extent.width), float(extent.height), 0.0f, 0.0f);
