@@ -11,7 +11,7 @@ add_executable(calvaria
   run_command.cpp
   render_command.cpp
   picture.cpp
-  picture_size.cpp
+  picture_inputs.cpp
   view_command.cpp
   viewer_panel.cpp
 )

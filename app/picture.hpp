@@ -1,11 +1,15 @@
 #pragma once
-// A Scene drawn from an anatomical view into a PNG file (written atomically).
+// Scenes drawn from anatomical views into PNG files (written atomically). One writer keeps its GPU
+// device and its renderer, so several pictures of one scene start the device and upload the meshes
+// once.
 
 #include <filesystem>
 #include <string>
 
 #include "calvaria/interaction/camera.hpp"
 #include "calvaria/interaction/scene.hpp"
+#include "calvaria/renderer/gpu_context.hpp"
+#include "calvaria/renderer/offscreen_renderer.hpp"
 
 namespace calvaria::app {
 
@@ -15,7 +19,15 @@ struct PictureOptions {
   bool orthographic = false;
 };
 
-// Returns the name of the device that drew it.
-std::string writePicture(const render::Scene& scene, const PictureOptions& options, const std::filesystem::path& file);
+class PictureWriter {
+ public:
+  PictureWriter();
+  void write(const render::Scene& scene, const PictureOptions& options, const std::filesystem::path& file);
+  const std::string& deviceName() const { return gpu_.deviceName(); }
+
+ private:
+  render::GpuContext gpu_;
+  render::OffscreenRenderer renderer_;
+};
 
 }  // namespace calvaria::app

@@ -4,7 +4,7 @@
 #include "calvaria/planning/error.hpp"
 #include "commands.hpp"
 #include "picture.hpp"
-#include "picture_size.hpp"
+#include "picture_inputs.hpp"
 
 namespace calvaria::app {
 
@@ -36,9 +36,10 @@ void addRenderCommand(CLI::App& app) {
     options.view = *render::anatomicalViewNamed(view);
     options.width = width, options.height = height;
     options.orthographic = orthographic;
-    const std::string device = writePicture(scene, options, output);
+    PictureWriter pictures;
+    pictures.write(scene, options, output);
     std::printf("%s: %dx%d, %s view, %zu mesh%s, drawn on %s\n", output.c_str(), width, height, view.c_str(), scene.meshes.size(),
-                scene.meshes.size() == 1 ? "" : "es", device.c_str());
+                scene.meshes.size() == 1 ? "" : "es", pictures.deviceName().c_str());
   });
 }
 

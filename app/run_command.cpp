@@ -61,12 +61,13 @@ void addDemoCommand(CLI::App& app) {
     const std::filesystem::path planFile = assetFolder() / "plans" / "demo.plan.json";
     runAndReport(planFile, output, false);
     const render::Scene scene = render::planScene(loadPlan(planFile), planFile, output);
+    PictureWriter pictures;
     for (const auto view : {render::AnatomicalView::Left, render::AnatomicalView::Superior, render::AnatomicalView::Anterior}) {
       const std::filesystem::path picture =
           std::filesystem::path(output) / "pictures" / ("implant_" + std::string(render::anatomicalViewName(view)) + ".png");
       PictureOptions options;
       options.view = view;
-      writePicture(scene, options, picture);
+      pictures.write(scene, options, picture);
       std::printf("  %s\n", picture.string().c_str());
     }
     std::printf("demo products are in %s (see report.json there)\n", std::filesystem::absolute(output).string().c_str());

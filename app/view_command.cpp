@@ -15,7 +15,7 @@
 #include "calvaria/renderer/render_error.hpp"
 #include "calvaria/renderer/window_target.hpp"
 #include "commands.hpp"
-#include "picture_size.hpp"
+#include "picture_inputs.hpp"
 #include "viewer_panel.hpp"
 
 namespace calvaria::app {

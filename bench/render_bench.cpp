@@ -52,30 +52,22 @@ struct Measured {
   double ratio = 1.0;             // median of the frame-by-frame ratios to the baseline
 };
 
-Measured measure(const std::function<render::FrameTiming()>& frame) {
-  for (int k = 0; k < 3; ++k) frame();  // the first frames compile shaders and upload
-  std::vector<double> total, cpu;
-  for (int k = 0; k < frames; ++k) {
-    const render::FrameTiming timing = frame();
-    total.push_back(timing.cpuMilliseconds + timing.gpuWaitMilliseconds);
-    cpu.push_back(timing.cpuMilliseconds);
+// With a baseline, the renderer's frames alternate with the baseline's, so that the machine's drift
+// (this VM's speed varies by tens of percent over minutes) falls on both alike; the ratio is taken
+// frame by frame.
+Measured measure(const std::function<render::FrameTiming()>& frame, const std::function<double()>& baseline = {}) {
+  for (int k = 0; k < 3; ++k) {  // the first frames compile shaders and upload
+    frame();
+    if (baseline) baseline();
   }
-  return {median(total), median(cpu)};
-}
-
-// The renderer's frames alternate with the baseline's, so that the machine's drift (this VM's speed
-// varies by tens of percent over minutes) falls on both alike; the ratio is taken frame by frame.
-Measured measureAgainst(const std::function<render::FrameTiming()>& frame, const std::function<double()>& baseline) {
-  for (int k = 0; k < 3; ++k) frame(), baseline();
   std::vector<double> total, cpu, ratio;
   for (int k = 0; k < frames; ++k) {
     const render::FrameTiming timing = frame();
-    const double base = baseline();
     total.push_back(timing.cpuMilliseconds + timing.gpuWaitMilliseconds);
     cpu.push_back(timing.cpuMilliseconds);
-    ratio.push_back(total.back() / base);
+    if (baseline) ratio.push_back(total.back() / baseline());
   }
-  return {median(total), median(cpu), median(ratio)};
+  return {median(total), median(cpu), ratio.empty() ? 1.0 : median(ratio)};
 }
 
 void row(const char* name, const Measured& measured) {
@@ -148,7 +140,7 @@ void benchmarkMesh(const render::GpuContext& gpu, const char* title, const TriMe
       render::Scene scene = plain;
       feature.apply(scene);
       render::OffscreenRenderer renderer(gpu, feature.multisample);
-      row(feature.name, measureAgainst([&] { return renderer.drawFrame(scene, std::span(&view, 1), 1280, 720); }, baseFrame));
+      row(feature.name, measure([&] { return renderer.drawFrame(scene, std::span(&view, 1), 1280, 720); }, baseFrame));
     }
   }
   // Headset: two eyes of 1832x1920, 64 mm apart.
@@ -166,7 +158,7 @@ void benchmarkMesh(const render::GpuContext& gpu, const char* title, const TriMe
       feature->apply(scene);
       render::OffscreenRenderer renderer(gpu, feature->multisample);
       const std::string name = std::string("multiview: ") + feature->name;
-      row(name.c_str(), measureAgainst([&] { return renderer.drawFrame(scene, eyes, 1832, 1920); }, baseFrame));
+      row(name.c_str(), measure([&] { return renderer.drawFrame(scene, eyes, 1832, 1920); }, baseFrame));
     }
   }
 }

@@ -97,7 +97,6 @@ VkExtent2D DesktopWindow::framebufferSize() const {
 }
 
 bool DesktopWindow::shouldClose() const { return glfwWindowShouldClose(window_) == GLFW_TRUE; }
-void DesktopWindow::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 void DesktopWindow::setSize(int width, int height) { glfwSetWindowSize(window_, width, height); }
 
 void pollWindowEvents() { glfwPollEvents(); }

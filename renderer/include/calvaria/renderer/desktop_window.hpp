@@ -39,7 +39,6 @@ class DesktopWindow {
 
   VkExtent2D framebufferSize() const;  // 0 x 0 while minimised
   bool shouldClose() const;
-  void requestClose();
   void setSize(int width, int height);
 
   // The input gathered since the last call (by pollWindowEvents), and a fresh start.

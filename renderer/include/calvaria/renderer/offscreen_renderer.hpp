@@ -34,7 +34,6 @@ class OffscreenRenderer {
   // Both eyes in one multiview pass; element k is layer k (left eye first).
   std::array<RgbaImage, 2> renderStereo(const Scene& scene, const std::array<CameraView, 2>& eyes, int width, int height);
 
-  VkSampleCountFlagBits samples() const { return samples_; }
   const MeshPass& monoPass() const { return mono_->meshPass(); }
 
  private:

@@ -1,4 +1,4 @@
-#include "picture_size.hpp"
+#include "picture_inputs.hpp"
 
 #include <cstdio>
 #include <filesystem>
