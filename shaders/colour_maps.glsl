@@ -15,10 +15,10 @@ vec3 srgbToLinear(vec3 c) {
 }
 
 // Linear RGB of `value` in [low, high] through map 1 (viridis) or 2 (diverging).
-vec3 colourMap(float map, float value, float low, float high) {
+vec3 colourMap(int map, float value, float low, float high) {
   const float t = clamp((value - low) / max(high - low, 1e-12), 0.0, 1.0) * 8.0;
   const int i = min(int(floor(t)), 7);
   const float f = t - float(i);
-  const vec3 c = map < 1.5 ? mix(kViridis[i], kViridis[i + 1], f) : mix(kDiverging[i], kDiverging[i + 1], f);
+  const vec3 c = map == 1 ? mix(kViridis[i], kViridis[i + 1], f) : mix(kDiverging[i], kDiverging[i + 1], f);
   return srgbToLinear(c);
 }

@@ -3,5 +3,5 @@ layout(push_constant) uniform Draw {
   mat4 model;
   vec4 colour;      // rgb, opacity
   vec4 backColour;  // rgb of back faces; w > 0.5: a closed solid, capped where the section cuts it
-  vec4 scalars;     // colour map (0 none, 1 viridis, 2 diverging), range min, range max, highlight (0, 1 hovered, 2 selected)
+  vec4 scalars;     // colour map range: min (x), max (y); the map and the highlight are the pipeline's
 } draw;

@@ -18,6 +18,12 @@ layout(location = 2) flat in vec4 markerColour;
 
 layout(location = 0) out vec4 outColour;
 
+// Chosen per pipeline (specialisation constants), not per draw: lavapipe runs both sides of every
+// branch for every pixel, so a colour map or highlight that a draw does not use would still cost.
+// For the same reason the common path below selects instead of branching.
+layout(constant_id = 0) const int kColourMap = 0;  // 0 none, 1 viridis, 2 diverging
+layout(constant_id = 1) const int kHighlight = 0;  // 0 none, 1 hovered, 2 selected
+
 // The headlight shines along the line of sight: one direction for the whole picture, which spares
 // every pixel a normalisation and the vertex shader a position to pass on.
 vec3 shade(vec3 base, vec3 normal) {
@@ -35,12 +41,11 @@ void main() {
 #else
   const vec4 baseColour = draw.colour;
 #endif
-  vec3 normal = normalize(normalAndScalar.xyz);
-  vec3 base = draw.scalars.x > 0.5 ? colourMap(draw.scalars.x, normalAndScalar.w, draw.scalars.y, draw.scalars.z) : baseColour.rgb;
+  const bool front = gl_FrontFacing;
 #ifdef SECTION_VIEW
   const vec3 planeNormal = views.section.xyz;
   if (dot(planeNormal, worldPosition) > views.section.w) discard;
-  if (!gl_FrontFacing && draw.backColour.w > 0.5) {
+  if (!front && draw.backColour.w > 0.5) {
     // The inside of a closed solid seen through the cut: where the nearest surface beyond the plane
     // is a back face, the eye looks into the bone there, so this pixel shows the cut face. (Its depth
     // stays the back face's: a surface in front of it still hides it.)
@@ -48,15 +53,14 @@ void main() {
     return;
   }
 #endif
-  if (!gl_FrontFacing) {
-    normal = -normal;
-    base = draw.backColour.rgb;
-  }
+  const vec3 normal = normalize(normalAndScalar.xyz) * (front ? 1.0 : -1.0);
+  vec3 base = kColourMap != 0 ? colourMap(kColourMap, normalAndScalar.w, draw.scalars.x, draw.scalars.y) : baseColour.rgb;
+  base = front ? base : draw.backColour.rgb;
   vec3 colour = shade(base, normal);
-  if (draw.scalars.w > 0.5) {
+  if (kHighlight != 0) {
     const float rim = pow(1.0 - max(dot(normal, views.toViewer[gl_ViewIndex].xyz), 0.0), 2.0);
-    colour = draw.scalars.w > 1.5 ? mix(colour, vec3(1.0, 0.55, 0.1), 0.25 + 0.6 * rim)  // selected: orange rim
-                                  : colour + vec3(0.10, 0.16, 0.20) * (0.5 + rim);        // hovered: brighter, cool
+    colour = kHighlight == 2 ? mix(colour, vec3(1.0, 0.55, 0.1), 0.25 + 0.6 * rim)  // selected: orange rim
+                             : colour + vec3(0.10, 0.16, 0.20) * (0.5 + rim);        // hovered: brighter, cool
   }
   outColour = vec4(colour, baseColour.a);
 }

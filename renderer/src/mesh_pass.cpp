@@ -43,25 +43,24 @@ std::shared_ptr<MeshData> unitSphere() {
   return sphere;
 }
 
-float colourMapCode(ColourMap map) { return map == ColourMap::Viridis ? 1.0f : 2.0f; }
+// The fragment shader's specialisation constants for a mesh (see shaders/lit.frag).
+std::int32_t colourMapCode(const SceneMesh& object) {
+  if (!object.colouring || object.mesh->scalars.empty()) return 0;
+  return object.colouring->map == ColourMap::Viridis ? 1 : 2;
+}
 
-float highlightCode(Highlight highlight) {
-  switch (highlight) {
-    case Highlight::Hovered: return 1.0f;
-    case Highlight::Selected: return 2.0f;
-    default: return 0.0f;
+std::int32_t highlightCode(const SceneMesh& object) {
+  switch (object.highlight) {
+    case Highlight::Hovered: return 1;
+    case Highlight::Selected: return 2;
+    default: return 0;
   }
 }
 
 }  // namespace
 
 MeshPass::MeshPass(const GpuContext& context, const SceneUniforms& uniforms, const TargetFormat& format)
-    : context_(context), uniforms_(uniforms) {
-  const std::vector<VkVertexInputBindingDescription> meshBindings{{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
-  const std::vector<VkVertexInputAttributeDescription> meshAttributes{
-      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
-      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
-      {2, 0, VK_FORMAT_R32_SFLOAT, offsetof(Vertex, scalar)}};
+    : context_(context), uniforms_(uniforms), format_(format) {
   const std::vector<VkVertexInputBindingDescription> markerBindings{{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX},
                                                                      {1, sizeof(MarkerInstance), VK_VERTEX_INPUT_RATE_INSTANCE}};
   const std::vector<VkVertexInputAttributeDescription> markerAttributes{
@@ -70,20 +69,37 @@ MeshPass::MeshPass(const GpuContext& context, const SceneUniforms& uniforms, con
       {2, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(MarkerInstance, centreRadius)},
       {3, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(MarkerInstance, colour)}};
   for (int section = 0; section < 2; ++section) {
-    const auto fragment = section ? shader_code::litSectionFragment() : shader_code::litFragment();
-    for (int faces = Both; faces <= Front; ++faces) {
-      PipelineSpec spec{shader_code::meshVertex(), fragment, meshBindings, meshAttributes};
-      spec.cull = faces == Both ? VK_CULL_MODE_NONE : faces == Back ? VK_CULL_MODE_FRONT_BIT : VK_CULL_MODE_BACK_BIT;
-      spec.blend = faces != Both;
-      spec.depthWrite = faces == Both;  // see-through surfaces hide nothing behind them
-      meshPipelines_[section][faces] = buildPipeline(context_, uniforms_.layout(), format, spec);
-    }
+    // The plain looks are made now; colour-mapped and highlighted ones when a scene first needs them.
+    for (int faces = Both; faces <= Front; ++faces) makeMeshPipeline(MeshLook{section, faces, 0, 0});
     PipelineSpec marker{shader_code::markerVertex(), section ? shader_code::litMarkerSectionFragment() : shader_code::litMarkerFragment(),
                         markerBindings, markerAttributes};
     marker.cull = VK_CULL_MODE_BACK_BIT;
     markerPipelines_[section] = buildPipeline(context_, uniforms_.layout(), format, marker);
   }
   markerSphere_ = upload(unitSphere(), "marker sphere");
+}
+
+std::uint32_t MeshPass::MeshLook::key() const {
+  return std::uint32_t(section) | std::uint32_t(faces) << 1 | std::uint32_t(colourMap) << 3 | std::uint32_t(highlight) << 5;
+}
+
+void MeshPass::makeMeshPipeline(const MeshLook& look) {
+  if (meshPipelines_.contains(look.key())) return;
+  const std::vector<VkVertexInputBindingDescription> bindings{{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+  const std::vector<VkVertexInputAttributeDescription> attributes{{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
+                                                                  {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
+                                                                  {2, 0, VK_FORMAT_R32_SFLOAT, offsetof(Vertex, scalar)}};
+  PipelineSpec spec{shader_code::meshVertex(), look.section ? shader_code::litSectionFragment() : shader_code::litFragment(),
+                    bindings, attributes};
+  spec.cull = look.faces == Both ? VK_CULL_MODE_NONE : look.faces == Back ? VK_CULL_MODE_FRONT_BIT : VK_CULL_MODE_BACK_BIT;
+  spec.blend = look.faces != Both;
+  spec.depthWrite = look.faces == Both;  // see-through surfaces hide nothing behind them
+  spec.fragmentConstants = {look.colourMap, look.highlight};
+  meshPipelines_.emplace(look.key(), buildPipeline(context_, uniforms_.layout(), format_, spec));
+}
+
+MeshPass::MeshLook MeshPass::lookOf(const SceneMesh& object, int section, int faces) {
+  return MeshLook{section, faces, colourMapCode(object), highlightCode(object)};
 }
 
 MeshPass::GpuMesh MeshPass::upload(const std::shared_ptr<const MeshData>& source, const std::string& name) const {
@@ -114,6 +130,13 @@ void MeshPass::prepare(const Scene& scene) {
     if (!object.mesh || object.mesh->indices.empty()) continue;
     const MeshData* key = object.mesh.get();
     present.insert(key);
+    const int section = scene.section ? 1 : 0;
+    if (object.opacity < 1.0f) {
+      makeMeshPipeline(lookOf(object, section, Back));
+      makeMeshPipeline(lookOf(object, section, Front));
+    } else {
+      makeMeshPipeline(lookOf(object, section, Both));
+    }
     const auto found = meshes_.find(key);
     if (found != meshes_.end() && found->second.revision == object.mesh->revision) continue;
     meshes_.insert_or_assign(key, upload(object.mesh, object.name));
@@ -132,16 +155,14 @@ void MeshPass::prepare(const Scene& scene) {
   }
 }
 
-void MeshPass::draw(VkCommandBuffer commands, VkPipeline pipeline, const SceneMesh& object) const {
+void MeshPass::draw(VkCommandBuffer commands, const SceneMesh& object, int section, int faces) const {
   const GpuMesh& mesh = meshes_.at(object.mesh.get());
-  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, meshPipelines_.at(lookOf(object, section, faces).key()).handle());
   DrawConstants constants;
   constants.model = object.transform;
   constants.colour = glm::vec4(object.colour, object.opacity);
   constants.backColour = glm::vec4(object.backColour, object.closed ? 1.0f : 0.0f);
-  if (object.colouring && !object.mesh->scalars.empty())
-    constants.scalars = glm::vec4(colourMapCode(object.colouring->map), object.colouring->min, object.colouring->max, 0.0f);
-  constants.scalars.w = highlightCode(object.highlight);
+  if (object.colouring) constants.scalars = glm::vec4(object.colouring->min, object.colouring->max, 0.0f, 0.0f);
   vkCmdPushConstants(commands, uniforms_.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof constants, &constants);
   const VkDeviceSize offset = 0;
   const VkBuffer vertexBuffer = mesh.vertices.handle();
@@ -159,7 +180,7 @@ void MeshPass::record(VkCommandBuffer commands, const Scene& scene) const {
     if (object.opacity < 1.0f) {
       seeThrough.push_back(&object);
     } else {
-      draw(commands, meshPipelines_[section][Both].handle(), object);
+      draw(commands, object, section, Both);
     }
   }
 
@@ -183,8 +204,8 @@ void MeshPass::record(VkCommandBuffer commands, const Scene& scene) const {
   for (const SceneMesh* object : seeThrough) sorted.emplace_back(distance(object), object);
   std::stable_sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   for (const auto& [ignored, object] : sorted) {
-    draw(commands, meshPipelines_[section][Back].handle(), *object);
-    draw(commands, meshPipelines_[section][Front].handle(), *object);
+    draw(commands, *object, section, Back);
+    draw(commands, *object, section, Front);
   }
 }
 

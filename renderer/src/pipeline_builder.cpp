@@ -33,6 +33,12 @@ Pipeline buildPipeline(const GpuContext& context, VkPipelineLayout layout, const
   std::array<VkPipelineShaderStageCreateInfo, 2> stages{};
   stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vertex.handle(), "main", nullptr};
   stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fragment.handle(), "main", nullptr};
+  std::vector<VkSpecializationMapEntry> constantEntries;
+  for (std::uint32_t id = 0; id < spec.fragmentConstants.size(); ++id)
+    constantEntries.push_back({id, id * std::uint32_t(sizeof(std::int32_t)), sizeof(std::int32_t)});
+  const VkSpecializationInfo constants{static_cast<std::uint32_t>(constantEntries.size()), constantEntries.data(),
+                                       spec.fragmentConstants.size() * sizeof(std::int32_t), spec.fragmentConstants.data()};
+  if (!constantEntries.empty()) stages[1].pSpecializationInfo = &constants;
 
   VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
   vertexInput.vertexBindingDescriptionCount = static_cast<std::uint32_t>(spec.bindings.size());

@@ -44,12 +44,21 @@ class MeshPass {
     glm::vec3 centre{0.0f};  // of the bounding box, object coordinates: orders see-through meshes
   };
   enum Faces { Both, Back, Front };
+  // What a mesh pipeline is made for: section view or not, which faces (see-through meshes draw
+  // back then front), and the colour map and highlight it is specialised for.
+  struct MeshLook {
+    int section, faces, colourMap, highlight;
+    std::uint32_t key() const;
+  };
+  static MeshLook lookOf(const SceneMesh& object, int section, int faces);
+  void makeMeshPipeline(const MeshLook& look);
   GpuMesh upload(const std::shared_ptr<const MeshData>& data, const std::string& name) const;
-  void draw(VkCommandBuffer commands, VkPipeline pipeline, const SceneMesh& object) const;
+  void draw(VkCommandBuffer commands, const SceneMesh& object, int section, int faces) const;
 
   const GpuContext& context_;
   const SceneUniforms& uniforms_;
-  Pipeline meshPipelines_[2][3];  // [section view][faces]
+  const TargetFormat format_;
+  std::map<std::uint32_t, Pipeline> meshPipelines_;  // by MeshLook::key
   Pipeline markerPipelines_[2];   // [section view]
   std::map<const MeshData*, GpuMesh> meshes_;
   GpuMesh markerSphere_;

@@ -27,6 +27,7 @@ struct PipelineSpec {
   bool depthTest = true;
   bool depthWrite = true;
   bool blend = false;  // straight alpha blending
+  std::vector<std::int32_t> fragmentConstants;  // values of the fragment shader's constant_id 0, 1, …
 };
 
 // An owned pipeline handle.
