@@ -29,3 +29,8 @@ target_include_directories(render_bench PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
 target_compile_definitions(render_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 target_compile_options(render_bench PRIVATE -Wno-missing-field-initializers)
 target_link_libraries(render_bench PRIVATE calvaria::renderer calvaria::interaction calvaria::planning calvaria_options)
+
+# Picking latency through the scene index (see pick_bench.cpp).
+add_executable(pick_bench pick_bench.cpp)
+target_compile_definitions(pick_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+target_link_libraries(pick_bench PRIVATE calvaria::planning calvaria_options)

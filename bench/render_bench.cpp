@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <functional>
 #include <string>
 #include <glm/gtc/matrix_transform.hpp>
@@ -18,12 +17,11 @@
 
 #include "calvaria/interaction/camera.hpp"
 #include "calvaria/interaction/render_interop.hpp"
-#include "calvaria/planning/mesh_from_volume.hpp"
 #include "calvaria/planning/plane_section.hpp"
 #include "calvaria/planning/primitive_meshes.hpp"
-#include "calvaria/planning/volume_io.hpp"
 #include "calvaria/renderer/gpu_context.hpp"
 #include "calvaria/renderer/offscreen_renderer.hpp"
+#include "ct_skull.hpp"
 #include "lambert_baseline.hpp"
 
 namespace {
@@ -33,14 +31,7 @@ using namespace calvaria;
 int frames = 50;
 bool desktopOnly = false;  // second argument "desktop": skip the headset rows
 
-TriMesh ctSkull(long long triangles) {
-  MeshFromVolumeOptions options;
-  options.iso = 0.5;
-  options.smoothingSigmaMm = 1.0;
-  options.largestComponentOnly = true;
-  options.targetTriangles = triangles;
-  return meshFromVolume(readVolume(std::filesystem::path(CALVARIA_ASSETS) / "volumes" / "Skull.nrrd"), options).mesh;
-}
+using bench::ctSkull;
 
 double median(std::vector<double> values) {
   std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());

@@ -26,6 +26,8 @@ add_library(planning
   src/thin_plate_spline.cpp
   src/bent_sphere_template.cpp
   src/surface_index.cpp
+  src/scene_index.cpp
+  src/embree_device.cpp
   src/marker_proposal.cpp
   src/marker_smoothing.cpp
   src/marker_triangulation.cpp

@@ -1,26 +1,15 @@
 #include "calvaria/planning/surface_index.hpp"
 
-#include <embree3/rtcore.h>
-
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
 
 #include "calvaria/planning/error.hpp"
+#include "surface_index_impl.hpp"
 
 namespace calvaria {
 namespace {
-
-// One Embree device for the process: creating one starts its worker threads.
-RTCDevice sharedDevice() {
-  static const RTCDevice device = [] {
-    RTCDevice created = rtcNewDevice("threads=0");
-    if (created == nullptr) throw Error("surface index: Embree could not create a device");
-    return created;
-  }();
-  return device;
-}
 
 // A ray context that also carries the list the all-hits filter collects into.
 struct CollectingContext {
@@ -37,54 +26,11 @@ void collectEveryHit(const RTCFilterFunctionNArguments* arguments) {
 
 }  // namespace
 
-struct SurfaceIndex::Impl {
-  TriMesh mesh;
-  Eigen::Vector3d offset;  // Embree works in floats: coordinates are stored relative to the mesh centre
-  RTCScene scene = nullptr;
-
-  ~Impl() {
-    if (scene != nullptr) rtcReleaseScene(scene);
-  }
-
-  Eigen::Vector3d faceNormal(unsigned face) const {
-    const Eigen::Vector3d a = mesh.V.row(mesh.F(face, 0)), b = mesh.V.row(mesh.F(face, 1)), c = mesh.V.row(mesh.F(face, 2));
-    const Eigen::Vector3d n = (b - a).cross(c - a);
-    const double length = n.norm();
-    return length > 0.0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
-  }
-
-  RTCRayHit makeRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& unit, double tnear, double tfar) const {
-    RTCRayHit ray{};
-    const Eigen::Vector3d o = origin - offset;
-    ray.ray.org_x = static_cast<float>(o.x());
-    ray.ray.org_y = static_cast<float>(o.y());
-    ray.ray.org_z = static_cast<float>(o.z());
-    ray.ray.dir_x = static_cast<float>(unit.x());
-    ray.ray.dir_y = static_cast<float>(unit.y());
-    ray.ray.dir_z = static_cast<float>(unit.z());
-    ray.ray.tnear = static_cast<float>(tnear);
-    ray.ray.tfar = std::isfinite(tfar) ? static_cast<float>(tfar) : std::numeric_limits<float>::infinity();
-    ray.ray.mask = 0xFFFFFFFFu;
-    ray.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    ray.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    return ray;
-  }
-
-  SurfaceHit makeHit(const Eigen::Vector3d& origin, const Eigen::Vector3d& unit, float t, unsigned face) const {
-    SurfaceHit hit;
-    hit.distance = t;
-    hit.face = face;
-    hit.point = origin + static_cast<double>(t) * unit;
-    hit.normal = faceNormal(face);
-    return hit;
-  }
-};
-
 SurfaceIndex::SurfaceIndex(const TriMesh& mesh) : impl_(std::make_unique<Impl>()) {
   impl_->mesh = mesh;
   const BoundingBox box = boundingBox(mesh);
   impl_->offset = 0.5 * (box.min + box.max);
-  RTCDevice device = sharedDevice();
+  RTCDevice device = embreeDevice();
   impl_->scene = rtcNewScene(device);
   rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION | RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
@@ -102,7 +48,7 @@ SurfaceIndex::SurfaceIndex(const TriMesh& mesh) : impl_(std::make_unique<Impl>()
   rtcAttachGeometry(impl_->scene, geometry);
   rtcReleaseGeometry(geometry);
   rtcCommitScene(impl_->scene);
-  if (rtcGetDeviceError(device) != RTC_ERROR_NONE) throw Error("surface index: Embree could not build the BVH");
+  throwOnEmbreeError("surface index: Embree could not build the BVH");
 }
 
 SurfaceIndex::~SurfaceIndex() = default;

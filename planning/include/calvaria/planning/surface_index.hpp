@@ -54,6 +54,7 @@ class SurfaceIndex {
   bool contains(const Eigen::Vector3d& point) const;
 
  private:
+  friend class SceneIndex;  // places this BVH in the world as an instance
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
