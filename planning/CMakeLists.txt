@@ -22,6 +22,7 @@ add_library(planning
   src/surface_sampling.cpp
   src/symmetry_plane.cpp
   src/plane_section.cpp
+  src/plane_cut.cpp
   src/template_surface.cpp
   src/thin_plate_spline.cpp
   src/bent_sphere_template.cpp
@@ -31,6 +32,7 @@ add_library(planning
   src/marker_proposal.cpp
   src/marker_smoothing.cpp
   src/marker_triangulation.cpp
+  src/nested_cdt.cpp
   src/self_intersection.cpp
   src/implant_solid.cpp
   src/defect_finder.cpp

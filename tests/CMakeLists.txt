@@ -28,6 +28,7 @@ add_executable(planning_tests
   planning/implant_plan_test.cpp
   planning/plane_section_test.cpp
   planning/scene_index_test.cpp
+  planning/plane_cut_test.cpp
 )
 # Tests of internal helpers (the point index) see the core's private headers.
 target_include_directories(planning_tests PRIVATE "${PROJECT_SOURCE_DIR}/planning/src")
