@@ -7,6 +7,7 @@ add_executable(calvaria
   convert_command.cpp
   mesh_from_volume_command.cpp
   defect_command.cpp
+  cut_command.cpp
   implant_command.cpp
   run_command.cpp
   render_command.cpp

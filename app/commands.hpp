@@ -10,6 +10,7 @@ void addInfoCommand(CLI::App& app);
 void addConvertCommand(CLI::App& app);
 void addMeshFromVolumeCommand(CLI::App& app);
 void addDefectCommand(CLI::App& app);
+void addCutCommand(CLI::App& app);
 void addImplantCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);

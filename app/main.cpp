@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   calvaria::app::addConvertCommand(app);
   calvaria::app::addMeshFromVolumeCommand(app);
   calvaria::app::addDefectCommand(app);
+  calvaria::app::addCutCommand(app);
   calvaria::app::addImplantCommand(app);
   calvaria::app::addRunCommand(app);
   calvaria::app::addDemoCommand(app);

@@ -87,7 +87,7 @@ void benchmarkMesh(const render::GpuContext& gpu, const char* title, const TriMe
   render::Scene plain;
   plain.meshes.resize(1);
   const std::shared_ptr<render::MeshData> data = render::meshData(skull);
-  for (Eigen::Index v = 0; v < skull.V.rows(); ++v) data->scalars.push_back(float(skull.V(v, 2)));  // height, for the colour map
+  for (const glm::vec3& p : data->positions) data->scalars.push_back(p.z);  // height, for the colour map
   plain.meshes[0].mesh = data;
   plain.meshes[0].closed = true;
   const float low = float(skull.V.col(2).minCoeff()), high = float(skull.V.col(2).maxCoeff());

@@ -1,19 +1,63 @@
 #include "calvaria/interaction/render_interop.hpp"
 
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+
 namespace calvaria::render {
 
-std::shared_ptr<MeshData> meshData(const TriMesh& mesh) {
-  auto data = std::make_shared<MeshData>();
-  const Eigen::MatrixX3d normals = vertexNormals(mesh);
-  data->positions.reserve(static_cast<std::size_t>(mesh.V.rows()));
-  data->normals.reserve(static_cast<std::size_t>(mesh.V.rows()));
-  for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) {
-    data->positions.push_back(toGlm(mesh.V.row(v).transpose()));
-    data->normals.push_back(toGlm(normals.row(v).transpose()));
+std::shared_ptr<MeshData> meshData(const TriMesh& mesh, double creaseDegrees) {
+  const double cosCrease = std::cos(creaseDegrees * std::numbers::pi / 180.0);
+  const auto faceCount = static_cast<std::size_t>(mesh.F.rows()), vertexCount = static_cast<std::size_t>(mesh.V.rows());
+  // Area-weighted face normals (the cross product) and unit ones, and the faces round each vertex.
+  std::vector<Eigen::Vector3d> weighted(faceCount), unit(faceCount);
+  for (std::size_t f = 0; f < faceCount; ++f) {
+    const auto face = static_cast<Eigen::Index>(f);
+    const Eigen::Vector3d a = mesh.V.row(mesh.F(face, 0)), b = mesh.V.row(mesh.F(face, 1)), c = mesh.V.row(mesh.F(face, 2));
+    weighted[f] = (b - a).cross(c - a);
+    const double length = weighted[f].norm();
+    unit[f] = length > 0.0 ? Eigen::Vector3d(weighted[f] / length) : Eigen::Vector3d::Zero();
   }
-  data->indices.reserve(static_cast<std::size_t>(3 * mesh.F.rows()));
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) data->indices.push_back(static_cast<std::uint32_t>(mesh.F(f, k)));
+  std::vector<std::size_t> firstFace(vertexCount + 1, 0);
+  for (std::size_t f = 0; f < faceCount; ++f)
+    for (int k = 0; k < 3; ++k) ++firstFace[static_cast<std::size_t>(mesh.F(static_cast<Eigen::Index>(f), k)) + 1];
+  for (std::size_t v = 0; v < vertexCount; ++v) firstFace[v + 1] += firstFace[v];
+  std::vector<std::size_t> facesRound(firstFace.back()), filled(firstFace.begin(), firstFace.end() - 1);
+  for (std::size_t f = 0; f < faceCount; ++f)
+    for (int k = 0; k < 3; ++k) facesRound[filled[static_cast<std::size_t>(mesh.F(static_cast<Eigen::Index>(f), k))]++] = f;
+
+  auto data = std::make_shared<MeshData>();
+  data->positions.reserve(vertexCount);
+  data->normals.reserve(vertexCount);
+  data->indices.assign(3 * faceCount, 0);
+  std::vector<std::uint32_t> drawnOfVertex;  // the drawn vertices made for the current vertex
+  for (std::size_t v = 0; v < vertexCount; ++v) {
+    drawnOfVertex.clear();
+    const glm::vec3 position = toGlm(mesh.V.row(static_cast<Eigen::Index>(v)).transpose());
+    for (std::size_t i = firstFace[v]; i < firstFace[v + 1]; ++i) {
+      const std::size_t f = facesRound[i];
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (std::size_t j = firstFace[v]; j < firstFace[v + 1]; ++j)
+        if (unit[f].dot(unit[facesRound[j]]) >= cosCrease) sum += weighted[facesRound[j]];
+      const double length = sum.norm();
+      const glm::vec3 normal = toGlm(length > 0.0 ? Eigen::Vector3d(sum / length) : unit[f]);
+      std::uint32_t drawn = 0;
+      bool found = false;
+      for (const std::uint32_t candidate : drawnOfVertex)
+        if (glm::dot(data->normals[candidate], normal) > 0.9999f) {
+          drawn = candidate, found = true;
+          break;
+        }
+      if (!found) {
+        drawn = static_cast<std::uint32_t>(data->positions.size());
+        data->positions.push_back(position);
+        data->normals.push_back(normal);
+        drawnOfVertex.push_back(drawn);
+      }
+      for (int k = 0; k < 3; ++k)
+        if (static_cast<std::size_t>(mesh.F(static_cast<Eigen::Index>(f), k)) == v) data->indices[3 * f + static_cast<std::size_t>(k)] = drawn;
+    }
+  }
   return data;
 }
 

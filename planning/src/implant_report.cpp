@@ -4,18 +4,14 @@
 
 #include "calvaria/planning/file_io.hpp"
 #include "implant_report_object.hpp"
+#include "report_numbers.hpp"
 
 namespace calvaria {
 namespace {
 
-// Millimetre figures to 0.001 mm: finer digits are noise, and stable text keeps runs byte-identical.
-// Dividing by the whole number 1/step gives the double nearest the decimal, which prints as written.
-double rounded(double value, double step = 1e-3) {
-  const double scale = std::round(1.0 / step);
-  return std::round(value * scale) / scale;
-}
+using detail::rounded;
 
-nlohmann::json point(const Eigen::Vector3d& p) { return {rounded(p.x()), rounded(p.y()), rounded(p.z())}; }
+nlohmann::json point(const Eigen::Vector3d& p) { return detail::roundedPoint(p); }
 
 }  // namespace
 

@@ -81,6 +81,23 @@ check "defect" 0 "$calvaria" defect "$assets/meshes/skull_low_resolution.obj" --
 check "defect off the bone" 2 "$calvaria" defect "$assets/meshes/skull_low_resolution.obj" --center 400,0,0 \
   --radius 10 --out "$work/d2.stl" --piece "$work/p2.stl" && contains "defect off the bone" "$work/err" "does not cut the skull"
 [[ ! -e "$work/d2.stl" && ! -e "$work/p2.stl" ]] || { echo "FAIL a failed defect wrote output"; failed=$((failed + 1)); }
+# cut: two planes through the bundled skull give four watertight segments and a report; a mesh that
+# is not closed, a bad plane and a second cut into the same folder with fewer segments.
+check "cut" 0 "$calvaria" cut "$assets/meshes/skull_low_resolution.obj" --plane 0,-60,120,0,0.4,1 --plane 0,-60,120,1,0,0 \
+  --out "$work/cut" && contains "cut segments" "$work/out" "segment_4.stl" &&
+  contains "cut report" "$work/cut/report.json" '"watertight": true' &&
+  check "cut segment" 0 "$calvaria" info "$work/cut/segment_4.stl" && contains "cut segment watertight" "$work/out" "watertight       yes"
+check "cut again, one plane" 0 "$calvaria" cut "$assets/meshes/skull_low_resolution.obj" --plane 0,-60,120,0,0.4,1 --kerf 0 \
+  --out "$work/cut" && [[ -e "$work/cut/segment_2.stl" && ! -e "$work/cut/segment_3.stl" ]] ||
+  { echo "FAIL a second cut left the first cut's extra segments"; failed=$((failed + 1)); }
+printf 'v 0 0 0\nv 10 0 0\nv 0 10 0\nv 0 0 10\nf 1 3 2\nf 1 2 4\nf 2 3 4\n' >"$work/open.obj"  # a tetrahedron without one face
+check "cut open mesh" 2 "$calvaria" cut "$work/open.obj" --plane 0,0,0,1,0,0 --out "$work/cut_open" &&
+  contains "cut open mesh" "$work/err" "not watertight"
+check "cut bad plane" 2 "$calvaria" cut "$assets/meshes/skull_low_resolution.obj" --plane 0,0,0,0,0 --out "$work/cut_bad" &&
+  contains "cut bad plane" "$work/err" "X,Y,Z,NX,NY,NZ"
+check "cut plane without normal" 2 "$calvaria" cut "$assets/meshes/skull_low_resolution.obj" --plane 0,0,0,0,0,0 --out "$work/cut_bad" &&
+  contains "cut plane without normal" "$work/err" "no length"
+[[ ! -e "$work/cut_open" && ! -e "$work/cut_bad" ]] || { echo "FAIL a refused cut created its output folder"; failed=$((failed + 1)); }
 # implant: an intact skull has no defect to design for; the error says how to give one, nothing is written.
 check "implant without a defect" 2 "$calvaria" implant "$assets/meshes/skull_low_resolution.obj" --out "$work/implant.stl" &&
   contains "implant without a defect" "$work/err" "--defect-center"

@@ -13,8 +13,15 @@ namespace calvaria::render {
 inline glm::vec3 toGlm(const Eigen::Vector3d& v) { return {float(v.x()), float(v.y()), float(v.z())}; }
 inline Eigen::Vector3d toEigen(const glm::vec3& v) { return {v.x, v.y, v.z}; }
 
-// Positions, area-weighted vertex normals and the triangles of `mesh`, as floats.
-std::shared_ptr<MeshData> meshData(const TriMesh& mesh);
+// Where faces meet at more than this, the edge is drawn sharp: a saw cut's face, a box's edge. Bone's
+// own folds stay well under it.
+inline constexpr double kCreaseAngleDegrees = 50.0;
+
+// Positions, normals and the triangles of `mesh`, as floats. Each face corner's normal is the
+// area-weighted mean of the faces round its vertex that meet this face at less than the crease
+// angle; corners of a vertex whose normals agree share one drawn vertex, so a smooth mesh keeps its
+// vertex count and a cut face gets vertices of its own.
+std::shared_ptr<MeshData> meshData(const TriMesh& mesh, double creaseDegrees = kCreaseAngleDegrees);
 
 // The curves of a plane section as polylines of `colour`, `width` pixels wide.
 std::vector<Polyline> sectionPolylines(const PlaneSection& section, const glm::vec3& colour, float width = 2.5f);

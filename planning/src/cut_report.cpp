@@ -1,0 +1,43 @@
+#include "calvaria/planning/cut_report.hpp"
+
+#include "calvaria/planning/mesh_topology.hpp"
+#include "cut_report_object.hpp"
+#include "report_numbers.hpp"
+
+namespace calvaria {
+
+namespace detail {
+
+nlohmann::ordered_json cutReportObject(const CutReportInputs& inputs, const PlaneCutResult& cut) {
+  nlohmann::ordered_json report;
+  report["input"] = inputs.input;
+  nlohmann::ordered_json planes = nlohmann::ordered_json::array();
+  for (const Plane& plane : inputs.planes)
+    planes.push_back({{"point", roundedPoint(plane.point)}, {"normal", roundedPoint(plane.normal.normalized(), 1e-6)}});
+  report["planes"] = planes;
+  report["kerf_mm"] = rounded(inputs.options.kerfMm);
+  report["input_volume_mm3"] = rounded(inputs.inputVolume, 0.01);
+  nlohmann::ordered_json segments = nlohmann::ordered_json::array();
+  double total = 0.0;
+  for (std::size_t k = 0; k < cut.segments.size(); ++k) {
+    total += cut.volumes[k];
+    segments.push_back({{"file", k < inputs.segmentFiles.size() ? inputs.segmentFiles[k] : ""},
+                        {"volume_mm3", rounded(cut.volumes[k], 0.01)},
+                        {"triangles", cut.segments[k].F.rows()},
+                        {"watertight", isWatertight(cut.segments[k])}});
+  }
+  report["segments"] = segments;
+  report["segments_volume_mm3"] = rounded(total, 0.01);
+  report["kerf_volume_mm3"] = rounded(cut.kerfVolume, 0.01);
+  report["cut_area_mm2"] = rounded(cut.capArea, 0.01);
+  report["dropped_slivers"] = {{"count", cut.droppedSegments}, {"volume_mm3", rounded(cut.droppedVolume, 1e-6)}};
+  return report;
+}
+
+}  // namespace detail
+
+std::string cutReportJson(const CutReportInputs& inputs, const PlaneCutResult& cut) {
+  return detail::cutReportObject(inputs, cut).dump(2) + "\n";
+}
+
+}  // namespace calvaria
