@@ -54,7 +54,8 @@ void addDemoCommand(CLI::App& app) {
   auto* command = app.add_subcommand("demo", "Run the bundled demo plan on the bundled skull data");
   command->footer(
       "Runs assets/plans/demo.plan.json, draws the skull with its defect and the implant from the left, from\n"
-      "above and from the front into pictures/ beside the products, and prints where they are.");
+      "above and from the front into pictures/ beside the products; then runs assets/plans/osteotomy.plan.json\n"
+      "(the skull cut by two planes, its frontal bone advanced) into osteotomy/ and draws it from the left.");
   static std::string output = "calvaria-demo";
   command->add_option("--out", output, "folder for the products (default ./calvaria-demo)");
   command->callback([] {
@@ -70,6 +71,14 @@ void addDemoCommand(CLI::App& app) {
       pictures.write(scene, options, picture);
       std::printf("  %s\n", picture.string().c_str());
     }
+    const std::filesystem::path osteotomyPlan = assetFolder() / "plans" / "osteotomy.plan.json";
+    const std::filesystem::path osteotomyFolder = std::filesystem::path(output) / "osteotomy";
+    runAndReport(osteotomyPlan, osteotomyFolder.string(), false);
+    PictureOptions left;
+    left.view = render::AnatomicalView::Left;
+    const std::filesystem::path picture = std::filesystem::path(output) / "pictures" / "osteotomy_left.png";
+    pictures.write(render::planScene(loadPlan(osteotomyPlan), osteotomyPlan, osteotomyFolder), left, picture);
+    std::printf("  %s\n", picture.string().c_str());
     std::printf("demo products are in %s (see report.json there)\n", std::filesystem::absolute(output).string().c_str());
   });
 }

@@ -46,6 +46,7 @@ add_library(planning
   src/products/mesh_from_volume_product.cpp
   src/products/defect_product.cpp
   src/products/implant_product.cpp
+  src/products/osteotomy_product.cpp
   src/implant_plan.cpp
   src/template_method.cpp
   src/implant_marker.cpp

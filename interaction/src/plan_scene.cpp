@@ -25,6 +25,18 @@ Scene planScene(const Plan& plan, const std::filesystem::path& planFile, const s
     return scene;
   }
   for (const Product& product : plan.products) {
+    if (const auto* osteotomy = std::get_if<OsteotomyProduct>(&product)) {
+      // Each segment in its own tint, so that the pieces of the skull read apart.
+      for (std::size_t n = 1;; ++n) {
+        const std::filesystem::path path = productsFolder / segmentFileName(*osteotomy, n);
+        if (!std::filesystem::exists(path)) {
+          if (n == 1) throw FileError(path, "not made yet; run `calvaria run " + planFile.string() + " --out " + productsFolder.string() + "` first");
+          break;
+        }
+        scene.meshes.push_back(meshFileObject(path, kSegmentColours[(n - 1) % kSegmentColours.size()]));
+      }
+      continue;
+    }
     const bool implant = std::holds_alternative<ImplantProduct>(product);
     if (!implant && !std::holds_alternative<DefectProduct>(product)) continue;  // the skull shows once, with its defect
     const std::filesystem::path path = productsFolder / std::visit([](const auto& p) { return p.file; }, product);

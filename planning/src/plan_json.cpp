@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -223,6 +224,41 @@ Entity readEntity(const Json& json, const std::string& path, const std::filesyst
     return point;
   }
   if (type == "implant_design") return readImplantDesign(r, file);
+  if (type == "cutting_plane") {
+    CuttingPlaneEntity cutting;
+    cutting.id = r.string("id");
+    cutting.name = r.string("name", "");
+    cutting.plane.point = r.point("point");
+    const Eigen::Vector3d normal = r.point("normal");
+    if (normal.norm() < 1e-9) r.fail(r.at("normal"), "must not be the zero vector");
+    cutting.plane.normal = normal.normalized();
+    r.finish();
+    return cutting;
+  }
+  if (type == "bone_segment") {
+    BoneSegmentEntity segment;
+    segment.id = r.string("id");
+    segment.name = r.string("name", "");
+    segment.osteotomy = r.string("osteotomy");
+    segment.seed = r.point("seed");
+    if (r.has("colour")) {
+      segment.colour = r.point("colour");
+      if ((segment.colour->array() < 0.0).any() || (segment.colour->array() > 1.0).any())
+        r.fail(r.at("colour"), "expected red, green and blue between 0 and 1");
+    }
+    if (r.has("rotation")) {
+      const Json& q = r.field("rotation");
+      if (!q.is_array() || q.size() != 4 || !std::all_of(q.begin(), q.end(), [](const Json& x) { return x.is_number(); }))
+        r.fail(r.at("rotation"), "expected a unit quaternion [w, x, y, z]");
+      const Eigen::Quaterniond rotation(q[0].get<double>(), q[1].get<double>(), q[2].get<double>(), q[3].get<double>());
+      if (!rotation.coeffs().allFinite() || std::abs(rotation.norm() - 1.0) > 1e-6)
+        r.fail(r.at("rotation"), "expected a unit quaternion [w, x, y, z] (its length must be 1)");
+      segment.rotation = rotation.normalized();
+    }
+    if (r.has("translation")) segment.translation = r.point("translation");
+    r.finish();
+    return segment;
+  }
   r.fail(r.at("type"), "unknown entity type \"" + type + "\"");
 }
 
@@ -271,6 +307,20 @@ Product readProduct(const Json& json, const std::string& path, const std::filesy
     if (product.shape != "cylinder" && product.shape != "sphere")
       r.fail(r.at("shape"), "expected \"cylinder\" or \"sphere\", found \"" + product.shape + "\"");
     product.depthMm = r.optionalPositive("depth_mm");
+    r.finish();
+    return product;
+  }
+  if (type == "osteotomy") {
+    OsteotomyProduct product;
+    readIdInputAndFile(r, product);
+    const Json& planes = r.list("planes");
+    if (planes.empty()) r.fail(r.at("planes"), "must name at least one cutting_plane entity");
+    for (std::size_t i = 0; i < planes.size(); ++i) {
+      if (!planes[i].is_string()) r.fail(indexed(r.at("planes"), i), "expected the id of a cutting_plane entity, found " + typeName(planes[i]));
+      product.planes.push_back(planes[i].get<std::string>());
+    }
+    product.kerfMm = r.number("kerf_mm", product.kerfMm);
+    if (product.kerfMm < 0.0) r.fail(r.at("kerf_mm"), "must not be negative");
     r.finish();
     return product;
   }
@@ -329,6 +379,14 @@ void checkReferences(const Plan& plan, const std::filesystem::path& file) {
     if (const auto* p = std::get_if<CleanMeshProduct>(&product)) requireInput(p->input, InputKind::Mesh, where + ".input");
     if (const auto* p = std::get_if<MeshFromVolumeProduct>(&product)) requireInput(p->input, InputKind::Volume, where + ".input");
     if (const auto* p = std::get_if<DefectProduct>(&product)) requireMesh(p->input, where + ".input");
+    if (const auto* p = std::get_if<OsteotomyProduct>(&product)) {
+      requireMesh(p->input, where + ".input");
+      for (std::size_t k = 0; k < p->planes.size(); ++k) {
+        const Entity* entity = plan.findEntity(p->planes[k]);
+        if (!entity || !std::holds_alternative<CuttingPlaneEntity>(*entity))
+          throw PlanError(file, indexed(where + ".planes", k), "names no cutting_plane entity of this plan: \"" + p->planes[k] + "\"");
+      }
+    }
     if (const auto* p = std::get_if<ImplantProduct>(&product)) {
       const Entity* entity = plan.findEntity(p->design);
       if (!entity || !std::holds_alternative<ImplantDesignEntity>(*entity))
@@ -344,8 +402,16 @@ void checkReferences(const Plan& plan, const std::filesystem::path& file) {
     }
     for (const auto& [key, name] : outputFiles(product))
       if (!outputs.insert(name).second) throw PlanError(file, where + "." + key, "another product already writes \"" + name + "\"");
-    if (!std::holds_alternative<ImplantProduct>(product)) meshesSoFar.insert(productId(product));
+    // An implant is not bone to build on; an osteotomy makes several meshes, not one.
+    if (!std::holds_alternative<ImplantProduct>(product) && !std::holds_alternative<OsteotomyProduct>(product))
+      meshesSoFar.insert(productId(product));
   }
+  for (std::size_t i = 0; i < plan.entities.size(); ++i)
+    if (const auto* segment = std::get_if<BoneSegmentEntity>(&plan.entities[i])) {
+      const Product* cut = plan.findProduct(segment->osteotomy);
+      if (!cut || !std::holds_alternative<OsteotomyProduct>(*cut))
+        throw PlanError(file, indexed("entities", i) + ".osteotomy", "names no osteotomy product of this plan: \"" + segment->osteotomy + "\"");
+    }
 }
 
 }  // namespace
@@ -366,6 +432,18 @@ const Entity* Plan::findEntity(const std::string& wanted) const {
   return nullptr;
 }
 
+Eigen::Isometry3d BoneSegmentEntity::pose() const {
+  Eigen::Isometry3d moved = Eigen::Isometry3d::Identity();
+  moved.linear() = rotation.toRotationMatrix();
+  moved.translation() = translation;
+  return moved;
+}
+
+std::string segmentFileName(const OsteotomyProduct& product, std::size_t n) {
+  const std::filesystem::path file(product.file);
+  return file.stem().string() + "_" + std::to_string(n) + file.extension().string();
+}
+
 std::string Plan::newEntityId(const std::string& prefix) { return prefix + "-" + std::to_string(nextEntityNumber++); }
 
 const std::string& entityId(const Entity& entity) {
@@ -375,8 +453,8 @@ const std::string& productId(const Product& product) {
   return std::visit([](const auto& p) -> const std::string& { return p.id; }, product);
 }
 std::string productType(const Product& product) {
-  static const char* const names[] = {"clean_mesh", "mesh_from_volume", "defect", "implant"};
-  static_assert(std::variant_size_v<Product> == 4, "name every product type");
+  static const char* const names[] = {"clean_mesh", "mesh_from_volume", "defect", "implant", "osteotomy"};
+  static_assert(std::variant_size_v<Product> == 5, "name every product type");
   return names[product.index()];
 }
 
@@ -441,6 +519,24 @@ Json pointJson(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
 Json entityJson(const Entity& entity) {
   if (const auto* point = std::get_if<ReferencePoint>(&entity))
     return {{"type", "reference_point"}, {"id", point->id}, {"name", point->name}, {"position", pointJson(point->position)}};
+  if (const auto* cutting = std::get_if<CuttingPlaneEntity>(&entity)) {
+    Json j{{"type", "cutting_plane"}, {"id", cutting->id}};
+    if (!cutting->name.empty()) j["name"] = cutting->name;
+    j["point"] = pointJson(cutting->plane.point);
+    j["normal"] = pointJson(cutting->plane.normal);
+    return j;
+  }
+  if (const auto* segment = std::get_if<BoneSegmentEntity>(&entity)) {
+    Json j{{"type", "bone_segment"}, {"id", segment->id}};
+    if (!segment->name.empty()) j["name"] = segment->name;
+    j["osteotomy"] = segment->osteotomy;
+    j["seed"] = pointJson(segment->seed);
+    if (segment->colour) j["colour"] = pointJson(*segment->colour);
+    const Eigen::Quaterniond& q = segment->rotation;
+    j["rotation"] = {q.w(), q.x(), q.y(), q.z()};
+    j["translation"] = pointJson(segment->translation);
+    return j;
+  }
   const auto& design = std::get<ImplantDesignEntity>(entity);
   Json j;
   j["type"] = "implant_design";
@@ -492,6 +588,10 @@ Json productJson(const Product& product) {
     j["largest_component_only"] = m->largestComponentOnly;
     j["min_component_volume_mm3"] = m->minComponentVolumeMm3;
     j["target_triangles"] = m->targetTriangles;
+  }
+  if (const auto* o = std::get_if<OsteotomyProduct>(&product)) {
+    j["planes"] = o->planes;
+    j["kerf_mm"] = o->kerfMm;
   }
   if (const auto* d = std::get_if<DefectProduct>(&product)) {
     j["piece_file"] = d->pieceFile;

@@ -94,9 +94,15 @@ RunResult runPlan(const Plan& plan, const std::filesystem::path& planFile, const
           if constexpr (std::is_same_v<Type, CleanMeshProduct>) figures = detail::makeCleanMesh(p, context);
           else if constexpr (std::is_same_v<Type, MeshFromVolumeProduct>) figures = detail::makeMeshFromVolume(p, context);
           else if constexpr (std::is_same_v<Type, DefectProduct>) figures = detail::makeDefect(p, context);
-          else figures = detail::makeImplant(p, context);
+          else if constexpr (std::is_same_v<Type, ImplantProduct>) figures = detail::makeImplant(p, context);
+          else figures = detail::makeOsteotomy(p, context);
           for (auto& [key, value] : figures.items()) entry[key] = value;
-          result.files.push_back(outputFolder / p.file);
+          if constexpr (std::is_same_v<Type, OsteotomyProduct>) {
+            entry.erase("file");  // the segments' files are listed with them
+            for (const auto& segment : figures["segments"]) result.files.push_back(outputFolder / segment["file"].get<std::string>());
+          } else {
+            result.files.push_back(outputFolder / p.file);
+          }
           if constexpr (std::is_same_v<Type, DefectProduct>) result.files.push_back(outputFolder / p.pieceFile);
         },
         product);

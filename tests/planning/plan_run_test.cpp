@@ -5,6 +5,7 @@
 
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/file_io.hpp"
+#include "calvaria/planning/mesh_io.hpp"
 #include "calvaria/planning/plan_run.hpp"
 #include "calvaria/planning/sha256.hpp"
 #include "test_folder.hpp"
@@ -81,6 +82,68 @@ TEST_F(PlanRun, AcceptedChangeIsRunAndReported) {
   const RunResult result = runPlan(plan_, planFile_, folder_ / "out", options);
   EXPECT_EQ(warnings.size(), 1u);
   EXPECT_EQ(nlohmann::json::parse(readFileBytes(result.report))["inputs"][0]["status"], "changed");
+}
+
+// An osteotomy of the cube in a plan: two cutting planes make four segments; the bone_segment entity
+// whose seed lies in one of them names it and moves it 10 mm up and 90° about z; the plan reads back
+// to the same bytes, and references to the wrong kind of entity are refused by field.
+TEST_F(PlanRun, AnOsteotomyCutsTheBoneIntoSegmentsAndMovesTheNamedOne) {
+  CuttingPlaneEntity across{"cutting-plane-1", "across", Plane{Eigen::Vector3d(5.0, 5.0, 5.0), Eigen::Vector3d::UnitX()}};
+  CuttingPlaneEntity along{"cutting-plane-2", "along", Plane{Eigen::Vector3d(5.0, 3.0, 5.0), Eigen::Vector3d::UnitY()}};
+  BoneSegmentEntity moved;
+  moved.id = "bone-segment-3";
+  moved.name = "left upper block";
+  moved.osteotomy = "cut";
+  moved.seed = Eigen::Vector3d(8.0, 8.0, 5.0);  // in the piece x > 5, y > 3 (10 x 7 x 5 mm less the kerf)
+  moved.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(EIGEN_PI / 2.0, Eigen::Vector3d::UnitZ()));
+  moved.translation = Eigen::Vector3d(0.0, 0.0, 10.0);
+  plan_.entities = {across, along, moved};
+  OsteotomyProduct cut;
+  cut.id = "cut", cut.input = "cube", cut.file = "block.stl", cut.planes = {"cutting-plane-1", "cutting-plane-2"}, cut.kerfMm = 1.0;
+  plan_.products = {cut};
+  savePlan(plan_, planFile_);
+  EXPECT_EQ(formatPlan(loadPlan(planFile_)), readFileBytes(planFile_));
+
+  const RunResult result = runPlan(loadPlan(planFile_), planFile_, folder_ / "out");
+  const auto report = nlohmann::json::parse(readFileBytes(result.report));
+  const auto& segments = report["products"][0]["segments"];
+  ASSERT_EQ(segments.size(), 4u);
+  // Pieces of 4.5 x 6.5, 4.5 x 6.5, 4.5 x 2.5, 4.5 x 2.5 mm over 10 mm height, largest first.
+  EXPECT_NEAR(segments[0]["volume_mm3"].get<double>(), 292.5, 0.01);
+  EXPECT_NEAR(segments[3]["volume_mm3"].get<double>(), 112.5, 0.01);
+  EXPECT_NEAR(report["products"][0]["kerf_volume_mm3"].get<double>(), 1000.0 - 2 * 292.5 - 2 * 112.5, 0.01);
+  int named = 0;
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    EXPECT_TRUE(segments[k]["watertight"].get<bool>());
+    const TriMesh mesh = readMesh(folder_ / "out" / segments[k]["file"].get<std::string>());
+    if (!segments[k].contains("segment")) continue;
+    ++named;
+    EXPECT_EQ(segments[k]["segment"], "bone-segment-3");
+    EXPECT_NEAR(segments[k]["moved"]["rotation_deg"].get<double>(), 90.0, 1e-9);
+    // The block x in [5.5, 10], y in [3.5, 10], z in [0, 10], turned 90° about z and lifted 10 mm.
+    const BoundingBox box = boundingBox(mesh);
+    EXPECT_NEAR((box.min - Eigen::Vector3d(-10.0, 5.5, 10.0)).norm(), 0.0, 1e-5);
+    EXPECT_NEAR((box.max - Eigen::Vector3d(-3.5, 10.0, 20.0)).norm(), 0.0, 1e-5);
+  }
+  EXPECT_EQ(named, 1);
+  EXPECT_EQ(result.files.size(), 5u);  // four segments and the report
+}
+
+TEST_F(PlanRun, ABoneSegmentWhoseSeedLiesInNoSegmentStopsTheRunByName) {
+  CuttingPlaneEntity across{"cutting-plane-1", "", Plane{Eigen::Vector3d(5.0, 5.0, 5.0), Eigen::Vector3d::UnitX()}};
+  BoneSegmentEntity lost;
+  lost.id = "bone-segment-2", lost.osteotomy = "cut", lost.seed = Eigen::Vector3d(5.0, 5.0, 5.0);  // in the kerf
+  plan_.entities = {across, lost};
+  OsteotomyProduct cut;
+  cut.id = "cut", cut.input = "cube", cut.file = "block.stl", cut.planes = {"cutting-plane-1"};
+  plan_.products = {cut};
+  try {
+    runPlan(plan_, planFile_, folder_ / "out");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bone segment 'bone-segment-2'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("lies in no segment"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

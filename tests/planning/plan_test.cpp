@@ -53,6 +53,18 @@ TEST(Plan, ErrorsNameTheFieldAtFault) {
             "plan.json: products[0].type: unknown product type \"drill_guide\"");
   EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "reference_point", "id": "n", "name": "Nasion", "position": [1, 2]}])")),
             "plan.json: entities[0].position: expected a list of 3 numbers [x, y, z] in mm");
+  // Osteotomies cut along cutting_plane entities only, and bone segments belong to an osteotomy.
+  const std::string point = R"({"type": "reference_point", "id": "p", "name": "Nasion", "position": [1, 2, 3]})";
+  EXPECT_EQ(planErrorOf(minimalPlan(", \"entities\": [" + point + "]", R"({"type": "osteotomy", "id": "o", "input": "m", "planes": ["p"]})")),
+            "plan.json: products[0].planes[0]: names no cutting_plane entity of this plan: \"p\"");
+  EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "osteotomy", "id": "o", "input": "m", "planes": []})")),
+            "plan.json: products[0].planes: must name at least one cutting_plane entity");
+  EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "cutting_plane", "id": "c", "point": [0, 0, 0], "normal": [0, 0, 0]}])")),
+            "plan.json: entities[0].normal: must not be the zero vector");
+  EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "bone_segment", "id": "b", "osteotomy": "x", "seed": [0, 0, 0]}])")),
+            "plan.json: entities[0].osteotomy: names no osteotomy product of this plan: \"x\"");
+  EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "bone_segment", "id": "b", "osteotomy": "x", "seed": [0, 0, 0], "rotation": [2, 0, 0, 0]}])")),
+            "plan.json: entities[0].rotation: expected a unit quaternion [w, x, y, z] (its length must be 1)");
 }
 
 TEST(Plan, NewerVersionIsRefusedWithAClearMessage) {

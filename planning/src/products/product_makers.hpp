@@ -33,6 +33,8 @@ ReportJson makeCleanMesh(const CleanMeshProduct& product, const ProductContext& 
 ReportJson makeMeshFromVolume(const MeshFromVolumeProduct& product, const ProductContext& context);
 ReportJson makeDefect(const DefectProduct& product, const ProductContext& context);
 ReportJson makeImplant(const ImplantProduct& product, const ProductContext& context);
+// Writes one file per segment (segmentFileName) and leaves them in context.made as "<id>/<n>".
+ReportJson makeOsteotomy(const OsteotomyProduct& product, const ProductContext& context);
 
 // The figures of a mesh as they appear in every report.
 ReportJson statisticsJson(const MeshStatistics& stats);

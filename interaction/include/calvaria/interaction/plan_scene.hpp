@@ -2,6 +2,7 @@
 // What a plan looks like: the Scene of its meshes, for `calvaria render`, the demo's pictures and (with
 // their issues) the desktop viewer and the headset.
 
+#include <array>
 #include <filesystem>
 
 #include "calvaria/interaction/scene.hpp"
@@ -12,9 +13,17 @@ namespace calvaria::render {
 // Colours the scenes give bone and implants (linear RGB).
 inline constexpr glm::vec3 kBoneColour{0.89f, 0.85f, 0.76f};
 inline constexpr glm::vec3 kImplantColour{0.35f, 0.55f, 0.85f};
+// Bone segments of an osteotomy, one tint each (bone first), in turn.
+inline constexpr std::array<glm::vec3, 6> kSegmentColours{{{0.89f, 0.85f, 0.76f},
+                                                          {0.95f, 0.72f, 0.55f},
+                                                          {0.62f, 0.80f, 0.62f},
+                                                          {0.70f, 0.72f, 0.92f},
+                                                          {0.92f, 0.66f, 0.75f},
+                                                          {0.85f, 0.85f, 0.55f}}};
 
 // Without `productsFolder`: the plan's mesh inputs, as bone. With it: what `calvaria run` made there
-// (the skull with its defect as bone, each implant in the implant colour). Throws FileError for a
+// (the skull with its defect as bone, each implant in the implant colour, each segment of an
+// osteotomy in its own tint). Throws FileError for a
 // product that is not made yet, naming it and how to make it.
 Scene planScene(const Plan& plan, const std::filesystem::path& planFile, const std::filesystem::path& productsFolder = {});
 

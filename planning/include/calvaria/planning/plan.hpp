@@ -4,6 +4,7 @@
 // products `calvaria run` makes. Its file format is documented in docs/plan-format.md.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -51,7 +52,28 @@ struct ImplantDesignEntity {
   std::vector<ImplantMarker> markers;  // empty: proposed
 };
 
-using Entity = std::variant<ReferencePoint, ImplantDesignEntity>;
+// A plane the surgeon drew for a saw cut; osteotomy products cut along it.
+struct CuttingPlaneEntity {
+  std::string id;
+  std::string name;
+  Plane plane;  // unit normal
+};
+
+// A bone segment an osteotomy makes, and where the plan moves it. The seed says which piece it is:
+// the one that contains the seed before it moves, so the segment keeps its id, name and pose when the
+// cutting planes are edited.
+struct BoneSegmentEntity {
+  std::string id;
+  std::string name;
+  std::string osteotomy;                           // id of the osteotomy product that cuts it out
+  Eigen::Vector3d seed = Eigen::Vector3d::Zero();  // mm, LPS: a point inside the segment, unmoved
+  std::optional<Eigen::Vector3d> colour;           // linear RGB in [0, 1]
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();  // the move: x' = R x + t
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d pose() const;
+};
+
+using Entity = std::variant<ReferencePoint, ImplantDesignEntity, CuttingPlaneEntity, BoneSegmentEntity>;
 
 // Parameters a plan may override; the defaults are the values used when a plan says nothing.
 struct PlanParameters {
@@ -98,7 +120,21 @@ struct ImplantProduct {
   std::string compareWith;  // id of an earlier defect product: report the fit against the bone it removed
 };
 
-using Product = std::variant<CleanMeshProduct, MeshFromVolumeProduct, DefectProduct, ImplantProduct>;
+// A skull or bone cut by cutting planes into segments (plane_cut.hpp): `file`'s stem numbered from 1,
+// largest first (skull_cut.stl → skull_cut_1.stl, skull_cut_2.stl, …), each segment that a
+// bone_segment entity names written where the entity moves it.
+struct OsteotomyProduct {
+  std::string id;
+  std::string input;  // id of a mesh input or of an earlier product that makes a mesh
+  std::string file;
+  std::vector<std::string> planes;  // ids of cutting_plane entities, cut in this order
+  double kerfMm = 1.0;
+};
+
+// The file of an osteotomy's n-th segment (n from 1).
+std::string segmentFileName(const OsteotomyProduct& product, std::size_t n);
+
+using Product = std::variant<CleanMeshProduct, MeshFromVolumeProduct, DefectProduct, ImplantProduct, OsteotomyProduct>;
 
 struct Plan {
   std::string id;     // identifies the plan on every printout
