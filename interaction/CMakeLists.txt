@@ -5,7 +5,11 @@ add_library(interaction
   src/camera.cpp
   src/plan_scene.cpp
   src/render_interop.cpp
+  src/plan_history.cpp
+  src/cutting_plane_tool.cpp
+  src/move_segment_tool.cpp
 )
 add_library(calvaria::interaction ALIAS interaction)
 target_include_directories(interaction PUBLIC include)
-target_link_libraries(interaction PUBLIC calvaria::planning glm::glm PRIVATE calvaria_options)
+find_package(fmt REQUIRED)
+target_link_libraries(interaction PUBLIC calvaria::planning glm::glm PRIVATE fmt::fmt calvaria_options)

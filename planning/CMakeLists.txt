@@ -23,6 +23,7 @@ add_library(planning
   src/symmetry_plane.cpp
   src/plane_section.cpp
   src/plane_cut.cpp
+  src/plane_fit.cpp
   src/cut_report.cpp
   src/template_surface.cpp
   src/thin_plate_spline.cpp

@@ -29,6 +29,7 @@ add_executable(planning_tests
   planning/plane_section_test.cpp
   planning/scene_index_test.cpp
   planning/plane_cut_test.cpp
+  planning/plane_fit_test.cpp
 )
 # Tests of internal helpers (the point index) see the core's private headers.
 target_include_directories(planning_tests PRIVATE "${PROJECT_SOURCE_DIR}/planning/src")
@@ -58,6 +59,6 @@ target_link_libraries(render_tests PRIVATE calvaria_test_support calvaria::rende
 gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
 
 # The interaction layer: camera, scene building (no GPU).
-add_executable(interaction_tests interaction/camera_test.cpp)
+add_executable(interaction_tests interaction/camera_test.cpp interaction/tools_test.cpp)
 target_link_libraries(interaction_tests PRIVATE calvaria::interaction GTest::gtest_main calvaria_options)
 gtest_discover_tests(interaction_tests PROPERTIES LABELS interaction DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,37 @@
+#pragma once
+// A tool is a state machine over pointer events (hover, press, drag, release) that edits the plan
+// through its history and picks through the scene index. The desktop and the headset drive the same
+// tools; the viewer draws what a tool reports (its points, its status line).
+
+#include <map>
+#include <string>
+#include <string_view>
+
+#include "calvaria/interaction/plan_history.hpp"
+#include "calvaria/interaction/pointer_event.hpp"
+#include "calvaria/planning/scene_index.hpp"
+
+namespace calvaria::interaction {
+
+struct ToolContext {
+  PlanHistory& history;
+  SceneIndex& index;
+  // The plan entity each index object shows (a bone segment's id), for the tools that edit it.
+  std::map<ObjectId, std::string> entityOfObject;
+};
+
+class Tool {
+ public:
+  virtual ~Tool() = default;
+  virtual std::string_view name() const = 0;
+  virtual void handle(const PointerEvent& event, ToolContext& context) = 0;
+  // Escape: drops what is half done (a drag is undone, collected points are forgotten).
+  virtual void cancel(ToolContext& context) = 0;
+  // One line for the status bar: what the tool wants next, or what it just did.
+  const std::string& status() const { return status_; }
+
+ protected:
+  std::string status_;
+};
+
+}  // namespace calvaria::interaction

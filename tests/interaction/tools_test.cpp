@@ -1,0 +1,216 @@
+// The tools driven by scripted pointer events, headless: three clicks make the cutting plane through
+// them, points along a cut make the plane perpendicular to the bone, a segment dragged 10 mm along
+// an axis moves 10 mm (snapped, in the plan and in the index), a rotation snaps to whole degrees,
+// Escape undoes a drag, and undo gives back the plan exactly. Tolerances in mm and degrees.
+#include <gtest/gtest.h>
+
+#include "calvaria/interaction/cutting_plane_tool.hpp"
+#include "calvaria/interaction/move_segment_tool.hpp"
+#include "calvaria/interaction/plan_history.hpp"
+#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/file_io.hpp"
+#include "calvaria/planning/primitive_meshes.hpp"
+
+namespace calvaria::interaction {
+namespace {
+
+constexpr ObjectId kSkull = 1, kSegment = 2;
+
+Plan emptyPlan() {
+  Plan plan;
+  plan.id = "tools-test";
+  plan.date = "2026-12-13";
+  return plan;
+}
+
+PointerEvent pointer(PointerAction action, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, std::uint32_t modifiers = 0) {
+  PointerEvent event;
+  event.action = action;
+  event.origin = origin;
+  event.direction = direction;
+  event.buttons = action == PointerAction::Hover ? 0 : button::kPrimary;
+  event.modifiers = modifiers;
+  return event;
+}
+
+// A click on the surface point seen from `outside` toward `target`.
+PointerEvent click(const Eigen::Vector3d& outside, const Eigen::Vector3d& target) {
+  return pointer(PointerAction::Press, outside, target - outside);
+}
+
+TEST(CuttingPlaneTool, ThreeClicksOnTheBoneMakeThePlaneThroughThem) {
+  PlanHistory history(emptyPlan());
+  SceneIndex index;
+  index.addMesh(kSkull, std::make_shared<const SurfaceIndex>(sphereMesh(Eigen::Vector3d::Zero(), 50.0, 64, 128)), layer::kBone);
+  ToolContext context{history, index, {}};
+  CuttingPlaneTool tool;
+  // Three points on the sphere at height z = 20, seen from outside along the radius.
+  for (const double degrees : {0.0, 100.0, 220.0}) {
+    const double a = degrees * EIGEN_PI / 180.0;
+    const Eigen::Vector3d target(std::sqrt(50.0 * 50.0 - 400.0) * std::cos(a), std::sqrt(50.0 * 50.0 - 400.0) * std::sin(a), 20.0);
+    tool.handle(click(3.0 * target, target), context);
+  }
+  const Plan& plan = history.plan();
+  ASSERT_EQ(plan.entities.size(), 1u);
+  const auto& cutting = std::get<CuttingPlaneEntity>(plan.entities[0]);
+  EXPECT_EQ(cutting.id, "cutting-plane-1");
+  EXPECT_NEAR(std::abs(cutting.plane.normal.z()), 1.0, 1e-4);
+  EXPECT_NEAR(cutting.plane.point.z(), 20.0, 0.1);  // the clicked points lie on the faceted sphere
+  EXPECT_EQ(history.stepNames().size(), 2u);
+  EXPECT_TRUE(tool.points().empty());
+  // A click beside the bone adds nothing and says so.
+  tool.handle(click(Eigen::Vector3d(200.0, 200.0, 0.0), Eigen::Vector3d(300.0, 200.0, 0.0)), context);
+  EXPECT_TRUE(tool.points().empty());
+  EXPECT_EQ(tool.status(), "no bone under the pointer");
+}
+
+TEST(CuttingPlaneTool, PointsAlongACutGiveThePlanePerpendicularToTheBone) {
+  PlanHistory history(emptyPlan());
+  SceneIndex index;
+  index.addMesh(kSkull, std::make_shared<const SurfaceIndex>(sphereMesh(Eigen::Vector3d::Zero(), 50.0, 128, 256)), layer::kBone);
+  ToolContext context{history, index, {}};
+  CuttingPlaneTool tool(CuttingPlaneMethod::PerpendicularToBone);
+  // Five points along a great circle tilted 30° about x: the plane of that circle stands
+  // perpendicular to the sphere (it contains the centre), normal (0, -sin 30°, cos 30°).
+  const Eigen::Vector3d normal(0.0, -0.5, std::sqrt(3.0) / 2.0);
+  const Eigen::Vector3d u = Eigen::Vector3d::UnitX(), v = normal.cross(u);
+  EXPECT_FALSE(tool.finish(context));  // nothing clicked yet
+  for (const double degrees : {-40.0, -20.0, 0.0, 20.0, 40.0}) {
+    const double a = degrees * EIGEN_PI / 180.0;
+    const Eigen::Vector3d target = 50.0 * (std::cos(a) * u + std::sin(a) * v);
+    tool.handle(click(2.0 * target, target), context);
+  }
+  ASSERT_EQ(tool.points().size(), 5u);
+  const std::optional<std::string> id = tool.finish(context);
+  ASSERT_TRUE(id);
+  const auto& cutting = std::get<CuttingPlaneEntity>(*history.plan().findEntity(*id));
+  // The picked normals are the facets' (each up to 0.7° off the sphere's here), and the plane must
+  // stand perpendicular to their mean: within 0.5° and 0.3 mm of the circle's plane.
+  EXPECT_LT(std::acos(std::min(1.0, std::abs(cutting.plane.normal.dot(normal)))) * 180.0 / EIGEN_PI, 0.5);
+  EXPECT_NEAR(cutting.plane.signedDistance(Eigen::Vector3d::Zero()), 0.0, 0.3);
+}
+
+// The cube [0, 10]³ as bone segment "bone-segment-1" of the plan.
+class MoveSegment : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    Plan plan = emptyPlan();
+    BoneSegmentEntity segment;
+    segment.id = "bone-segment-1";
+    segment.name = "block";
+    segment.osteotomy = "cut";
+    segment.seed = Eigen::Vector3d(5.0, 5.0, 5.0);
+    plan.entities.push_back(segment);
+    plan.nextEntityNumber = 2;
+    history_.emplace(plan);
+    index_.addMesh(kSegment, std::make_shared<const SurfaceIndex>(sphereMesh(Eigen::Vector3d(5.0, 5.0, 5.0), 5.0, 32, 64)), layer::kBone);
+    context_.emplace(ToolContext{*history_, index_, {{kSegment, "bone-segment-1"}}});
+  }
+  const BoneSegmentEntity& segment() const { return std::get<BoneSegmentEntity>(history_->plan().entities[0]); }
+
+  std::optional<PlanHistory> history_;
+  SceneIndex index_;
+  std::optional<ToolContext> context_;
+};
+
+TEST_F(MoveSegment, DraggingTenMillimetresAlongAnAxisMovesTheSegmentTenMillimetresAsOneStep) {
+  const std::string before = formatPlan(history_->plan());
+  MoveSegmentTool tool;
+  tool.setConstraint(MoveMode::Translate, Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d down = -Eigen::Vector3d::UnitZ();
+  tool.handle(pointer(PointerAction::Press, Eigen::Vector3d(5.0, 5.0, 50.0), down), *context_);  // grabs the top at (5, 5, 10)
+  ASSERT_TRUE(tool.grabbing());
+  for (int step = 1; step <= 20; ++step)  // a drag of many frames, ending 10.3 mm along x: snapped to 10
+    tool.handle(pointer(PointerAction::Drag, Eigen::Vector3d(5.0 + 0.515 * step, 5.0, 50.0), down), *context_);
+  EXPECT_NEAR(tool.displacement()->millimetres, 10.0, 1e-9);
+  tool.handle(pointer(PointerAction::Release, Eigen::Vector3d(15.3, 5.0, 50.0), down), *context_);
+  EXPECT_NEAR((segment().translation - Eigen::Vector3d(10.0, 0.0, 0.0)).norm(), 0.0, 0.01);
+  EXPECT_NEAR(segment().rotation.angularDistance(Eigen::Quaterniond::Identity()), 0.0, 1e-12);
+  // The index moved with it: the moved ball is met where it now is, no longer where it was.
+  const auto hit = index_.pick(Eigen::Vector3d(15.0, 5.0, 50.0), down);
+  ASSERT_TRUE(hit);
+  EXPECT_NEAR(hit->position.z(), 10.0, 0.05);
+  // The whole drag is one step; undo gives back the plan exactly, redo the move.
+  ASSERT_EQ(history_->stepNames().size(), 2u);
+  EXPECT_EQ(history_->stepNames()[1], "move block");
+  ASSERT_TRUE(history_->undo());
+  EXPECT_EQ(formatPlan(history_->plan()), before);
+  ASSERT_TRUE(history_->redo());
+  EXPECT_NEAR(segment().translation.x(), 10.0, 0.01);
+}
+
+TEST_F(MoveSegment, ARotationAboutAnAxisThroughThePivotSnapsToWholeDegreesAndShiftDragsFreely) {
+  MoveSegmentTool tool;
+  tool.setConstraint(MoveMode::Rotate, Eigen::Vector3d::UnitZ());
+  // Grab the ball's side at (10, 5, 5) from +x; the pointer then swings round the pivot in the
+  // horizontal plane seen from above.
+  tool.handle(pointer(PointerAction::Press, Eigen::Vector3d(40.0, 5.0, 5.0), -Eigen::Vector3d::UnitX()), *context_);
+  ASSERT_TRUE(tool.grabbing());
+  const Eigen::Vector3d pivot(10.0, 5.0, 5.0);
+  const auto swing = [&](double degrees, std::uint32_t modifiers) {
+    const double a = degrees * EIGEN_PI / 180.0;
+    const Eigen::Vector3d at = pivot + 30.0 * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
+    tool.handle(pointer(PointerAction::Drag, at + Eigen::Vector3d(0.0, 0.0, 40.0), -Eigen::Vector3d::UnitZ(), modifiers), *context_);
+  };
+  swing(30.4, 0);
+  EXPECT_NEAR(tool.displacement()->degrees, 30.0, 1e-9);
+  swing(30.4, modifier::kShift);
+  EXPECT_NEAR(tool.displacement()->degrees, 30.4, 1e-6);
+  swing(90.2, 0);
+  tool.handle(pointer(PointerAction::Release, Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitZ()), *context_);
+  const Eigen::AngleAxisd turn(segment().rotation);
+  EXPECT_NEAR(turn.angle() * 180.0 / EIGEN_PI, 90.0, 1e-9);
+  EXPECT_NEAR(std::abs(turn.axis().z()), 1.0, 1e-9);
+  // The pivot stays where it was: the segment turned about it (the picked point is the ideal pivot
+  // to within the ray's float precision).
+  EXPECT_NEAR((segment().pose() * pivot - pivot).norm(), 0.0, 1e-6);
+}
+
+TEST_F(MoveSegment, EscapeDuringADragPutsTheSegmentBackAndAddsNoStep) {
+  MoveSegmentTool tool;
+  const Eigen::Vector3d down = -Eigen::Vector3d::UnitZ();
+  tool.handle(pointer(PointerAction::Press, Eigen::Vector3d(5.0, 5.0, 50.0), down), *context_);
+  tool.handle(pointer(PointerAction::Drag, Eigen::Vector3d(12.0, 5.0, 50.0), down), *context_);
+  EXPECT_NEAR(segment().translation.x(), 7.0, 1e-9);  // shown live during the drag
+  tool.cancel(*context_);
+  EXPECT_FALSE(tool.grabbing());
+  EXPECT_EQ(segment().translation, Eigen::Vector3d::Zero());
+  EXPECT_EQ(history_->stepNames().size(), 1u);
+  EXPECT_NEAR(index_.pick(Eigen::Vector3d(5.0, 5.0, 50.0), down)->position.z(), 10.0, 0.05);
+  // Pressing on nothing grabs nothing.
+  tool.handle(pointer(PointerAction::Press, Eigen::Vector3d(100.0, 5.0, 50.0), down), *context_);
+  EXPECT_FALSE(tool.grabbing());
+}
+
+TEST(PlanHistory, EveryStepIsAutosavedBesideThePlanAndOfferedBackUntilThePlanIsSaved) {
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "calvaria_history_test";
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  const std::filesystem::path planFile = folder / "case.plan.json";
+  savePlan(emptyPlan(), planFile);
+  EXPECT_FALSE(recoverableAutosave(planFile));
+  {
+    PlanHistory history(loadPlan(planFile), autosavePath(planFile));
+    history.apply("add nasion", [](Plan& plan) { plan.entities.push_back(ReferencePoint{plan.newEntityId("reference-point"), "Nasion", {0.0, -90.0, 120.0}}); });
+    // The session ends here without saving the plan (a crash).
+  }
+  const std::optional<Plan> recovered = recoverableAutosave(planFile);
+  ASSERT_TRUE(recovered);
+  ASSERT_EQ(recovered->entities.size(), 1u);
+  EXPECT_EQ(std::get<ReferencePoint>(recovered->entities[0]).name, "Nasion");
+  // Once the plan is saved as recovered, there is nothing more to offer.
+  savePlan(*recovered, planFile);
+  EXPECT_FALSE(recoverableAutosave(planFile));
+  // A drag is never autosaved half-way; a new step after an undo drops the redo.
+  PlanHistory history(loadPlan(planFile), autosavePath(planFile));
+  history.apply("rename", [](Plan& plan) { plan.title = "first"; });
+  ASSERT_TRUE(history.undo());
+  history.apply("rename", [](Plan& plan) { plan.title = "second"; });
+  EXPECT_FALSE(history.canRedo());
+  EXPECT_EQ(history.plan().title, "second");
+  EXPECT_THROW(history.update([](Plan&) {}), Error);
+  std::filesystem::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace calvaria::interaction
