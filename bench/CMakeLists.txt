@@ -33,7 +33,7 @@ target_link_libraries(render_bench PRIVATE calvaria::renderer calvaria::interact
 # Picking latency through the scene index (see pick_bench.cpp).
 add_executable(pick_bench pick_bench.cpp)
 target_compile_definitions(pick_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
-target_link_libraries(pick_bench PRIVATE calvaria::planning calvaria_options)
+target_link_libraries(pick_bench PRIVATE calvaria::interaction calvaria::planning calvaria_options)
 
 # Plane cuts of the bundled skull (see cut_bench.cpp).
 add_executable(cut_bench cut_bench.cpp)

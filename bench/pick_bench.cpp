@@ -2,15 +2,21 @@
 // and at 1,000,000 triangles: latency of one ray pick (median and 99th percentile of 20,000 rays
 // from cameras around the head, each aimed at a random point of the skull's box), the same with a
 // layer mask that makes the ray pass a see-through template, the nearest surface point, and moving
-// one bone segment (its instance transform and the top-level rebuild) in a scene of 20 objects.
+// one bone segment (its instance transform and the top-level rebuild) in a scene of 20 objects; and
+// the same through the tools: a click of the cutting-plane tool (pick, and every third click a new
+// plane entity as an undo step) and one drag frame of the move-segment tool (the plan's pose, the
+// index's instance, the displacement read-out).
 //   build/release/bench/pick_bench [RAYS]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <random>
 #include <vector>
 
+#include "calvaria/interaction/cutting_plane_tool.hpp"
+#include "calvaria/interaction/move_segment_tool.hpp"
 #include "calvaria/planning/scene_index.hpp"
 #include "ct_skull.hpp"
 
@@ -89,6 +95,39 @@ void benchmarkMesh(const char* name, const TriMesh& skull) {
         moved.rotate(Eigen::AngleAxisd(0.001 * k, Eigen::Vector3d::UnitZ()));
         index.setPose(3, moved);
       }));
+
+  // Through the tool layer, on a plan with the skull as a bone segment.
+  Plan plan;
+  plan.id = "bench";
+  plan.date = "2026-12-13";
+  BoneSegmentEntity segment;
+  segment.id = "bone-segment-1";
+  segment.osteotomy = "cut";
+  plan.entities.push_back(segment);
+  std::optional<interaction::PlanHistory> history(plan);
+  std::optional<interaction::ToolContext> context(interaction::ToolContext{*history, index, {{1, "bone-segment-1"}}});
+  interaction::CuttingPlaneTool planeTool;
+  const auto event = [](interaction::PointerAction action, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) {
+    interaction::PointerEvent e;
+    e.action = action, e.origin = origin, e.direction = direction, e.buttons = interaction::button::kPrimary;
+    return e;
+  };
+  // A plan grows to a few hundred steps in a session, not to thousands: a fresh history every 600
+  // clicks (about 200 planes), made between two timed clicks.
+  row("cutting-plane tool: click (pick, plane every 3rd)", measure(rays, [&](int k) {
+        if (k % 600 == 599) context.reset(), history.emplace(plan), context.emplace(interaction::ToolContext{*history, index, {{1, "bone-segment-1"}}});
+        planeTool.handle(event(interaction::PointerAction::Press, cameraRays[k].first, cameraRays[k].second), *context);
+      }));
+  history.emplace(plan);
+  context.emplace(interaction::ToolContext{*history, index, {{1, "bone-segment-1"}}});
+  interaction::MoveSegmentTool moveTool;
+  const Eigen::Vector3d above = centre + Eigen::Vector3d(0.0, 0.0, reach), down = -Eigen::Vector3d::UnitZ();
+  moveTool.handle(event(interaction::PointerAction::Press, above, down), *context);
+  if (!moveTool.grabbing()) std::printf("  (the move-segment tool found no bone straight below the top of the box)\n");
+  row("move-segment tool: one drag frame", measure(rays / 10, [&](int k) {
+        moveTool.handle(event(interaction::PointerAction::Drag, above + Eigen::Vector3d(0.01 * (k % 1000), 0.0, 0.0), down), *context);
+      }));
+  moveTool.handle(event(interaction::PointerAction::Release, above, down), *context);
 }
 
 }  // namespace
