@@ -6,6 +6,7 @@ add_library(interaction
   src/plan_scene.cpp
   src/render_interop.cpp
   src/plan_history.cpp
+  src/pointer_ray.cpp
   src/cutting_plane_tool.cpp
   src/move_segment_tool.cpp
 )

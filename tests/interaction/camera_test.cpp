@@ -2,9 +2,11 @@
 // the scene in view, and orbit, pan and zoom move the eye as a user expects. Tolerances in mm.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 
 #include "calvaria/interaction/camera.hpp"
+#include "calvaria/interaction/pointer_ray.hpp"
 
 namespace calvaria::render {
 namespace {
@@ -74,6 +76,36 @@ TEST(OrbitCamera, OrthographicKeepsThePivotSizeOfPerspective) {
     return b.y / b.w - a.y / a.w;
   };
   EXPECT_NEAR(heightAtPivot(true), heightAtPivot(false), 1e-4f);
+}
+
+}  // namespace
+}  // namespace calvaria::render
+
+namespace calvaria::render {
+namespace {
+
+// The pointer's ray through a pixel passes through the world point drawn at that pixel, for
+// perspective and orthographic cameras; the centre pixel's ray through the pivot.
+TEST(PointerRay, TheRayThroughAPixelMeetsThePointDrawnThere) {
+  OrbitCamera camera;
+  camera.setView(AnatomicalView::Left);
+  camera.fitTo(Bounds{glm::vec3(-60.0f, -90.0f, 0.0f), glm::vec3(60.0f, 90.0f, 200.0f)}, 4.0f / 3.0f);
+  camera.orbit(0.4f, -0.2f);
+  for (const bool orthographic : {false, true}) {
+    camera.setOrthographic(orthographic);
+    const CameraView view = camera.cameraView(4.0f / 3.0f);
+    const auto centre = interaction::rayThroughPixel(view, 320.0, 240.0, 640, 480);
+    const Eigen::Vector3d pivot(camera.pivot().x, camera.pivot().y, camera.pivot().z);
+    EXPECT_NEAR((pivot - centre.origin).cross(centre.direction).norm(), 0.0, 1e-3) << "orthographic " << orthographic;
+    // A point of the skull's box, projected to its pixel, and the ray through that pixel.
+    const glm::vec4 world(40.0f, -70.0f, 150.0f, 1.0f);
+    const glm::vec4 clip = view.projection * view.view * world;
+    const double x = (clip.x / clip.w + 1.0) * 0.5 * 640.0, y = (1.0 - clip.y / clip.w) * 0.5 * 480.0;
+    const auto ray = interaction::rayThroughPixel(view, x, y, 640, 480);
+    const Eigen::Vector3d point(world.x, world.y, world.z);
+    EXPECT_NEAR((point - ray.origin).cross(ray.direction).norm(), 0.0, 1e-3) << "orthographic " << orthographic;
+    EXPECT_GT((point - ray.origin).dot(ray.direction), 0.0);  // in front of the camera
+  }
 }
 
 }  // namespace
