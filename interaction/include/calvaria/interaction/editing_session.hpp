@@ -1,0 +1,55 @@
+#pragma once
+// A plan open for editing (on the desktop, later in the headset): its history, the bone it shows,
+// the scene index the tools pick through, and the Scene the renderer draws, kept in step with the
+// plan. The bone is the plan's mesh inputs; an osteotomy's input is shown as its segments, cut here
+// from the plan (unmoved) and each placed by its bone_segment pose, so that moving a segment, or
+// undoing the move, changes only a transform.
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "calvaria/interaction/scene.hpp"
+#include "calvaria/interaction/tool.hpp"
+
+namespace calvaria::interaction {
+
+class EditingSession {
+ public:
+  // Reads the mesh inputs and cuts the osteotomies (whose inputs must be mesh inputs). Segments no
+  // bone_segment entity names are given one (a seed inside them, a name), as one undo step, so that
+  // every piece can be grabbed. Throws Error naming what cannot be read or cut.
+  EditingSession(const std::filesystem::path& planFile, Plan plan);
+
+  PlanHistory& history() { return history_; }
+  ToolContext& toolContext() { return context_; }
+  const SceneIndex& index() const { return index_; }
+
+  // The Scene with every segment where the current plan puts it, the plan's cutting planes as
+  // overlays. Also moves the index's objects after an undo or redo.
+  const render::Scene& scene();
+
+  // Writes the plan to its file, atomically, and drops the autosave.
+  void save();
+
+ private:
+  struct ShownSegment {
+    ObjectId object = 0;
+    std::string entity;
+    std::size_t sceneMesh = 0;
+  };
+  void syncWithPlan();
+
+  std::filesystem::path planFile_;
+  PlanHistory history_;
+  SceneIndex index_;
+  ToolContext context_;
+  render::Scene scene_;
+  std::vector<ShownSegment> segments_;
+  std::size_t fixedOverlays_ = 0;
+  std::uint64_t shownRevision_ = 0;
+};
+
+}  // namespace calvaria::interaction
