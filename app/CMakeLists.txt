@@ -15,9 +15,11 @@ add_executable(calvaria
   picture_inputs.cpp
   view_command.cpp
   viewer_panel.cpp
+  editing_controls.cpp
+  view_script.cpp
 )
 target_compile_definitions(calvaria PRIVATE CALVARIA_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(calvaria PRIVATE calvaria::planning calvaria::interaction calvaria::renderer calvaria::xr
-                      CLI11::CLI11 spdlog::spdlog fmt::fmt calvaria_options)
+                      CLI11::CLI11 spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json glfw calvaria_options)
 install(TARGETS calvaria RUNTIME DESTINATION bin)
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/assets/" DESTINATION share/calvaria/assets)

@@ -1,5 +1,6 @@
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
+#include <GLFW/glfw3.h>
 
 #include <chrono>
 #include <cmath>
@@ -14,8 +15,11 @@
 #include "calvaria/renderer/gpu_context.hpp"
 #include "calvaria/renderer/render_error.hpp"
 #include "calvaria/renderer/window_target.hpp"
+#include "calvaria/interaction/editing_session.hpp"
 #include "commands.hpp"
+#include "editing_controls.hpp"
 #include "picture_inputs.hpp"
+#include "view_script.hpp"
 #include "viewer_panel.hpp"
 
 namespace calvaria::app {
@@ -42,6 +46,32 @@ void navigate(render::OrbitCamera& camera, const render::WindowInput& input, con
   }
 }
 
+// Ctrl+Z undo, Ctrl+Shift+Z or Ctrl+Y redo, Ctrl+S save, each once per key press.
+class CommandKeys {
+ public:
+  EditCommands take(GLFWwindow* window) {
+    const bool control = glfwGetKey(window, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS || glfwGetKey(window, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
+    const bool shift = glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+    const bool z = pressedNow(window, GLFW_KEY_Z, zDown_), y = pressedNow(window, GLFW_KEY_Y, yDown_), s = pressedNow(window, GLFW_KEY_S, sDown_);
+    EditCommands commands;
+    commands.undo = control && z && !shift;
+    commands.redo = control && ((z && shift) || y);
+    commands.save = control && s;
+    return commands;
+  }
+
+ private:
+  static bool pressedNow(GLFWwindow* window, int key, bool& wasDown) {
+    const bool down = glfwGetKey(window, key) == GLFW_PRESS;
+    const bool now = down && !wasDown;
+    wasDown = down;
+    return now;
+  }
+  bool zDown_ = false, yDown_ = false, sDown_ = false;
+};
+
+bool isPlanFile(const std::string& input) { return std::filesystem::path(input).extension() == ".json"; }
+
 }  // namespace
 
 void addViewCommand(CLI::App& app) {
@@ -50,13 +80,18 @@ void addViewCommand(CLI::App& app) {
       "Left drag orbits, right or middle drag pans, the wheel zooms; keys 1-6 give the anterior, posterior,\n"
       "left, right, superior and inferior views, o switches to orthographic, f fits, h hides the panel,\n"
       "Esc or q closes. The panel sets views, each object's visibility and opacity, and a section plane.\n"
-      "--frames and --screenshot draw a set number of frames and keep the last one as a PNG (for checks\n"
-      "and documentation). Example:\n"
+      "A plan given alone (without --products) opens for editing: n navigates, m moves a bone segment (x, y, z\n"
+      "pick the axis, r switches to rotating; 1 mm and 1 degree snaps, Shift drags freely), c draws a cutting\n"
+      "plane by three points, p by points along the cut (Enter fits it perpendicular to the bone); Ctrl+Z\n"
+      "undoes, Ctrl+Shift+Z or Ctrl+Y redoes, Ctrl+S saves. Every change is autosaved beside the plan;\n"
+      "--recover opens that autosave after a session that ended without saving.\n"
+      "--frames and --screenshot draw a set number of frames and keep the last one as a PNG; --script replays\n"
+      "mouse and keys (for checks and documentation). Example:\n"
       "  calvaria view case.plan.json --products out/ --view left");
   static std::vector<std::string> inputs;
-  static std::string view = "anterior", size = "1280x960", products, screenshot, resizeTo;
+  static std::string view = "anterior", size = "1280x960", products, screenshot, resizeTo, scriptFile;
   static int frames = 0;
-  static bool noVsync = false, hidePanel = false;
+  static bool noVsync = false, hidePanel = false, recover = false;
   command->add_option("INPUT", inputs, "meshes (.stl, .obj, .ply) and plans (.json)")->required();
   command->add_option("--view", view, "the view to start from")
       ->check(CLI::IsMember({"anterior", "posterior", "left", "right", "superior", "inferior"}));
@@ -67,13 +102,40 @@ void addViewCommand(CLI::App& app) {
   command->add_option("--resize-to", resizeTo, "resize the window to WIDTHxHEIGHT after the first frame");
   command->add_flag("--no-vsync", noVsync, "draw as fast as possible instead of at the display's rate");
   command->add_flag("--hide-panel", hidePanel, "start without the panel (h shows it)");
+  command->add_option("--script", scriptFile, "replay mouse and keys from this JSON file (see the docs), then close");
+  command->add_flag("--recover", recover, "open the plan's autosave (changes a session did not save)");
   command->callback([] {
     if (!screenshot.empty() && std::filesystem::path(screenshot).extension() != ".png")
       throw Error("--screenshot: " + screenshot + ": the picture must be a .png file");
     const auto [width, height] = parsePictureSize(size, "--size");
     std::optional<std::pair<int, int>> resized;
     if (!resizeTo.empty()) resized = parsePictureSize(resizeTo, "--resize-to");
-    render::Scene scene = sceneOfInputs(inputs, products, 1.0f);
+    std::optional<ViewScript> script;
+    if (!scriptFile.empty()) script.emplace(scriptFile);
+    // A plan alone opens for editing; meshes, or a plan's products, are for looking at.
+    std::optional<interaction::EditingSession> session;
+    std::optional<EditingControls> controls;
+    render::Scene looked;
+    if (inputs.size() == 1 && isPlanFile(inputs[0]) && products.empty()) {
+      const std::filesystem::path planFile = inputs[0];
+      std::optional<Plan> opened;
+      if (recover) {
+        opened = interaction::recoverableAutosave(planFile);
+        if (!opened) throw Error(planFile.string() + ": there is no autosave with changes to recover");
+      } else {
+        opened = loadPlan(planFile);
+        if (interaction::recoverableAutosave(planFile))
+          std::fprintf(stderr, "%s: a session ended without saving its changes; `calvaria view %s --recover` opens them\n",
+                       planFile.string().c_str(), planFile.string().c_str());
+      }
+      session.emplace(planFile, std::move(*opened));
+      controls.emplace(*session);
+    } else {
+      looked = sceneOfInputs(inputs, products, 1.0f);
+    }
+    const auto currentScene = [&]() -> render::Scene& { return session ? session->scene() : looked; };
+    render::Scene& scene = currentScene();
+    if (script && frames == 0) frames = script->lastFrame() + 1;
 
     // No display is the user's situation to change (exit 2), not a failure of ours.
     std::optional<render::DesktopWindow> opened;
@@ -102,27 +164,36 @@ void addViewCommand(CLI::App& app) {
     ImGui::GetIO().Fonts->Build();         // the font atlas the renderer's ImGui pass uploads
     ImGui_ImplGlfw_InitForVulkan(window.handle(), true);
     ViewerPanelState panel;
+    CommandKeys commandKeys;
     int drawn = 0;
     auto lastFrame = std::chrono::steady_clock::now();
     while (!window.shouldClose()) {
       render::pollWindowEvents();
       render::WindowInput input = window.takeInput();
+      EditCommands commands = commandKeys.take(window.handle());
+      if (script) input = script->input(drawn + 1, commands);  // the script's input replaces the window's
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
       const ImGuiIO& io = ImGui::GetIO();
-      if (io.WantCaptureMouse) input.dragX = input.dragY = input.scroll = 0.0, input.left = input.right = input.middle = false;
-      if (io.WantCaptureKeyboard) input.typed.clear();
-      if (input.escape || input.typed.find('q') != std::string::npos) break;
+      if (io.WantCaptureMouse && !script) input.dragX = input.dragY = input.scroll = 0.0, input.left = input.right = input.middle = false;
+      if (io.WantCaptureKeyboard && !script) input.typed.clear();
+      // Escape closes the viewer, or, while a tool is active, drops what the tool is doing.
+      const bool toolActive = controls && controls->activeTool() != "navigate";
+      if ((input.escape && !toolActive) || input.typed.find('q') != std::string::npos) break;
       if (input.typed.find('h') != std::string::npos) hidePanel = !hidePanel;
       const VkExtent2D framebuffer = window.framebufferSize();
       const float pixelsWide = float(std::max(framebuffer.width, 1u)), pixelsHigh = float(std::max(framebuffer.height, 1u));
+      if (controls && controls->handle(input, commands, camera.cameraView(pixelsWide / pixelsHigh), int(pixelsWide), int(pixelsHigh)))
+        input.left = false;  // the left button went to the tool: no orbiting with it
       navigate(camera, input, bounds, pixelsWide, pixelsHigh);
-      if (!hidePanel) drawViewerPanel(scene, camera, bounds, pixelsWide / pixelsHigh, panel);
+      render::Scene& shown = currentScene();
+      if (!hidePanel) drawViewerPanel(shown, camera, bounds, pixelsWide / pixelsHigh, panel);
+      if (controls && !hidePanel) controls->drawStatusBar(pixelsWide, pixelsHigh);
       ImGui::Render();
       const auto now = std::chrono::steady_clock::now();
       panel.frameMilliseconds = std::chrono::duration<double, std::milli>(now - lastFrame).count();
       lastFrame = now;
-      if (!target.drawFrame(scene, camera.cameraView(pixelsWide / pixelsHigh), framebuffer, hidePanel ? nullptr : ImGui::GetDrawData()))
+      if (!target.drawFrame(shown, camera.cameraView(pixelsWide / pixelsHigh), framebuffer, hidePanel ? nullptr : ImGui::GetDrawData()))
         continue;  // minimised
       ++drawn;
       if (drawn == 1 && resized) window.setSize(resized->first, resized->second);

@@ -137,13 +137,13 @@ void EditingSession::syncWithPlan() {
       render::PlaneOverlay overlay;
       overlay.centre = render::toGlm(cutting->plane.point);
       overlay.normal = render::toGlm(cutting->plane.normal);
-      overlay.size = 1.2f * 2.0f * bounds.radius();
+      overlay.size = 1.2f * bounds.radius();  // about the skull's size, centred where the plane was drawn
       scene_.planes.push_back(overlay);
     }
   shownRevision_ = history_.revision();
 }
 
-const render::Scene& EditingSession::scene() {
+render::Scene& EditingSession::scene() {
   // A drag moves the index itself; undo, redo and other edits are caught up with here.
   if (history_.revision() != shownRevision_) syncWithPlan();
   return scene_;

@@ -3,6 +3,8 @@
 #   cli_test.sh CALVARIA TEST_DATA ASSETS
 set -uo pipefail
 calvaria=$1 data=$2 assets=$3
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+scripts="$here/scripts" expected="$here/expected"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 passed=0 failed=0
@@ -183,6 +185,25 @@ if command -v xvfb-run >/dev/null; then
     --screenshot "$work/panel.png" &&
     { if cmp -s "$work/panel.png" "$work/offscreen.png"; then echo "FAIL the window's panel is not drawn"; failed=$((failed + 1));
       else passed=$((passed + 1)); fi; }
+  # Editing a plan in the window, end to end: a scripted drag of the frontal bone 2 cm up with the
+  # move tool (keys m, z), saved with the plan; the screenshot is compared with its golden image, the
+  # plan read for the move (1 mm snaps: exactly 19 mm), the autosave gone after the save. A drag that
+  # is undone before the save leaves the plan's pose as it was.
+  mkdir -p "$work/edit/plans" "$work/edit/meshes" && cp "$assets/meshes/skull.obj" "$work/edit/meshes/" &&
+    cp "$assets/plans/osteotomy.plan.json" "$work/edit/plans/"
+  check "view edits" 0 "${viewer[@]}" "$work/edit/plans/osteotomy.plan.json" --size 320x240 --view left --hide-panel \
+    --script "$scripts/drag_frontal_bone.json" --screenshot "$work/edited.png" &&
+    { if cmp -s "$work/edited.png" "$expected/view_drag_frontal_bone.png"; then passed=$((passed + 1)); else
+        echo "FAIL the edited plan's window differs from tests/cli/expected/view_drag_frontal_bone.png (see $work/edited.png)"
+        failed=$((failed + 1)); fi; } &&
+    { if tr -d ' \n' <"$work/edit/plans/osteotomy.plan.json" | grep -qF '"name":"Frontalbone","osteotomy":"osteotomy","seed":[0.0,-80.0,150.0],"rotation":[1.0,0.0,0.0,0.0],"translation":[0.0,-10.0,19.0]'
+      then passed=$((passed + 1)); else echo "FAIL the saved plan does not hold the 19 mm move"; failed=$((failed + 1)); fi; }
+  [[ ! -e "$work/edit/plans/osteotomy.plan.json.autosave" ]] || { echo "FAIL the save left the autosave"; failed=$((failed + 1)); }
+  sed 's/"command": "save"/"command": "undo"}, {"frame": 9, "command": "save"/' "$scripts/drag_frontal_bone.json" >"$work/undo.json"
+  check "view undoes" 0 "${viewer[@]}" "$work/edit/plans/osteotomy.plan.json" --size 320x240 --view left --hide-panel \
+    --script "$work/undo.json" &&
+    { if tr -d ' \n' <"$work/edit/plans/osteotomy.plan.json" | grep -qF '"translation":[0.0,-10.0,19.0]'
+      then passed=$((passed + 1)); else echo "FAIL an undone drag changed the saved plan"; failed=$((failed + 1)); fi; }
 else
   echo "FAIL xvfb-run is missing (scripts/install-deps.sh installs xvfb)"; failed=$((failed + 1))
 fi

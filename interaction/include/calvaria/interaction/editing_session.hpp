@@ -29,7 +29,7 @@ class EditingSession {
 
   // The Scene with every segment where the current plan puts it, the plan's cutting planes as
   // overlays. Also moves the index's objects after an undo or redo.
-  const render::Scene& scene();
+  render::Scene& scene();
 
   // Writes the plan to its file, atomically, and drops the autosave.
   void save();

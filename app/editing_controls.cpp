@@ -1,0 +1,96 @@
+#include "editing_controls.hpp"
+
+#include <fmt/format.h>
+#include <imgui.h>
+
+#include "calvaria/interaction/pointer_ray.hpp"
+
+namespace calvaria::app {
+
+EditingControls::EditingControls(interaction::EditingSession& session) : session_(session) {}
+
+void EditingControls::choose(char key) {
+  interaction::ToolContext& context = session_.toolContext();
+  const auto moveTool = [&] {
+    auto tool = std::make_unique<interaction::MoveSegmentTool>();
+    tool->setConstraint(moveMode_, moveAxis_);
+    return tool;
+  };
+  switch (key) {
+    case 'n':
+      if (tool_) tool_->cancel(context);
+      tool_.reset();
+      break;
+    case 'm':
+      if (tool_) tool_->cancel(context);
+      tool_ = moveTool();
+      break;
+    case 'c':
+    case 'p':
+      if (tool_) tool_->cancel(context);
+      tool_ = std::make_unique<interaction::CuttingPlaneTool>(key == 'c' ? interaction::CuttingPlaneMethod::ThreePoints
+                                                                         : interaction::CuttingPlaneMethod::PerpendicularToBone);
+      break;
+    case 'x':
+    case 'y':
+    case 'z':
+    case 'r':
+      if (key == 'r') moveMode_ = moveMode_ == interaction::MoveMode::Translate ? interaction::MoveMode::Rotate : interaction::MoveMode::Translate;
+      else moveAxis_ = key == 'x' ? Eigen::Vector3d::UnitX() : key == 'y' ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
+      if (auto* move = dynamic_cast<interaction::MoveSegmentTool*>(tool_.get()); move && !move->grabbing()) move->setConstraint(moveMode_, moveAxis_);
+      break;
+    case '\r':
+    case '\n':
+      if (auto* plane = dynamic_cast<interaction::CuttingPlaneTool*>(tool_.get())) plane->finish(context);
+      break;
+    default:
+      break;
+  }
+}
+
+bool EditingControls::handle(const render::WindowInput& input, const EditCommands& commands, const render::CameraView& camera, int width,
+                             int height) {
+  interaction::PlanHistory& history = session_.history();
+  if (commands.undo && history.undo()) message_ = "undone";
+  if (commands.redo && history.redo()) message_ = "redone";
+  if (commands.save) {
+    session_.save();
+    message_ = "saved";
+  }
+  for (const char key : input.typed) choose(key);
+
+  const interaction::Ray ray = interaction::rayThroughPixel(camera, input.cursorX + 0.5, input.cursorY + 0.5, width, height);
+  const std::optional<PickResult> hover = session_.index().pick(ray.origin, ray.direction);
+  const auto& names = session_.toolContext().entityOfObject;
+  underPointer_ = hover ? fmt::format("{} at ({:.1f}, {:.1f}, {:.1f}) mm", names.contains(hover->object) ? names.at(hover->object) : "bone",
+                                      hover->position.x(), hover->position.y(), hover->position.z())
+                        : "";
+  const bool pressed = input.left && !leftWasDown_, released = !input.left && leftWasDown_;
+  leftWasDown_ = input.left;
+  if (!tool_) return false;
+  interaction::PointerEvent event;
+  event.origin = ray.origin;
+  event.direction = ray.direction;
+  event.buttons = interaction::button::kPrimary;
+  event.action = pressed ? interaction::PointerAction::Press
+                 : released ? interaction::PointerAction::Release
+                 : input.left ? interaction::PointerAction::Drag
+                              : interaction::PointerAction::Hover;
+  if (event.action == interaction::PointerAction::Hover) event.buttons = 0;
+  tool_->handle(event, session_.toolContext());
+  if (input.escape) tool_->cancel(session_.toolContext());
+  return true;
+}
+
+void EditingControls::drawStatusBar(float width, float height) const {
+  ImGui::SetNextWindowPos(ImVec2(0.0f, height - 26.0f));
+  ImGui::SetNextWindowSize(ImVec2(width, 26.0f));
+  ImGui::Begin("status", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
+  const std::string toolStatus = tool_ ? tool_->status() : "n navigate, m move segment, c/p cutting plane";
+  ImGui::Text("[%.*s] %s  |  %s  |  %s", int(activeTool().size()), activeTool().data(), toolStatus.c_str(),
+              underPointer_.empty() ? "-" : underPointer_.c_str(), message_.c_str());
+  ImGui::End();
+}
+
+}  // namespace calvaria::app

@@ -1,0 +1,45 @@
+#pragma once
+// The viewer's editing tools for a plan: a palette (n navigate, m move segment, c cutting plane by
+// three points, p cutting plane perpendicular to the bone, Enter fits it; x, y, z the move's axis, r
+// rotate or translate), the left mouse button driving the active tool through pointer events,
+// undo, redo and save, and a status bar saying what the tool wants and what is under the pointer.
+
+#include <memory>
+#include <string>
+
+#include "calvaria/interaction/cutting_plane_tool.hpp"
+#include "calvaria/interaction/editing_session.hpp"
+#include "calvaria/interaction/move_segment_tool.hpp"
+#include "calvaria/renderer/desktop_window.hpp"
+
+namespace calvaria::app {
+
+// What this frame asks of the plan besides pointer and keys (Ctrl+Z, Ctrl+Shift+Z or Ctrl+Y, Ctrl+S).
+struct EditCommands {
+  bool undo = false, redo = false, save = false;
+};
+
+class EditingControls {
+ public:
+  explicit EditingControls(interaction::EditingSession& session);
+
+  // This frame's input. Returns true when the left button belongs to a tool (the camera must not
+  // orbit with it).
+  bool handle(const render::WindowInput& input, const EditCommands& commands, const render::CameraView& camera, int width, int height);
+  // Between ImGui::NewFrame() and ImGui::Render(): the status bar along the bottom.
+  void drawStatusBar(float width, float height) const;
+
+  std::string_view activeTool() const { return tool_ ? tool_->name() : std::string_view("navigate"); }
+
+ private:
+  void choose(char key);
+
+  interaction::EditingSession& session_;
+  std::unique_ptr<interaction::Tool> tool_;  // null: navigate
+  interaction::MoveMode moveMode_ = interaction::MoveMode::Translate;
+  Eigen::Vector3d moveAxis_ = Eigen::Vector3d::UnitX();
+  bool leftWasDown_ = false;
+  std::string underPointer_, message_;
+};
+
+}  // namespace calvaria::app

@@ -1,0 +1,64 @@
+#include "view_script.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/file_io.hpp"
+
+namespace calvaria::app {
+
+ViewScript::ViewScript(const std::filesystem::path& file) {
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(readFileBytes(file));
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(file.string() + ": not JSON (" + e.what() + ")");
+  }
+  if (!json.is_object() || !json.contains("events") || !json["events"].is_array())
+    throw Error(file.string() + ": expected {\"events\": [...]}");
+  for (std::size_t k = 0; k < json["events"].size(); ++k) {
+    const nlohmann::json& entry = json["events"][k];
+    const std::string where = file.string() + ": events[" + std::to_string(k) + "]";
+    if (!entry.is_object() || !entry.contains("frame") || !entry["frame"].is_number_integer() || entry["frame"].get<int>() < 1)
+      throw Error(where + ": needs \"frame\", a whole number from 1");
+    Event event;
+    event.frame = entry["frame"].get<int>();
+    for (const auto& [key, value] : entry.items()) {
+      if (key == "frame") continue;
+      if (key == "cursor" && value.is_array() && value.size() == 2 && value[0].is_number() && value[1].is_number())
+        event.cursor = std::pair(value[0].get<double>(), value[1].get<double>());
+      else if (key == "left" && value.is_boolean())
+        event.left = value.get<bool>();
+      else if (key == "keys" && value.is_string())
+        event.keys = value.get<std::string>();
+      else if (key == "command" && value.is_string() && (value == "undo" || value == "redo" || value == "save"))
+        event.command = value.get<std::string>();
+      else
+        throw Error(where + "." + key + ": not understood (cursor [x, y], left true/false, keys \"…\", command undo/redo/save)");
+    }
+    if (!events_.empty() && event.frame < events_.back().frame) throw Error(where + ": frames must not go backwards");
+    events_.push_back(std::move(event));
+  }
+}
+
+render::WindowInput ViewScript::input(int frame, EditCommands& commands) {
+  render::WindowInput input;
+  const double fromX = cursorX_, fromY = cursorY_;
+  for (const Event& event : events_) {
+    if (event.frame != frame) continue;
+    if (event.cursor) cursorX_ = event.cursor->first, cursorY_ = event.cursor->second;
+    if (event.left) left_ = *event.left;
+    input.typed += event.keys;
+    commands.undo |= event.command == "undo";
+    commands.redo |= event.command == "redo";
+    commands.save |= event.command == "save";
+  }
+  input.cursorX = cursorX_, input.cursorY = cursorY_;
+  input.left = left_;
+  if (left_) input.dragX = cursorX_ - fromX, input.dragY = cursorY_ - fromY;
+  return input;
+}
+
+int ViewScript::lastFrame() const { return events_.empty() ? 0 : events_.back().frame; }
+
+}  // namespace calvaria::app

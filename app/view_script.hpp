@@ -1,0 +1,39 @@
+#pragma once
+// `calvaria view --script EVENTS.json`: mouse and keys replayed frame by frame in the real window, for
+// end-to-end checks and for recording a demonstration. The file:
+//   {"events": [{"frame": 2, "keys": "mz"},
+//               {"frame": 3, "cursor": [190, 120], "left": true},
+//               {"frame": 5, "cursor": [190, 80], "left": false},
+//               {"frame": 6, "command": "save"}]}
+// Each event sets that frame's input: the cursor (pixels from the top-left), whether the left button
+// is held (kept until an event changes it), characters typed, and "undo", "redo" or "save".
+
+#include <filesystem>
+#include <vector>
+
+#include "calvaria/renderer/desktop_window.hpp"
+#include "editing_controls.hpp"
+
+namespace calvaria::app {
+
+class ViewScript {
+ public:
+  // Throws Error naming the file and the event at fault.
+  explicit ViewScript(const std::filesystem::path& file);
+  // The input of frame `frame` (from 1), replacing the window's.
+  render::WindowInput input(int frame, EditCommands& commands);
+  int lastFrame() const;
+
+ private:
+  struct Event {
+    int frame = 0;
+    std::optional<std::pair<double, double>> cursor;
+    std::optional<bool> left;
+    std::string keys, command;
+  };
+  std::vector<Event> events_;
+  double cursorX_ = 0.0, cursorY_ = 0.0;
+  bool left_ = false;
+};
+
+}  // namespace calvaria::app
