@@ -39,6 +39,16 @@ void EditingControls::choose(char key) {
       else moveAxis_ = key == 'x' ? Eigen::Vector3d::UnitX() : key == 'y' ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
       if (auto* move = dynamic_cast<interaction::MoveSegmentTool*>(tool_.get()); move && !move->grabbing()) move->setConstraint(moveMode_, moveAxis_);
       break;
+    case 'k': {
+      // Cut along the newest cutting plane.
+      std::string newest;
+      for (const Entity& entity : session_.history().plan().entities)
+        if (const auto* cutting = std::get_if<CuttingPlaneEntity>(&entity)) newest = cutting->id;
+      message_ = newest.empty() ? "draw a cutting plane first (c or p)"
+                 : session_.cutAlong(newest) ? "cut along " + newest
+                                             : newest + " is cut already";
+      break;
+    }
     case '\r':
     case '\n':
       if (auto* plane = dynamic_cast<interaction::CuttingPlaneTool*>(tool_.get())) plane->finish(context);

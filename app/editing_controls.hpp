@@ -1,7 +1,7 @@
 #pragma once
 // The viewer's editing tools for a plan: a palette (n navigate, m move segment, c cutting plane by
-// three points, p cutting plane perpendicular to the bone, Enter fits it; x, y, z the move's axis, r
-// rotate or translate), the left mouse button driving the active tool through pointer events,
+// three points, p cutting plane perpendicular to the bone, Enter fits it, k cuts the bone along the
+// newest plane; x, y, z the move's axis, r rotate or translate), the left mouse button driving the active tool through pointer events,
 // undo, redo and save, and a status bar saying what the tool wants and what is under the pointer.
 
 #include <memory>

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <set>
 
 #include "calvaria/interaction/camera.hpp"
@@ -37,100 +38,135 @@ glm::mat4 toGlm(const Eigen::Isometry3d& pose) {
 }  // namespace
 
 EditingSession::EditingSession(const std::filesystem::path& planFile, Plan plan)
-    : planFile_(planFile), history_(std::move(plan), autosavePath(planFile)), context_{history_, index_, {}} {
-  const Plan& opened = history_.plan();
+    : planFile_(planFile), history_(std::move(plan), autosavePath(planFile)), context_{history_, index_, {}, {}} {
+  for (const PlanInput& input : history_.plan().inputs)
+    if (input.kind == InputKind::Mesh) inputMeshes_.emplace(input.id, readMesh(resolveInputPath(planFile, input)));
+  rebuild();
+}
+
+std::string EditingSession::cutSignature() const {
+  const Plan& plan = history_.plan();
+  std::string signature;
+  for (const Product& product : plan.products)
+    if (const auto* osteotomy = std::get_if<OsteotomyProduct>(&product)) {
+      signature += fmt::format("{}<{}|{}", osteotomy->id, osteotomy->input, osteotomy->kerfMm);
+      for (const std::string& id : osteotomy->planes) {
+        const Entity* entity = plan.findEntity(id);
+        const auto* cutting = entity ? std::get_if<CuttingPlaneEntity>(entity) : nullptr;
+        if (cutting)
+          signature += fmt::format("|{},{},{},{},{},{}", cutting->plane.point.x(), cutting->plane.point.y(), cutting->plane.point.z(),
+                                   cutting->plane.normal.x(), cutting->plane.normal.y(), cutting->plane.normal.z());
+      }
+      signature += ">";
+    }
+  return signature;
+}
+
+void EditingSession::rebuild() {
+  const Plan& plan = history_.plan();
+  for (ObjectId object = 1; object <= ObjectId(scene_.meshes.size()); ++object) index_.remove(object);
+  scene_.meshes.clear();
+  segments_.clear();
+  context_.entityOfObject.clear();
+  context_.unnamedSegments.clear();
   ObjectId nextObject = 1;
   std::set<std::string> cut;
-  std::vector<std::pair<std::string, Eigen::Vector3d>> unnamed;  // osteotomy, seed
-  std::vector<std::pair<std::shared_ptr<const SurfaceIndex>, std::optional<std::string>>> pieces;  // segment, entity
-  std::vector<std::string> pieceOsteotomy;
-  for (const Product& product : opened.products) {
+  for (const Product& product : plan.products) {
     const auto* osteotomy = std::get_if<OsteotomyProduct>(&product);
     if (!osteotomy) continue;
-    const PlanInput* input = opened.findInput(osteotomy->input);
-    if (!input) throw Error(fmt::format("osteotomy '{}': editing needs its input '{}' to be a mesh input of the plan", osteotomy->id, osteotomy->input));
+    const auto input = inputMeshes_.find(osteotomy->input);
+    if (input == inputMeshes_.end())
+      throw Error(fmt::format("osteotomy '{}': editing needs its input '{}' to be a mesh input of the plan", osteotomy->id, osteotomy->input));
     std::vector<Plane> planes;
-    for (const std::string& id : osteotomy->planes) planes.push_back(std::get<CuttingPlaneEntity>(*opened.findEntity(id)).plane);
+    for (const std::string& id : osteotomy->planes)
+      if (const Entity* entity = plan.findEntity(id); entity && std::holds_alternative<CuttingPlaneEntity>(*entity))
+        planes.push_back(std::get<CuttingPlaneEntity>(*entity).plane);
     PlaneCutOptions options;
     options.kerfMm = osteotomy->kerfMm;
-    const PlaneCutResult result = cutByPlanes(readMesh(resolveInputPath(planFile, *input)), planes, options);
-    cut.insert(input->id);
+    const PlaneCutResult result = cutByPlanes(input->second, planes, options);
+    cut.insert(input->first);
     for (const TriMesh& segment : result.segments) {
       auto index = std::make_shared<const SurfaceIndex>(segment);
+      const ObjectId object = nextObject++;
       std::optional<std::string> named;
-      for (const Entity& entity : opened.entities)
+      for (const Entity& entity : plan.entities)
         if (const auto* e = std::get_if<BoneSegmentEntity>(&entity); e && e->osteotomy == osteotomy->id && index->contains(e->seed)) named = e->id;
-      if (!named) {
-        const std::optional<Eigen::Vector3d> seed = pointInside(segment, *index);
-        if (!seed) throw Error(fmt::format("osteotomy '{}': a segment too thin to name", osteotomy->id));
-        unnamed.emplace_back(osteotomy->id, *seed);
+      if (named) {
+        context_.entityOfObject[object] = *named;
+      } else if (const std::optional<Eigen::Vector3d> seed = pointInside(segment, *index)) {
+        context_.unnamedSegments[object] = UnnamedSegment{osteotomy->id, *seed};
       }
-      pieces.emplace_back(std::move(index), named);
-      pieceOsteotomy.push_back(osteotomy->id);
+      index_.addMesh(object, index, layer::kBone);
+      render::SceneMesh shown;
+      shown.name = named ? *named : fmt::format("{} piece {}", osteotomy->id, segments_.size() + 1);
+      shown.mesh = render::meshData(segment);
+      shown.colour = render::kSegmentColours[segments_.size() % render::kSegmentColours.size()];
+      shown.closed = true;
+      segments_.push_back({object, scene_.meshes.size()});
+      scene_.meshes.push_back(std::move(shown));
     }
   }
-  // Name the unnamed segments, as one step the user can undo.
-  if (!unnamed.empty()) {
-    std::vector<std::string> ids;
-    history_.apply("name the segments", [&](Plan& edited) {
-      for (const auto& [osteotomy, seed] : unnamed) {
-        BoneSegmentEntity segment;
-        segment.id = edited.newEntityId("bone-segment");
-        segment.name = "segment " + std::to_string(ids.size() + 1);
-        segment.osteotomy = osteotomy;
-        segment.seed = seed;
-        ids.push_back(segment.id);
-        edited.entities.push_back(segment);
-      }
-    });
-    std::size_t next = 0;
-    for (auto& [index, named] : pieces)
-      if (!named) named = ids[next++];
-  }
-
-  for (const PlanInput& input : opened.inputs) {
-    if (input.kind != InputKind::Mesh || cut.contains(input.id)) continue;
-    const TriMesh mesh = readMesh(resolveInputPath(planFile, input));
+  for (const auto& [id, mesh] : inputMeshes_) {
+    if (cut.contains(id)) continue;
     const ObjectId object = nextObject++;
     index_.addMesh(object, std::make_shared<const SurfaceIndex>(mesh), layer::kBone);
     render::SceneMesh shown;
-    shown.name = input.id;
+    shown.name = id;
     shown.mesh = render::meshData(mesh);
     shown.colour = render::kBoneColour;
     shown.closed = true;
     scene_.meshes.push_back(std::move(shown));
   }
-  for (std::size_t k = 0; k < pieces.size(); ++k) {
-    const auto& [index, named] = pieces[k];
-    const ObjectId object = nextObject++;
-    index_.addMesh(object, index, layer::kBone);
-    context_.entityOfObject[object] = *named;
-    render::SceneMesh shown;
-    shown.name = *named;
-    shown.mesh = render::meshData(index->mesh());
-    shown.colour = render::kSegmentColours[k % render::kSegmentColours.size()];
-    shown.closed = true;
-    segments_.push_back({object, *named, scene_.meshes.size()});
-    scene_.meshes.push_back(std::move(shown));
-  }
-  fixedOverlays_ = scene_.planes.size();
+  builtSignature_ = cutSignature();
   syncWithPlan();
+}
+
+bool EditingSession::cutAlong(const std::string& cuttingPlane) {
+  const Plan& plan = history_.plan();
+  const Entity* entity = plan.findEntity(cuttingPlane);
+  if (!entity || !std::holds_alternative<CuttingPlaneEntity>(*entity) || inputMeshes_.empty()) return false;
+  std::string osteotomyId;
+  for (const Product& product : plan.products)
+    if (const auto* osteotomy = std::get_if<OsteotomyProduct>(&product); osteotomy && inputMeshes_.contains(osteotomy->input)) {
+      if (std::find(osteotomy->planes.begin(), osteotomy->planes.end(), cuttingPlane) != osteotomy->planes.end()) return false;
+      if (osteotomyId.empty()) osteotomyId = osteotomy->id;
+    }
+  history_.apply("cut along " + cuttingPlane, [&](Plan& edited) {
+    for (Product& product : edited.products)
+      if (auto* osteotomy = std::get_if<OsteotomyProduct>(&product); osteotomy && osteotomy->id == osteotomyId) {
+        osteotomy->planes.push_back(cuttingPlane);
+        return;
+      }
+    OsteotomyProduct made;
+    made.id = edited.newEntityId("osteotomy");
+    made.input = inputMeshes_.begin()->first;
+    made.file = made.id + "_segment.stl";
+    made.planes = {cuttingPlane};
+    edited.products.push_back(made);
+  });
+  return true;
 }
 
 void EditingSession::syncWithPlan() {
   const Plan& plan = history_.plan();
   for (const ShownSegment& shown : segments_) {
-    const Entity* entity = plan.findEntity(shown.entity);
+    // The move tool may have named the piece since; an undo may have taken the name away again.
+    const auto named = context_.entityOfObject.find(shown.object);
+    const Entity* entity = named != context_.entityOfObject.end() ? plan.findEntity(named->second) : nullptr;
     const auto* segment = entity ? std::get_if<BoneSegmentEntity>(entity) : nullptr;
     render::SceneMesh& mesh = scene_.meshes[shown.sceneMesh];
-    mesh.visible = segment != nullptr;  // undone naming: the piece is not part of the plan now
-    if (!segment) continue;
+    if (!segment) {
+      mesh.transform = glm::mat4(1.0f);
+      index_.setPose(shown.object, Eigen::Isometry3d::Identity());
+      continue;
+    }
+    mesh.name = segment->id;
     if (const auto colour = segment->colour) mesh.colour = glm::vec3(float(colour->x()), float(colour->y()), float(colour->z()));
     const Eigen::Isometry3d pose = segment->pose();
     mesh.transform = toGlm(pose);
     index_.setPose(shown.object, pose);
   }
-  scene_.planes.resize(fixedOverlays_);
+  scene_.planes.clear();
   const render::Bounds bounds = render::sceneBounds(scene_);
   for (const Entity& entity : plan.entities)
     if (const auto* cutting = std::get_if<CuttingPlaneEntity>(&entity)) {
@@ -144,8 +180,12 @@ void EditingSession::syncWithPlan() {
 }
 
 render::Scene& EditingSession::scene() {
-  // A drag moves the index itself; undo, redo and other edits are caught up with here.
-  if (history_.revision() != shownRevision_) syncWithPlan();
+  // A drag moves the index itself; undo, redo and other edits are caught up with here, and a change
+  // of the cuts cuts the bone again.
+  if (history_.revision() != shownRevision_) {
+    if (cutSignature() != builtSignature_) rebuild();
+    else syncWithPlan();
+  }
   return scene_;
 }
 

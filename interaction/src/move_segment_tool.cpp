@@ -51,10 +51,23 @@ std::optional<double> MoveSegmentTool::parameterOf(const PointerEvent& event, co
 void MoveSegmentTool::handle(const PointerEvent& event, ToolContext& context) {
   if (event.action == PointerAction::Press && (event.buttons & button::kPrimary) != 0 && !grab_) {
     const std::optional<PickResult> hit = context.index.pick(event.origin, event.direction, layer::kBone);
-    const auto entity = hit ? context.entityOfObject.find(hit->object) : context.entityOfObject.end();
     const Plan& plan = context.history.plan();
+    const auto entity = hit ? context.entityOfObject.find(hit->object) : context.entityOfObject.end();
     const Entity* found = entity != context.entityOfObject.end() ? plan.findEntity(entity->second) : nullptr;
-    const auto* segment = found ? std::get_if<BoneSegmentEntity>(found) : nullptr;
+    const BoneSegmentEntity* segment = found ? std::get_if<BoneSegmentEntity>(found) : nullptr;
+    // A piece no entity names yet is named by this move: the id the plan hands out next.
+    BoneSegmentEntity naming;
+    const auto unnamed = hit && !segment ? context.unnamedSegments.find(hit->object) : context.unnamedSegments.end();
+    if (!segment && unnamed != context.unnamedSegments.end()) {
+      naming.id = "bone-segment-" + std::to_string(plan.nextEntityNumber);
+      naming.name = "segment " + std::to_string(plan.nextEntityNumber);
+      naming.osteotomy = unnamed->second.osteotomy;
+      naming.seed = unnamed->second.seed;
+      segment = &naming;
+      pendingName_ = naming;
+    } else {
+      pendingName_.reset();
+    }
     if (!segment) {
       status_ = hit ? "that is not a bone segment: cut the bone first" : "no bone under the pointer";
       return;
@@ -94,9 +107,14 @@ void MoveSegmentTool::handle(const PointerEvent& event, ToolContext& context) {
       move.translate(-grab_->pivot);
     }
     grab_->pose = move * grab_->startPose;
+    grab_->moved = true;
     const std::string id = grab_->segment;
     const Eigen::Isometry3d pose = grab_->pose;
     context.history.update([&](Plan& plan) {
+      if (pendingName_ && !segmentNamed(plan, id)) {
+        plan.newEntityId("bone-segment");  // the id taken at the press
+        plan.entities.push_back(*pendingName_);
+      }
       if (BoneSegmentEntity* segment = segmentNamed(plan, id)) setPose(*segment, pose);
     });
     context.index.setPose(grab_->object, pose);
@@ -105,7 +123,10 @@ void MoveSegmentTool::handle(const PointerEvent& event, ToolContext& context) {
     return;
   }
   if (event.action == PointerAction::Release) {
-    context.history.commit();
+    if (pendingName_ && context.history.plan().findEntity(pendingName_->id)) context.entityOfObject[grab_->object] = pendingName_->id;
+    pendingName_.reset();
+    if (grab_->moved) context.history.commit();
+    else context.history.cancel();
     status_ = fmt::format("moved {}", grab_->segment);
     grab_.reset();
   }
@@ -115,6 +136,7 @@ void MoveSegmentTool::cancel(ToolContext& context) {
   if (!grab_) return;
   context.history.cancel();
   context.index.setPose(grab_->object, grab_->startPose);
+  pendingName_.reset();
   status_ = "move undone";
   grab_.reset();
 }

@@ -43,45 +43,42 @@ class EditingSessionTest : public ::testing::Test {
   Plan plan_;
 };
 
-TEST_F(EditingSessionTest, SegmentsAreNamedShownMovedAndPutBackByUndo) {
+PointerEvent alongMinusX(PointerAction action, double y, double z) {
+  PointerEvent e;
+  e.action = action, e.origin = Eigen::Vector3d(40.0, y, z), e.direction = -Eigen::Vector3d::UnitX(), e.buttons = button::kPrimary;
+  return e;
+}
+
+glm::mat4 transformOf(EditingSession& session, const std::string& name) {
+  for (const render::SceneMesh& mesh : session.scene().meshes)
+    if (mesh.name == name) return mesh.transform;
+  return glm::mat4(0.0f);
+}
+
+TEST_F(EditingSessionTest, SegmentsAreShownMovedAndPutBackByUndo) {
   EditingSession session(planFile_, loadPlan(planFile_));
-  // The left block had no entity: it gets one, as one step.
-  ASSERT_EQ(session.history().stepNames().size(), 2u);
-  EXPECT_EQ(session.history().stepNames()[1], "name the segments");
-  const Entity* added = session.history().plan().findEntity("bone-segment-3");
-  ASSERT_NE(added, nullptr);
-  EXPECT_LT(std::get<BoneSegmentEntity>(*added).seed.x(), 5.0);
+  EXPECT_EQ(session.history().stepNames().size(), 1u);  // opening changes nothing
   EXPECT_EQ(session.scene().meshes.size(), 2u);
   EXPECT_EQ(session.scene().planes.size(), 1u);  // the cutting plane, drawn
 
   // Drag the right block 10 mm up along z, grabbed on its +x face.
   MoveSegmentTool tool;
   tool.setConstraint(MoveMode::Translate, Eigen::Vector3d::UnitZ());
-  const auto event = [](PointerAction action, double z) {
-    PointerEvent e;
-    e.action = action, e.origin = Eigen::Vector3d(40.0, 5.0, z), e.direction = -Eigen::Vector3d::UnitX(), e.buttons = button::kPrimary;
-    return e;
-  };
-  tool.handle(event(PointerAction::Press, 5.0), session.toolContext());
+  tool.handle(alongMinusX(PointerAction::Press, 5.0, 5.0), session.toolContext());
   ASSERT_TRUE(tool.grabbing());
-  tool.handle(event(PointerAction::Drag, 15.0), session.toolContext());
-  tool.handle(event(PointerAction::Release, 15.0), session.toolContext());
-  const auto movedMesh = [&] {
-    for (const render::SceneMesh& mesh : session.scene().meshes)
-      if (mesh.name == "bone-segment-2") return mesh.transform;
-    return glm::mat4(0.0f);
-  };
-  EXPECT_NEAR(movedMesh()[3][2], 10.0f, 1e-4f);
+  tool.handle(alongMinusX(PointerAction::Drag, 5.0, 15.0), session.toolContext());
+  tool.handle(alongMinusX(PointerAction::Release, 5.0, 15.0), session.toolContext());
+  EXPECT_NEAR(transformOf(session, "bone-segment-2")[3][2], 10.0f, 1e-4f);
   const auto picked = session.index().pick(Eigen::Vector3d(40.0, 5.0, 15.0), -Eigen::Vector3d::UnitX());
   ASSERT_TRUE(picked);
   EXPECT_NEAR(picked->position.x(), 10.0, 1e-5);
 
   // Undo: the drawn block and the picked one are back.
   ASSERT_TRUE(session.history().undo());
-  EXPECT_NEAR(movedMesh()[3][2], 0.0f, 1e-6f);
+  EXPECT_NEAR(transformOf(session, "bone-segment-2")[3][2], 0.0f, 1e-6f);
   EXPECT_FALSE(session.index().pick(Eigen::Vector3d(40.0, 5.0, 15.0), -Eigen::Vector3d::UnitX()));
   ASSERT_TRUE(session.history().redo());
-  EXPECT_NEAR(movedMesh()[3][2], 10.0f, 1e-4f);
+  EXPECT_NEAR(transformOf(session, "bone-segment-2")[3][2], 10.0f, 1e-4f);
 
   // Every step was autosaved; saving writes the plan and drops the autosave.
   EXPECT_TRUE(fs::exists(autosavePath(planFile_)));
@@ -89,9 +86,50 @@ TEST_F(EditingSessionTest, SegmentsAreNamedShownMovedAndPutBackByUndo) {
   EXPECT_FALSE(fs::exists(autosavePath(planFile_)));
   const Plan saved = loadPlan(planFile_);
   EXPECT_NEAR(std::get<BoneSegmentEntity>(*saved.findEntity("bone-segment-2")).translation.z(), 10.0, 0.01);
-  // Reopened, the saved plan needs no new names and shows the block where it was left.
-  EditingSession reopened(planFile_, saved);
-  EXPECT_EQ(reopened.history().stepNames().size(), 1u);
+}
+
+TEST_F(EditingSessionTest, ThePieceNoEntityNamesIsNamedByItsFirstMoveInTheSameStep) {
+  EditingSession session(planFile_, loadPlan(planFile_));
+  MoveSegmentTool tool;
+  tool.setConstraint(MoveMode::Translate, Eigen::Vector3d::UnitY());
+  // The left block (x < 5), seen from -x, dragged 5 mm along y.
+  const auto fromLeft = [](PointerAction action, double y) {
+    PointerEvent e;
+    e.action = action, e.origin = Eigen::Vector3d(-40.0, y, 5.0), e.direction = Eigen::Vector3d::UnitX(), e.buttons = button::kPrimary;
+    return e;
+  };
+  tool.handle(fromLeft(PointerAction::Press, 5.0), session.toolContext());
+  ASSERT_TRUE(tool.grabbing());
+  tool.handle(fromLeft(PointerAction::Drag, 10.0), session.toolContext());
+  tool.handle(fromLeft(PointerAction::Release, 10.0), session.toolContext());
+  ASSERT_EQ(session.history().stepNames().size(), 2u);
+  const Entity* named = session.history().plan().findEntity("bone-segment-3");
+  ASSERT_NE(named, nullptr);
+  const auto& segment = std::get<BoneSegmentEntity>(*named);
+  EXPECT_LT(segment.seed.x(), 5.0);
+  EXPECT_NEAR(segment.translation.y(), 5.0, 1e-9);
+  EXPECT_NEAR(transformOf(session, "bone-segment-3")[3][1], 5.0f, 1e-5f);
+  // Undone, the name goes with the move; the piece can be moved (and named) again.
+  ASSERT_TRUE(session.history().undo());
+  EXPECT_EQ(session.history().plan().findEntity("bone-segment-3"), nullptr);
+  tool.handle(fromLeft(PointerAction::Press, 5.0), session.toolContext());
+  EXPECT_TRUE(tool.grabbing());
+  tool.cancel(session.toolContext());
+}
+
+TEST_F(EditingSessionTest, CuttingAlongANewPlaneSplitsTheBoneAndUndoJoinsItAgain) {
+  EditingSession session(planFile_, loadPlan(planFile_));
+  ASSERT_EQ(session.scene().meshes.size(), 2u);
+  session.history().apply("add cutting plane", [](Plan& plan) {
+    plan.entities.push_back(CuttingPlaneEntity{plan.newEntityId("cutting-plane"), "", Plane{Eigen::Vector3d(5.0, 5.0, 5.0), Eigen::Vector3d::UnitZ()}});
+  });
+  ASSERT_TRUE(session.cutAlong("cutting-plane-3"));
+  EXPECT_FALSE(session.cutAlong("cutting-plane-3"));  // already cut
+  EXPECT_EQ(session.scene().meshes.size(), 4u);       // both blocks split in two
+  const auto& cut = std::get<OsteotomyProduct>(session.history().plan().products[0]);
+  EXPECT_EQ(cut.planes.back(), "cutting-plane-3");
+  ASSERT_TRUE(session.history().undo());
+  EXPECT_EQ(session.scene().meshes.size(), 2u);
 }
 
 }  // namespace

@@ -42,7 +42,7 @@ TEST(CuttingPlaneTool, ThreeClicksOnTheBoneMakeThePlaneThroughThem) {
   PlanHistory history(emptyPlan());
   SceneIndex index;
   index.addMesh(kSkull, std::make_shared<const SurfaceIndex>(sphereMesh(Eigen::Vector3d::Zero(), 50.0, 64, 128)), layer::kBone);
-  ToolContext context{history, index, {}};
+  ToolContext context{history, index, {}, {}};
   CuttingPlaneTool tool;
   // Three points on the sphere at height z = 20, seen from outside along the radius.
   for (const double degrees : {0.0, 100.0, 220.0}) {
@@ -68,7 +68,7 @@ TEST(CuttingPlaneTool, PointsAlongACutGiveThePlanePerpendicularToTheBone) {
   PlanHistory history(emptyPlan());
   SceneIndex index;
   index.addMesh(kSkull, std::make_shared<const SurfaceIndex>(sphereMesh(Eigen::Vector3d::Zero(), 50.0, 128, 256)), layer::kBone);
-  ToolContext context{history, index, {}};
+  ToolContext context{history, index, {}, {}};
   CuttingPlaneTool tool(CuttingPlaneMethod::PerpendicularToBone);
   // Five points along a great circle tilted 30° about x: the plane of that circle stands
   // perpendicular to the sphere (it contains the centre), normal (0, -sin 30°, cos 30°).
@@ -104,7 +104,7 @@ class MoveSegment : public ::testing::Test {
     plan.nextEntityNumber = 2;
     history_.emplace(plan);
     index_.addMesh(kSegment, std::make_shared<const SurfaceIndex>(sphereMesh(Eigen::Vector3d(5.0, 5.0, 5.0), 5.0, 32, 64)), layer::kBone);
-    context_.emplace(ToolContext{*history_, index_, {{kSegment, "bone-segment-1"}}});
+    context_.emplace(ToolContext{*history_, index_, {{kSegment, "bone-segment-1"}}, {}});
   }
   const BoneSegmentEntity& segment() const { return std::get<BoneSegmentEntity>(history_->plan().entities[0]); }
 

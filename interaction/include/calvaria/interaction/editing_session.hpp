@@ -6,6 +6,7 @@
 // undoing the move, changes only a transform.
 
 #include <filesystem>
+#include <string>
 #include <map>
 #include <memory>
 #include <optional>
@@ -18,10 +19,15 @@ namespace calvaria::interaction {
 
 class EditingSession {
  public:
-  // Reads the mesh inputs and cuts the osteotomies (whose inputs must be mesh inputs). Segments no
-  // bone_segment entity names are given one (a seed inside them, a name), as one undo step, so that
-  // every piece can be grabbed. Throws Error naming what cannot be read or cut.
+  // Reads the mesh inputs and cuts the osteotomies (whose inputs must be mesh inputs). Pieces no
+  // bone_segment entity names can be grabbed all the same: the first move names them. Throws Error
+  // naming what cannot be read or cut.
   EditingSession(const std::filesystem::path& planFile, Plan plan);
+
+  // Cuts the bone along a cutting plane of the plan, as one undo step: the plane joins the plan's
+  // osteotomy of the first mesh input (one is made, with a 1 mm kerf, when there is none). Returns
+  // false (and changes nothing) when the plane is already cut or there is no mesh to cut.
+  bool cutAlong(const std::string& cuttingPlane);
 
   PlanHistory& history() { return history_; }
   ToolContext& toolContext() { return context_; }
@@ -37,10 +43,11 @@ class EditingSession {
  private:
   struct ShownSegment {
     ObjectId object = 0;
-    std::string entity;
     std::size_t sceneMesh = 0;
   };
   void syncWithPlan();
+  void rebuild();                     // the bone and its segments, from the plan's osteotomies
+  std::string cutSignature() const;  // what the segments depend on: the osteotomies and their planes
 
   std::filesystem::path planFile_;
   PlanHistory history_;
@@ -48,8 +55,9 @@ class EditingSession {
   ToolContext context_;
   render::Scene scene_;
   std::vector<ShownSegment> segments_;
-  std::size_t fixedOverlays_ = 0;
   std::uint64_t shownRevision_ = 0;
+  std::string builtSignature_;
+  std::map<std::string, TriMesh> inputMeshes_;  // read once
 };
 
 }  // namespace calvaria::interaction

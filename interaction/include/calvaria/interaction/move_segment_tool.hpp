@@ -2,7 +2,8 @@
 // Moves a bone segment with the pointer: press on the segment to grab it at the picked point (the
 // pivot), drag to translate it along an axis or rotate it about an axis through the pivot (the
 // gizmo's handles choose which), in snap steps (1 mm, 1°; Shift drags freely), release to keep the
-// move as one undo step. The plan's bone_segment pose and the scene index move together, so that
+// move as one undo step; a piece no bone_segment entity names yet is named by its first move, in
+// the same step. The plan's bone_segment pose and the scene index move together, so that
 // what the pointer meets is always what is drawn.
 
 #include <optional>
@@ -49,6 +50,7 @@ class MoveSegmentTool : public Tool {
     Eigen::Isometry3d startPose;          // the segment's pose when grabbed
     Eigen::Isometry3d pose;               // its pose now
     double startParameter = 0.0;          // along the axis (translate) or angle (rotate) at the press
+    bool moved = false;                   // a press and release without a drag changes nothing
   };
   std::optional<double> parameterOf(const PointerEvent& event, const Grab& grab) const;
 
@@ -57,6 +59,7 @@ class MoveSegmentTool : public Tool {
   Eigen::Vector3d referenceDirection_ = Eigen::Vector3d::UnitY();  // rotate: where angle 0 points
   MoveSnap snap_;
   std::optional<Grab> grab_;
+  std::optional<BoneSegmentEntity> pendingName_;  // the entity a move of an unnamed piece adds
 };
 
 }  // namespace calvaria::interaction

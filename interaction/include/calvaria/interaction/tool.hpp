@@ -13,11 +13,19 @@
 
 namespace calvaria::interaction {
 
+// A piece an osteotomy cut that no bone_segment entity names yet: the move tool names it (with this
+// seed) in the same step that first moves it.
+struct UnnamedSegment {
+  std::string osteotomy;
+  Eigen::Vector3d seed = Eigen::Vector3d::Zero();
+};
+
 struct ToolContext {
   PlanHistory& history;
   SceneIndex& index;
   // The plan entity each index object shows (a bone segment's id), for the tools that edit it.
   std::map<ObjectId, std::string> entityOfObject;
+  std::map<ObjectId, UnnamedSegment> unnamedSegments;
 };
 
 class Tool {
