@@ -174,9 +174,14 @@ void addViewCommand(CLI::App& app) {
       EditCommands commands = commandKeys.take(window.handle());
       if (script) input = script->input(drawn + 1, commands);  // the script's input replaces the window's
       ImGui_ImplGlfw_NewFrame();
+      if (script) {  // the scripted pointer works the panel too
+        ImGuiIO& feed = ImGui::GetIO();
+        feed.MousePos = ImVec2(float(input.cursorX), float(input.cursorY));
+        feed.MouseDown[0] = input.left;
+      }
       ImGui::NewFrame();
       const ImGuiIO& io = ImGui::GetIO();
-      if (io.WantCaptureMouse && !script) input.dragX = input.dragY = input.scroll = 0.0, input.left = input.right = input.middle = false;
+      if (io.WantCaptureMouse) input.dragX = input.dragY = input.scroll = 0.0, input.left = input.right = input.middle = false;
       if (io.WantCaptureKeyboard && !script) input.typed.clear();
       // Escape closes the viewer, or, while a tool is active, drops what the tool is doing.
       const bool toolActive = controls && controls->activeTool() != "navigate";

@@ -185,6 +185,14 @@ if command -v xvfb-run >/dev/null; then
     --screenshot "$work/panel.png" &&
     { if cmp -s "$work/panel.png" "$work/offscreen.png"; then echo "FAIL the window's panel is not drawn"; failed=$((failed + 1));
       else passed=$((passed + 1)); fi; }
+  # The panel works: a scripted click on its "Superior" button, then h hides it, shows exactly what
+  # render draws from above.
+  check "view panel button" 0 "${viewer[@]}" "$assets/meshes/skull_low_resolution.obj" --size 640x480 --view left \
+    --script "$scripts/panel_superior.json" --screenshot "$work/clicked.png" &&
+    check "render from above" 0 "$calvaria" render "$assets/meshes/skull_low_resolution.obj" --size 640x480 --view superior \
+      --out "$work/superior.png" &&
+    { if cmp -s "$work/clicked.png" "$work/superior.png"; then passed=$((passed + 1)); else
+        echo "FAIL the panel's Superior button does not give the superior view"; failed=$((failed + 1)); fi; }
   # Editing a plan in the window, end to end: a scripted drag of the frontal bone 2 cm up with the
   # move tool (keys m, z), saved with the plan; the screenshot is compared with its golden image, the
   # plan read for the move (1 mm snaps: exactly 19 mm), the autosave gone after the save. A drag that
