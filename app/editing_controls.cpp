@@ -98,8 +98,10 @@ void EditingControls::drawStatusBar(float width, float height) const {
   ImGui::Begin("status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
   const std::string toolStatus = tool_ ? tool_->status() : "n navigate, m move segment, c/p cutting plane";
-  ImGui::Text("[%.*s] %s  |  %s  |  %s", int(activeTool().size()), activeTool().data(), toolStatus.c_str(),
-              underPointer_.empty() ? "-" : underPointer_.c_str(), message_.c_str());
+  const std::string& notSaved = session_.history().autosaveProblem();
+  ImGui::Text("[%.*s] %s  |  %s  |  %s%s", int(activeTool().size()), activeTool().data(), toolStatus.c_str(),
+              underPointer_.empty() ? "-" : underPointer_.c_str(), message_.c_str(),
+              notSaved.empty() ? "" : ("  |  NOT AUTOSAVED: " + notSaved).c_str());
   ImGui::End();
 }
 

@@ -11,7 +11,15 @@ PlanHistory::PlanHistory(Plan initial, std::filesystem::path autosaveFile) : aut
 
 void PlanHistory::changed() {
   ++revision_;
-  if (!live_ && !autosaveFile_.empty()) savePlan(plan(), autosaveFile_);
+  if (live_ || autosaveFile_.empty()) return;
+  // A folder the user cannot write to must not cost the session: the work goes on, the status
+  // bar says that it is not autosaved.
+  try {
+    savePlan(plan(), autosaveFile_);
+    autosaveProblem_.clear();
+  } catch (const Error& error) {
+    autosaveProblem_ = error.what();
+  }
 }
 
 void PlanHistory::apply(const std::string& what, const PlanEdit& edit) {

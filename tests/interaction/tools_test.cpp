@@ -209,6 +209,12 @@ TEST(PlanHistory, EveryStepIsAutosavedBesideThePlanAndOfferedBackUntilThePlanIsS
   EXPECT_FALSE(history.canRedo());
   EXPECT_EQ(history.plan().title, "second");
   EXPECT_THROW(history.update([](Plan&) {}), Error);
+  EXPECT_TRUE(history.autosaveProblem().empty());
+  // An autosave that cannot be written stops nothing: the step is made, and the problem is told.
+  PlanHistory unwritable(loadPlan(planFile), folder / "case.plan.json" / "under_a_file.autosave");
+  unwritable.apply("rename", [](Plan& plan) { plan.title = "third"; });
+  EXPECT_EQ(unwritable.plan().title, "third");
+  EXPECT_FALSE(unwritable.autosaveProblem().empty());
   std::filesystem::remove_all(folder);
 }
 

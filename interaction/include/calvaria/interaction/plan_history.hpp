@@ -41,6 +41,9 @@ class PlanHistory {
   bool undo();
   bool redo();
 
+  // Why the last autosave failed (empty when it worked): the session goes on unsaved.
+  const std::string& autosaveProblem() const { return autosaveProblem_; }
+
   // The steps' names, oldest first ("opened" is the first), and which one is current.
   std::vector<std::string> stepNames() const;
   std::size_t currentStep() const { return current_; }
@@ -57,6 +60,7 @@ class PlanHistory {
   std::optional<Plan> live_;  // the plan while a drag runs
   std::string liveWhat_;
   std::filesystem::path autosaveFile_;
+  std::string autosaveProblem_;
   std::uint64_t revision_ = 1;
 };
 
