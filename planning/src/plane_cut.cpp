@@ -21,6 +21,17 @@ namespace {
 constexpr double kClearance = 1e-7;
 constexpr int kShiftTries = 40;
 
+// A mesh of the given corners and faces.
+TriMesh meshOf(const std::vector<Eigen::Vector3d>& points, const std::vector<std::array<int, 3>>& faces) {
+  TriMesh out;
+  out.V.resize(static_cast<Eigen::Index>(points.size()), 3);
+  for (std::size_t v = 0; v < points.size(); ++v) out.V.row(static_cast<Eigen::Index>(v)) = points[v];
+  out.F.resize(static_cast<Eigen::Index>(faces.size()), 3);
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    for (int k = 0; k < 3; ++k) out.F(static_cast<Eigen::Index>(f), k) = faces[f][static_cast<std::size_t>(k)];
+  return out;
+}
+
 // The side a cut makes: its faces (old vertices and cut points by their own numbering, resolved at
 // the end) and the cut edges on its boundary, directed as its faces run them.
 struct SideBuilder {
@@ -41,15 +52,7 @@ struct SideBuilder {
     if (mine < 0) mine = static_cast<int>(points.size()), points.push_back(cutPoints[static_cast<std::size_t>(c)]);
     return mine;
   }
-  TriMesh mesh() const {
-    TriMesh out;
-    out.V.resize(static_cast<Eigen::Index>(points.size()), 3);
-    for (std::size_t v = 0; v < points.size(); ++v) out.V.row(static_cast<Eigen::Index>(v)) = points[v];
-    out.F.resize(static_cast<Eigen::Index>(faces.size()), 3);
-    for (std::size_t f = 0; f < faces.size(); ++f)
-      for (int k = 0; k < 3; ++k) out.F(static_cast<Eigen::Index>(f), k) = faces[f][static_cast<std::size_t>(k)];
-    return out;
-  }
+  TriMesh mesh() const { return meshOf(points, faces); }
 };
 
 // The shift along the normal (0 when possible) that keeps every vertex kClearance off the plane.
@@ -184,14 +187,7 @@ std::vector<TriMesh> connectedParts(const TriMesh& mesh) {
     }
     faces[part].push_back(face);
   }
-  for (std::size_t part = 0; part < parts.size(); ++part) {
-    TriMesh& out = parts[part];
-    out.V.resize(static_cast<Eigen::Index>(points[part].size()), 3);
-    for (std::size_t v = 0; v < points[part].size(); ++v) out.V.row(static_cast<Eigen::Index>(v)) = points[part][v];
-    out.F.resize(static_cast<Eigen::Index>(faces[part].size()), 3);
-    for (std::size_t f = 0; f < faces[part].size(); ++f)
-      for (int k = 0; k < 3; ++k) out.F(static_cast<Eigen::Index>(f), k) = faces[part][f][static_cast<std::size_t>(k)];
-  }
+  for (std::size_t part = 0; part < parts.size(); ++part) parts[part] = meshOf(points[part], faces[part]);
   return parts;
 }
 
