@@ -8,7 +8,7 @@
 #include "calvaria/planning/file_io.hpp"
 #include "calvaria/planning/mesh_io.hpp"
 #include "calvaria/planning/mesh_topology.hpp"
-#include "calvaria/planning/plane_cut.hpp"
+#include "calvaria/planning/bone_cut.hpp"
 #include "commands.hpp"
 
 namespace calvaria::app {
@@ -64,11 +64,11 @@ void addCutCommand(CLI::App& app) {
     const TriMesh mesh = readMesh(input);
     if (!isWatertight(mesh))
       throw Error(input + ": the mesh is not watertight (closed, manifold, consistently oriented); repair it first, e.g. with calvaria convert");
-    PlaneCutOptions options;
+    BoneCutOptions options;
     options.kerfMm = kerf;
-    PlaneCutResult cut;
+    BoneCut cut;
     try {
-      cut = cutByPlanes(mesh, planes, options);
+      cut = cutBone(mesh, planes, {}, options);
     } catch (const Error& error) {
       throw Error(input + ": " + error.what());
     }

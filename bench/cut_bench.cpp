@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "calvaria/planning/mesh_io.hpp"
-#include "calvaria/planning/plane_cut.hpp"
+#include "calvaria/planning/bone_cut.hpp"
 #include "ct_skull.hpp"
 
 namespace {
@@ -39,10 +39,10 @@ void benchmarkMesh(const char* name, const TriMesh& skull) {
   for (Plane& plane : planes)
     plane = Plane{0.5 * (box.min + box.max), Eigen::Vector3d(direction(random), direction(random), direction(random)).normalized()};
   std::printf("  %-40s %8.1f ms\n", "split by one plane (with the check)", medianMilliseconds(20, [&](int k) { (void)splitByPlane(skull, planes[k]); }));
-  PlaneCutOptions saw;
+  BoneCutOptions saw;
   saw.kerfMm = 1.0;
   std::printf("  %-40s %8.1f ms\n", "cut into segments, 1 mm kerf", medianMilliseconds(20, [&](int k) {
-                (void)cutByPlanes(skull, std::span(planes).subspan(static_cast<std::size_t>(k), 1), saw);
+                (void)cutBone(skull, std::span(planes).subspan(static_cast<std::size_t>(k), 1), {}, saw);
               }));
 }
 

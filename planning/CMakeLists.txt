@@ -23,6 +23,9 @@ add_library(planning
   src/symmetry_plane.cpp
   src/plane_section.cpp
   src/plane_cut.cpp
+  src/cut_path.cpp
+  src/bone_cut.cpp
+  src/solid_parts.cpp
   src/plane_fit.cpp
   src/cut_report.cpp
   src/template_surface.cpp

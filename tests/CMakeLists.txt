@@ -29,6 +29,7 @@ add_executable(planning_tests
   planning/plane_section_test.cpp
   planning/scene_index_test.cpp
   planning/plane_cut_test.cpp
+  planning/cut_path_test.cpp
   planning/plane_fit_test.cpp
 )
 # Tests of internal helpers (the point index) see the core's private headers.

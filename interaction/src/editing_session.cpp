@@ -10,7 +10,7 @@
 #include "calvaria/interaction/render_interop.hpp"
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/mesh_io.hpp"
-#include "calvaria/planning/plane_cut.hpp"
+#include "calvaria/planning/bone_cut.hpp"
 
 namespace calvaria::interaction {
 namespace {
@@ -81,9 +81,9 @@ void EditingSession::rebuild() {
     for (const std::string& id : osteotomy->planes)
       if (const Entity* entity = plan.findEntity(id); entity && std::holds_alternative<CuttingPlaneEntity>(*entity))
         planes.push_back(std::get<CuttingPlaneEntity>(*entity).plane);
-    PlaneCutOptions options;
+    BoneCutOptions options;
     options.kerfMm = osteotomy->kerfMm;
-    const PlaneCutResult result = cutByPlanes(input->second, planes, options);
+    const BoneCut result = cutBone(input->second, planes, {}, options);
     cut.insert(input->first);
     for (const TriMesh& segment : result.segments) {
       auto index = std::make_shared<const SurfaceIndex>(segment);

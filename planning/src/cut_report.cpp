@@ -8,7 +8,7 @@ namespace calvaria {
 
 namespace detail {
 
-nlohmann::ordered_json cutReportObject(const CutReportInputs& inputs, const PlaneCutResult& cut) {
+nlohmann::ordered_json cutReportObject(const CutReportInputs& inputs, const BoneCut& cut) {
   nlohmann::ordered_json report;
   report["input"] = inputs.input;
   nlohmann::ordered_json planes = nlohmann::ordered_json::array();
@@ -36,7 +36,7 @@ nlohmann::ordered_json cutReportObject(const CutReportInputs& inputs, const Plan
 
 }  // namespace detail
 
-std::string cutReportJson(const CutReportInputs& inputs, const PlaneCutResult& cut) {
+std::string cutReportJson(const CutReportInputs& inputs, const BoneCut& cut) {
   return detail::cutReportObject(inputs, cut).dump(2) + "\n";
 }
 

@@ -7,6 +7,6 @@
 
 namespace calvaria::detail {
 
-nlohmann::ordered_json cutReportObject(const CutReportInputs& inputs, const PlaneCutResult& cut);
+nlohmann::ordered_json cutReportObject(const CutReportInputs& inputs, const BoneCut& cut);
 
 }  // namespace calvaria::detail

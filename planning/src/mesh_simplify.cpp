@@ -1,6 +1,8 @@
 #include "calvaria/planning/mesh_simplify.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/repair_self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Bounded_normal_change_filter.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
@@ -8,7 +10,11 @@
 #include <CGAL/Surface_mesh_simplification/Edge_collapse_visitor_base.h>
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "calvaria/planning/error.hpp"
+#include "calvaria/planning/mesh_topology.hpp"
 #include "cgal_surface_mesh.hpp"
 
 namespace calvaria {
@@ -46,7 +52,18 @@ TriMesh simplifyMesh(const TriMesh& mesh, std::size_t targetFaces, const std::fu
                          .get_placement(policies.get_placement())
                          .filter(SMS::Bounded_normal_change_filter<>())
                          .visitor(visitor));
-  return detail::toTriMesh(surface);
+  // A collapse checks its own fan, not the far side of a thin wall: where two collapsed sheets of
+  // bone pass through each other, the faces involved are removed and the holes filled again, so
+  // that booleans (cuts, defects) can rely on a surface that does not intersect itself.
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  if (!PMP::does_self_intersect(surface)) return detail::toTriMesh(surface);
+  PMP::experimental::remove_self_intersections(surface, CGAL::parameters::preserve_genus(false));
+  // Filling can close off a few faces as a crumb of their own: the mesh keeps as many parts as it had.
+  const std::vector<TriMesh> parts = connectedParts(detail::toTriMesh(surface));
+  const auto had = static_cast<std::size_t>(connectedComponents(mesh).count);
+  TriMesh repaired;
+  for (std::size_t k = 0; k < std::min(had, parts.size()); ++k) appendMesh(repaired, parts[k]);
+  return repaired;
 }
 
 }  // namespace calvaria

@@ -1,6 +1,7 @@
 #include "calvaria/planning/mesh_topology.hpp"
 
 #include <algorithm>
+#include <array>
 #include <numeric>
 #include <unordered_map>
 
@@ -118,6 +119,34 @@ MeshStatistics meshStatistics(const TriMesh& mesh) {
   stats.area = surfaceArea(mesh);
   stats.volume = signedVolume(mesh);
   return stats;
+}
+
+std::vector<TriMesh> connectedParts(const TriMesh& mesh) {
+  if (mesh.F.rows() == 0) return {};
+  const Components components = connectedComponents(mesh);
+  std::vector<TriMesh> parts(static_cast<std::size_t>(components.count));
+  std::vector<std::vector<int>> vertexOf(parts.size(), std::vector<int>());
+  std::vector<std::vector<std::array<int, 3>>> faces(parts.size());
+  std::vector<std::vector<Eigen::Vector3d>> points(parts.size());
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+    const auto part = static_cast<std::size_t>(components.faceComponent[static_cast<std::size_t>(f)]);
+    if (vertexOf[part].empty()) vertexOf[part].assign(static_cast<std::size_t>(mesh.V.rows()), -1);
+    std::array<int, 3> face{};
+    for (int k = 0; k < 3; ++k) {
+      int& mine = vertexOf[part][static_cast<std::size_t>(mesh.F(f, k))];
+      if (mine < 0) mine = static_cast<int>(points[part].size()), points[part].emplace_back(mesh.V.row(mesh.F(f, k)));
+      face[static_cast<std::size_t>(k)] = mine;
+    }
+    faces[part].push_back(face);
+  }
+  for (std::size_t part = 0; part < parts.size(); ++part) {
+    parts[part].V.resize(static_cast<Eigen::Index>(points[part].size()), 3);
+    for (std::size_t v = 0; v < points[part].size(); ++v) parts[part].V.row(static_cast<Eigen::Index>(v)) = points[part][v];
+    parts[part].F.resize(static_cast<Eigen::Index>(faces[part].size()), 3);
+    for (std::size_t f = 0; f < faces[part].size(); ++f)
+      for (int k = 0; k < 3; ++k) parts[part].F(static_cast<Eigen::Index>(f), k) = faces[part][f][static_cast<std::size_t>(k)];
+  }
+  return parts;
 }
 
 }  // namespace calvaria

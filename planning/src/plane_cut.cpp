@@ -11,6 +11,7 @@
 
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/mesh_topology.hpp"
+#include "calvaria/planning/solid_parts.hpp"
 #include "nested_cdt.hpp"
 
 namespace calvaria {
@@ -168,29 +169,6 @@ std::optional<PlaneSplit> splitClear(const TriMesh& mesh, const Plane& plane, co
   return split;
 }
 
-// The connected parts of a closed mesh, each with its own vertices.
-std::vector<TriMesh> connectedParts(const TriMesh& mesh) {
-  if (mesh.F.rows() == 0) return {};
-  const Components components = connectedComponents(mesh);
-  std::vector<TriMesh> parts(static_cast<std::size_t>(components.count));
-  std::vector<std::vector<int>> vertexOf(parts.size(), std::vector<int>());
-  std::vector<std::vector<std::array<int, 3>>> faces(parts.size());
-  std::vector<std::vector<Eigen::Vector3d>> points(parts.size());
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
-    const auto part = static_cast<std::size_t>(components.faceComponent[static_cast<std::size_t>(f)]);
-    if (vertexOf[part].empty()) vertexOf[part].assign(static_cast<std::size_t>(mesh.V.rows()), -1);
-    std::array<int, 3> face{};
-    for (int k = 0; k < 3; ++k) {
-      int& mine = vertexOf[part][static_cast<std::size_t>(mesh.F(f, k))];
-      if (mine < 0) mine = static_cast<int>(points[part].size()), points[part].emplace_back(mesh.V.row(mesh.F(f, k)));
-      face[static_cast<std::size_t>(k)] = mine;
-    }
-    faces[part].push_back(face);
-  }
-  for (std::size_t part = 0; part < parts.size(); ++part) parts[part] = meshOf(points[part], faces[part]);
-  return parts;
-}
-
 // The split of a mesh known to be watertight (the caller's input, checked once, or a piece an
 // earlier split made, watertight by construction).
 PlaneSplit splitWatertight(const TriMesh& closed, const Plane& plane) {
@@ -218,42 +196,21 @@ PlaneSplit splitByPlane(const TriMesh& closed, const Plane& plane) {
   return splitWatertight(closed, plane);
 }
 
-PlaneCutResult cutByPlanes(const TriMesh& closed, std::span<const Plane> planes, const PlaneCutOptions& options) {
-  if (!std::isfinite(options.kerfMm) || options.kerfMm < 0.0) throw Error(fmt::format("plane cut: the kerf must be 0 mm or more, not {}", options.kerfMm));
-  if (!isWatertight(closed)) throw Error("plane cut: the mesh is not watertight (closed, manifold and consistently oriented)");
-  PlaneCutResult result;
-  std::vector<TriMesh> pieces = connectedParts(closed);
-  for (const Plane& given : planes) {
-    const Plane plane{given.point, given.normal.normalized()};
-    const double half = 0.5 * options.kerfMm;
-    std::vector<TriMesh> next;
-    for (const TriMesh& piece : pieces) {
-      // Without a kerf one split gives both sides; with one, the piece is split at either face of
-      // the saw blade and what lies between is the kerf.
-      PlaneSplit low = splitWatertight(piece, Plane{plane.point - half * plane.normal, plane.normal});
-      std::optional<PlaneSplit> high;
-      if (half > 0.0) high = splitWatertight(piece, Plane{plane.point + half * plane.normal, plane.normal});
-      TriMesh& above = high ? high->above : low.above;
-      result.capArea += high ? 0.5 * (low.capArea + high->capArea) : low.capArea;
-      if (high) result.kerfVolume += signedVolume(piece) - signedVolume(low.below) - signedVolume(above);
-      for (TriMesh& part : connectedParts(low.below)) next.push_back(std::move(part));
-      for (TriMesh& part : connectedParts(above)) next.push_back(std::move(part));
-    }
-    pieces = std::move(next);
-  }
-  std::vector<std::pair<double, std::size_t>> bySize;
-  for (std::size_t k = 0; k < pieces.size(); ++k) bySize.emplace_back(signedVolume(pieces[k]), k);
-  std::stable_sort(bySize.begin(), bySize.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  for (const auto& [volume, k] : bySize) {
-    if (volume < options.smallestSegmentMm3) {
-      result.droppedVolume += volume;
-      ++result.droppedSegments;
-      continue;
-    }
-    result.segments.push_back(std::move(pieces[k]));
-    result.volumes.push_back(volume);
-  }
-  return result;
+PieceCut cutPieceByPlane(const TriMesh& piece, const Plane& given, double kerfMm) {
+  const Plane plane{given.point, given.normal.normalized()};
+  const double half = 0.5 * kerfMm;
+  // Without a kerf one split gives both sides; with one, the piece is split at either face of the
+  // saw blade and what lies between is the kerf.
+  PlaneSplit low = splitWatertight(piece, Plane{plane.point - half * plane.normal, plane.normal});
+  std::optional<PlaneSplit> high;
+  if (half > 0.0) high = splitWatertight(piece, Plane{plane.point + half * plane.normal, plane.normal});
+  const TriMesh& above = high ? high->above : low.above;
+  PieceCut cut;
+  cut.capArea = high ? 0.5 * (low.capArea + high->capArea) : low.capArea;
+  if (high) cut.kerfVolume = signedVolume(piece) - signedVolume(low.below) - signedVolume(above);
+  cut.parts = solidParts(low.below);
+  for (TriMesh& part : solidParts(above)) cut.parts.push_back(std::move(part));
+  return cut;
 }
 
 }  // namespace calvaria

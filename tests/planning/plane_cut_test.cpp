@@ -10,20 +10,20 @@
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/mesh_io.hpp"
 #include "calvaria/planning/mesh_topology.hpp"
-#include "calvaria/planning/plane_cut.hpp"
+#include "calvaria/planning/bone_cut.hpp"
 #include "calvaria/planning/self_intersection.hpp"
 #include "synthetic_meshes.hpp"
 
 namespace calvaria {
 namespace {
 
-double totalVolume(const PlaneCutResult& cut) {
+double totalVolume(const BoneCut& cut) {
   double sum = 0.0;
   for (const TriMesh& segment : cut.segments) sum += signedVolume(segment);
   return sum;
 }
 
-void expectAllWatertight(const PlaneCutResult& cut) {
+void expectAllWatertight(const BoneCut& cut) {
   for (std::size_t k = 0; k < cut.segments.size(); ++k) {
     EXPECT_TRUE(isWatertight(cut.segments[k])) << "segment " << k;
     EXPECT_GT(cut.volumes[k], 0.0) << "segment " << k << " is inside out";
@@ -75,16 +75,16 @@ TEST(PlaneCut, APlaneThroughVerticesIsMovedClearOfThemByLessThanAMicrometre) {
 TEST(PlaneCut, SeveralPlanesCutEveryPieceAndTheKerfIsTakenOut) {
   const Eigen::Vector3d centre(5.0, 5.0, 5.0);
   const std::vector<Plane> planes{{centre, Eigen::Vector3d::UnitX()}, {centre, Eigen::Vector3d::UnitY()}, {centre, Eigen::Vector3d::UnitZ()}};
-  const PlaneCutResult eighths = cutByPlanes(testing::cube(10.0), planes);
+  const BoneCut eighths = cutBone(testing::cube(10.0), planes);
   ASSERT_EQ(eighths.segments.size(), 8u);
   expectAllWatertight(eighths);
   // The second and third planes pass through points the first made and are moved 0.1 µm off them:
   // 100 mm² × 0.1 µm = 1e-5 mm³.
   for (const double volume : eighths.volumes) EXPECT_NEAR(volume, 125.0, 2e-5);
   // A 1 mm saw through the middle takes out a 10 × 10 × 1 slab.
-  PlaneCutOptions saw;
+  BoneCutOptions saw;
   saw.kerfMm = 1.0;
-  const PlaneCutResult halves = cutByPlanes(testing::cube(10.0), std::span(planes).first(1), saw);
+  const BoneCut halves = cutBone(testing::cube(10.0), std::span(planes).first(1), {}, saw);
   ASSERT_EQ(halves.segments.size(), 2u);
   expectAllWatertight(halves);
   EXPECT_NEAR(halves.volumes[0], 450.0, 1e-9);
@@ -94,11 +94,11 @@ TEST(PlaneCut, SeveralPlanesCutEveryPieceAndTheKerfIsTakenOut) {
 }
 
 TEST(PlaneCut, APlaneThatGrazesOrMissesTheMeshLeavesItWhole) {
-  const PlaneCutResult missed = cutByPlanes(testing::cube(10.0), std::vector<Plane>{{Eigen::Vector3d(0.0, 0.0, 20.0), Eigen::Vector3d::UnitZ()}});
+  const BoneCut missed = cutBone(testing::cube(10.0), std::vector<Plane>{{Eigen::Vector3d(0.0, 0.0, 20.0), Eigen::Vector3d::UnitZ()}});
   ASSERT_EQ(missed.segments.size(), 1u);
   EXPECT_NEAR(missed.volumes[0], 1000.0, 1e-9);
   // On the bottom face: the plane is moved a tenth of a micrometre, the sliver under it is dropped.
-  const PlaneCutResult grazed = cutByPlanes(testing::cube(10.0), std::vector<Plane>{{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()}});
+  const BoneCut grazed = cutBone(testing::cube(10.0), std::vector<Plane>{{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()}});
   ASSERT_EQ(grazed.segments.size(), 1u);
   EXPECT_NEAR(grazed.volumes[0] + grazed.droppedVolume, 1000.0, 1e-9);
   EXPECT_LT(grazed.droppedVolume, 1e-3);
@@ -108,9 +108,9 @@ TEST(PlaneCut, MeshesThatAreNotClosedAndBadPlanesAreRefused) {
   EXPECT_THROW(splitByPlane(testing::openDisc(10.0), Plane{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()}), Error);
   EXPECT_THROW(splitByPlane(testing::cube(10.0), Plane{Eigen::Vector3d(std::nan(""), 0.0, 0.0), Eigen::Vector3d::UnitX()}), Error);
   EXPECT_THROW(splitByPlane(testing::cube(10.0), Plane{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}), Error);
-  PlaneCutOptions negative;
+  BoneCutOptions negative;
   negative.kerfMm = -1.0;
-  EXPECT_THROW(cutByPlanes(testing::cube(10.0), std::vector<Plane>{}, negative), Error);
+  EXPECT_THROW(cutBone(testing::cube(10.0), std::vector<Plane>{}, {}, negative), Error);
 }
 
 // The robustness the tools rely on: random planes through the bundled skull (100,000 triangles),
@@ -131,9 +131,9 @@ TEST(PlaneCut, ThousandRandomPlanesThroughTheBundledSkullAlwaysGiveWatertightSeg
       plane.normal = Eigen::Vector3d(direction(random), direction(random), direction(random)).normalized();
     }
     planesCut += static_cast<int>(planes.size());
-    PlaneCutOptions options;
+    BoneCutOptions options;
     options.kerfMm = trial % 2 == 0 ? 0.0 : 1.0;
-    const PlaneCutResult cut = cutByPlanes(skull, planes, options);
+    const BoneCut cut = cutBone(skull, planes, {}, options);
     bool good = !cut.segments.empty();
     for (const TriMesh& segment : cut.segments) good = good && isWatertight(segment) && signedVolume(segment) > 0.0;
     const double accounted = totalVolume(cut) + cut.droppedVolume + cut.kerfVolume;

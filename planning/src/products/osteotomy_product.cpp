@@ -2,7 +2,7 @@
 
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/mesh_io.hpp"
-#include "calvaria/planning/plane_cut.hpp"
+#include "calvaria/planning/bone_cut.hpp"
 #include "calvaria/planning/surface_index.hpp"
 #include "../cut_report_object.hpp"
 #include "../report_numbers.hpp"
@@ -12,7 +12,7 @@ namespace calvaria::detail {
 namespace {
 
 // The bone_segment entities of this osteotomy, each matched to the segment that contains its seed.
-std::vector<const BoneSegmentEntity*> segmentsNamed(const OsteotomyProduct& product, const Plan& plan, const PlaneCutResult& cut) {
+std::vector<const BoneSegmentEntity*> segmentsNamed(const OsteotomyProduct& product, const Plan& plan, const BoneCut& cut) {
   std::vector<const BoneSegmentEntity*> named(cut.segments.size(), nullptr);
   std::vector<std::optional<SurfaceIndex>> indexes(cut.segments.size());
   for (const Entity& entity : plan.entities) {
@@ -39,11 +39,11 @@ ReportJson makeOsteotomy(const OsteotomyProduct& product, const ProductContext& 
   const TriMesh& bone = sourceMesh(product.input, context);
   std::vector<Plane> planes;
   for (const std::string& id : product.planes) planes.push_back(std::get<CuttingPlaneEntity>(*context.plan.findEntity(id)).plane);
-  PlaneCutOptions options;
+  BoneCutOptions options;
   options.kerfMm = product.kerfMm;
-  PlaneCutResult cut;
+  BoneCut cut;
   try {
-    cut = cutByPlanes(bone, planes, options);
+    cut = cutBone(bone, planes, {}, options);
   } catch (const Error& error) {
     throw Error(fmt::format("osteotomy '{}' of '{}': {}", product.id, product.input, error.what()));
   }

@@ -7,18 +7,18 @@
 #include <string>
 #include <vector>
 
-#include "calvaria/planning/plane_cut.hpp"
+#include "calvaria/planning/bone_cut.hpp"
 
 namespace calvaria {
 
 struct CutReportInputs {
   std::string input;                       // the mesh cut, as the user named it
   std::span<const Plane> planes;
-  PlaneCutOptions options;
+  BoneCutOptions options;
   double inputVolume = 0.0;                // mm³
   std::vector<std::string> segmentFiles;   // one per segment, in the result's order
 };
 
-std::string cutReportJson(const CutReportInputs& inputs, const PlaneCutResult& cut);
+std::string cutReportJson(const CutReportInputs& inputs, const BoneCut& cut);
 
 }  // namespace calvaria

@@ -10,8 +10,9 @@
 namespace calvaria {
 
 // Collapses edges by quadric error (Garland-Heckbert, CGAL) until at most `targetFaces` triangles
-// remain, refusing collapses that would flip a face. A watertight input stays watertight. `progress`
-// receives the fraction done.
+// remain, refusing collapses that would flip a face; faces that the collapses left intersecting each
+// other (thin walls) are removed and their holes filled. A watertight input stays watertight.
+// `progress` receives the fraction done.
 TriMesh simplifyMesh(const TriMesh& mesh, std::size_t targetFaces, const std::function<void(double)>& progress = {});
 
 }  // namespace calvaria

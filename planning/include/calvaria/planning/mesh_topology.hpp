@@ -38,6 +38,10 @@ struct Components {
 // Faces connected through shared vertices.
 Components connectedComponents(const TriMesh& mesh);
 
+// The connected parts of a mesh as meshes of their own (each with only its own vertices), largest
+// first by face count.
+std::vector<TriMesh> connectedParts(const TriMesh& mesh);
+
 // Everything `calvaria info` prints about a mesh.
 struct MeshStatistics {
   std::size_t vertices = 0;

@@ -120,7 +120,7 @@ struct ImplantProduct {
   std::string compareWith;  // id of an earlier defect product: report the fit against the bone it removed
 };
 
-// A skull or bone cut by cutting planes into segments (plane_cut.hpp): `file`'s stem numbered from 1,
+// A skull or bone cut by cutting planes into segments (bone_cut.hpp): `file`'s stem numbered from 1,
 // largest first (skull_cut.stl → skull_cut_1.stl, skull_cut_2.stl, …), each segment that a
 // bone_segment entity names written where the entity moves it.
 struct OsteotomyProduct {

@@ -5,7 +5,6 @@
 // sides, and each cap is triangulated (CGAL constrained Delaunay, loops nested as the bone's outer
 // and inner tables make them) from exactly the points the cut made.
 
-#include <span>
 #include <vector>
 
 #include "calvaria/planning/plane.hpp"
@@ -26,23 +25,14 @@ struct PlaneSplit {
 // cut face cannot be capped (the mesh intersects itself on the plane).
 PlaneSplit splitByPlane(const TriMesh& closed, const Plane& plane);
 
-struct PlaneCutOptions {
-  double kerfMm = 0.0;  // width of bone the saw takes out, centred on each plane
-  // Pieces smaller than this (slivers where a plane grazes the bone) are dropped and counted.
-  double smallestSegmentMm3 = 1e-3;
+// What one cut makes of one closed piece.
+struct PieceCut {
+  std::vector<TriMesh> parts;  // the connected parts left, each watertight
+  double kerfVolume = 0.0;     // mm³ the saw took out
+  double capArea = 0.0;        // mm², of the cut face at the plane itself
 };
 
-struct PlaneCutResult {
-  std::vector<TriMesh> segments;  // watertight, outward, largest first
-  std::vector<double> volumes;    // mm³, of each segment
-  double kerfVolume = 0.0;        // mm³ the saw took out
-  double droppedVolume = 0.0;     // mm³ of the dropped slivers
-  int droppedSegments = 0;
-  double capArea = 0.0;           // mm², of all cut faces of the kerf-free cuts (at the planes themselves)
-};
-
-// Cuts by each plane in turn, across every piece made so far; each piece becomes the connected
-// parts on either side.
-PlaneCutResult cutByPlanes(const TriMesh& closed, std::span<const Plane> planes, const PlaneCutOptions& options = {});
+// Cuts a watertight piece by a plane, taking out a kerf of the given width (0 for none) centred on it.
+PieceCut cutPieceByPlane(const TriMesh& piece, const Plane& plane, double kerfMm);
 
 }  // namespace calvaria
