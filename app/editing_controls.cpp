@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include "calvaria/interaction/pointer_ray.hpp"
+#include "calvaria/interaction/render_interop.hpp"
 
 namespace calvaria::app {
 
@@ -31,6 +32,10 @@ void EditingControls::choose(char key) {
       tool_ = std::make_unique<interaction::CuttingPlaneTool>(key == 'c' ? interaction::CuttingPlaneMethod::ThreePoints
                                                                          : interaction::CuttingPlaneMethod::PerpendicularToBone);
       break;
+    case 'l':
+      if (tool_) tool_->cancel(context);
+      tool_ = std::make_unique<interaction::CutPathTool>();
+      break;
     case 'x':
     case 'y':
     case 'z':
@@ -40,18 +45,20 @@ void EditingControls::choose(char key) {
       if (auto* move = dynamic_cast<interaction::MoveSegmentTool*>(tool_.get()); move && !move->grabbing()) move->setConstraint(moveMode_, moveAxis_);
       break;
     case 'k': {
-      // Cut along the newest cutting plane.
+      // Cut along the newest cutting plane or cut path.
       std::string newest;
       for (const Entity& entity : session_.history().plan().entities)
-        if (const auto* cutting = std::get_if<CuttingPlaneEntity>(&entity)) newest = cutting->id;
-      message_ = newest.empty() ? "draw a cutting plane first (c or p)"
-                 : session_.cutAlong(newest) ? "cut along " + newest
-                                             : newest + " is cut already";
+        if (std::holds_alternative<CuttingPlaneEntity>(entity) || std::holds_alternative<CutPathEntity>(entity)) newest = entityId(entity);
+      message_ = newest.empty() ? "draw a cutting plane (c or p) or a cut path (l) first"
+                 : session_.cutAlong(newest)        ? "cut along " + newest
+                 : !session_.cutProblem().empty() ? "not cut: " + session_.cutProblem()
+                                                  : newest + " is cut already";
       break;
     }
     case '\r':
     case '\n':
       if (auto* plane = dynamic_cast<interaction::CuttingPlaneTool*>(tool_.get())) plane->finish(context);
+      if (auto* path = dynamic_cast<interaction::CutPathTool*>(tool_.get())) path->finish(context);
       break;
     default:
       break;
@@ -92,12 +99,34 @@ bool EditingControls::handle(const render::WindowInput& input, const EditCommand
   return true;
 }
 
+void EditingControls::addToolOverlays(render::Scene& scene) const {
+  // The points a tool has collected so far, over the bone so that none hides behind it.
+  std::vector<Eigen::Vector3d> points;
+  bool joined = false;
+  if (const auto* plane = dynamic_cast<const interaction::CuttingPlaneTool*>(tool_.get())) points = plane->points();
+  if (const auto* path = dynamic_cast<const interaction::CutPathTool*>(tool_.get())) points = path->points(), joined = true;
+  if (points.empty()) return;
+  render::PointSet dots;
+  dots.colour = glm::vec3(1.0f, 0.55f, 0.1f);
+  dots.size = 8.0f;
+  dots.onTop = true;
+  render::Polyline line;
+  line.colour = dots.colour;
+  line.onTop = true;
+  for (const Eigen::Vector3d& p : points) {
+    dots.points.push_back(render::toGlm(p));
+    line.points.push_back(render::toGlm(p));
+  }
+  scene.points.push_back(std::move(dots));
+  if (joined && line.points.size() > 1) scene.polylines.push_back(std::move(line));
+}
+
 void EditingControls::drawStatusBar(float width, float height) const {
   ImGui::SetNextWindowPos(ImVec2(0.0f, height - 26.0f));
   ImGui::SetNextWindowSize(ImVec2(width, 26.0f));
   ImGui::Begin("status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
-  const std::string toolStatus = tool_ ? tool_->status() : "n navigate, m move segment, c/p cutting plane";
+  const std::string toolStatus = tool_ ? tool_->status() : "n navigate, m move segment, c/p cutting plane, l cut path, k cut";
   const std::string& notSaved = session_.history().autosaveProblem();
   ImGui::Text("[%.*s] %s  |  %s  |  %s%s", int(activeTool().size()), activeTool().data(), toolStatus.c_str(),
               underPointer_.empty() ? "-" : underPointer_.c_str(), message_.c_str(),

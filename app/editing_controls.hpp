@@ -1,12 +1,14 @@
 #pragma once
 // The viewer's editing tools for a plan: a palette (n navigate, m move segment, c cutting plane by
-// three points, p cutting plane perpendicular to the bone, Enter fits it, k cuts the bone along the
-// newest plane; x, y, z the move's axis, r rotate or translate), the left mouse button driving the active tool through pointer events,
+// three points, p cutting plane perpendicular to the bone, Enter fits it, l cut path drawn on the
+// bone (click the first point again to close it, Enter to leave it open), k cuts the bone along the
+// newest plane or path; x, y, z the move's axis, r rotate or translate), the left mouse button driving the active tool through pointer events,
 // undo, redo and save, and a status bar saying what the tool wants and what is under the pointer.
 
 #include <memory>
 #include <string>
 
+#include "calvaria/interaction/cut_path_tool.hpp"
 #include "calvaria/interaction/cutting_plane_tool.hpp"
 #include "calvaria/interaction/editing_session.hpp"
 #include "calvaria/interaction/move_segment_tool.hpp"
@@ -26,6 +28,8 @@ class EditingControls {
   // This frame's input. Returns true when the left button belongs to a tool (the camera must not
   // orbit with it).
   bool handle(const render::WindowInput& input, const EditCommands& commands, const render::CameraView& camera, int width, int height);
+  // The points the active tool has collected, drawn into this frame's copy of the scene.
+  void addToolOverlays(render::Scene& scene) const;
   // Between ImGui::NewFrame() and ImGui::Render(): the status bar along the bottom.
   void drawStatusBar(float width, float height) const;
 

@@ -199,7 +199,10 @@ void addViewCommand(CLI::App& app) {
       const auto now = std::chrono::steady_clock::now();
       panel.frameMilliseconds = std::chrono::duration<double, std::milli>(now - lastFrame).count();
       lastFrame = now;
-      if (!target.drawFrame(shown, camera.cameraView(pixelsWide / pixelsHigh), framebuffer, hidePanel ? nullptr : ImGui::GetDrawData()))
+      // The tools' half-drawn points go into a copy (cheap: the meshes are shared) drawn this frame.
+      render::Scene drawnScene = shown;
+      if (controls) controls->addToolOverlays(drawnScene);
+      if (!target.drawFrame(drawnScene, camera.cameraView(pixelsWide / pixelsHigh), framebuffer, hidePanel ? nullptr : ImGui::GetDrawData()))
         continue;  // minimised
       ++drawn;
       if (drawn == 1 && resized) window.setSize(resized->first, resized->second);

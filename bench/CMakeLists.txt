@@ -35,7 +35,7 @@ add_executable(pick_bench pick_bench.cpp)
 target_compile_definitions(pick_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(pick_bench PRIVATE calvaria::interaction calvaria::planning calvaria_options)
 
-# Plane cuts of the bundled skull (see cut_bench.cpp).
+# Plane cuts and cut paths on the bundled skulls (see cut_bench.cpp).
 add_executable(cut_bench cut_bench.cpp)
-target_compile_definitions(cut_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
-target_link_libraries(cut_bench PRIVATE calvaria::planning calvaria_options)
+target_compile_definitions(cut_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets" CALVARIA_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+target_link_libraries(cut_bench PRIVATE calvaria::planning nlohmann_json::nlohmann_json calvaria_options)

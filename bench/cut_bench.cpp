@@ -3,12 +3,20 @@
 // time of one split into two capped sides, and of a cut with a 1 mm kerf into segments, median of 20
 // planes through the middle of the skull in random directions.
 //   build/release/bench/cut_bench
+#include <Eigen/Geometry>
+
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <chrono>
 #include <cstdio>
 #include <random>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/file_io.hpp"
 #include "calvaria/planning/mesh_io.hpp"
 #include "calvaria/planning/bone_cut.hpp"
 #include "ct_skull.hpp"
@@ -30,7 +38,7 @@ double medianMilliseconds(int count, Work&& work) {
   return times[static_cast<std::size_t>(count / 2)];
 }
 
-void benchmarkMesh(const char* name, const TriMesh& skull) {
+void benchmarkMesh(const char* name, const TriMesh& skull, const std::optional<CutPath>& flap = std::nullopt) {
   std::printf("%s (%lld triangles)\n", name, static_cast<long long>(skull.F.rows()));
   const BoundingBox box = boundingBox(skull);
   std::mt19937 random(5);
@@ -44,12 +52,27 @@ void benchmarkMesh(const char* name, const TriMesh& skull) {
   std::printf("  %-40s %8.1f ms\n", "cut into segments, 1 mm kerf", medianMilliseconds(20, [&](int k) {
                 (void)cutBone(skull, std::span(planes).subspan(static_cast<std::size_t>(k), 1), {}, saw);
               }));
+  if (!flap) return;
+  const SurfaceIndex bone(skull);
+  try {
+    std::printf("  %-40s %8.1f ms\n", "saw kerf along the flap path", medianMilliseconds(5, [&](int) { (void)sawKerfAlongPath(bone, *flap, 1.0); }));
+    std::printf("  %-40s %8.1f ms\n", "cut along the path (kerf and boolean)",
+                medianMilliseconds(5, [&](int) { (void)cutBone(skull, {}, std::span(&*flap, 1), saw); }));
+  } catch (const Error& error) {
+    std::printf("  flap path refused: %s\n", error.what());
+  }
 }
 
 }  // namespace
 
 int main() {
   benchmarkMesh("Bundled skull mesh", readMesh(std::filesystem::path(CALVARIA_ASSETS) / "meshes" / "skull.obj"));
-  benchmarkMesh("CT skull as the demo meshes it", bench::ctSkull(300000));
+  // The flap of tests/data/flap_path.json: a closed path 50 mm across on the parietal bone.
+  CutPath flap;
+  flap.closed = true;
+  for (const auto& p : nlohmann::json::parse(readFileBytes(std::filesystem::path(CALVARIA_TEST_DATA) / "flap_path.json"))["points"])
+    flap.points.emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+  benchmarkMesh("CT skull at 40,000 triangles (tests/data)", readMesh(std::filesystem::path(CALVARIA_TEST_DATA) / "ct_skull_40k.stl"), flap);
+  benchmarkMesh("CT skull as the demo meshes it", bench::ctSkull(300000), flap);
   return 0;
 }

@@ -8,6 +8,7 @@ add_library(interaction
   src/plan_history.cpp
   src/pointer_ray.cpp
   src/cutting_plane_tool.cpp
+  src/cut_path_tool.cpp
   src/move_segment_tool.cpp
   src/editing_session.cpp
 )

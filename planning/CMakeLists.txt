@@ -26,6 +26,7 @@ add_library(planning
   src/cut_path.cpp
   src/bone_cut.cpp
   src/solid_parts.cpp
+  src/osteotomy_cuts.cpp
   src/plane_fit.cpp
   src/cut_report.cpp
   src/template_surface.cpp
@@ -58,6 +59,13 @@ add_library(planning
 add_library(calvaria::planning ALIAS planning)
 # GCC 12 reports false -Wmaybe-uninitialized positives inside CGAL's filtered predicates.
 set_source_files_properties(src/mesh_boolean.cpp src/mesh_simplify.cpp src/cgal_surface_mesh.cpp src/self_intersection.cpp src/marker_triangulation.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# The exact geometry (CGAL's corefinement and self-intersection tests, the cut paths' kerf) is
+# optimised in every build, assertions kept: the thousand random cuts of the tests take minutes
+# instead of a quarter of an hour in the Debug build.
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set_property(SOURCE src/mesh_boolean.cpp src/self_intersection.cpp src/cut_path.cpp src/plane_cut.cpp src/nested_cdt.cpp
+               src/surface_index.cpp APPEND PROPERTY COMPILE_OPTIONS -O2)
+endif()
 target_include_directories(planning PUBLIC include PRIVATE src)
 target_link_libraries(planning
   PUBLIC Eigen3::Eigen

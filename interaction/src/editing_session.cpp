@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "calvaria/interaction/camera.hpp"
@@ -10,7 +11,7 @@
 #include "calvaria/interaction/render_interop.hpp"
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/mesh_io.hpp"
-#include "calvaria/planning/bone_cut.hpp"
+#include "calvaria/planning/osteotomy_cuts.hpp"
 
 namespace calvaria::interaction {
 namespace {
@@ -50,12 +51,13 @@ std::string EditingSession::cutSignature() const {
   for (const Product& product : plan.products)
     if (const auto* osteotomy = std::get_if<OsteotomyProduct>(&product)) {
       signature += fmt::format("{}<{}|{}", osteotomy->id, osteotomy->input, osteotomy->kerfMm);
-      for (const std::string& id : osteotomy->planes) {
-        const Entity* entity = plan.findEntity(id);
-        const auto* cutting = entity ? std::get_if<CuttingPlaneEntity>(entity) : nullptr;
-        if (cutting)
-          signature += fmt::format("|{},{},{},{},{},{}", cutting->plane.point.x(), cutting->plane.point.y(), cutting->plane.point.z(),
-                                   cutting->plane.normal.x(), cutting->plane.normal.y(), cutting->plane.normal.z());
+      const OsteotomyCuts cuts = osteotomyCuts(*osteotomy, plan);
+      for (const Plane& plane : cuts.planes)
+        signature += fmt::format("|{},{},{},{},{},{}", plane.point.x(), plane.point.y(), plane.point.z(), plane.normal.x(),
+                                 plane.normal.y(), plane.normal.z());
+      for (const CutPath& path : cuts.paths) {
+        signature += path.closed ? "|closed" : "|open";
+        for (const Eigen::Vector3d& p : path.points) signature += fmt::format(";{},{},{}", p.x(), p.y(), p.z());
       }
       signature += ">";
     }
@@ -77,13 +79,8 @@ void EditingSession::rebuild() {
     const auto input = inputMeshes_.find(osteotomy->input);
     if (input == inputMeshes_.end())
       throw Error(fmt::format("osteotomy '{}': editing needs its input '{}' to be a mesh input of the plan", osteotomy->id, osteotomy->input));
-    std::vector<Plane> planes;
-    for (const std::string& id : osteotomy->planes)
-      if (const Entity* entity = plan.findEntity(id); entity && std::holds_alternative<CuttingPlaneEntity>(*entity))
-        planes.push_back(std::get<CuttingPlaneEntity>(*entity).plane);
-    BoneCutOptions options;
-    options.kerfMm = osteotomy->kerfMm;
-    const BoneCut result = cutBone(input->second, planes, {}, options);
+    const OsteotomyCuts cuts = osteotomyCuts(*osteotomy, plan);
+    const BoneCut result = cutBone(input->second, cuts.planes, cuts.paths, cuts.options);
     cut.insert(input->first);
     for (const TriMesh& segment : result.segments) {
       auto index = std::make_shared<const SurfaceIndex>(segment);
@@ -121,29 +118,47 @@ void EditingSession::rebuild() {
   syncWithPlan();
 }
 
-bool EditingSession::cutAlong(const std::string& cuttingPlane) {
+bool EditingSession::cutAlong(const std::string& cut) {
+  cutProblem_.clear();
   const Plan& plan = history_.plan();
-  const Entity* entity = plan.findEntity(cuttingPlane);
-  if (!entity || !std::holds_alternative<CuttingPlaneEntity>(*entity) || inputMeshes_.empty()) return false;
+  const Entity* entity = plan.findEntity(cut);
+  const bool isPlane = entity && std::holds_alternative<CuttingPlaneEntity>(*entity);
+  const bool isPath = entity && std::holds_alternative<CutPathEntity>(*entity);
+  if ((!isPlane && !isPath) || inputMeshes_.empty()) return false;
+  const auto cutsOf = [&](auto& osteotomy) -> auto& { return isPlane ? osteotomy.planes : osteotomy.paths; };
   std::string osteotomyId;
   for (const Product& product : plan.products)
     if (const auto* osteotomy = std::get_if<OsteotomyProduct>(&product); osteotomy && inputMeshes_.contains(osteotomy->input)) {
-      if (std::find(osteotomy->planes.begin(), osteotomy->planes.end(), cuttingPlane) != osteotomy->planes.end()) return false;
+      const auto& ids = cutsOf(*osteotomy);
+      if (std::find(ids.begin(), ids.end(), cut) != ids.end()) return false;
       if (osteotomyId.empty()) osteotomyId = osteotomy->id;
     }
-  history_.apply("cut along " + cuttingPlane, [&](Plan& edited) {
+  // The cut is tried before it becomes a step: a path the saw cannot follow, or one that needs a
+  // kerf the osteotomy does not have, leaves the plan as it was and says why.
+  history_.begin("cut along " + cut);
+  history_.update([&](Plan& edited) {
     for (Product& product : edited.products)
       if (auto* osteotomy = std::get_if<OsteotomyProduct>(&product); osteotomy && osteotomy->id == osteotomyId) {
-        osteotomy->planes.push_back(cuttingPlane);
+        cutsOf(*osteotomy).push_back(cut);
         return;
       }
     OsteotomyProduct made;
     made.id = edited.newEntityId("osteotomy");
     made.input = inputMeshes_.begin()->first;
     made.file = made.id + "_segment.stl";
-    made.planes = {cuttingPlane};
+    cutsOf(made).push_back(cut);
     edited.products.push_back(made);
   });
+  try {
+    rebuild();
+  } catch (const Error& error) {
+    history_.cancel();
+    rebuild();
+    cutProblem_ = error.what();
+    return false;
+  }
+  history_.commit();
+  cutProblem_.clear();
   return true;
 }
 
@@ -176,7 +191,32 @@ void EditingSession::syncWithPlan() {
       overlay.size = 1.2f * bounds.radius();  // about the skull's size, centred where the plane was drawn
       scene_.planes.push_back(overlay);
     }
+  scene_.polylines.clear();
+  for (const Entity& entity : plan.entities)
+    if (const auto* path = std::get_if<CutPathEntity>(&entity)) scene_.polylines.push_back(pathOnBone(*path));
   shownRevision_ = history_.revision();
+}
+
+render::Polyline EditingSession::pathOnBone(const CutPathEntity& path) const {
+  // The drawn points joined on the surface (every millimetre moved onto the bone), not by chords
+  // through it.
+  render::Polyline line;
+  line.closed = path.closed;
+  line.colour = glm::vec3(1.0f, 0.55f, 0.1f);
+  line.width = 3.0f;
+  const std::size_t spans = path.closed ? path.points.size() : path.points.size() - 1;
+  for (std::size_t k = 0; k < spans; ++k) {
+    const Eigen::Vector3d& from = path.points[k];
+    const Eigen::Vector3d& to = path.points[(k + 1) % path.points.size()];
+    const int steps = std::max(1, static_cast<int>(std::ceil((to - from).norm())));
+    for (int i = 0; i < steps; ++i) {
+      const Eigen::Vector3d p = from + (to - from) * (double(i) / steps);
+      const std::optional<ClosestSurfacePoint> onBone = index_.closestPoint(p, layer::kBone, 5.0);
+      line.points.push_back(render::toGlm(onBone ? onBone->position : p));
+    }
+  }
+  if (!path.closed) line.points.push_back(render::toGlm(path.points.back()));
+  return line;
 }
 
 render::Scene& EditingSession::scene() {

@@ -177,8 +177,14 @@ double turnAt(const std::vector<Station>& stations, bool closed, long j) {
 constexpr double kRoundedTurnDegrees = 20.0;
 constexpr int kRoundingPasses = 40;
 
-void roundKinks(std::vector<Station>& stations, bool closed, const SurfaceIndex& bone, const Eigen::MatrixX3d& vertexNormal) {
+void roundKinks(std::vector<Station>& stations, bool closed, double spacing, const SurfaceIndex& bone,
+                const Eigen::MatrixX3d& vertexNormal) {
   const auto n = static_cast<long>(stations.size());
+  // No station moves more than half a step from where it was drawn: rounding must not shrink a
+  // small loop (a burr hole) into a point.
+  std::vector<Eigen::Vector3d> drawn;
+  for (const Station& s : stations) drawn.push_back(s.point);
+  const double farthest = 0.5 * spacing;
   for (int pass = 0; pass < kRoundingPasses; ++pass) {
     std::vector<bool> move(stations.size(), false);
     bool any = false;
@@ -195,7 +201,10 @@ void roundKinks(std::vector<Station>& stations, bool closed, const SurfaceIndex&
       const Eigen::Vector3d& before = stations[static_cast<std::size_t>((j + n - 1) % n)].point;
       const Eigen::Vector3d& after = stations[static_cast<std::size_t>((j + 1) % n)].point;
       const Eigen::Vector3d& here = stations[static_cast<std::size_t>(j)].point;
-      rounded[static_cast<std::size_t>(j)] = onSurface(bone, vertexNormal, here + 0.5 * (0.5 * (before + after) - here));
+      Eigen::Vector3d moved = here + 0.5 * (0.5 * (before + after) - here);
+      const Eigen::Vector3d& origin = drawn[static_cast<std::size_t>(j)];
+      if ((moved - origin).norm() > farthest) moved = origin + farthest * (moved - origin).normalized();
+      rounded[static_cast<std::size_t>(j)] = onSurface(bone, vertexNormal, moved);
     }
     stations = std::move(rounded);
   }
@@ -364,7 +373,7 @@ TriMesh sawKerfAlongPath(const SurfaceIndex& bone, const CutPath& path, double k
   const double spacing = std::max(options.spacingMm, kerfMm);
   std::vector<Station> stations = resampleOnSurface(bone, vertexNormal, path, spacing, options.farthestOffBoneMm);
   dropCrowded(stations, path.closed, 0.25 * spacing);
-  roundKinks(stations, path.closed, bone, vertexNormal);
+  roundKinks(stations, path.closed, spacing, bone, vertexNormal);
   dropCrowded(stations, path.closed, 0.5 * spacing);
   // Where the bone curves tightly under the path (an orbital rim, a ridge), the normal swings too
   // fast for a straight blade: the saw's direction is then averaged over a wider stretch, as a

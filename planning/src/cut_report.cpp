@@ -15,6 +15,16 @@ nlohmann::ordered_json cutReportObject(const CutReportInputs& inputs, const Bone
   for (const Plane& plane : inputs.planes)
     planes.push_back({{"point", roundedPoint(plane.point)}, {"normal", roundedPoint(plane.normal.normalized(), 1e-6)}});
   report["planes"] = planes;
+  if (!inputs.paths.empty()) {
+    nlohmann::ordered_json paths = nlohmann::ordered_json::array();
+    for (const CutPath& path : inputs.paths) {
+      double length = 0.0;
+      for (std::size_t k = 1; k < path.points.size(); ++k) length += (path.points[k] - path.points[k - 1]).norm();
+      if (path.closed) length += (path.points.front() - path.points.back()).norm();
+      paths.push_back({{"points", path.points.size()}, {"closed", path.closed}, {"drawn_length_mm", rounded(length, 0.01)}});
+    }
+    report["paths"] = paths;
+  }
   report["kerf_mm"] = rounded(inputs.options.kerfMm);
   report["input_volume_mm3"] = rounded(inputs.inputVolume, 0.01);
   nlohmann::ordered_json segments = nlohmann::ordered_json::array();

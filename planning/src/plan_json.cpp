@@ -235,6 +235,25 @@ Entity readEntity(const Json& json, const std::string& path, const std::filesyst
     r.finish();
     return cutting;
   }
+  if (type == "cut_path") {
+    CutPathEntity path;
+    path.id = r.string("id");
+    path.name = r.string("name", "");
+    const Json& points = r.list("points");
+    if (points.size() < 2) r.fail(r.at("points"), "must hold at least two points");
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Json& p = points[i];
+      if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
+        r.fail(indexed(r.at("points"), i), "expected a list of 3 numbers [x, y, z] in mm");
+      const Eigen::Vector3d point(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+      if (!point.allFinite()) r.fail(indexed(r.at("points"), i), "coordinates must be finite");
+      path.points.push_back(point);
+    }
+    path.closed = r.boolean("closed", false);
+    if (path.closed && path.points.size() < 3) r.fail(r.at("points"), "a closed path must hold at least three points");
+    r.finish();
+    return path;
+  }
   if (type == "bone_segment") {
     BoneSegmentEntity segment;
     segment.id = r.string("id");
@@ -313,12 +332,18 @@ Product readProduct(const Json& json, const std::string& path, const std::filesy
   if (type == "osteotomy") {
     OsteotomyProduct product;
     readIdInputAndFile(r, product);
-    const Json& planes = r.list("planes");
-    if (planes.empty()) r.fail(r.at("planes"), "must name at least one cutting_plane entity");
-    for (std::size_t i = 0; i < planes.size(); ++i) {
-      if (!planes[i].is_string()) r.fail(indexed(r.at("planes"), i), "expected the id of a cutting_plane entity, found " + typeName(planes[i]));
-      product.planes.push_back(planes[i].get<std::string>());
-    }
+    const auto readIds = [&](const std::string& key, const std::string& kind, std::vector<std::string>& ids) {
+      if (!r.has(key)) return;
+      const Json& list = r.list(key);
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        if (!list[i].is_string()) r.fail(indexed(r.at(key), i), "expected the id of a " + kind + " entity, found " + typeName(list[i]));
+        ids.push_back(list[i].get<std::string>());
+      }
+    };
+    readIds("planes", "cutting_plane", product.planes);
+    readIds("paths", "cut_path", product.paths);
+    if (product.planes.empty() && product.paths.empty())
+      r.fail(r.at("planes"), "an osteotomy must name at least one cutting_plane or cut_path entity (in planes or paths)");
     product.kerfMm = r.number("kerf_mm", product.kerfMm);
     if (product.kerfMm < 0.0) r.fail(r.at("kerf_mm"), "must not be negative");
     r.finish();
@@ -385,6 +410,11 @@ void checkReferences(const Plan& plan, const std::filesystem::path& file) {
         const Entity* entity = plan.findEntity(p->planes[k]);
         if (!entity || !std::holds_alternative<CuttingPlaneEntity>(*entity))
           throw PlanError(file, indexed(where + ".planes", k), "names no cutting_plane entity of this plan: \"" + p->planes[k] + "\"");
+      }
+      for (std::size_t k = 0; k < p->paths.size(); ++k) {
+        const Entity* entity = plan.findEntity(p->paths[k]);
+        if (!entity || !std::holds_alternative<CutPathEntity>(*entity))
+          throw PlanError(file, indexed(where + ".paths", k), "names no cut_path entity of this plan: \"" + p->paths[k] + "\"");
       }
     }
     if (const auto* p = std::get_if<ImplantProduct>(&product)) {
@@ -526,6 +556,15 @@ Json entityJson(const Entity& entity) {
     j["normal"] = pointJson(cutting->plane.normal);
     return j;
   }
+  if (const auto* path = std::get_if<CutPathEntity>(&entity)) {
+    Json j{{"type", "cut_path"}, {"id", path->id}};
+    if (!path->name.empty()) j["name"] = path->name;
+    Json points = Json::array();
+    for (const Eigen::Vector3d& p : path->points) points.push_back(pointJson(p));
+    j["points"] = points;
+    j["closed"] = path->closed;
+    return j;
+  }
   if (const auto* segment = std::get_if<BoneSegmentEntity>(&entity)) {
     Json j{{"type", "bone_segment"}, {"id", segment->id}};
     if (!segment->name.empty()) j["name"] = segment->name;
@@ -591,6 +630,7 @@ Json productJson(const Product& product) {
   }
   if (const auto* o = std::get_if<OsteotomyProduct>(&product)) {
     j["planes"] = o->planes;
+    if (!o->paths.empty()) j["paths"] = o->paths;
     j["kerf_mm"] = o->kerfMm;
   }
   if (const auto* d = std::get_if<DefectProduct>(&product)) {

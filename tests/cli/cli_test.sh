@@ -99,6 +99,19 @@ check "cut bad plane" 2 "$calvaria" cut "$assets/meshes/skull_low_resolution.obj
   contains "cut bad plane" "$work/err" "X,Y,Z,NX,NY,NZ"
 check "cut plane without normal" 2 "$calvaria" cut "$assets/meshes/skull_low_resolution.obj" --plane 0,0,0,0,0,0 --out "$work/cut_bad" &&
   contains "cut plane without normal" "$work/err" "no length"
+# cut along a closed path on the CT skull: a bone flap comes out; a path file that is not JSON,
+# one with a point off the bone and one that names no path are refused with the file named.
+check "cut path" 0 "$calvaria" cut "$data/ct_skull_40k.stl" --path "$data/flap_path.json" --out "$work/cut_path" &&
+  contains "cut path report" "$work/cut_path/report.json" '"closed": true' &&
+  check "cut path flap" 0 "$calvaria" info "$work/cut_path/segment_2.stl" && contains "cut path flap watertight" "$work/out" "watertight       yes"
+echo '{"points": [[0, 0' > "$work/broken_path.json"
+check "cut path not JSON" 2 "$calvaria" cut "$data/ct_skull_40k.stl" --path "$work/broken_path.json" --out "$work/cut_bad" &&
+  contains "cut path not JSON" "$work/err" "broken_path.json: not a JSON file"
+echo '{"points": [[300, -40, 600], [290, -30, 533]]}' > "$work/far_path.json"
+check "cut path off the bone" 2 "$calvaria" cut "$data/ct_skull_40k.stl" --path "$work/far_path.json" --out "$work/cut_bad" &&
+  contains "cut path off the bone" "$work/err" "point 1 (300.0, -40.0, 600.0) lies"
+check "cut nothing" 2 "$calvaria" cut "$data/ct_skull_40k.stl" --out "$work/cut_bad" &&
+  contains "cut nothing" "$work/err" "at least one --plane or --path"
 [[ ! -e "$work/cut_open" && ! -e "$work/cut_bad" ]] || { echo "FAIL a refused cut created its output folder"; failed=$((failed + 1)); }
 # implant: an intact skull has no defect to design for; the error says how to give one, nothing is written.
 check "implant without a defect" 2 "$calvaria" implant "$assets/meshes/skull_low_resolution.obj" --out "$work/implant.stl" &&

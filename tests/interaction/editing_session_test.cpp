@@ -132,5 +132,34 @@ TEST_F(EditingSessionTest, CuttingAlongANewPlaneSplitsTheBoneAndUndoJoinsItAgain
   EXPECT_EQ(session.scene().meshes.size(), 2u);
 }
 
+// A closed cut path on the top of the right block: the cut joins the osteotomy's paths and lifts a
+// plug out of the block; the path is drawn on the bone; undo puts the block back whole.
+TEST_F(EditingSessionTest, CuttingAlongAClosedPathLiftsAPlugOutAndUndoPutsItBack) {
+  EditingSession session(planFile_, loadPlan(planFile_));
+  ASSERT_EQ(session.scene().meshes.size(), 2u);
+  CutPathEntity plug{"cut-path-3", "", {}, true};
+  for (int k = 0; k < 8; ++k) {
+    const double a = 2.0 * EIGEN_PI * k / 8;
+    plug.points.emplace_back(7.5 + 1.5 * std::cos(a), 5.0 + 1.5 * std::sin(a), 10.0);
+  }
+  session.history().apply("add cut path", [&](Plan& plan) { plan.entities.push_back(plug); });
+  EXPECT_EQ(session.scene().polylines.size(), 1u);
+  // The osteotomy has no kerf, and a path needs one: the cut is refused, the plan unchanged.
+  const std::string before = formatPlan(session.history().plan());
+  EXPECT_FALSE(session.cutAlong("cut-path-3"));
+  EXPECT_NE(session.cutProblem().find("kerf"), std::string::npos) << session.cutProblem();
+  EXPECT_EQ(formatPlan(session.history().plan()), before);
+  EXPECT_EQ(session.scene().meshes.size(), 2u);
+  session.history().apply("kerf", [](Plan& plan) { std::get<OsteotomyProduct>(plan.products[0]).kerfMm = 0.5; });
+  ASSERT_TRUE(session.cutAlong("cut-path-3")) << session.cutProblem();
+  EXPECT_FALSE(session.cutAlong("cut-path-3"));  // already cut
+  EXPECT_EQ(std::get<OsteotomyProduct>(session.history().plan().products[0]).paths, std::vector<std::string>{"cut-path-3"});
+  // The left block, the right block with a hole and the plug at least (the saw's direction, averaged
+  // over 6 mm on a 10 mm cube, leans toward the near side face, and may take a corner off too).
+  EXPECT_GE(session.scene().meshes.size(), 3u);
+  ASSERT_TRUE(session.history().undo());
+  EXPECT_EQ(session.scene().meshes.size(), 2u);
+}
+
 }  // namespace
 }  // namespace calvaria::interaction

@@ -4,6 +4,7 @@
 // Escape undoes a drag, and undo gives back the plan exactly. Tolerances in mm and degrees.
 #include <gtest/gtest.h>
 
+#include "calvaria/interaction/cut_path_tool.hpp"
 #include "calvaria/interaction/cutting_plane_tool.hpp"
 #include "calvaria/interaction/move_segment_tool.hpp"
 #include "calvaria/interaction/plan_history.hpp"
@@ -88,6 +89,47 @@ TEST(CuttingPlaneTool, PointsAlongACutGiveThePlanePerpendicularToTheBone) {
   // stand perpendicular to their mean: within 0.5° and 0.3 mm of the circle's plane.
   EXPECT_LT(std::acos(std::min(1.0, std::abs(cutting.plane.normal.dot(normal)))) * 180.0 / EIGEN_PI, 0.5);
   EXPECT_NEAR(cutting.plane.signedDistance(Eigen::Vector3d::Zero()), 0.0, 0.3);
+}
+
+// Points clicked on a sphere along a circle at height z = 30: a click back on the first closes the
+// path and adds it as one step; an open path is added by finish; Escape drops the points.
+TEST(CutPathTool, ClicksAlongTheBoneMakeAPathAndAClickOnTheFirstClosesIt) {
+  PlanHistory history(emptyPlan());
+  SceneIndex index;
+  index.addMesh(kSkull, std::make_shared<const SurfaceIndex>(sphereMesh(Eigen::Vector3d::Zero(), 50.0, 64, 128)), layer::kBone);
+  ToolContext context{history, index, {}, {}};
+  CutPathTool tool;
+  const double r = std::sqrt(50.0 * 50.0 - 900.0);
+  const auto onCircle = [&](double degrees) {
+    const double a = degrees * EIGEN_PI / 180.0;
+    return Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 30.0);
+  };
+  for (const double degrees : {0.0, 90.0, 180.0, 270.0}) tool.handle(click(3.0 * onCircle(degrees), onCircle(degrees)), context);
+  EXPECT_EQ(tool.points().size(), 4u);
+  EXPECT_TRUE(history.plan().entities.empty());
+  // Back on the first point, 2 mm beside it: the path closes.
+  const Eigen::Vector3d nearFirst = onCircle(2.0 / r * 180.0 / EIGEN_PI);
+  tool.handle(click(3.0 * nearFirst, nearFirst), context);
+  ASSERT_EQ(history.plan().entities.size(), 1u);
+  const auto& closed = std::get<CutPathEntity>(history.plan().entities[0]);
+  EXPECT_EQ(closed.id, "cut-path-1");
+  EXPECT_TRUE(closed.closed);
+  ASSERT_EQ(closed.points.size(), 4u);
+  EXPECT_NEAR((closed.points[1] - onCircle(90.0)).norm(), 0.0, 0.2);  // on the faceted sphere
+  EXPECT_TRUE(tool.points().empty());
+  // An open path of two points, by finish; a third path dropped by Escape.
+  EXPECT_FALSE(tool.finish(context));
+  tool.handle(click(3.0 * onCircle(10.0), onCircle(10.0)), context);
+  tool.handle(click(3.0 * onCircle(60.0), onCircle(60.0)), context);
+  const std::optional<std::string> open = tool.finish(context);
+  ASSERT_TRUE(open);
+  EXPECT_FALSE(std::get<CutPathEntity>(*history.plan().findEntity(*open)).closed);
+  tool.handle(click(3.0 * onCircle(10.0), onCircle(10.0)), context);
+  tool.cancel(context);
+  EXPECT_TRUE(tool.points().empty());
+  EXPECT_EQ(history.plan().entities.size(), 2u);
+  EXPECT_TRUE(history.undo());
+  EXPECT_EQ(history.plan().entities.size(), 1u);
 }
 
 // The cube [0, 10]³ as bone segment "bone-segment-1" of the plan.

@@ -170,12 +170,14 @@ CutPath randomPath(const SurfaceIndex& bone, std::mt19937& random, bool closed) 
   return path;
 }
 
-// The robustness the tools rely on: random paths on the bundled skull (its 10,000-triangle version,
-// so that a thousand exact booleans fit in the suite), closed and open, kerf 0.5–2 mm. Every result
-// watertight and outward; segments + kerf = skull within 0.1 %, the kerf being measured on its own
-// as the bone inside the saw's solid. A path may be refused only for crossing itself or turning too
-// sharply (random loops on the face do), never with a failed boolean; refusals are counted and few.
-TEST(CutPath, ThousandRandomPathsOnTheBundledSkullAlwaysGiveWatertightSegmentsThatAddUp) {
+// The robustness the tools rely on: a thousand random paths anywhere on the outer surface of the
+// bundled CT skull (meshed to 40,000 triangles, outer and inner table, tests/data/SOURCE.md), closed
+// and open, kerf 0.5–2 mm. Every result watertight and outward; segments + kerf = skull within
+// 0.1 %, the kerf being measured on its own as the bone inside the saw's solid. A path may be
+// refused only for crossing itself or bending too tightly for a straight blade (random loops
+// projected over the face, the orbits and the skull base do), never with a failed boolean; fewer
+// than 30 % are.
+TEST(CutPath, ThousandRandomPathsOnTheCtSkullAlwaysGiveWatertightSegmentsThatAddUp) {
   const TriMesh skull = readMesh(std::filesystem::path(CALVARIA_TEST_DATA) / "ct_skull_40k.stl");
   const SurfaceIndex bone(skull);
   const double skullVolume = signedVolume(skull);

@@ -84,6 +84,35 @@ TEST_F(PlanRun, AcceptedChangeIsRunAndReported) {
   EXPECT_EQ(nlohmann::json::parse(readFileBytes(result.report))["inputs"][0]["status"], "changed");
 }
 
+// An osteotomy along a cut path of the plan: the closed path of tests/data/flap_path.json on the CT
+// skull lifts out a flap (10.6 cm³ of the skull's 418 cm³); the report lists the path, and the
+// segments, the kerf and the skull's volume agree within 0.1 %.
+TEST_F(PlanRun, AnOsteotomyAlongAClosedCutPathLiftsOutABoneFlap) {
+  fs::copy_file(fs::path(CALVARIA_TEST_DATA) / "ct_skull_40k.stl", folder_ / "inputs" / "skull.stl");
+  plan_.inputs.push_back({"skull", InputKind::Mesh, "inputs/skull.stl", sha256OfFile(folder_ / "inputs" / "skull.stl")});
+  const auto drawn = nlohmann::json::parse(readFileBytes(fs::path(CALVARIA_TEST_DATA) / "flap_path.json"));
+  CutPathEntity flap;
+  flap.id = "cut-path-1", flap.name = "Parietal flap", flap.closed = true;
+  for (const auto& p : drawn["points"]) flap.points.emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+  plan_.entities = {flap};
+  OsteotomyProduct cut;
+  cut.id = "craniotomy", cut.input = "skull", cut.file = "skull.stl", cut.paths = {"cut-path-1"}, cut.kerfMm = 1.0;
+  plan_.products = {cut};
+  savePlan(plan_, planFile_);
+  const RunResult result = runPlan(loadPlan(planFile_), planFile_, folder_ / "out");
+  const auto report = nlohmann::json::parse(readFileBytes(result.report))["products"][0];
+  EXPECT_EQ(report["paths"][0], "cut-path-1");
+  const auto& segments = report["segments"];
+  ASSERT_GE(segments.size(), 2u);
+  double total = report["kerf_volume_mm3"].get<double>();
+  for (const auto& segment : segments) {
+    EXPECT_TRUE(segment["watertight"].get<bool>());
+    total += segment["volume_mm3"].get<double>();
+  }
+  EXPECT_NEAR(segments[1]["volume_mm3"].get<double>(), 10585.0, 0.02 * 10585.0);  // the flap
+  EXPECT_NEAR(total, report["input_volume_mm3"].get<double>(), 1e-3 * report["input_volume_mm3"].get<double>());
+}
+
 // An osteotomy of the cube in a plan: two cutting planes make four segments; the bone_segment entity
 // whose seed lies in one of them names it and moves it 10 mm up and 90° about z; the plan reads back
 // to the same bytes, and references to the wrong kind of entity are refused by field.

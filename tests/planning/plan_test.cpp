@@ -58,7 +58,13 @@ TEST(Plan, ErrorsNameTheFieldAtFault) {
   EXPECT_EQ(planErrorOf(minimalPlan(", \"entities\": [" + point + "]", R"({"type": "osteotomy", "id": "o", "input": "m", "planes": ["p"]})")),
             "plan.json: products[0].planes[0]: names no cutting_plane entity of this plan: \"p\"");
   EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "osteotomy", "id": "o", "input": "m", "planes": []})")),
-            "plan.json: products[0].planes: must name at least one cutting_plane entity");
+            "plan.json: products[0].planes: an osteotomy must name at least one cutting_plane or cut_path entity (in planes or paths)");
+  EXPECT_EQ(planErrorOf(minimalPlan(", \"entities\": [" + point + "]", R"({"type": "osteotomy", "id": "o", "input": "m", "paths": ["p"]})")),
+            "plan.json: products[0].paths[0]: names no cut_path entity of this plan: \"p\"");
+  EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "cut_path", "id": "c", "points": [[0, 0, 0], [1, 0, 0]], "closed": true}])")),
+            "plan.json: entities[0].points: a closed path must hold at least three points");
+  EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "cut_path", "id": "c", "points": [[0, 0, 0], [1, 0]]}])")),
+            "plan.json: entities[0].points[1]: expected a list of 3 numbers [x, y, z] in mm");
   EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "cutting_plane", "id": "c", "point": [0, 0, 0], "normal": [0, 0, 0]}])")),
             "plan.json: entities[0].normal: must not be the zero vector");
   EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "bone_segment", "id": "b", "osteotomy": "x", "seed": [0, 0, 0]}])")),
@@ -78,10 +84,15 @@ TEST(Plan, NewerVersionIsRefusedWithAClearMessage) {
 TEST(Plan, SavedPlanReadsBackToTheSameBytes) {
   Plan plan = loadPlan(kDemoPlan);
   plan.entities.push_back(ReferencePoint{plan.newEntityId("reference-point"), "Nasion", Eigen::Vector3d(0.5, -90.25, 120)});
+  plan.entities.push_back(CutPathEntity{plan.newEntityId("cut-path"), "Flap", {Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(4, 5, 6.5), Eigen::Vector3d(7, 8, 9)}, true});
   const std::string text = formatPlan(plan);
   const Plan back = parsePlan(text, "saved.json");
   EXPECT_EQ(formatPlan(back), text);
-  EXPECT_EQ(std::get<ReferencePoint>(back.entities.back()).position, Eigen::Vector3d(0.5, -90.25, 120));
+  EXPECT_EQ(std::get<ReferencePoint>(back.entities[back.entities.size() - 2]).position, Eigen::Vector3d(0.5, -90.25, 120));
+  const auto& path = std::get<CutPathEntity>(back.entities.back());
+  EXPECT_TRUE(path.closed);
+  ASSERT_EQ(path.points.size(), 3u);
+  EXPECT_EQ(path.points[1], Eigen::Vector3d(4, 5, 6.5));
 }
 
 TEST(Plan, EntityIdsAreNeverReused) {

@@ -2,7 +2,7 @@
 
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/mesh_io.hpp"
-#include "calvaria/planning/bone_cut.hpp"
+#include "calvaria/planning/osteotomy_cuts.hpp"
 #include "calvaria/planning/surface_index.hpp"
 #include "../cut_report_object.hpp"
 #include "../report_numbers.hpp"
@@ -37,24 +37,22 @@ std::vector<const BoneSegmentEntity*> segmentsNamed(const OsteotomyProduct& prod
 
 ReportJson makeOsteotomy(const OsteotomyProduct& product, const ProductContext& context) {
   const TriMesh& bone = sourceMesh(product.input, context);
-  std::vector<Plane> planes;
-  for (const std::string& id : product.planes) planes.push_back(std::get<CuttingPlaneEntity>(*context.plan.findEntity(id)).plane);
-  BoneCutOptions options;
-  options.kerfMm = product.kerfMm;
+  const OsteotomyCuts cuts = osteotomyCuts(product, context.plan);
   BoneCut cut;
   try {
-    cut = cutBone(bone, planes, {}, options);
+    cut = cutBone(bone, cuts.planes, cuts.paths, cuts.options);
   } catch (const Error& error) {
     throw Error(fmt::format("osteotomy '{}' of '{}': {}", product.id, product.input, error.what()));
   }
   if (context.progress) context.progress(0.7);
   const std::vector<const BoneSegmentEntity*> named = segmentsNamed(product, context.plan, cut);
 
-  CutReportInputs inputs{product.input, planes, options, signedVolume(bone), {}};
+  CutReportInputs inputs{product.input, cuts.planes, cuts.paths, cuts.options, signedVolume(bone), {}};
   for (std::size_t k = 0; k < cut.segments.size(); ++k) inputs.segmentFiles.push_back(segmentFileName(product, k + 1));
   ReportJson entry = cutReportObject(inputs, cut);
   entry.erase("input");
   entry["planes"] = product.planes;
+  if (!product.paths.empty()) entry["paths"] = product.paths;
   for (std::size_t k = 0; k < cut.segments.size(); ++k) {
     TriMesh segment = std::move(cut.segments[k]);
     if (const BoneSegmentEntity* entity = named[k]) {

@@ -24,17 +24,19 @@ class EditingSession {
   // naming what cannot be read or cut.
   EditingSession(const std::filesystem::path& planFile, Plan plan);
 
-  // Cuts the bone along a cutting plane of the plan, as one undo step: the plane joins the plan's
-  // osteotomy of the first mesh input (one is made, with a 1 mm kerf, when there is none). Returns
-  // false (and changes nothing) when the plane is already cut or there is no mesh to cut.
-  bool cutAlong(const std::string& cuttingPlane);
+  // Cuts the bone along a cutting plane or a cut path of the plan, as one undo step: it joins the
+  // plan's osteotomy of the first mesh input (one is made, with a 1 mm kerf, when there is none).
+  // Returns false (and changes nothing) when it is already cut, there is no mesh to cut, or the cut
+  // cannot be made (cutProblem() says why: a path the saw cannot follow, a kerf of 0 on a path).
+  bool cutAlong(const std::string& cuttingPlaneOrPath);
+  const std::string& cutProblem() const { return cutProblem_; }
 
   PlanHistory& history() { return history_; }
   ToolContext& toolContext() { return context_; }
   const SceneIndex& index() const { return index_; }
 
-  // The Scene with every segment where the current plan puts it, the plan's cutting planes as
-  // overlays. Also moves the index's objects after an undo or redo.
+  // The Scene with every segment where the current plan puts it, the plan's cutting planes and cut
+  // paths as overlays. Also moves the index's objects after an undo or redo.
   render::Scene& scene();
 
   // Writes the plan to its file, atomically, and drops the autosave.
@@ -46,6 +48,7 @@ class EditingSession {
     std::size_t sceneMesh = 0;
   };
   void syncWithPlan();
+  render::Polyline pathOnBone(const CutPathEntity& path) const;
   void rebuild();                     // the bone and its segments, from the plan's osteotomies
   std::string cutSignature() const;  // what the segments depend on: the osteotomies and their planes
 
@@ -57,6 +60,7 @@ class EditingSession {
   std::vector<ShownSegment> segments_;
   std::uint64_t shownRevision_ = 0;
   std::string builtSignature_;
+  std::string cutProblem_;
   std::map<std::string, TriMesh> inputMeshes_;  // read once
 };
 

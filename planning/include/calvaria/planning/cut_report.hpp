@@ -1,5 +1,5 @@
 #pragma once
-// The figures of a plane cut as JSON: the planes and kerf, each segment's file, volume and triangle
+// The figures of a cut as JSON: the planes, paths and kerf, each segment's file, volume and triangle
 // count, and how the volume is accounted for (segments + kerf + dropped slivers = the bone cut).
 // The same object is an osteotomy's entry in a plan run's report.json.
 
@@ -14,6 +14,7 @@ namespace calvaria {
 struct CutReportInputs {
   std::string input;                       // the mesh cut, as the user named it
   std::span<const Plane> planes;
+  std::span<const CutPath> paths;
   BoneCutOptions options;
   double inputVolume = 0.0;                // mm³
   std::vector<std::string> segmentFiles;   // one per segment, in the result's order

@@ -59,6 +59,15 @@ struct CuttingPlaneEntity {
   Plane plane;  // unit normal
 };
 
+// A line the surgeon drew on the bone for a saw or burr to follow (cut_path.hpp); osteotomy
+// products cut along it, after their planes.
+struct CutPathEntity {
+  std::string id;
+  std::string name;
+  std::vector<Eigen::Vector3d> points;  // mm, LPS, on the bone, in drawing order
+  bool closed = false;                  // the last point joins the first (a bone flap)
+};
+
 // A bone segment an osteotomy makes, and where the plan moves it. The seed says which piece it is:
 // the one that contains the seed before it moves, so the segment keeps its id, name and pose when the
 // cutting planes are edited.
@@ -73,7 +82,7 @@ struct BoneSegmentEntity {
   Eigen::Isometry3d pose() const;
 };
 
-using Entity = std::variant<ReferencePoint, ImplantDesignEntity, CuttingPlaneEntity, BoneSegmentEntity>;
+using Entity = std::variant<ReferencePoint, ImplantDesignEntity, CuttingPlaneEntity, BoneSegmentEntity, CutPathEntity>;
 
 // Parameters a plan may override; the defaults are the values used when a plan says nothing.
 struct PlanParameters {
@@ -120,7 +129,7 @@ struct ImplantProduct {
   std::string compareWith;  // id of an earlier defect product: report the fit against the bone it removed
 };
 
-// A skull or bone cut by cutting planes into segments (bone_cut.hpp): `file`'s stem numbered from 1,
+// A skull or bone cut by cutting planes and along cut paths into segments (bone_cut.hpp): `file`'s stem numbered from 1,
 // largest first (skull_cut.stl → skull_cut_1.stl, skull_cut_2.stl, …), each segment that a
 // bone_segment entity names written where the entity moves it.
 struct OsteotomyProduct {
@@ -128,6 +137,7 @@ struct OsteotomyProduct {
   std::string input;  // id of a mesh input or of an earlier product that makes a mesh
   std::string file;
   std::vector<std::string> planes;  // ids of cutting_plane entities, cut in this order
+  std::vector<std::string> paths;   // ids of cut_path entities, cut after the planes
   double kerfMm = 1.0;
 };
 
