@@ -225,6 +225,18 @@ if command -v xvfb-run >/dev/null; then
     --script "$work/undo.json" &&
     { if tr -d ' \n' <"$work/edit/plans/osteotomy.plan.json" | grep -qF '"translation":[0.0,-10.0,19.0]'
       then passed=$((passed + 1)); else echo "FAIL an undone drag changed the saved plan"; failed=$((failed + 1)); fi; }
+  # Draw a closed cut path on the CT skull seen from above (l, six clicks, a click back on the
+  # first), cut along it (k) and save: the plan holds the closed path and an osteotomy along it,
+  # and the window shows the flap, tinted, inside the orange path.
+  mkdir -p "$work/flap" && cp "$data/ct_skull_40k.stl" "$work/flap/" &&
+    printf '{"calvaria_plan": 1, "id": "flap", "title": "Flap", "date": "2026-12-13", "inputs": [{"id": "skull", "kind": "mesh", "path": "ct_skull_40k.stl"}], "products": []}\n' >"$work/flap/flap.plan.json"
+  check "view draws a cut path" 0 "${viewer[@]}" "$work/flap/flap.plan.json" --size 640x480 --view superior --hide-panel \
+    --script "$scripts/draw_flap_path.json" --screenshot "$work/flap.png" &&
+    { if cmp -s "$work/flap.png" "$expected/view_draw_flap_path.png"; then passed=$((passed + 1)); else
+        echo "FAIL the flap drawn in the window differs from tests/cli/expected/view_draw_flap_path.png (see $work/flap.png)"
+        failed=$((failed + 1)); fi; } &&
+    contains "view saved the closed path" "$work/flap/flap.plan.json" '"closed": true' &&
+    contains "view saved the osteotomy along it" "$work/flap/flap.plan.json" '"paths": ['
 else
   echo "FAIL xvfb-run is missing (scripts/install-deps.sh installs xvfb)"; failed=$((failed + 1))
 fi
