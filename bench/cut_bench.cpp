@@ -70,8 +70,8 @@ int main() {
   // The flap of tests/data/flap_path.json: a closed path 50 mm across on the parietal bone.
   CutPath flap;
   flap.closed = true;
-  for (const auto& p : nlohmann::json::parse(readFileBytes(std::filesystem::path(CALVARIA_TEST_DATA) / "flap_path.json"))["points"])
-    flap.points.emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+  const nlohmann::json drawn = nlohmann::json::parse(readFileBytes(std::filesystem::path(CALVARIA_TEST_DATA) / "flap_path.json"));
+  for (const auto& p : drawn["points"]) flap.points.emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
   benchmarkMesh("CT skull at 40,000 triangles (tests/data)", readMesh(std::filesystem::path(CALVARIA_TEST_DATA) / "ct_skull_40k.stl"), flap);
   benchmarkMesh("CT skull as the demo meshes it", bench::ctSkull(300000), flap);
   return 0;

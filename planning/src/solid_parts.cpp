@@ -1,7 +1,5 @@
 #include "calvaria/planning/solid_parts.hpp"
 
-#include <algorithm>
-#include <limits>
 #include <memory>
 
 #include "calvaria/planning/mesh_topology.hpp"
@@ -37,12 +35,7 @@ std::vector<TriMesh> solidParts(const TriMesh& closed) {
       if (!joined[k]) solids.push_back(std::move(parts[k]));
     parts = std::move(solids);
   }
-  std::vector<std::pair<double, std::size_t>> bySize;
-  for (std::size_t k = 0; k < parts.size(); ++k) bySize.emplace_back(signedVolume(parts[k]), k);
-  std::stable_sort(bySize.begin(), bySize.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  std::vector<TriMesh> sorted;
-  for (const auto& entry : bySize) sorted.push_back(std::move(parts[entry.second]));
-  return sorted;
+  return parts;
 }
 
 }  // namespace calvaria

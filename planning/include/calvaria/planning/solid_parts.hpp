@@ -11,7 +11,7 @@
 namespace calvaria {
 
 // Every cavity (a connected part of negative signed volume) joins the smallest outward part that
-// contains it; solids come largest first by volume. A cavity that no outward part holds stays a
+// contains it; solids come in no particular order. A cavity that no outward part holds stays a
 // solid of its own (of negative volume, for the caller to refuse or drop).
 std::vector<TriMesh> solidParts(const TriMesh& closed);
 
