@@ -32,6 +32,18 @@ void EditingControls::choose(char key) {
       tool_ = std::make_unique<interaction::CuttingPlaneTool>(key == 'c' ? interaction::CuttingPlaneMethod::ThreePoints
                                                                          : interaction::CuttingPlaneMethod::PerpendicularToBone);
       break;
+    case 'e':
+    case 's':
+    case 'i': {
+      // e edge markers, s surface markers; i switches between the implant's outside and inside.
+      if (key == 'i') markerSide_ = markerSide_ == MarkerSide::Outside ? MarkerSide::Inside : MarkerSide::Outside;
+      auto* markers = dynamic_cast<interaction::MarkerTool*>(tool_.get());
+      if (key == 'i' && (!markers || markers->dragging())) break;
+      const MarkerKind kind = key == 'e' ? MarkerKind::Edge : key == 's' ? MarkerKind::Surface : markers->kind();
+      if (tool_) tool_->cancel(context);
+      tool_ = std::make_unique<interaction::MarkerTool>(kind, markerSide_);
+      break;
+    }
     case 'l':
       if (tool_) tool_->cancel(context);
       tool_ = std::make_unique<interaction::CutPathTool>();
@@ -94,6 +106,7 @@ bool EditingControls::handle(const render::WindowInput& input, const EditCommand
                  : input.left ? interaction::PointerAction::Drag
                               : interaction::PointerAction::Hover;
   if (event.action == interaction::PointerAction::Hover) event.buttons = 0;
+  event.modifiers = (input.shift ? interaction::modifier::kShift : 0u) | (input.control ? interaction::modifier::kControl : 0u);
   tool_->handle(event, session_.toolContext());
   if (input.escape) tool_->cancel(session_.toolContext());
   return true;
@@ -126,7 +139,7 @@ void EditingControls::drawStatusBar(float width, float height) const {
   ImGui::SetNextWindowSize(ImVec2(width, 26.0f));
   ImGui::Begin("status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
-  const std::string toolStatus = tool_ ? tool_->status() : "n navigate, m move segment, c/p cutting plane, l cut path, k cut";
+  const std::string toolStatus = tool_ ? tool_->status() : "n navigate, m move segment, c/p cutting plane, l cut path, k cut, e/s markers";
   const std::string& notSaved = session_.history().autosaveProblem();
   ImGui::Text("[%.*s] %s  |  %s  |  %s%s", int(activeTool().size()), activeTool().data(), toolStatus.c_str(),
               underPointer_.empty() ? "-" : underPointer_.c_str(), message_.c_str(),

@@ -2,7 +2,8 @@
 // The viewer's editing tools for a plan: a palette (n navigate, m move segment, c cutting plane by
 // three points, p cutting plane perpendicular to the bone, Enter fits it, l cut path drawn on the
 // bone (click the first point again to close it, Enter to leave it open), k cuts the bone along the
-// newest plane or path; x, y, z the move's axis, r rotate or translate), the left mouse button driving the active tool through pointer events,
+// newest plane or path; e edge markers, s surface markers, i the implant's outside or inside,
+// Ctrl+click deletes a marker; x, y, z the move's axis, r rotate or translate), the left mouse button driving the active tool through pointer events,
 // undo, redo and save, and a status bar saying what the tool wants and what is under the pointer.
 
 #include <memory>
@@ -11,6 +12,7 @@
 #include "calvaria/interaction/cut_path_tool.hpp"
 #include "calvaria/interaction/cutting_plane_tool.hpp"
 #include "calvaria/interaction/editing_session.hpp"
+#include "calvaria/interaction/marker_tool.hpp"
 #include "calvaria/interaction/move_segment_tool.hpp"
 #include "calvaria/renderer/desktop_window.hpp"
 
@@ -42,6 +44,7 @@ class EditingControls {
   std::unique_ptr<interaction::Tool> tool_;  // null: navigate
   interaction::MoveMode moveMode_ = interaction::MoveMode::Translate;
   Eigen::Vector3d moveAxis_ = Eigen::Vector3d::UnitX();
+  MarkerSide markerSide_ = MarkerSide::Outside;
   bool leftWasDown_ = false;
   std::string underPointer_, message_;
 };

@@ -39,7 +39,7 @@ glm::mat4 toGlm(const Eigen::Isometry3d& pose) {
 }  // namespace
 
 EditingSession::EditingSession(const std::filesystem::path& planFile, Plan plan)
-    : planFile_(planFile), history_(std::move(plan), autosavePath(planFile)), context_{history_, index_, {}, {}} {
+    : planFile_(planFile), history_(std::move(plan), autosavePath(planFile)), context_{history_, index_, {}, {}, {}} {
   for (const PlanInput& input : history_.plan().inputs)
     if (input.kind == InputKind::Mesh) inputMeshes_.emplace(input.id, readMesh(resolveInputPath(planFile, input)));
   rebuild();
@@ -194,7 +194,37 @@ void EditingSession::syncWithPlan() {
   scene_.polylines.clear();
   for (const Entity& entity : plan.entities)
     if (const auto* path = std::get_if<CutPathEntity>(&entity)) scene_.polylines.push_back(pathOnBone(*path));
+  showMarkers();
   shownRevision_ = history_.revision();
+}
+
+void EditingSession::showMarkers() {
+  // Every implant design's markers, in the four kinds' colours, drawn and pickable as one object of
+  // balls (a marker sits half sunk in the bone, so its ball is met before the bone around it).
+  constexpr float kMarkerRadiusMm = 1.5f;
+  scene_.markers.clear();
+  std::vector<PickSphere> spheres;
+  std::vector<MarkerRef> refs;
+  for (const Entity& entity : history_.plan().entities)
+    if (const auto* design = std::get_if<ImplantDesignEntity>(&entity))
+      for (const ImplantMarker& marker : design->markers) {
+        scene_.markers.push_back({render::toGlm(marker.position), markerColour(marker.kind, marker.side), kMarkerRadiusMm});
+        spheres.push_back({marker.position, kMarkerRadiusMm});
+        refs.push_back({design->id, marker.id});
+      }
+  context_.markersOfObject.clear();
+  if (spheres.empty()) {
+    if (index_.contains(kMarkersObject)) index_.remove(kMarkersObject);
+    return;
+  }
+  index_.addSpheres(kMarkersObject, spheres, layer::kMarker);
+  context_.markersOfObject[kMarkersObject] = std::move(refs);
+}
+
+glm::vec3 markerColour(MarkerKind kind, MarkerSide side) {
+  // Edge markers warm, surface markers cool; the outside's bright, the inside's deeper.
+  if (kind == MarkerKind::Edge) return side == MarkerSide::Outside ? glm::vec3(1.0f, 0.2f, 0.2f) : glm::vec3(1.0f, 0.8f, 0.1f);
+  return side == MarkerSide::Outside ? glm::vec3(0.2f, 0.6f, 1.0f) : glm::vec3(0.2f, 0.9f, 0.4f);
 }
 
 render::Polyline EditingSession::pathOnBone(const CutPathEntity& path) const {

@@ -63,6 +63,9 @@ DesktopWindow::DesktopWindow(const std::string& title, int width, int height) {
 
 WindowInput DesktopWindow::takeInput() {
   WindowInput taken = input_;
+  const auto held = [&](int key) { return glfwGetKey(window_, key) == GLFW_PRESS; };
+  taken.shift = held(GLFW_KEY_LEFT_SHIFT) || held(GLFW_KEY_RIGHT_SHIFT);
+  taken.control = held(GLFW_KEY_LEFT_CONTROL) || held(GLFW_KEY_RIGHT_CONTROL);
   input_.dragX = input_.dragY = input_.scroll = 0.0;
   input_.typed.clear();
   input_.escape = false;

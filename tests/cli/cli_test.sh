@@ -237,6 +237,15 @@ if command -v xvfb-run >/dev/null; then
         failed=$((failed + 1)); fi; } &&
     contains "view saved the closed path" "$work/flap/flap.plan.json" '"closed": true' &&
     contains "view saved the osteotomy along it" "$work/flap/flap.plan.json" '"paths": ['
+  # Markers of an implant design on the CT skull: e and three clicks (edge, outside), s and two
+  # (surface, outside), i and one (surface, inside), then the first edge marker dragged along the
+  # bone; the saved plan holds the six with their kinds, the dragged one moved.
+  printf '{"calvaria_plan": 1, "id": "markers", "title": "Markers", "date": "2026-12-13", "inputs": [{"id": "skull", "kind": "mesh", "path": "ct_skull_40k.stl"}], "entities": [{"type": "implant_design", "id": "implant-design-1", "skull": "skull"}], "products": []}\n' >"$work/flap/markers.plan.json"
+  check "view places markers" 0 "${viewer[@]}" "$work/flap/markers.plan.json" --size 640x480 --view superior \
+    --script "$scripts/place_markers.json" &&
+    { counts=$(tr -d ' \n' <"$work/flap/markers.plan.json" | grep -o '"kind":"[a-z]*","side":"[a-z]*"' | sort | uniq -c | tr -s ' ' | tr '\n' ';')
+      if [[ "$counts" == ' 3 "kind":"edge","side":"outside"; 1 "kind":"surface","side":"inside"; 2 "kind":"surface","side":"outside";' ]]
+      then passed=$((passed + 1)); else echo "FAIL the placed markers are not 3 edge/outside, 2 surface/outside, 1 surface/inside: $counts"; failed=$((failed + 1)); fi; }
 else
   echo "FAIL xvfb-run is missing (scripts/install-deps.sh installs xvfb)"; failed=$((failed + 1))
 fi

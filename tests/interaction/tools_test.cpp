@@ -6,6 +6,7 @@
 
 #include "calvaria/interaction/cut_path_tool.hpp"
 #include "calvaria/interaction/cutting_plane_tool.hpp"
+#include "calvaria/interaction/marker_tool.hpp"
 #include "calvaria/interaction/move_segment_tool.hpp"
 #include "calvaria/interaction/plan_history.hpp"
 #include "calvaria/planning/error.hpp"
@@ -43,7 +44,7 @@ TEST(CuttingPlaneTool, ThreeClicksOnTheBoneMakeThePlaneThroughThem) {
   PlanHistory history(emptyPlan());
   SceneIndex index;
   index.addMesh(kSkull, std::make_shared<const SurfaceIndex>(sphereMesh(Eigen::Vector3d::Zero(), 50.0, 64, 128)), layer::kBone);
-  ToolContext context{history, index, {}, {}};
+  ToolContext context{history, index, {}, {}, {}};
   CuttingPlaneTool tool;
   // Three points on the sphere at height z = 20, seen from outside along the radius.
   for (const double degrees : {0.0, 100.0, 220.0}) {
@@ -69,7 +70,7 @@ TEST(CuttingPlaneTool, PointsAlongACutGiveThePlanePerpendicularToTheBone) {
   PlanHistory history(emptyPlan());
   SceneIndex index;
   index.addMesh(kSkull, std::make_shared<const SurfaceIndex>(sphereMesh(Eigen::Vector3d::Zero(), 50.0, 128, 256)), layer::kBone);
-  ToolContext context{history, index, {}, {}};
+  ToolContext context{history, index, {}, {}, {}};
   CuttingPlaneTool tool(CuttingPlaneMethod::PerpendicularToBone);
   // Five points along a great circle tilted 30° about x: the plane of that circle stands
   // perpendicular to the sphere (it contains the centre), normal (0, -sin 30°, cos 30°).
@@ -97,7 +98,7 @@ TEST(CutPathTool, ClicksAlongTheBoneMakeAPathAndAClickOnTheFirstClosesIt) {
   PlanHistory history(emptyPlan());
   SceneIndex index;
   index.addMesh(kSkull, std::make_shared<const SurfaceIndex>(sphereMesh(Eigen::Vector3d::Zero(), 50.0, 64, 128)), layer::kBone);
-  ToolContext context{history, index, {}, {}};
+  ToolContext context{history, index, {}, {}, {}};
   CutPathTool tool;
   const double r = std::sqrt(50.0 * 50.0 - 900.0);
   const auto onCircle = [&](double degrees) {
@@ -132,6 +133,68 @@ TEST(CutPathTool, ClicksAlongTheBoneMakeAPathAndAClickOnTheFirstClosesIt) {
   EXPECT_EQ(history.plan().entities.size(), 1u);
 }
 
+// Markers of the plan's implant design on a sphere: a click places one of the tool's kind, a drag
+// moves it along the surface (one step, the id kept), a click on it without moving makes no step,
+// Ctrl+click deletes it; undo brings it back. The markers are balls of the index, as the session
+// puts them there.
+TEST(MarkerTool, PlacesDragsAlongTheSurfaceAndDeletesMarkers) {
+  Plan plan = emptyPlan();
+  ImplantDesignEntity design;
+  design.id = "implant-design-1";
+  design.skull = "skull";
+  plan.entities.push_back(design);
+  PlanHistory history(plan);
+  SceneIndex index;
+  index.addMesh(kSkull, std::make_shared<const SurfaceIndex>(sphereMesh(Eigen::Vector3d::Zero(), 50.0, 64, 128)), layer::kBone);
+  ToolContext context{history, index, {}, {}, {}};
+  const auto showMarkers = [&] {
+    std::vector<PickSphere> balls;
+    std::vector<MarkerRef> refs;
+    for (const ImplantMarker& m : std::get<ImplantDesignEntity>(history.plan().entities[0]).markers)
+      balls.push_back({m.position, 1.5}), refs.push_back({"implant-design-1", m.id});
+    constexpr ObjectId kMarkers = 99;
+    if (balls.empty()) {
+      if (index.contains(kMarkers)) index.remove(kMarkers);
+    } else {
+      index.addSpheres(kMarkers, balls, layer::kMarker);
+    }
+    context.markersOfObject = {{kMarkers, refs}};
+  };
+  const auto markers = [&] { return std::get<ImplantDesignEntity>(history.plan().entities[0]).markers; };
+  MarkerTool tool(MarkerKind::Edge, MarkerSide::Inside);
+  const Eigen::Vector3d top(0.0, 0.0, 50.0);
+  tool.handle(click(top + Eigen::Vector3d(0, 0, 100), top), context);
+  ASSERT_EQ(markers().size(), 1u);
+  const ImplantMarker placed = markers()[0];
+  EXPECT_EQ(placed.kind, MarkerKind::Edge);
+  EXPECT_EQ(placed.side, MarkerSide::Inside);
+  EXPECT_NEAR(placed.position.z(), 50.0, 0.1);
+  showMarkers();
+  // Drag it 30° down the sphere toward +x: it follows the surface.
+  const Eigen::Vector3d origin = top + Eigen::Vector3d(0, 0, 100);
+  tool.handle(pointer(PointerAction::Press, origin, top - origin), context);
+  const Eigen::Vector3d lower(50.0 * std::sin(EIGEN_PI / 6), 0.0, 50.0 * std::cos(EIGEN_PI / 6));
+  tool.handle(pointer(PointerAction::Drag, 3.0 * lower, -lower), context);
+  tool.handle(pointer(PointerAction::Release, 3.0 * lower, -lower), context);
+  ASSERT_EQ(markers().size(), 1u);
+  EXPECT_EQ(markers()[0].id, placed.id);
+  EXPECT_NEAR((markers()[0].position - lower).norm(), 0.0, 0.3);  // on the faceted sphere
+  EXPECT_EQ(history.stepNames().size(), 3u);                      // opened, add, move
+  showMarkers();
+  // A click on it that does not move it adds no step.
+  tool.handle(pointer(PointerAction::Press, 3.0 * lower, -lower), context);
+  tool.handle(pointer(PointerAction::Release, 3.0 * lower, -lower), context);
+  EXPECT_EQ(history.stepNames().size(), 3u);
+  // Ctrl+click deletes it; undo brings it back where it was dragged.
+  PointerEvent remove = pointer(PointerAction::Press, 3.0 * lower, -lower);
+  remove.modifiers = modifier::kControl;
+  tool.handle(remove, context);
+  EXPECT_TRUE(markers().empty());
+  ASSERT_TRUE(history.undo());
+  ASSERT_EQ(markers().size(), 1u);
+  EXPECT_NEAR((markers()[0].position - lower).norm(), 0.0, 0.3);
+}
+
 // The cube [0, 10]³ as bone segment "bone-segment-1" of the plan.
 class MoveSegment : public ::testing::Test {
  protected:
@@ -146,7 +209,7 @@ class MoveSegment : public ::testing::Test {
     plan.nextEntityNumber = 2;
     history_.emplace(plan);
     index_.addMesh(kSegment, std::make_shared<const SurfaceIndex>(sphereMesh(Eigen::Vector3d(5.0, 5.0, 5.0), 5.0, 32, 64)), layer::kBone);
-    context_.emplace(ToolContext{*history_, index_, {{kSegment, "bone-segment-1"}}, {}});
+    context_.emplace(ToolContext{*history_, index_, {{kSegment, "bone-segment-1"}}, {}, {}});
   }
   const BoneSegmentEntity& segment() const { return std::get<BoneSegmentEntity>(history_->plan().entities[0]); }
 

@@ -17,6 +17,12 @@
 
 namespace calvaria::interaction {
 
+// The colour the viewer draws a marker kind in (the renderer's golden images use the same four).
+glm::vec3 markerColour(MarkerKind kind, MarkerSide side);
+
+// The index object that holds every marker's ball.
+inline constexpr ObjectId kMarkersObject = ~ObjectId(0);
+
 class EditingSession {
  public:
   // Reads the mesh inputs and cuts the osteotomies (whose inputs must be mesh inputs). Pieces no
@@ -49,6 +55,7 @@ class EditingSession {
   };
   void syncWithPlan();
   render::Polyline pathOnBone(const CutPathEntity& path) const;
+  void showMarkers();
   void rebuild();                     // the bone and its segments, from the plan's osteotomies
   std::string cutSignature() const;  // what the segments depend on: the osteotomies and their planes
 

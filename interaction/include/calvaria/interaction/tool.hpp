@@ -6,6 +6,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "calvaria/interaction/plan_history.hpp"
 #include "calvaria/interaction/pointer_event.hpp"
@@ -20,12 +21,20 @@ struct UnnamedSegment {
   Eigen::Vector3d seed = Eigen::Vector3d::Zero();
 };
 
+// An implant marker that a sphere of the index shows.
+struct MarkerRef {
+  std::string design;  // id of the implant_design entity
+  std::string marker;  // the marker's id in it
+};
+
 struct ToolContext {
   PlanHistory& history;
   SceneIndex& index;
   // The plan entity each index object shows (a bone segment's id), for the tools that edit it.
   std::map<ObjectId, std::string> entityOfObject;
   std::map<ObjectId, UnnamedSegment> unnamedSegments;
+  // The markers each sphere object of the index shows, one per sphere, in the spheres' order.
+  std::map<ObjectId, std::vector<MarkerRef>> markersOfObject;
 };
 
 class Tool {

@@ -19,6 +19,7 @@ struct WindowInput {
   double scroll = 0.0;                      // wheel steps, up positive
   std::string typed;                        // characters typed, in order
   bool escape = false;
+  bool shift = false, control = false;      // held now
 };
 
 class DesktopWindow {
