@@ -44,6 +44,15 @@ void EditingControls::choose(char key) {
       tool_ = std::make_unique<interaction::MarkerTool>(kind, markerSide_);
       break;
     }
+    case 'd':
+    case 'a':
+    case 'g':
+      // d distance, a angle, g distance to the nearest reference point (landmark).
+      if (tool_) tool_->cancel(context);
+      tool_ = std::make_unique<interaction::MeasureTool>(key == 'd'   ? MeasurementKind::Distance
+                                                         : key == 'a' ? MeasurementKind::Angle
+                                                                      : MeasurementKind::ToReference);
+      break;
     case 'l':
       if (tool_) tool_->cancel(context);
       tool_ = std::make_unique<interaction::CutPathTool>();
@@ -118,6 +127,7 @@ void EditingControls::addToolOverlays(render::Scene& scene) const {
   bool joined = false;
   if (const auto* plane = dynamic_cast<const interaction::CuttingPlaneTool*>(tool_.get())) points = plane->points();
   if (const auto* path = dynamic_cast<const interaction::CutPathTool*>(tool_.get())) points = path->points(), joined = true;
+  if (const auto* measure = dynamic_cast<const interaction::MeasureTool*>(tool_.get())) points = measure->points(), joined = true;
   if (points.empty()) return;
   render::PointSet dots;
   dots.colour = glm::vec3(1.0f, 0.55f, 0.1f);
@@ -139,7 +149,7 @@ void EditingControls::drawStatusBar(float width, float height) const {
   ImGui::SetNextWindowSize(ImVec2(width, 26.0f));
   ImGui::Begin("status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
-  const std::string toolStatus = tool_ ? tool_->status() : "n navigate, m move segment, c/p cutting plane, l cut path, k cut, e/s markers";
+  const std::string toolStatus = tool_ ? tool_->status() : "n navigate, m move segment, c/p cutting plane, l cut path, k cut, e/s markers, d/a/g measure";
   const std::string& notSaved = session_.history().autosaveProblem();
   ImGui::Text("[%.*s] %s  |  %s  |  %s%s", int(activeTool().size()), activeTool().data(), toolStatus.c_str(),
               underPointer_.empty() ? "-" : underPointer_.c_str(), message_.c_str(),

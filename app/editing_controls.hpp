@@ -3,7 +3,8 @@
 // three points, p cutting plane perpendicular to the bone, Enter fits it, l cut path drawn on the
 // bone (click the first point again to close it, Enter to leave it open), k cuts the bone along the
 // newest plane or path; e edge markers, s surface markers, i the implant's outside or inside,
-// Ctrl+click deletes a marker; x, y, z the move's axis, r rotate or translate), the left mouse button driving the active tool through pointer events,
+// Ctrl+click deletes a marker; d measures a distance, a an angle, g the distance to the nearest
+// reference point; x, y, z the move's axis, r rotate or translate), the left mouse button driving the active tool through pointer events,
 // undo, redo and save, and a status bar saying what the tool wants and what is under the pointer.
 
 #include <memory>
@@ -13,6 +14,7 @@
 #include "calvaria/interaction/cutting_plane_tool.hpp"
 #include "calvaria/interaction/editing_session.hpp"
 #include "calvaria/interaction/marker_tool.hpp"
+#include "calvaria/interaction/measure_tool.hpp"
 #include "calvaria/interaction/move_segment_tool.hpp"
 #include "calvaria/renderer/desktop_window.hpp"
 

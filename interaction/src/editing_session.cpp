@@ -7,6 +7,7 @@
 #include <set>
 
 #include "calvaria/interaction/camera.hpp"
+#include "calvaria/interaction/measure_tool.hpp"
 #include "calvaria/interaction/plan_scene.hpp"
 #include "calvaria/interaction/render_interop.hpp"
 #include "calvaria/planning/error.hpp"
@@ -195,6 +196,7 @@ void EditingSession::syncWithPlan() {
   for (const Entity& entity : plan.entities)
     if (const auto* path = std::get_if<CutPathEntity>(&entity)) scene_.polylines.push_back(pathOnBone(*path));
   showMarkers();
+  showMeasurements();
   shownRevision_ = history_.revision();
 }
 
@@ -219,6 +221,27 @@ void EditingSession::showMarkers() {
   }
   index_.addSpheres(kMarkersObject, spheres, layer::kMarker);
   context_.markersOfObject[kMarkersObject] = std::move(refs);
+}
+
+void EditingSession::showMeasurements() {
+  // Each measurement as its line (to the reference point for one, through the vertex for an angle)
+  // and a label at its middle point.
+  const Plan& plan = history_.plan();
+  scene_.labels.clear();
+  for (const Entity& entity : plan.entities) {
+    const auto* measurement = std::get_if<MeasurementEntity>(&entity);
+    if (!measurement) continue;
+    render::Polyline line;
+    line.colour = glm::vec3(0.95f, 0.95f, 0.6f);
+    line.onTop = true;
+    for (const Eigen::Vector3d& p : measurement->points) line.points.push_back(render::toGlm(p));
+    if (measurement->kind == MeasurementKind::ToReference)
+      if (const Entity* reference = plan.findEntity(measurement->reference); reference && std::holds_alternative<ReferencePoint>(*reference))
+        line.points.push_back(render::toGlm(std::get<ReferencePoint>(*reference).position));
+    const glm::vec3 anchor = line.points.size() == 3 ? line.points[1] : 0.5f * (line.points.front() + line.points.back());
+    scene_.labels.push_back({anchor, measurementText(*measurement, plan), line.colour});
+    scene_.polylines.push_back(std::move(line));
+  }
 }
 
 glm::vec3 markerColour(MarkerKind kind, MarkerSide side) {

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 
 namespace calvaria::interaction {
 namespace {
@@ -76,11 +75,18 @@ void MarkerTool::press(const PointerEvent& event, ToolContext& context) {
   }
   std::string id;
   context.history.apply("add " + kindText(kind_, side_), [&](Plan& plan) {
-    ImplantDesignEntity& edited = *designNamed(plan, design);
-    // Proposed markers recorded into the plan are numbered on their own: skip their ids.
+    // Proposed markers recorded into the plan are numbered on their own: skip any id in use.
+    const auto taken = [&](const std::string& candidate) {
+      if (plan.findEntity(candidate)) return true;
+      for (const Entity& entity : plan.entities)
+        if (const auto* d = std::get_if<ImplantDesignEntity>(&entity))
+          for (const ImplantMarker& m : d->markers)
+            if (m.id == candidate) return true;
+      return false;
+    };
     do id = plan.newEntityId("marker");
-    while (std::any_of(edited.markers.begin(), edited.markers.end(), [&](const ImplantMarker& m) { return m.id == id; }));
-    edited.markers.push_back(ImplantMarker{id, kind_, side_, bone->position});
+    while (taken(id));
+    designNamed(plan, design)->markers.push_back(ImplantMarker{id, kind_, side_, bone->position});
   });
   status_ = fmt::format("added {} ({}) at ({:.1f}, {:.1f}, {:.1f}) mm", id, kindText(kind_, side_), bone->position.x(), bone->position.y(),
                         bone->position.z());

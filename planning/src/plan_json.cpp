@@ -212,6 +212,21 @@ ImplantDesignEntity readImplantDesign(ObjectReader& r, const std::filesystem::pa
   return design;
 }
 
+// A list of [x, y, z] points in mm.
+std::vector<Eigen::Vector3d> readPoints(ObjectReader& r, const std::string& key) {
+  const Json& points = r.list(key);
+  std::vector<Eigen::Vector3d> read;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Json& p = points[i];
+    if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
+      r.fail(indexed(r.at(key), i), "expected a list of 3 numbers [x, y, z] in mm");
+    const Eigen::Vector3d point(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+    if (!point.allFinite()) r.fail(indexed(r.at(key), i), "coordinates must be finite");
+    read.push_back(point);
+  }
+  return read;
+}
+
 Entity readEntity(const Json& json, const std::string& path, const std::filesystem::path& file) {
   ObjectReader r(json, path, file);
   const std::string type = r.string("type");
@@ -239,20 +254,27 @@ Entity readEntity(const Json& json, const std::string& path, const std::filesyst
     CutPathEntity path;
     path.id = r.string("id");
     path.name = r.string("name", "");
-    const Json& points = r.list("points");
-    if (points.size() < 2) r.fail(r.at("points"), "must hold at least two points");
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const Json& p = points[i];
-      if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
-        r.fail(indexed(r.at("points"), i), "expected a list of 3 numbers [x, y, z] in mm");
-      const Eigen::Vector3d point(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
-      if (!point.allFinite()) r.fail(indexed(r.at("points"), i), "coordinates must be finite");
-      path.points.push_back(point);
-    }
+    path.points = readPoints(r, "points");
+    if (path.points.size() < 2) r.fail(r.at("points"), "must hold at least two points");
     path.closed = r.boolean("closed", false);
     if (path.closed && path.points.size() < 3) r.fail(r.at("points"), "a closed path must hold at least three points");
     r.finish();
     return path;
+  }
+  if (type == "measurement") {
+    MeasurementEntity measurement;
+    measurement.id = r.string("id");
+    measurement.name = r.string("name", "");
+    const std::string kind = r.string("kind");
+    const std::size_t needed = kind == "distance" ? 2 : kind == "to_reference" ? 1 : kind == "angle" ? 3 : 0;
+    if (needed == 0) r.fail(r.at("kind"), "expected \"distance\", \"to_reference\" or \"angle\", found \"" + kind + "\"");
+    measurement.kind = kind == "distance" ? MeasurementKind::Distance : kind == "angle" ? MeasurementKind::Angle : MeasurementKind::ToReference;
+    measurement.points = readPoints(r, "points");
+    if (measurement.points.size() != needed)
+      r.fail(r.at("points"), (kind == "angle" ? "an " : "a ") + kind + " measurement holds " + std::to_string(needed) + " point" + (needed == 1 ? "" : "s"));
+    if (measurement.kind == MeasurementKind::ToReference) measurement.reference = r.string("reference");
+    r.finish();
+    return measurement;
   }
   if (type == "bone_segment") {
     BoneSegmentEntity segment;
@@ -398,6 +420,12 @@ void checkReferences(const Plan& plan, const std::filesystem::path& file) {
       throw PlanError(file, where, "\"" + id + "\" is not a mesh made before this product (list it earlier)");
     requireInput(id, InputKind::Mesh, where);
   };
+  for (std::size_t i = 0; i < plan.entities.size(); ++i)
+    if (const auto* measurement = std::get_if<MeasurementEntity>(&plan.entities[i]); measurement && measurement->kind == MeasurementKind::ToReference) {
+      const Entity* reference = plan.findEntity(measurement->reference);
+      if (!reference || !std::holds_alternative<ReferencePoint>(*reference))
+        throw PlanError(file, indexed("entities", i) + ".reference", "names no reference_point entity of this plan: \"" + measurement->reference + "\"");
+    }
   for (std::size_t i = 0; i < plan.products.size(); ++i) {
     const std::string where = indexed("products", i);
     const Product& product = plan.products[i];
@@ -467,6 +495,21 @@ Eigen::Isometry3d BoneSegmentEntity::pose() const {
   moved.linear() = rotation.toRotationMatrix();
   moved.translation() = translation;
   return moved;
+}
+
+double measurementValue(const MeasurementEntity& measurement, const Eigen::Vector3d& referencePosition) {
+  const auto& p = measurement.points;
+  switch (measurement.kind) {
+    case MeasurementKind::Distance:
+      return (p[1] - p[0]).norm();
+    case MeasurementKind::ToReference:
+      return (p[0] - referencePosition).norm();
+    case MeasurementKind::Angle: {
+      const Eigen::Vector3d a = p[0] - p[1], b = p[2] - p[1];
+      return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / EIGEN_PI;
+    }
+  }
+  return 0.0;
 }
 
 std::string segmentFileName(const OsteotomyProduct& product, std::size_t n) {
@@ -563,6 +606,16 @@ Json entityJson(const Entity& entity) {
     for (const Eigen::Vector3d& p : path->points) points.push_back(pointJson(p));
     j["points"] = points;
     j["closed"] = path->closed;
+    return j;
+  }
+  if (const auto* measurement = std::get_if<MeasurementEntity>(&entity)) {
+    Json j{{"type", "measurement"}, {"id", measurement->id}};
+    if (!measurement->name.empty()) j["name"] = measurement->name;
+    j["kind"] = measurement->kind == MeasurementKind::Distance ? "distance" : measurement->kind == MeasurementKind::Angle ? "angle" : "to_reference";
+    Json points = Json::array();
+    for (const Eigen::Vector3d& p : measurement->points) points.push_back(pointJson(p));
+    j["points"] = points;
+    if (measurement->kind == MeasurementKind::ToReference) j["reference"] = measurement->reference;
     return j;
   }
   if (const auto* segment = std::get_if<BoneSegmentEntity>(&entity)) {

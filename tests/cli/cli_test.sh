@@ -246,6 +246,14 @@ if command -v xvfb-run >/dev/null; then
     { counts=$(tr -d ' \n' <"$work/flap/markers.plan.json" | grep -o '"kind":"[a-z]*","side":"[a-z]*"' | sort | uniq -c | tr -s ' ' | tr '\n' ';')
       if [[ "$counts" == ' 3 "kind":"edge","side":"outside"; 1 "kind":"surface","side":"inside"; 2 "kind":"surface","side":"outside";' ]]
       then passed=$((passed + 1)); else echo "FAIL the placed markers are not 3 edge/outside, 2 surface/outside, 1 surface/inside: $counts"; failed=$((failed + 1)); fi; }
+  # Measuring: d and two clicks, a and three, g and one (to the plan's reference point): the saved
+  # plan holds the three measurements.
+  printf '{"calvaria_plan": 1, "id": "measure", "title": "Measure", "date": "2026-12-13", "next_entity_number": 21, "inputs": [{"id": "skull", "kind": "mesh", "path": "ct_skull_40k.stl"}], "entities": [{"type": "reference_point", "id": "reference-point-20", "name": "Bregma", "position": [310, -20, 537]}], "products": []}\n' >"$work/flap/measure.plan.json"
+  check "view measures" 0 "${viewer[@]}" "$work/flap/measure.plan.json" --size 640x480 --view superior --hide-panel \
+    --script "$scripts/measure.json" &&
+    { kinds=$(tr -d ' \n' <"$work/flap/measure.plan.json" | grep -o '"type":"measurement","id":"[a-z0-9-]*","kind":"[a-z_]*"' | grep -o '"kind":"[a-z_]*"' | tr '\n' ' ')
+      if [[ "$kinds" == '"kind":"distance" "kind":"angle" "kind":"to_reference" ' ]]; then passed=$((passed + 1))
+      else echo "FAIL the saved measurements are not a distance, an angle and one to the reference point: $kinds"; failed=$((failed + 1)); fi; }
 else
   echo "FAIL xvfb-run is missing (scripts/install-deps.sh installs xvfb)"; failed=$((failed + 1))
 fi

@@ -7,6 +7,7 @@
 #include "calvaria/interaction/cut_path_tool.hpp"
 #include "calvaria/interaction/cutting_plane_tool.hpp"
 #include "calvaria/interaction/marker_tool.hpp"
+#include "calvaria/interaction/measure_tool.hpp"
 #include "calvaria/interaction/move_segment_tool.hpp"
 #include "calvaria/interaction/plan_history.hpp"
 #include "calvaria/planning/error.hpp"
@@ -193,6 +194,44 @@ TEST(MarkerTool, PlacesDragsAlongTheSurfaceAndDeletesMarkers) {
   ASSERT_TRUE(history.undo());
   ASSERT_EQ(markers().size(), 1u);
   EXPECT_NEAR((markers()[0].position - lower).norm(), 0.0, 0.3);
+}
+
+// Measurements on a sphere of radius 50: two clicks at the poles of a quarter circle give 70.71 mm
+// (the chord, 50·√2), three clicks the angle at the middle one, one click the distance to the
+// nearest reference point; each is one step and its label says the value.
+TEST(MeasureTool, DistancesAnglesAndDistancesToAReferencePoint) {
+  Plan plan = emptyPlan();
+  plan.entities.push_back(ReferencePoint{"reference-point-1", "Vertex", Eigen::Vector3d(0.0, 0.0, 50.0)});
+  plan.entities.push_back(ReferencePoint{"reference-point-2", "Far", Eigen::Vector3d(0.0, 0.0, -50.0)});
+  plan.nextEntityNumber = 3;
+  PlanHistory history(plan);
+  SceneIndex index;
+  index.addMesh(kSkull, std::make_shared<const SurfaceIndex>(sphereMesh(Eigen::Vector3d::Zero(), 50.0, 128, 256)), layer::kBone);
+  ToolContext context{history, index, {}, {}, {}};
+  const Eigen::Vector3d x(50, 0, 0), y(0, 50, 0), z(0, 0, 50);
+  MeasureTool distance(MeasurementKind::Distance);
+  distance.handle(click(3.0 * x, x), context);
+  EXPECT_EQ(distance.points().size(), 1u);
+  distance.handle(click(3.0 * z, z), context);
+  const auto& measured = std::get<MeasurementEntity>(history.plan().entities.back());
+  EXPECT_EQ(measured.id, "measurement-3");
+  EXPECT_NEAR(measurementValue(measured), 50.0 * std::sqrt(2.0), 0.05);
+  EXPECT_EQ(measurementText(measured, history.plan()), "70.7 mm");
+  MeasureTool angle(MeasurementKind::Angle);
+  for (const Eigen::Vector3d& p : {x, z, y}) angle.handle(click(3.0 * p, p), context);
+  // The triangle of three orthogonal poles is equilateral: 60° at every corner.
+  EXPECT_NEAR(measurementValue(std::get<MeasurementEntity>(history.plan().entities.back())), 60.0, 0.1);
+  EXPECT_EQ(measurementText(std::get<MeasurementEntity>(history.plan().entities.back()), history.plan()), "60.0 deg");
+  MeasureTool toReference(MeasurementKind::ToReference);
+  toReference.handle(click(3.0 * y, y), context);
+  const auto& landmark = std::get<MeasurementEntity>(history.plan().entities.back());
+  EXPECT_EQ(landmark.reference, "reference-point-1");  // the nearer of the two (both 70.7 mm: the first wins)
+  EXPECT_NEAR(measurementValue(landmark, Eigen::Vector3d(0, 0, 50)), 50.0 * std::sqrt(2.0), 0.05);
+  EXPECT_EQ(measurementText(landmark, history.plan()), "to Vertex 70.7 mm");
+  EXPECT_EQ(history.stepNames().size(), 4u);
+  // The plan reads back with its measurements.
+  const Plan back = parsePlan(formatPlan(history.plan()), "measured.json");
+  EXPECT_EQ(formatPlan(back), formatPlan(history.plan()));
 }
 
 // The cube [0, 10]³ as bone segment "bone-segment-1" of the plan.

@@ -65,6 +65,12 @@ TEST(Plan, ErrorsNameTheFieldAtFault) {
             "plan.json: entities[0].points: a closed path must hold at least three points");
   EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "cut_path", "id": "c", "points": [[0, 0, 0], [1, 0]]}])")),
             "plan.json: entities[0].points[1]: expected a list of 3 numbers [x, y, z] in mm");
+  EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "measurement", "id": "m1", "kind": "angle", "points": [[0, 0, 0], [1, 0, 0]]}])")),
+            "plan.json: entities[0].points: an angle measurement holds 3 points");
+  EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "measurement", "id": "m1", "kind": "to_reference", "points": [[0, 0, 0]], "reference": "x"}])")),
+            "plan.json: entities[0].reference: names no reference_point entity of this plan: \"x\"");
+  EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "measurement", "id": "m1", "kind": "volume", "points": []}])")),
+            "plan.json: entities[0].kind: expected \"distance\", \"to_reference\" or \"angle\", found \"volume\"");
   EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "cutting_plane", "id": "c", "point": [0, 0, 0], "normal": [0, 0, 0]}])")),
             "plan.json: entities[0].normal: must not be the zero vector");
   EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "bone_segment", "id": "b", "osteotomy": "x", "seed": [0, 0, 0]}])")),

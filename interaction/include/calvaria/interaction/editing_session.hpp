@@ -56,6 +56,7 @@ class EditingSession {
   void syncWithPlan();
   render::Polyline pathOnBone(const CutPathEntity& path) const;
   void showMarkers();
+  void showMeasurements();
   void rebuild();                     // the bone and its segments, from the plan's osteotomies
   std::string cutSignature() const;  // what the segments depend on: the osteotomies and their planes
 

@@ -68,6 +68,23 @@ struct CutPathEntity {
   bool closed = false;                  // the last point joins the first (a bone flap)
 };
 
+// A measurement the surgeon took on the plan, kept with it and shown as a label: the distance
+// between two points, the distance from a point to a reference point, or the angle at the middle
+// of three points.
+enum class MeasurementKind { Distance, ToReference, Angle };
+
+struct MeasurementEntity {
+  std::string id;
+  std::string name;
+  MeasurementKind kind = MeasurementKind::Distance;
+  std::vector<Eigen::Vector3d> points;  // mm, LPS: 2 for a distance, 1 to a reference, 3 for an angle
+  std::string reference;                // id of a reference_point entity (ToReference only)
+};
+
+// The value of a measurement: mm, or degrees for an angle. `referencePosition` is the reference
+// point's position for ToReference.
+double measurementValue(const MeasurementEntity& measurement, const Eigen::Vector3d& referencePosition = Eigen::Vector3d::Zero());
+
 // A bone segment an osteotomy makes, and where the plan moves it. The seed says which piece it is:
 // the one that contains the seed before it moves, so the segment keeps its id, name and pose when the
 // cutting planes are edited.
@@ -82,7 +99,7 @@ struct BoneSegmentEntity {
   Eigen::Isometry3d pose() const;
 };
 
-using Entity = std::variant<ReferencePoint, ImplantDesignEntity, CuttingPlaneEntity, BoneSegmentEntity, CutPathEntity>;
+using Entity = std::variant<ReferencePoint, ImplantDesignEntity, CuttingPlaneEntity, BoneSegmentEntity, CutPathEntity, MeasurementEntity>;
 
 // Parameters a plan may override; the defaults are the values used when a plan says nothing.
 struct PlanParameters {
