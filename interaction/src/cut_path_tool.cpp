@@ -9,12 +9,8 @@ CutPathTool::CutPathTool(LayerMask layers) : layers_(layers) {
 }
 
 void CutPathTool::handle(const PointerEvent& event, ToolContext& context) {
-  if (event.action != PointerAction::Press || (event.buttons & button::kPrimary) == 0) return;
-  const std::optional<PickResult> hit = context.index.pick(event.origin, event.direction, layers_);
-  if (!hit) {
-    status_ = "no bone under the pointer";
-    return;
-  }
+  const std::optional<PickResult> hit = clickedOn(event, context, layers_);
+  if (!hit) return;
   if (points_.size() >= 3 && (hit->position - points_.front()).norm() <= kClosePathDistanceMm) {
     addPath(true, context);
     return;

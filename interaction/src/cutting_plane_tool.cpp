@@ -11,12 +11,8 @@ CuttingPlaneTool::CuttingPlaneTool(CuttingPlaneMethod method, LayerMask layers) 
 }
 
 void CuttingPlaneTool::handle(const PointerEvent& event, ToolContext& context) {
-  if (event.action != PointerAction::Press || (event.buttons & button::kPrimary) == 0) return;
-  const std::optional<PickResult> hit = context.index.pick(event.origin, event.direction, layers_);
-  if (!hit) {
-    status_ = "no bone under the pointer";
-    return;
-  }
+  const std::optional<PickResult> hit = clickedOn(event, context, layers_);
+  if (!hit) return;
   points_.push_back(hit->position);
   normals_.push_back(hit->normal);
   if (method_ == CuttingPlaneMethod::PerpendicularToBone) {

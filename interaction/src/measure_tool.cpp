@@ -22,12 +22,8 @@ const char* wanted(MeasurementKind kind) {
 MeasureTool::MeasureTool(MeasurementKind kind, LayerMask layers) : kind_(kind), layers_(layers) { status_ = wanted(kind_); }
 
 void MeasureTool::handle(const PointerEvent& event, ToolContext& context) {
-  if (event.action != PointerAction::Press || (event.buttons & button::kPrimary) == 0) return;
-  const std::optional<PickResult> hit = context.index.pick(event.origin, event.direction, layers_);
-  if (!hit) {
-    status_ = "no bone under the pointer";
-    return;
-  }
+  const std::optional<PickResult> hit = clickedOn(event, context, layers_);
+  if (!hit) return;
   MeasurementEntity measurement;
   measurement.kind = kind_;
   if (kind_ == MeasurementKind::ToReference) {

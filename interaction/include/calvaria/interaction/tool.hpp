@@ -4,6 +4,7 @@
 // tools; the viewer draws what a tool reports (its points, its status line).
 
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -48,6 +49,15 @@ class Tool {
   const std::string& status() const { return status_; }
 
  protected:
+  // Where a primary-button press meets the objects on `layers`; nullopt for any other event, and
+  // for a press that meets nothing (the status then says so).
+  std::optional<PickResult> clickedOn(const PointerEvent& event, const ToolContext& context, LayerMask layers) {
+    if (event.action != PointerAction::Press || (event.buttons & button::kPrimary) == 0) return std::nullopt;
+    std::optional<PickResult> hit = context.index.pick(event.origin, event.direction, layers);
+    if (!hit) status_ = "no bone under the pointer";
+    return hit;
+  }
+
   std::string status_;
 };
 
