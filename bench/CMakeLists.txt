@@ -39,3 +39,8 @@ target_link_libraries(pick_bench PRIVATE calvaria::interaction calvaria::plannin
 add_executable(cut_bench cut_bench.cpp)
 target_compile_definitions(cut_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets" CALVARIA_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 target_link_libraries(cut_bench PRIVATE calvaria::planning nlohmann_json::nlohmann_json calvaria_options)
+
+# How soon the implant preview follows a marker drag (see implant_preview_bench.cpp).
+add_executable(implant_preview_bench implant_preview_bench.cpp)
+target_compile_definitions(implant_preview_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+target_link_libraries(implant_preview_bench PRIVATE calvaria::interaction calvaria::planning calvaria_options)

@@ -105,7 +105,7 @@ void benchmarkMesh(const char* name, const TriMesh& skull) {
   segment.osteotomy = "cut";
   plan.entities.push_back(segment);
   std::optional<interaction::PlanHistory> history(plan);
-  std::optional<interaction::ToolContext> context(interaction::ToolContext{*history, index, {{1, "bone-segment-1"}}, {}, {}});
+  std::optional<interaction::ToolContext> context(interaction::ToolContext{*history, index, {{1, "bone-segment-1"}}, {}, {}, {}});
   interaction::CuttingPlaneTool planeTool;
   const auto event = [](interaction::PointerAction action, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) {
     interaction::PointerEvent e;
@@ -115,11 +115,11 @@ void benchmarkMesh(const char* name, const TriMesh& skull) {
   // A plan grows to a few hundred steps in a session, not to thousands: a fresh history every 600
   // clicks (about 200 planes), made between two timed clicks.
   row("cutting-plane tool: click (pick, plane every 3rd)", measure(rays, [&](int k) {
-        if (k % 600 == 599) context.reset(), history.emplace(plan), context.emplace(interaction::ToolContext{*history, index, {{1, "bone-segment-1"}}, {}, {}});
+        if (k % 600 == 599) context.reset(), history.emplace(plan), context.emplace(interaction::ToolContext{*history, index, {{1, "bone-segment-1"}}, {}, {}, {}});
         planeTool.handle(event(interaction::PointerAction::Press, cameraRays[k].first, cameraRays[k].second), *context);
       }));
   history.emplace(plan);
-  context.emplace(interaction::ToolContext{*history, index, {{1, "bone-segment-1"}}, {}, {}});
+  context.emplace(interaction::ToolContext{*history, index, {{1, "bone-segment-1"}}, {}, {}, {}});
   interaction::MoveSegmentTool moveTool;
   const Eigen::Vector3d above = centre + Eigen::Vector3d(0.0, 0.0, reach), down = -Eigen::Vector3d::UnitZ();
   moveTool.handle(event(interaction::PointerAction::Press, above, down), *context);

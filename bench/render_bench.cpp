@@ -80,7 +80,7 @@ void addOverlays(render::Scene& scene, const TriMesh& skull) {
   scene.planes.push_back({render::toGlm(centre), glm::vec3(1, 0, 0), 200.0f});
   for (render::Polyline& curve : render::sectionPolylines(planeSection(skull, plane), {0.3f, 1.0f, 1.0f})) scene.polylines.push_back(curve);
   scene.labels.push_back({render::toGlm(centre), "30.0 mm"});
-  scene.gizmo = render::Gizmo{render::toGlm(centre), glm::mat3(1.0f), 40.0f, true, 0};
+  scene.gizmo = render::Gizmo{render::toGlm(centre), glm::mat3(1.0f), 40.0f, true, 0, 0b111u};
 }
 
 void benchmarkMesh(const render::GpuContext& gpu, const char* title, const TriMesh& skull) {

@@ -7,14 +7,20 @@ add_library(interaction
   src/render_interop.cpp
   src/plan_history.cpp
   src/pointer_ray.cpp
+  src/tool.cpp
+  src/gizmo_handle.cpp
+  src/select_tool.cpp
   src/cutting_plane_tool.cpp
+  src/adjust_plane_tool.cpp
   src/cut_path_tool.cpp
   src/marker_tool.cpp
   src/measure_tool.cpp
   src/move_segment_tool.cpp
+  src/implant_preview.cpp
   src/editing_session.cpp
 )
 add_library(calvaria::interaction ALIAS interaction)
 target_include_directories(interaction PUBLIC include)
 find_package(fmt REQUIRED)
-target_link_libraries(interaction PUBLIC calvaria::planning glm::glm PRIVATE fmt::fmt calvaria_options)
+find_package(Threads REQUIRED)
+target_link_libraries(interaction PUBLIC calvaria::planning glm::glm Threads::Threads PRIVATE fmt::fmt calvaria_options)

@@ -59,6 +59,7 @@ std::optional<std::string> CuttingPlaneTool::addPlane(const Plane& plane, ToolCo
     id = plan.newEntityId("cutting-plane");
     plan.entities.push_back(CuttingPlaneEntity{id, "", plane});
   });
+  context.selection = Selection{0, std::nullopt, id, {}};  // what the adjust plane tool and the panel then work on
   status_ = "added " + id;
   return id;
 }

@@ -11,8 +11,10 @@
 #include "calvaria/interaction/plan_scene.hpp"
 #include "calvaria/interaction/render_interop.hpp"
 #include "calvaria/planning/error.hpp"
+#include "calvaria/planning/implant_plan.hpp"
 #include "calvaria/planning/mesh_io.hpp"
 #include "calvaria/planning/osteotomy_cuts.hpp"
+#include "calvaria/planning/plane_section.hpp"
 
 namespace calvaria::interaction {
 namespace {
@@ -40,9 +42,9 @@ glm::mat4 toGlm(const Eigen::Isometry3d& pose) {
 }  // namespace
 
 EditingSession::EditingSession(const std::filesystem::path& planFile, Plan plan)
-    : planFile_(planFile), history_(std::move(plan), autosavePath(planFile)), context_{history_, index_, {}, {}, {}} {
+    : planFile_(planFile), history_(std::move(plan), autosavePath(planFile)), context_{history_, index_, {}, {}, {}, {}} {
   for (const PlanInput& input : history_.plan().inputs)
-    if (input.kind == InputKind::Mesh) inputMeshes_.emplace(input.id, readMesh(resolveInputPath(planFile, input)));
+    if (input.kind == InputKind::Mesh) inputMeshes_.emplace(input.id, std::make_shared<const TriMesh>(readMesh(resolveInputPath(planFile, input))));
   rebuild();
 }
 
@@ -67,9 +69,10 @@ std::string EditingSession::cutSignature() const {
 
 void EditingSession::rebuild() {
   const Plan& plan = history_.plan();
-  for (ObjectId object = 1; object <= ObjectId(scene_.meshes.size()); ++object) index_.remove(object);
+  for (const ShownBone& shown : shown_) index_.remove(shown.object);
   scene_.meshes.clear();
-  segments_.clear();
+  shown_.clear();
+  planeCurves_.clear();
   context_.entityOfObject.clear();
   context_.unnamedSegments.clear();
   ObjectId nextObject = 1;
@@ -81,7 +84,7 @@ void EditingSession::rebuild() {
     if (input == inputMeshes_.end())
       throw Error(fmt::format("osteotomy '{}': editing needs its input '{}' to be a mesh input of the plan", osteotomy->id, osteotomy->input));
     const OsteotomyCuts cuts = osteotomyCuts(*osteotomy, plan);
-    const BoneCut result = cutBone(input->second, cuts.planes, cuts.paths, cuts.options);
+    const BoneCut result = cutBone(*input->second, cuts.planes, cuts.paths, cuts.options);
     cut.insert(input->first);
     for (const TriMesh& segment : result.segments) {
       auto index = std::make_shared<const SurfaceIndex>(segment);
@@ -96,24 +99,38 @@ void EditingSession::rebuild() {
       }
       index_.addMesh(object, index, layer::kBone);
       render::SceneMesh shown;
-      shown.name = named ? *named : fmt::format("{} piece {}", osteotomy->id, segments_.size() + 1);
+      shown.name = named ? *named : fmt::format("{} piece {}", osteotomy->id, shown_.size() + 1);
       shown.mesh = render::meshData(segment);
-      shown.colour = render::kSegmentColours[segments_.size() % render::kSegmentColours.size()];
+      shown.colour = render::kSegmentColours[shown_.size() % render::kSegmentColours.size()];
       shown.closed = true;
-      segments_.push_back({object, scene_.meshes.size()});
+      shown_.push_back({object, scene_.meshes.size(), index});
       scene_.meshes.push_back(std::move(shown));
     }
   }
   for (const auto& [id, mesh] : inputMeshes_) {
     if (cut.contains(id)) continue;
     const ObjectId object = nextObject++;
-    index_.addMesh(object, std::make_shared<const SurfaceIndex>(mesh), layer::kBone);
+    auto index = std::make_shared<const SurfaceIndex>(*mesh);
+    index_.addMesh(object, index, layer::kBone);
     render::SceneMesh shown;
     shown.name = id;
-    shown.mesh = render::meshData(mesh);
+    shown.mesh = render::meshData(*mesh);
     shown.colour = render::kBoneColour;
     shown.closed = true;
+    shown_.push_back({object, scene_.meshes.size(), index});
     scene_.meshes.push_back(std::move(shown));
+  }
+  // The objects are numbered afresh: a selected segment keeps its selection by its entity.
+  Selection& selected = context_.selection;
+  if (selected.object != 0) {
+    selected.object = 0;
+    for (const auto& [object, entity] : context_.entityOfObject)
+      if (entity == selected.entity) selected.object = object;
+    if (selected.object == 0) selected = {};
+  }
+  if (previewMesh_) {
+    previewSceneMesh_ = scene_.meshes.size();
+    scene_.meshes.push_back(*previewMesh_);
   }
   builtSignature_ = cutSignature();
   syncWithPlan();
@@ -165,7 +182,7 @@ bool EditingSession::cutAlong(const std::string& cut) {
 
 void EditingSession::syncWithPlan() {
   const Plan& plan = history_.plan();
-  for (const ShownSegment& shown : segments_) {
+  for (const ShownBone& shown : shown_) {
     // The move tool may have named the piece since; an undo may have taken the name away again.
     const auto named = context_.entityOfObject.find(shown.object);
     const Entity* entity = named != context_.entityOfObject.end() ? plan.findEntity(named->second) : nullptr;
@@ -183,7 +200,16 @@ void EditingSession::syncWithPlan() {
     index_.setPose(shown.object, pose);
   }
   scene_.planes.clear();
+  scene_.polylines.clear();
+  shownPlanes_.clear();
+  shownPaths_.clear();
+  for (const Entity& entity : plan.entities)
+    if (const auto* path = std::get_if<CutPathEntity>(&entity)) {
+      scene_.polylines.push_back(pathOnBone(*path));
+      shownPaths_.push_back(path->id);
+    }
   const render::Bounds bounds = render::sceneBounds(scene_);
+  std::set<std::string> planes;
   for (const Entity& entity : plan.entities)
     if (const auto* cutting = std::get_if<CuttingPlaneEntity>(&entity)) {
       render::PlaneOverlay overlay;
@@ -191,13 +217,88 @@ void EditingSession::syncWithPlan() {
       overlay.normal = render::toGlm(cutting->plane.normal);
       overlay.size = 1.2f * bounds.radius();  // about the skull's size, centred where the plane was drawn
       scene_.planes.push_back(overlay);
+      shownPlanes_.push_back(cutting->id);
+      for (const render::Polyline& line : curvesOnBone(*cutting)) scene_.polylines.push_back(line);
+      planes.insert(cutting->id);
     }
-  scene_.polylines.clear();
-  for (const Entity& entity : plan.entities)
-    if (const auto* path = std::get_if<CutPathEntity>(&entity)) scene_.polylines.push_back(pathOnBone(*path));
+  std::erase_if(planeCurves_, [&](const auto& kept) { return !planes.contains(kept.first); });
   showMarkers();
   showMeasurements();
+  askForPreview();
   shownRevision_ = history_.revision();
+}
+
+void EditingSession::askForPreview() {
+  // The first implant design on a skull of the plan's own meshes, made again when it changed.
+  const Plan& plan = history_.plan();
+  for (const Entity& entity : plan.entities) {
+    const auto* design = std::get_if<ImplantDesignEntity>(&entity);
+    if (!design) continue;
+    const auto skull = inputMeshes_.find(design->skull);
+    if (skull == inputMeshes_.end()) {
+      previewStatus_ = fmt::format("no implant preview: {}'s skull '{}' is not a mesh input of the plan", design->id, design->skull);
+      return;
+    }
+    std::string key = fmt::format("{}|{}|{}|", design->skull, templateMethodName(design->templateMethod), design->templateMesh);
+    if (design->defectCentre) key += fmt::format("{},{},{}", design->defectCentre->x(), design->defectCentre->y(), design->defectCentre->z());
+    if (const auto& plane = design->symmetryPlane)
+      key += fmt::format("|{},{},{},{},{},{}", plane->point.x(), plane->point.y(), plane->point.z(), plane->normal.x(), plane->normal.y(),
+                         plane->normal.z());
+    std::string asked = key;
+    for (const std::optional<double>& value : {design->markerSpacingMm, design->clearanceMm, design->thicknessMm, design->smoothingRadiusMm,
+                                              design->borderWeight})
+      asked += value ? fmt::format("|{}", *value) : "|-";
+    asked += design->smoothingIterations ? fmt::format("|{}", *design->smoothingIterations) : "|-";
+    for (const ImplantMarker& marker : design->markers)
+      asked += fmt::format(";{}:{}{}:{},{},{}", marker.id, int(marker.kind), int(marker.side), marker.position.x(), marker.position.y(),
+                           marker.position.z());
+    if (asked == previewAsked_) return;
+    ImplantDesignOptions options;
+    try {
+      options = implantDesignOptions(*design, plan, planFile_);
+    } catch (const std::exception& error) {
+      previewStatus_ = fmt::format("no implant preview: {}", error.what());
+      return;
+    }
+    if (!preview_) preview_ = std::make_unique<ImplantPreview>();
+    previewAsked_ = std::move(asked);
+    previewRequest_ = preview_->request(skull->second, options, key);
+    previewStatus_ = fmt::format("designing the implant of {}", design->id);
+    return;
+  }
+}
+
+void EditingSession::showPreview(std::optional<PreviewResult> result) {
+  if (!result) return;
+  if (!result->design) {
+    previewStatus_ = fmt::format("implant not made: {}", result->problem);
+    return;
+  }
+  const ImplantDesign& design = *result->design;
+  previewStatus_ = fmt::format("implant made in {:.2f} s: {:.0f} mm³, {} markers{}", result->seconds, design.solid.volume, design.markers.size(),
+                               preview_ && preview_->busy() ? " (designing again)" : "");
+  render::SceneMesh shown;
+  shown.name = "implant (preview)";
+  shown.mesh = render::meshData(design.solid.mesh);
+  shown.colour = render::kImplantColour;
+  shown.opacity = previewMesh_ ? previewMesh_->opacity : 0.6f;
+  shown.visible = previewMesh_ ? previewMesh_->visible : true;
+  shown.closed = true;
+  if (previewSceneMesh_ && *previewSceneMesh_ < scene_.meshes.size()) {
+    shown.opacity = scene_.meshes[*previewSceneMesh_].opacity;  // as the panel left it
+    shown.visible = scene_.meshes[*previewSceneMesh_].visible;
+    scene_.meshes[*previewSceneMesh_] = shown;
+  } else {
+    previewSceneMesh_ = scene_.meshes.size();
+    scene_.meshes.push_back(shown);
+  }
+  previewMesh_ = std::move(shown);
+  // The template in the index, so that surface markers go onto it inside the defect.
+  index_.addMesh(kTemplateObject, std::make_shared<const SurfaceIndex>(design.templateMesh), layer::kTemplate);
+}
+
+void EditingSession::waitForPreview() {
+  if (preview_ && previewRequest_ != 0) showPreview(preview_->waitFor(previewRequest_));
 }
 
 void EditingSession::showMarkers() {
@@ -272,13 +373,103 @@ render::Polyline EditingSession::pathOnBone(const CutPathEntity& path) const {
   return line;
 }
 
+const std::vector<render::Polyline>& EditingSession::curvesOnBone(const CuttingPlaneEntity& cutting) {
+  // Where the plane meets each bone as it lies now: the plane taken into the bone's own coordinates,
+  // the curves brought back. Worked out again only when the plane or a bone moved.
+  std::string signature = fmt::format("{},{},{},{},{},{}", cutting.plane.point.x(), cutting.plane.point.y(), cutting.plane.point.z(),
+                                      cutting.plane.normal.x(), cutting.plane.normal.y(), cutting.plane.normal.z());
+  for (const ShownBone& shown : shown_) {
+    const glm::mat4& m = scene_.meshes[shown.sceneMesh].transform;
+    signature += fmt::format("|{},{},{},{},{},{},{},{},{},{},{},{}", m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1],
+                             m[2][2], m[3][0], m[3][1], m[3][2]);
+  }
+  PlaneCurves& kept = planeCurves_[cutting.id];
+  if (kept.signature == signature) return kept.lines;
+  kept.signature = std::move(signature);
+  kept.lines.clear();
+  for (const ShownBone& shown : shown_) {
+    const glm::mat4& m = scene_.meshes[shown.sceneMesh].transform;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    for (int column = 0; column < 4; ++column)
+      for (int row = 0; row < 3; ++row) pose.matrix()(row, column) = m[column][row];
+    const Eigen::Isometry3d toLocal = pose.inverse();
+    const Plane local{toLocal * cutting.plane.point, (toLocal.linear() * cutting.plane.normal).normalized()};
+    PlaneSection section = planeSection(shown.surface->mesh(), local);
+    for (SectionCurve& curve : section.curves)
+      for (Eigen::Vector3d& p : curve.points) p = pose * p;
+    for (render::Polyline& line : render::sectionPolylines(section, glm::vec3(0.35f, 0.9f, 1.0f), 2.5f)) kept.lines.push_back(std::move(line));
+  }
+  return kept.lines;
+}
+
+void EditingSession::showSelection() {
+  // Cheap enough for every frame: the selection changes without a plan revision.
+  const Selection& selected = context_.selection;
+  for (const ShownBone& shown : shown_)
+    scene_.meshes[shown.sceneMesh].highlight = shown.object == selected.object ? render::Highlight::Selected : render::Highlight::None;
+  for (std::size_t k = 0; k < shownPlanes_.size() && k < scene_.planes.size(); ++k) {
+    const bool chosen = shownPlanes_[k] == selected.entity;
+    scene_.planes[k].colour = chosen ? glm::vec3(1.0f, 0.8f, 0.3f) : glm::vec3(0.3f, 0.75f, 1.0f);
+    scene_.planes[k].opacity = chosen ? 0.3f : 0.25f;
+  }
+  for (std::size_t k = 0; k < shownPaths_.size() && k < scene_.polylines.size(); ++k)
+    scene_.polylines[k].width = shownPaths_[k] == selected.entity ? 5.0f : 3.0f;
+  const auto refs = context_.markersOfObject.find(kMarkersObject);
+  if (refs == context_.markersOfObject.end()) return;
+  for (std::size_t k = 0; k < refs->second.size() && k < scene_.markers.size(); ++k) {
+    const bool chosen = refs->second[k].design == selected.entity && refs->second[k].marker == selected.marker;
+    scene_.markers[k].radius = chosen ? 2.4f : 1.5f;
+  }
+}
+
+void EditingSession::select(const std::string& id) {
+  Selection& selected = context_.selection;
+  selected = {};
+  const Entity* entity = history_.plan().findEntity(id);
+  if (!entity) return;
+  selected.entity = id;
+  if (!std::holds_alternative<BoneSegmentEntity>(*entity)) return;
+  for (const ShownBone& shown : shown_)
+    if (const auto named = context_.entityOfObject.find(shown.object); named != context_.entityOfObject.end() && named->second == id)
+      selectSceneMesh(shown.sceneMesh);
+}
+
+void EditingSession::selectSceneMesh(std::size_t sceneMesh) {
+  for (const ShownBone& shown : shown_) {
+    if (shown.sceneMesh != sceneMesh) continue;
+    const TriMesh& mesh = shown.surface->mesh();
+    Selection selected;
+    selected.object = shown.object;
+    selected.pointOnObject = 0.5 * (mesh.V.colwise().minCoeff() + mesh.V.colwise().maxCoeff()).transpose();
+    if (const auto named = context_.entityOfObject.find(shown.object); named != context_.entityOfObject.end()) selected.entity = named->second;
+    context_.selection = selected;
+  }
+}
+
+std::optional<std::size_t> EditingSession::sceneMeshOf(ObjectId object) const {
+  for (const ShownBone& shown : shown_)
+    if (shown.object == object) return shown.sceneMesh;
+  return std::nullopt;
+}
+
 render::Scene& EditingSession::scene() {
   // A drag moves the index itself; undo, redo and other edits are caught up with here, and a change
-  // of the cuts cuts the bone again.
+  // of the cuts cuts the bone again once no drag is running (a plane dragged would cut every frame).
   if (history_.revision() != shownRevision_) {
-    if (cutSignature() != builtSignature_) rebuild();
-    else syncWithPlan();
+    if (!history_.dragging() && cutSignature() != builtSignature_) {
+      try {
+        rebuild();
+      } catch (const Error& error) {
+        history_.undo();
+        rebuild();
+        notice_ = fmt::format("not cut: {} (the change is undone)", error.what());
+      }
+    } else {
+      syncWithPlan();
+    }
   }
+  if (preview_) showPreview(preview_->take());
+  showSelection();
   return scene_;
 }
 

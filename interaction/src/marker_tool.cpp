@@ -42,14 +42,9 @@ void MarkerTool::handle(const PointerEvent& event, ToolContext& context) {
 }
 
 void MarkerTool::press(const PointerEvent& event, ToolContext& context) {
-  const std::optional<PickResult> bone = context.index.pick(event.origin, event.direction, layer::kBone);
-  const std::optional<PickResult> ball = context.index.pick(event.origin, event.direction, layer::kMarker);
-  const auto refs = ball ? context.markersOfObject.find(ball->object) : context.markersOfObject.end();
-  // A marker lies on the bone, half sunk: it counts as hit when its ball is met first, or within its
-  // own size of the bone beside it.
-  if (refs != context.markersOfObject.end() && ball->element >= 0 && static_cast<std::size_t>(ball->element) < refs->second.size() &&
-      (!bone || ball->distance <= bone->distance + 2.0)) {
-    const MarkerRef ref = refs->second[static_cast<std::size_t>(ball->element)];
+  const std::optional<PickResult> bone = context.index.pick(event.origin, event.direction, surfaceLayers());
+  if (const std::optional<MarkerRef> hit = markerUnderRay(event.origin, event.direction, context)) {
+    const MarkerRef ref = *hit;
     if ((event.modifiers & modifier::kControl) != 0) {
       context.history.apply("delete " + ref.marker, [&](Plan& plan) {
         if (ImplantDesignEntity* design = designNamed(plan, ref.design))
@@ -93,9 +88,9 @@ void MarkerTool::press(const PointerEvent& event, ToolContext& context) {
 }
 
 void MarkerTool::drag(const PointerEvent& event, ToolContext& context) {
-  // Along the surface: the marker goes where the pointer meets the bone (markers themselves are not
-  // in the way, they are on another layer).
-  const std::optional<PickResult> bone = context.index.pick(event.origin, event.direction, layer::kBone);
+  // Along the surface: the marker goes where the pointer meets the bone, or for a surface marker the
+  // template inside the defect (markers themselves are not in the way, they are on another layer).
+  const std::optional<PickResult> bone = context.index.pick(event.origin, event.direction, surfaceLayers());
   if (!bone) return;
   const MarkerRef ref = *grabbed_;
   context.history.update([&](Plan& plan) {

@@ -2,14 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
+#include "calvaria/interaction/render_interop.hpp"
 #include "calvaria/planning/error.hpp"
 
 namespace calvaria::interaction {
 namespace {
-
-double snapped(double value, double step, bool free) { return free || step <= 0.0 ? value : std::round(value / step) * step; }
 
 BoneSegmentEntity* segmentNamed(Plan& plan, const std::string& id) {
   for (Entity& entity : plan.entities)
@@ -22,9 +22,80 @@ void setPose(BoneSegmentEntity& segment, const Eigen::Isometry3d& pose) {
   segment.translation = pose.translation();
 }
 
+// The bone_segment entity an index object shows; for a piece no entity names yet, the one its first
+// move adds (with the id the plan hands out next), and `unnamed` set.
+std::optional<BoneSegmentEntity> segmentShownBy(ObjectId object, const ToolContext& context, bool& unnamed) {
+  const Plan& plan = context.history.plan();
+  unnamed = false;
+  if (const auto named = context.entityOfObject.find(object); named != context.entityOfObject.end())
+    if (const Entity* entity = plan.findEntity(named->second))
+      if (const auto* segment = std::get_if<BoneSegmentEntity>(entity)) return *segment;
+  const auto piece = context.unnamedSegments.find(object);
+  if (piece == context.unnamedSegments.end()) return std::nullopt;
+  BoneSegmentEntity naming;
+  naming.id = "bone-segment-" + std::to_string(plan.nextEntityNumber);
+  naming.name = "segment " + std::to_string(plan.nextEntityNumber);
+  naming.osteotomy = piece->second.osteotomy;
+  naming.seed = piece->second.seed;
+  unnamed = true;
+  return naming;
+}
+
+// Puts the segment at `pose` in `plan`, adding `naming` first when the plan does not have it yet.
+void placeSegment(Plan& plan, const std::string& id, const Eigen::Isometry3d& pose, const std::optional<BoneSegmentEntity>& naming) {
+  if (naming && !segmentNamed(plan, id)) {
+    plan.newEntityId("bone-segment");  // the id segmentShownBy handed out
+    plan.entities.push_back(*naming);
+  }
+  if (BoneSegmentEntity* segment = segmentNamed(plan, id)) setPose(*segment, pose);
+}
+
+int axisIndex(const Eigen::Vector3d& axis) {
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(std::abs(axis[k]) - 1.0) < 1e-9) return k;
+  return -1;
+}
+
 }  // namespace
 
-MoveSegmentTool::MoveSegmentTool() { status_ = "press on a bone segment and drag"; }
+SegmentDisplacement displacementOf(const Eigen::Isometry3d& pose, const Eigen::Vector3d& pointOnObject) {
+  SegmentDisplacement shown;
+  shown.millimetres = (pose * pointOnObject - pointOnObject).norm();
+  shown.degrees = Eigen::AngleAxisd(pose.linear()).angle() * 180.0 / EIGEN_PI;
+  return shown;
+}
+
+bool isSegment(ObjectId object, const ToolContext& context) {
+  bool unnamed = false;
+  return object != 0 && segmentShownBy(object, context, unnamed).has_value();
+}
+
+std::optional<std::string> moveSegment(ToolContext& context, ObjectId object, const Eigen::Isometry3d& move) {
+  bool unnamed = false;
+  const std::optional<BoneSegmentEntity> segment = segmentShownBy(object, context, unnamed);
+  if (!segment) return std::nullopt;
+  const Eigen::Isometry3d pose = move * segment->pose();
+  std::optional<BoneSegmentEntity> naming;
+  if (unnamed) naming = segment;
+  context.history.apply("move " + (segment->name.empty() ? segment->id : segment->name),
+                        [&](Plan& plan) { placeSegment(plan, segment->id, pose, naming); });
+  context.index.setPose(object, pose);
+  if (unnamed) context.entityOfObject[object] = segment->id;
+  if (context.selection.object == object) context.selection.entity = segment->id;
+  return segment->id;
+}
+
+Eigen::Isometry3d typedMove(const Eigen::Vector3d& translationMm, const Eigen::Vector3d& rotationDegrees, const Eigen::Vector3d& pivot) {
+  const auto turn = [](double degrees, const Eigen::Vector3d& axis) { return Eigen::AngleAxisd(degrees * EIGEN_PI / 180.0, axis); };
+  Eigen::Isometry3d move = Eigen::Isometry3d::Identity();
+  move.translate(translationMm + pivot);
+  move.rotate(turn(rotationDegrees.z(), Eigen::Vector3d::UnitZ()) * turn(rotationDegrees.y(), Eigen::Vector3d::UnitY()) *
+              turn(rotationDegrees.x(), Eigen::Vector3d::UnitX()));
+  move.translate(-pivot);
+  return move;
+}
+
+MoveSegmentTool::MoveSegmentTool() { status_ = "press on a bone segment and drag, or drag the gizmo's arrows and rings"; }
 
 void MoveSegmentTool::setConstraint(MoveMode mode, const Eigen::Vector3d& axis) {
   if (grab_) return;  // a handle is chosen before the drag, not during it
@@ -33,61 +104,74 @@ void MoveSegmentTool::setConstraint(MoveMode mode, const Eigen::Vector3d& axis) 
 }
 
 std::optional<double> MoveSegmentTool::parameterOf(const PointerEvent& event, const Grab& grab) const {
-  const Eigen::Vector3d d = event.direction.normalized(), w = grab.pivot - event.origin;
-  if (mode_ == MoveMode::Translate) {
-    // The point of the axis line through the pivot nearest the pointer's ray.
-    const double b = axis_.dot(d), denominator = 1.0 - b * b;
-    if (denominator < 1e-6) return std::nullopt;  // looking along the axis: no way to tell
-    return (b * d.dot(w) - axis_.dot(w)) / denominator;
+  if (mode_ == MoveMode::Translate) return distanceAlongAxis(event.origin, event.direction, grab.pivot, axis_);
+  return angleAboutAxis(event.origin, event.direction, grab.pivot, axis_, referenceDirection_);
+}
+
+int MoveSegmentTool::activeAxis() const {
+  if (grab_) return axisIndex(axis_);
+  return hovered_ ? hovered_->axis : -1;
+}
+
+std::optional<render::Gizmo> MoveSegmentTool::gizmo(const ToolContext& context) const {
+  const Selection& selected = context.selection;
+  if (!selected.pointOnObject || !isSegment(selected.object, context)) return std::nullopt;
+  render::Gizmo shown;
+  shown.origin = render::toGlm(poseOfObject(selected.object, context) * *selected.pointOnObject);
+  shown.size = float(gizmoSize_);
+  shown.rotate = true;
+  shown.activeAxis = activeAxis();
+  return shown;
+}
+
+void MoveSegmentTool::startGrab(const PointerEvent& event, ToolContext& context, ObjectId object, const Eigen::Vector3d& pivot) {
+  bool unnamed = false;
+  const std::optional<BoneSegmentEntity> segment = segmentShownBy(object, context, unnamed);
+  pendingName_.reset();
+  if (unnamed) pendingName_ = segment;
+  Grab grab;
+  grab.object = object;
+  grab.segment = segment->id;
+  grab.pivot = pivot;
+  grab.startPose = grab.pose = segment->pose();
+  grab.pivotUnmoved = grab.startPose.inverse() * grab.pivot;
+  referenceDirection_ = axis_.unitOrthogonal();
+  if (mode_ == MoveMode::Rotate) {
+    // Angle 0 toward where the pointer is: the first drag step starts from there.
+    const Eigen::Vector3d toPointer = (event.origin - grab.pivot) - axis_.dot(event.origin - grab.pivot) * axis_;
+    if (toPointer.norm() > 1e-9) referenceDirection_ = toPointer.normalized();
   }
-  // Rotate: where the ray meets the plane through the pivot perpendicular to the axis, as an angle.
-  const double facing = axis_.dot(d);
-  if (std::abs(facing) < 1e-6) return std::nullopt;  // the ray runs in that plane
-  const Eigen::Vector3d onPlane = event.origin + (axis_.dot(w) / facing) * d - grab.pivot;
-  const Eigen::Vector3d zero = referenceDirection_, quarter = axis_.cross(referenceDirection_);
-  return std::atan2(onPlane.dot(quarter), onPlane.dot(zero)) * 180.0 / EIGEN_PI;
+  grab.startParameter = parameterOf(event, grab).value_or(0.0);
+  grab_ = grab;
+  context.selection.object = object;
+  context.selection.entity = unnamed ? std::string() : segment->id;
+  context.selection.marker.clear();
+  context.selection.pointOnObject = grab.pivotUnmoved;
+  context.history.begin("move " + (segment->name.empty() ? segment->id : segment->name));
+  status_ = "moving " + segment->id;
 }
 
 void MoveSegmentTool::handle(const PointerEvent& event, ToolContext& context) {
+  if (event.action == PointerAction::Hover && !grab_) {
+    const std::optional<render::Gizmo> shown = gizmo(context);
+    hovered_ = shown ? gizmoHandleUnderRay(*shown, event.origin, event.direction) : std::nullopt;
+    return;
+  }
   if (event.action == PointerAction::Press && (event.buttons & button::kPrimary) != 0 && !grab_) {
+    // A gizmo handle first: it stands in front of the bone it moves.
+    if (const std::optional<render::Gizmo> shown = gizmo(context))
+      if (const std::optional<GizmoHandle> handle = gizmoHandleUnderRay(*shown, event.origin, event.direction)) {
+        mode_ = handle->mode;
+        axis_ = Eigen::Vector3d::Unit(handle->axis);
+        startGrab(event, context, context.selection.object, render::toEigen(shown->origin));
+        return;
+      }
     const std::optional<PickResult> hit = context.index.pick(event.origin, event.direction, layer::kBone);
-    const Plan& plan = context.history.plan();
-    const auto entity = hit ? context.entityOfObject.find(hit->object) : context.entityOfObject.end();
-    const Entity* found = entity != context.entityOfObject.end() ? plan.findEntity(entity->second) : nullptr;
-    const BoneSegmentEntity* segment = found ? std::get_if<BoneSegmentEntity>(found) : nullptr;
-    // A piece no entity names yet is named by this move: the id the plan hands out next.
-    BoneSegmentEntity naming;
-    const auto unnamed = hit && !segment ? context.unnamedSegments.find(hit->object) : context.unnamedSegments.end();
-    if (!segment && unnamed != context.unnamedSegments.end()) {
-      naming.id = "bone-segment-" + std::to_string(plan.nextEntityNumber);
-      naming.name = "segment " + std::to_string(plan.nextEntityNumber);
-      naming.osteotomy = unnamed->second.osteotomy;
-      naming.seed = unnamed->second.seed;
-      segment = &naming;
-      pendingName_ = naming;
-    } else {
-      pendingName_.reset();
-    }
-    if (!segment) {
+    if (!hit || !isSegment(hit->object, context)) {
       status_ = hit ? "that is not a bone segment: cut the bone first" : "no bone under the pointer";
       return;
     }
-    Grab grab;
-    grab.object = hit->object;
-    grab.segment = segment->id;
-    grab.pivot = hit->position;
-    grab.startPose = grab.pose = segment->pose();
-    grab.pivotUnmoved = grab.startPose.inverse() * grab.pivot;
-    referenceDirection_ = axis_.unitOrthogonal();
-    if (mode_ == MoveMode::Rotate) {
-      // Angle 0 toward where the pointer is: the first drag step starts from there.
-      const Eigen::Vector3d toPointer = (event.origin - grab.pivot) - axis_.dot(event.origin - grab.pivot) * axis_;
-      if (toPointer.norm() > 1e-9) referenceDirection_ = toPointer.normalized();
-    }
-    grab.startParameter = parameterOf(event, grab).value_or(0.0);
-    grab_ = grab;
-    context.history.begin("move " + (segment->name.empty() ? segment->id : segment->name));
-    status_ = "moving " + segment->id;
+    startGrab(event, context, hit->object, hit->position);
     return;
   }
   if (!grab_) return;
@@ -110,20 +194,17 @@ void MoveSegmentTool::handle(const PointerEvent& event, ToolContext& context) {
     grab_->moved = true;
     const std::string id = grab_->segment;
     const Eigen::Isometry3d pose = grab_->pose;
-    context.history.update([&](Plan& plan) {
-      if (pendingName_ && !segmentNamed(plan, id)) {
-        plan.newEntityId("bone-segment");  // the id taken at the press
-        plan.entities.push_back(*pendingName_);
-      }
-      if (BoneSegmentEntity* segment = segmentNamed(plan, id)) setPose(*segment, pose);
-    });
+    context.history.update([&](Plan& plan) { placeSegment(plan, id, pose, pendingName_); });
     context.index.setPose(grab_->object, pose);
     const SegmentDisplacement shown = *displacement();
     status_ = fmt::format("{}: {:.1f} mm, {:.1f}°", id, shown.millimetres, shown.degrees);
     return;
   }
   if (event.action == PointerAction::Release) {
-    if (pendingName_ && context.history.plan().findEntity(pendingName_->id)) context.entityOfObject[grab_->object] = pendingName_->id;
+    if (pendingName_ && context.history.plan().findEntity(pendingName_->id)) {
+      context.entityOfObject[grab_->object] = pendingName_->id;
+      context.selection.entity = pendingName_->id;
+    }
     pendingName_.reset();
     if (grab_->moved) context.history.commit();
     else context.history.cancel();
@@ -143,10 +224,7 @@ void MoveSegmentTool::cancel(ToolContext& context) {
 
 std::optional<SegmentDisplacement> MoveSegmentTool::displacement() const {
   if (!grab_) return std::nullopt;
-  SegmentDisplacement shown;
-  shown.millimetres = (grab_->pose * grab_->pivotUnmoved - grab_->pivotUnmoved).norm();
-  shown.degrees = Eigen::AngleAxisd(grab_->pose.linear()).angle() * 180.0 / EIGEN_PI;
-  return shown;
+  return displacementOf(grab_->pose, grab_->pivotUnmoved);
 }
 
 }  // namespace calvaria::interaction

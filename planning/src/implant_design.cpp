@@ -61,9 +61,14 @@ void keepNear(TriMesh& mesh, const Eigen::Vector3d& centre, double reach) {
 }  // namespace
 
 ImplantDesign designImplant(const TriMesh& skull, const ImplantDesignOptions& options) {
+  checkSmoothingOptions(options.smoothing);  // before the index is built, so a typo is reported at once
+  return designImplant(SurfaceIndex(skull), options);
+}
+
+ImplantDesign designImplant(const SurfaceIndex& skullIndex, const ImplantDesignOptions& options) {
   checkSmoothingOptions(options.smoothing);  // before any work, so a typo is reported at once
+  const TriMesh& skull = skullIndex.mesh();
   ImplantDesign design;
-  const SurfaceIndex skullIndex(skull);
   const bool needPlane = options.templateMethod == TemplateMethod::Automatic || options.templateMethod == TemplateMethod::Mirror ||
                          !options.defectCentre;
   if (options.symmetryPlane) {

@@ -116,12 +116,12 @@ OverlayGeometry overlayGeometry(const Scene& scene, const glm::mat4& viewProject
       const glm::vec3 tip = gizmo.origin + gizmo.size * axis;
       geometry.linesOnTop.push_back({gizmo.origin, tip, colour, active ? 5.0f : 3.0f});
       geometry.linesOnTop.push_back({tip, tip, colour, 10.0f});
-      if (gizmo.rotate) {
+      if (gizmo.rotate && (gizmo.ringMask & (1u << k)) != 0) {
         const auto [u, v] = planeAxes(axis);
         std::vector<glm::vec3> ring;
         for (int s = 0; s < 64; ++s) {
           const float a = 2.0f * std::numbers::pi_v<float> * float(s) / 64.0f;
-          ring.push_back(gizmo.origin + 0.8f * gizmo.size * (std::cos(a) * u + std::sin(a) * v));
+          ring.push_back(gizmo.origin + kGizmoRingShare * gizmo.size * (std::cos(a) * u + std::sin(a) * v));
         }
         addPolyline(geometry.linesOnTop, ring, true, colour, active ? 4.0f : 2.0f);
       }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "calvaria/interaction/editing_session.hpp"
+#include "calvaria/interaction/adjust_plane_tool.hpp"
 #include "calvaria/interaction/move_segment_tool.hpp"
 #include "calvaria/planning/file_io.hpp"
 
@@ -143,7 +144,10 @@ TEST_F(EditingSessionTest, CuttingAlongAClosedPathLiftsAPlugOutAndUndoPutsItBack
     plug.points.emplace_back(7.5 + 1.5 * std::cos(a), 5.0 + 1.5 * std::sin(a), 10.0);
   }
   session.history().apply("add cut path", [&](Plan& plan) { plan.entities.push_back(plug); });
-  EXPECT_EQ(session.scene().polylines.size(), 1u);
+  // The path comes first among the lines drawn (the cutting plane's curves on the bone follow).
+  ASSERT_FALSE(session.scene().polylines.empty());
+  EXPECT_TRUE(session.scene().polylines[0].closed);
+  EXPECT_GE(session.scene().polylines[0].points.size(), 8u);
   // The osteotomy has no kerf, and a path needs one: the cut is refused, the plan unchanged.
   const std::string before = formatPlan(session.history().plan());
   EXPECT_FALSE(session.cutAlong("cut-path-3"));
@@ -159,6 +163,82 @@ TEST_F(EditingSessionTest, CuttingAlongAClosedPathLiftsAPlugOutAndUndoPutsItBack
   EXPECT_GE(session.scene().meshes.size(), 3u);
   ASSERT_TRUE(session.history().undo());
   EXPECT_EQ(session.scene().meshes.size(), 2u);
+}
+
+// The length of the lines drawn where they lie in the plane x = `x` (within 1 µm).
+double lengthOfLinesAt(const render::Scene& scene, float x) {
+  double length = 0.0;
+  for (const render::Polyline& line : scene.polylines) {
+    bool onPlane = !line.points.empty();
+    for (const glm::vec3& p : line.points) onPlane = onPlane && std::abs(p.x - x) < 1e-3f;
+    if (!onPlane) continue;
+    for (std::size_t k = 0; k + 1 < line.points.size(); ++k) length += glm::length(line.points[k + 1] - line.points[k]);
+    if (line.closed) length += glm::length(line.points.front() - line.points.back());
+  }
+  return length;
+}
+
+float largestX(const render::SceneMesh& mesh) {
+  float largest = -1e9f;
+  for (const glm::vec3& p : mesh.mesh->positions) largest = std::max(largest, p.x);
+  return largest;
+}
+
+// The osteotomy's plane dragged 2 mm along its normal with its gizmo: while the drag runs its curve
+// on the bone follows it (a 10 mm square where x = 7) and the bone is not cut again; on release it
+// is, once: the left segment now reaches x = 7. The selected segment keeps its selection through
+// the new cut.
+TEST_F(EditingSessionTest, ADraggedPlaneShowsItsCurveOnTheBoneLiveAndCutsAgainOnRelease) {
+  EditingSession session(planFile_, loadPlan(planFile_));
+  session.select("bone-segment-2");
+  ToolContext& context = session.toolContext();
+  ASSERT_NE(context.selection.object, 0u);
+  ASSERT_TRUE(context.selection.pointOnObject);
+  EXPECT_NEAR((*context.selection.pointOnObject - Eigen::Vector3d(7.5, 5.0, 5.0)).norm(), 0.0, 1e-9);  // the middle of its box
+  const std::shared_ptr<const render::MeshData> before = session.scene().meshes[0].mesh;
+
+  AdjustPlaneTool tool;
+  const auto fromAbove = [](PointerAction action, double x) {
+    PointerEvent e;
+    e.action = action, e.origin = Eigen::Vector3d(x, 5.0, 40.0), e.direction = -Eigen::Vector3d::UnitZ(), e.buttons = button::kPrimary;
+    return e;
+  };
+  tool.handle(fromAbove(PointerAction::Press, 20.0), context);  // on the normal's arrow (the plane is x = 5)
+  ASSERT_TRUE(tool.dragging());
+  tool.handle(fromAbove(PointerAction::Drag, 22.0), context);
+  const render::Scene& dragging = session.scene();
+  EXPECT_EQ(dragging.meshes[0].mesh, before);  // not cut again during the drag
+  EXPECT_NEAR(lengthOfLinesAt(dragging, 7.0f), 40.0, 1e-3);
+  tool.handle(fromAbove(PointerAction::Release, 22.0), context);
+  const render::Scene& released = session.scene();
+  ASSERT_EQ(released.meshes.size(), 2u);
+  EXPECT_NE(released.meshes[0].mesh, before);
+  float left = 1e9f, right = -1e9f;
+  for (const render::SceneMesh& mesh : released.meshes) left = std::min(left, largestX(mesh)), right = std::max(right, largestX(mesh));
+  EXPECT_NEAR(left, 7.0f, 1e-4f);
+  EXPECT_NEAR(right, 10.0f, 1e-4f);
+  EXPECT_EQ(context.selection.entity, "cutting-plane-1");  // the tool selected the plane it moved
+  session.select("bone-segment-2");
+  const std::optional<std::size_t> shown = session.sceneMeshOf(context.selection.object);
+  ASSERT_TRUE(shown);
+  EXPECT_EQ(session.scene().meshes[*shown].highlight, render::Highlight::Selected);
+  EXPECT_NEAR(largestX(session.scene().meshes[*shown]), 10.0f, 1e-4f);
+}
+
+// A change after which the bone cannot be cut (a path on an osteotomy without a kerf) is undone by
+// the session itself, which says why; the plan is as it was.
+TEST_F(EditingSessionTest, AChangeThatTheBoneCannotBeCutAfterIsUndoneWithANotice) {
+  EditingSession session(planFile_, loadPlan(planFile_));
+  const std::string before = formatPlan(session.history().plan());
+  session.history().apply("add a path to the cut", [](Plan& plan) {
+    plan.entities.push_back(CutPathEntity{"cut-path-3", "", {{7.0, 4.0, 10.0}, {8.0, 6.0, 10.0}, {7.0, 6.0, 10.0}}, true});
+    std::get<OsteotomyProduct>(plan.products[0]).paths.push_back("cut-path-3");
+  });
+  EXPECT_EQ(session.scene().meshes.size(), 2u);
+  EXPECT_EQ(formatPlan(session.history().plan()), before);
+  const std::string notice = session.takeNotice();
+  EXPECT_NE(notice.find("not cut"), std::string::npos) << notice;
+  EXPECT_TRUE(session.takeNotice().empty());  // said once
 }
 
 }  // namespace

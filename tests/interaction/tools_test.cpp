@@ -45,7 +45,7 @@ TEST(CuttingPlaneTool, ThreeClicksOnTheBoneMakeThePlaneThroughThem) {
   PlanHistory history(emptyPlan());
   SceneIndex index;
   index.addMesh(kSkull, std::make_shared<const SurfaceIndex>(sphereMesh(Eigen::Vector3d::Zero(), 50.0, 64, 128)), layer::kBone);
-  ToolContext context{history, index, {}, {}, {}};
+  ToolContext context{history, index, {}, {}, {}, {}};
   CuttingPlaneTool tool;
   // Three points on the sphere at height z = 20, seen from outside along the radius.
   for (const double degrees : {0.0, 100.0, 220.0}) {
@@ -71,7 +71,7 @@ TEST(CuttingPlaneTool, PointsAlongACutGiveThePlanePerpendicularToTheBone) {
   PlanHistory history(emptyPlan());
   SceneIndex index;
   index.addMesh(kSkull, std::make_shared<const SurfaceIndex>(sphereMesh(Eigen::Vector3d::Zero(), 50.0, 128, 256)), layer::kBone);
-  ToolContext context{history, index, {}, {}, {}};
+  ToolContext context{history, index, {}, {}, {}, {}};
   CuttingPlaneTool tool(CuttingPlaneMethod::PerpendicularToBone);
   // Five points along a great circle tilted 30° about x: the plane of that circle stands
   // perpendicular to the sphere (it contains the centre), normal (0, -sin 30°, cos 30°).
@@ -99,7 +99,7 @@ TEST(CutPathTool, ClicksAlongTheBoneMakeAPathAndAClickOnTheFirstClosesIt) {
   PlanHistory history(emptyPlan());
   SceneIndex index;
   index.addMesh(kSkull, std::make_shared<const SurfaceIndex>(sphereMesh(Eigen::Vector3d::Zero(), 50.0, 64, 128)), layer::kBone);
-  ToolContext context{history, index, {}, {}, {}};
+  ToolContext context{history, index, {}, {}, {}, {}};
   CutPathTool tool;
   const double r = std::sqrt(50.0 * 50.0 - 900.0);
   const auto onCircle = [&](double degrees) {
@@ -147,7 +147,7 @@ TEST(MarkerTool, PlacesDragsAlongTheSurfaceAndDeletesMarkers) {
   PlanHistory history(plan);
   SceneIndex index;
   index.addMesh(kSkull, std::make_shared<const SurfaceIndex>(sphereMesh(Eigen::Vector3d::Zero(), 50.0, 64, 128)), layer::kBone);
-  ToolContext context{history, index, {}, {}, {}};
+  ToolContext context{history, index, {}, {}, {}, {}};
   const auto showMarkers = [&] {
     std::vector<PickSphere> balls;
     std::vector<MarkerRef> refs;
@@ -207,7 +207,7 @@ TEST(MeasureTool, DistancesAnglesAndDistancesToAReferencePoint) {
   PlanHistory history(plan);
   SceneIndex index;
   index.addMesh(kSkull, std::make_shared<const SurfaceIndex>(sphereMesh(Eigen::Vector3d::Zero(), 50.0, 128, 256)), layer::kBone);
-  ToolContext context{history, index, {}, {}, {}};
+  ToolContext context{history, index, {}, {}, {}, {}};
   const Eigen::Vector3d x(50, 0, 0), y(0, 50, 0), z(0, 0, 50);
   MeasureTool distance(MeasurementKind::Distance);
   distance.handle(click(3.0 * x, x), context);
@@ -248,7 +248,7 @@ class MoveSegment : public ::testing::Test {
     plan.nextEntityNumber = 2;
     history_.emplace(plan);
     index_.addMesh(kSegment, std::make_shared<const SurfaceIndex>(sphereMesh(Eigen::Vector3d(5.0, 5.0, 5.0), 5.0, 32, 64)), layer::kBone);
-    context_.emplace(ToolContext{*history_, index_, {{kSegment, "bone-segment-1"}}, {}, {}});
+    context_.emplace(ToolContext{*history_, index_, {{kSegment, "bone-segment-1"}}, {}, {}, {}});
   }
   const BoneSegmentEntity& segment() const { return std::get<BoneSegmentEntity>(history_->plan().entities[0]); }
 

@@ -243,7 +243,7 @@ TEST_F(OffscreenRendererTest, OverlaysDrawMarkersPlanesWithTheirCurvesLinesPoint
   scene.polylines.push_back({{{-60.0f, -70.0f, -30.0f}, {0.0f, -85.0f, -30.0f}, {60.0f, -70.0f, -30.0f}}, false, {1.0f, 0.85f, 0.2f}, 3.0f});
   scene.points.push_back({{{-40.0f, -80.0f, -50.0f}, {40.0f, -80.0f, -50.0f}}, {1.0f, 1.0f, 1.0f}, 7.0f});
   scene.labels.push_back({glm::vec3(0.0f, -85.0f, -30.0f), "42.0 mm"});
-  scene.gizmo = Gizmo{glm::vec3(0.0f, -90.0f, 40.0f), glm::mat3(1.0f), 30.0f, true, 2};
+  scene.gizmo = Gizmo{glm::vec3(0.0f, -90.0f, 40.0f), glm::mat3(1.0f), 30.0f, true, 2, 0b111u};
   // From the front and a little to the patient's right and above, so that the plane shows as a square.
   OrbitCamera camera;
   camera.setView(AnatomicalView::Anterior);

@@ -10,8 +10,10 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
+#include "calvaria/interaction/implant_preview.hpp"
 #include "calvaria/interaction/scene.hpp"
 #include "calvaria/interaction/tool.hpp"
 
@@ -20,8 +22,10 @@ namespace calvaria::interaction {
 // The colour the viewer draws a marker kind in (the renderer's golden images use the same four).
 glm::vec3 markerColour(MarkerKind kind, MarkerSide side);
 
-// The index object that holds every marker's ball.
+// The index object that holds every marker's ball, and the implant preview's template surface
+// (surface markers go onto it inside the defect).
 inline constexpr ObjectId kMarkersObject = ~ObjectId(0);
+inline constexpr ObjectId kTemplateObject = ~ObjectId(0) - 1;
 
 class EditingSession {
  public:
@@ -38,25 +42,59 @@ class EditingSession {
   const std::string& cutProblem() const { return cutProblem_; }
 
   PlanHistory& history() { return history_; }
+  const std::filesystem::path& planFile() const { return planFile_; }
   ToolContext& toolContext() { return context_; }
   const SceneIndex& index() const { return index_; }
 
-  // The Scene with every segment where the current plan puts it, the plan's cutting planes and cut
-  // paths as overlays. Also moves the index's objects after an undo or redo.
+  // The Scene with every segment where the current plan puts it, the plan's cutting planes with the
+  // curves they draw on the bone, its cut paths, markers and measurements, and the selection
+  // highlighted. Also moves the index's objects after an undo or redo, and cuts the bone again when
+  // the cuts changed (after a drag, not during it). When that cut cannot be made the change is
+  // undone and cutProblem() says why.
   render::Scene& scene();
+
+  // Selects a plan entity (from the panel's list): a bone segment with the middle of its bounding
+  // box as the pivot, or any other entity by its id. Unknown ids select nothing.
+  void select(const std::string& entity);
+  // Selects what a scene mesh shows (a segment, a piece, an uncut bone), pivot as select() does.
+  void selectSceneMesh(std::size_t sceneMesh);
+  // The scene mesh that shows an index object (a segment or an uncut bone).
+  std::optional<std::size_t> sceneMeshOf(ObjectId object) const;
+
+  // The implant of the plan's first implant design, made again in the background whenever its
+  // markers or parameters change and drawn see-through when done: what it is doing, or how the
+  // last design went (its time, volume, markers) or why it could not be made.
+  const std::string& previewStatus() const { return previewStatus_; }
+  // Blocks until the design asked for by the plan as it is now is done and shown (tests).
+  void waitForPreview();
+
+  // What the session did on its own since it was last asked (a change undone because the bone
+  // could not be cut after it), for the status bar; empty when nothing.
+  std::string takeNotice() { return std::exchange(notice_, {}); }
 
   // Writes the plan to its file, atomically, and drops the autosave.
   void save();
 
  private:
-  struct ShownSegment {
+  // A segment of an osteotomy, or a bone no osteotomy cuts, as drawn and as picked.
+  struct ShownBone {
     ObjectId object = 0;
     std::size_t sceneMesh = 0;
+    std::shared_ptr<const SurfaceIndex> surface;
+  };
+  // A cutting plane's curves on the bone, kept while neither the plane nor the bone moves.
+  struct PlaneCurves {
+    std::string signature;
+    std::vector<render::Polyline> lines;
   };
   void syncWithPlan();
   render::Polyline pathOnBone(const CutPathEntity& path) const;
+  const std::vector<render::Polyline>& curvesOnBone(const CuttingPlaneEntity& plane);
   void showMarkers();
   void showMeasurements();
+  void showSelection();
+  void askForPreview();
+  void showPreview(std::optional<PreviewResult> result);
   void rebuild();                     // the bone and its segments, from the plan's osteotomies
   std::string cutSignature() const;  // what the segments depend on: the osteotomies and their planes
 
@@ -65,11 +103,20 @@ class EditingSession {
   SceneIndex index_;
   ToolContext context_;
   render::Scene scene_;
-  std::vector<ShownSegment> segments_;
+  std::vector<ShownBone> shown_;
+  std::vector<std::string> shownPlanes_;  // the cutting plane entity of each scene plane
+  std::vector<std::string> shownPaths_;   // the cut path entity of each of the first scene polylines
+  std::map<std::string, PlaneCurves> planeCurves_;
+  std::string notice_;
   std::uint64_t shownRevision_ = 0;
   std::string builtSignature_;
   std::string cutProblem_;
-  std::map<std::string, TriMesh> inputMeshes_;  // read once
+  std::map<std::string, std::shared_ptr<const TriMesh>> inputMeshes_;  // read once
+  std::unique_ptr<ImplantPreview> preview_;  // made for the first design
+  std::string previewAsked_, previewStatus_;
+  std::uint64_t previewRequest_ = 0;
+  std::optional<render::SceneMesh> previewMesh_;
+  std::optional<std::size_t> previewSceneMesh_;
 };
 
 }  // namespace calvaria::interaction

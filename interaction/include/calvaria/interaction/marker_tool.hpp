@@ -25,6 +25,9 @@ class MarkerTool : public Tool {
   bool dragging() const { return grabbed_.has_value(); }
 
  private:
+  // Where a marker of this kind may lie: edge markers on the bone, surface markers on the bone or on
+  // the template surface inside the defect (the implant preview puts it in the index).
+  LayerMask surfaceLayers() const { return kind_ == MarkerKind::Surface ? layer::kBone | layer::kTemplate : layer::kBone; }
   // The implant design markers go to (empty when the plan has none).
   std::string designOf(const Plan& plan) const;
   void press(const PointerEvent& event, ToolContext& context);

@@ -1,18 +1,19 @@
 #pragma once
-// Moves a bone segment with the pointer: press on the segment to grab it at the picked point (the
-// pivot), drag to translate it along an axis or rotate it about an axis through the pivot (the
-// gizmo's handles choose which), in snap steps (1 mm, 1°; Shift drags freely), release to keep the
-// move as one undo step; a piece no bone_segment entity names yet is named by its first move, in
-// the same step. The plan's bone_segment pose and the scene index move together, so that
-// what the pointer meets is always what is drawn.
+// Moves a bone segment with the pointer. A press on a segment selects it and grabs it at the picked
+// point (the pivot) with the chosen constraint; the selected segment then shows the gizmo at its
+// pivot, and a press on one of the gizmo's arrows translates along that axis, on one of its rings
+// rotates about it, through the pivot. Moves go in snap steps (1 mm, 1°; Shift drags freely) and
+// a release keeps the move as one undo step; a piece no bone_segment entity names yet is named by
+// its first move, in the same step. Numbers typed in the panel move it the same way
+// (moveSegment). The plan's bone_segment pose and the scene index move together, so that what the
+// pointer meets is always what is drawn.
 
 #include <optional>
 
+#include "calvaria/interaction/gizmo_handle.hpp"
 #include "calvaria/interaction/tool.hpp"
 
 namespace calvaria::interaction {
-
-enum class MoveMode { Translate, Rotate };
 
 struct MoveSnap {
   double millimetres = 1.0;  // 0: no snapping
@@ -21,9 +22,22 @@ struct MoveSnap {
 
 // How far a segment is from where the cut left it.
 struct SegmentDisplacement {
-  double millimetres = 0.0;  // of the grabbed point
+  double millimetres = 0.0;  // of the pivot (or the grabbed point)
   double degrees = 0.0;      // of the rotation
 };
+SegmentDisplacement displacementOf(const Eigen::Isometry3d& pose, const Eigen::Vector3d& pointOnObject);
+
+// Whether an index object is a bone segment (named, or a piece of an osteotomy the move names).
+bool isSegment(ObjectId object, const ToolContext& context);
+
+// Moves the segment an index object shows by `move` (a rigid motion of the world) as one step
+// ("move <segment>", the plan and the index together), naming the piece in that step when no entity
+// names it yet. Returns the segment's id; nullopt when the object is no segment.
+std::optional<std::string> moveSegment(ToolContext& context, ObjectId object, const Eigen::Isometry3d& move);
+
+// A typed move: rotations by the given degrees about the x, then y, then z axis through `pivot`,
+// then a translation (mm along x, y, z).
+Eigen::Isometry3d typedMove(const Eigen::Vector3d& translationMm, const Eigen::Vector3d& rotationDegrees, const Eigen::Vector3d& pivot);
 
 class MoveSegmentTool : public Tool {
  public:
@@ -33,13 +47,19 @@ class MoveSegmentTool : public Tool {
   void handle(const PointerEvent& event, ToolContext& context) override;
   void cancel(ToolContext& context) override;
 
-  // The gizmo's handle: translate along, or rotate about, a world axis.
+  // What a press on the segment itself (not on a gizmo handle) does: translate along, or rotate
+  // about, a world axis.
   void setConstraint(MoveMode mode, const Eigen::Vector3d& axis);
   void setSnap(const MoveSnap& snap) { snap_ = snap; }
+  // The gizmo's arrow length in mm (the viewer keeps it a fixed share of the view).
+  void setGizmoSize(double millimetres) { gizmoSize_ = millimetres; }
 
   bool grabbing() const { return grab_.has_value(); }
   // While grabbing: the segment's displacement from its original position.
   std::optional<SegmentDisplacement> displacement() const;
+  // The gizmo at the selected segment's pivot; nullopt when no segment is selected. Its bright axis
+  // is the handle dragged, or else the one under the pointer.
+  std::optional<render::Gizmo> gizmo(const ToolContext& context) const;
 
  private:
   struct Grab {
@@ -52,12 +72,16 @@ class MoveSegmentTool : public Tool {
     double startParameter = 0.0;          // along the axis (translate) or angle (rotate) at the press
     bool moved = false;                   // a press and release without a drag changes nothing
   };
+  void startGrab(const PointerEvent& event, ToolContext& context, ObjectId object, const Eigen::Vector3d& pivot);
   std::optional<double> parameterOf(const PointerEvent& event, const Grab& grab) const;
+  int activeAxis() const;
 
   MoveMode mode_ = MoveMode::Translate;
   Eigen::Vector3d axis_ = Eigen::Vector3d::UnitX();
   Eigen::Vector3d referenceDirection_ = Eigen::Vector3d::UnitY();  // rotate: where angle 0 points
   MoveSnap snap_;
+  double gizmoSize_ = 30.0;
+  std::optional<GizmoHandle> hovered_;
   std::optional<Grab> grab_;
   std::optional<BoneSegmentEntity> pendingName_;  // the entity a move of an unnamed piece adds
 };

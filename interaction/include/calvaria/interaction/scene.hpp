@@ -93,14 +93,16 @@ struct Legend {
   std::string title;  // e.g. "deviation (mm)"
 };
 
-// The 3-axis move/rotate handle: arrows along the axes (and rings about them when `rotate`), the
-// active axis drawn bright.
+// The 3-axis move/rotate handle: arrows along the axes (and rings about them when `rotate`, of
+// radius kGizmoRingShare × size), the active axis drawn bright.
+inline constexpr float kGizmoRingShare = 0.8f;
 struct Gizmo {
   glm::vec3 origin{0.0f};
   glm::mat3 axes{1.0f};  // columns: the three directions, in world coordinates
   float size = 40.0f;    // mm, arrow length
   bool rotate = false;
   int activeAxis = -1;   // 0, 1, 2 or none
+  unsigned ringMask = 0b111u;  // the axes whose rings are drawn (bit k: axis k)
 };
 
 // One clipping plane for looking into the skull: what lies on the side the normal points to is cut

@@ -28,6 +28,18 @@ struct MarkerRef {
   std::string marker;  // the marker's id in it
 };
 
+// What the user has selected, by a click or in the panel's list: an object of the index (a bone
+// segment or an uncut bone) and the point on it clicked (in the object's own, unmoved coordinates:
+// where a move's pivot goes), a plan entity (a segment, a cutting plane, a path, a measurement), or
+// one marker of an implant design. Empty fields: none of that.
+struct Selection {
+  ObjectId object = 0;
+  std::optional<Eigen::Vector3d> pointOnObject;
+  std::string entity;  // plan entity id; for a marker, its implant design's
+  std::string marker;  // the marker's id in that design
+  bool empty() const { return object == 0 && entity.empty(); }
+};
+
 struct ToolContext {
   PlanHistory& history;
   SceneIndex& index;
@@ -36,7 +48,16 @@ struct ToolContext {
   std::map<ObjectId, UnnamedSegment> unnamedSegments;
   // The markers each sphere object of the index shows, one per sphere, in the spheres' order.
   std::map<ObjectId, std::vector<MarkerRef>> markersOfObject;
+  Selection selection;
 };
+
+// The marker a ray meets: a marker lies on the bone, half sunk, so it counts as met when its ball
+// is met first, or within its own size of the bone beside it. nullopt: none.
+std::optional<MarkerRef> markerUnderRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, const ToolContext& context);
+
+// Where the plan puts an index object: its bone_segment's pose; identity for a piece no entity
+// names yet and for an uncut bone.
+Eigen::Isometry3d poseOfObject(ObjectId object, const ToolContext& context);
 
 class Tool {
  public:

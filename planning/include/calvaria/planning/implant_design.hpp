@@ -14,6 +14,7 @@
 #include "calvaria/planning/implant_solid.hpp"
 #include "calvaria/planning/marker_smoothing.hpp"
 #include "calvaria/planning/plane.hpp"
+#include "calvaria/planning/surface_index.hpp"
 #include "calvaria/planning/template_method.hpp"
 #include "calvaria/planning/tri_mesh.hpp"
 
@@ -51,5 +52,8 @@ struct ImplantDesign {
 };
 
 ImplantDesign designImplant(const TriMesh& skull, const ImplantDesignOptions& options = {});
+// The same on a skull already indexed: what the implant preview uses, so that a marker drag does
+// not build the skull's BVH again.
+ImplantDesign designImplant(const SurfaceIndex& skull, const ImplantDesignOptions& options = {});
 
 }  // namespace calvaria

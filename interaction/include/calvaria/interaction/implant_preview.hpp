@@ -1,0 +1,78 @@
+#pragma once
+// The implant of a design made again whenever its markers or parameters change, in a background
+// thread, so that dragging a marker never waits for it: requests that come faster than designs
+// are made are dropped but for the newest, and the session shows the newest design finished. The
+// template surface (mirrored skull, fitted sphere) does not depend on the markers, so it is fitted
+// once per template key and reused, and the skull's index is built once per skull: a marker drag
+// costs the markers' smoothing, triangulation and the solid, not a new fit.
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "calvaria/planning/implant_design.hpp"
+
+namespace calvaria::interaction {
+
+struct PreviewResult {
+  std::uint64_t request = 0;
+  std::optional<ImplantDesign> design;  // nullopt when it could not be made
+  std::string problem;                  // why not
+  double seconds = 0.0;                 // from the request to the design
+  bool templateReused = false;          // the template of an earlier request served
+};
+
+class ImplantPreview {
+ public:
+  ImplantPreview();
+  ~ImplantPreview();  // finishes the design under way, drops the rest
+  ImplantPreview(const ImplantPreview&) = delete;
+  ImplantPreview& operator=(const ImplantPreview&) = delete;
+
+  // Asks for the design of `skull` with `options`. Requests with the same `templateKey` (whatever
+  // decides the template: the skull, the method, the defect and symmetry hints) share one fitted
+  // template. Returns the request's number.
+  std::uint64_t request(std::shared_ptr<const TriMesh> skull, const ImplantDesignOptions& options, const std::string& templateKey);
+  // The newest result finished since the last take(); nullopt when none.
+  std::optional<PreviewResult> take();
+  // Blocks until request `number` (or a later one) is finished, and takes its result.
+  PreviewResult waitFor(std::uint64_t number);
+  bool busy() const;
+
+ private:
+  struct Request {
+    std::uint64_t number = 0;
+    std::shared_ptr<const TriMesh> skull;
+    ImplantDesignOptions options;
+    std::string templateKey;
+    std::chrono::steady_clock::time_point asked;
+  };
+  struct FittedTemplate {
+    std::string key;
+    TriMesh mesh;
+    Eigen::Vector3d defectCentre = Eigen::Vector3d::Zero();
+    std::optional<Plane> symmetryPlane;
+    TemplateMethod method = TemplateMethod::Mirror;
+    std::string reason;
+  };
+  void work();
+  PreviewResult design(const Request& request);
+
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  std::optional<Request> pending_;
+  std::optional<PreviewResult> finished_;
+  std::uint64_t requested_ = 0;
+  bool working_ = false, stopping_ = false;
+  std::optional<FittedTemplate> fitted_;  // the worker's own, as is the skull's index
+  std::shared_ptr<const TriMesh> indexedSkull_;
+  std::unique_ptr<SurfaceIndex> skullIndex_;
+  std::thread worker_;
+};
+
+}  // namespace calvaria::interaction

@@ -1,0 +1,119 @@
+// The implant preview, headless, on the egg-shaped skull with a 22 mm defect on its left side:
+// designs come back from the background thread, a newer request overtakes an older one, a moved
+// marker gives a new design on the template already fitted, and an editing session shows the
+// design see-through with its template in the index for surface markers. Tolerances in mm.
+#include <gtest/gtest.h>
+
+#include "calvaria/interaction/editing_session.hpp"
+#include "calvaria/interaction/implant_preview.hpp"
+#include "calvaria/planning/defect.hpp"
+#include "calvaria/planning/file_io.hpp"
+#include "calvaria/planning/mesh_io.hpp"
+#include "calvaria/planning/mesh_topology.hpp"
+#include "calvaria/planning/surface_index.hpp"
+#include "synthetic_meshes.hpp"
+
+namespace calvaria::interaction {
+namespace {
+
+namespace fs = std::filesystem;
+
+const Eigen::Vector3d kDefectCentre(54.2, 10.0, 40.0);
+
+std::shared_ptr<const TriMesh> defectiveEgg() {
+  static const std::shared_ptr<const TriMesh> skull = [] {
+    DefectSpec spec;
+    spec.centre = kDefectCentre;
+    spec.radius = 22.0;
+    return std::make_shared<const TriMesh>(makeDefect(testing::eggSkull(), spec).defective);
+  }();
+  return skull;
+}
+
+TEST(ImplantPreview, AMovedMarkerGivesANewDesignOnTheTemplateAlreadyFitted) {
+  ImplantPreview preview;
+  ImplantDesignOptions options;
+  options.defectCentre = kDefectCentre;
+  const std::uint64_t first = preview.request(defectiveEgg(), options, "egg");
+  const PreviewResult proposed = preview.waitFor(first);
+  ASSERT_TRUE(proposed.design) << proposed.problem;
+  EXPECT_EQ(proposed.request, first);
+  EXPECT_FALSE(proposed.templateReused);
+  EXPECT_TRUE(isWatertight(proposed.design->solid.mesh));
+  EXPECT_EQ(proposed.design->templateMethod, TemplateMethod::Mirror);
+  EXPECT_FALSE(preview.take());  // taken by waitFor
+
+  // A surface marker slid 2 mm across the defect, along the template.
+  std::vector<ImplantMarker> markers = proposed.design->markers;
+  const auto surface = std::find_if(markers.begin(), markers.end(), [](const ImplantMarker& m) { return m.kind == MarkerKind::Surface; });
+  ASSERT_NE(surface, markers.end());
+  const SurfaceIndex onTemplate(proposed.design->templateMesh);
+  surface->position = onTemplate.closestPoint(surface->position + 2.0 * proposed.design->patch.u)->point;
+  options.markers = markers;
+  // Two requests in a row: the newer one is the one answered.
+  preview.request(defectiveEgg(), options, "egg");
+  surface->position = onTemplate.closestPoint(surface->position + 1.0 * proposed.design->patch.v)->point;
+  options.markers = markers;
+  const std::uint64_t newest = preview.request(defectiveEgg(), options, "egg");
+  const PreviewResult moved = preview.waitFor(newest);
+  ASSERT_TRUE(moved.design) << moved.problem;
+  EXPECT_EQ(moved.request, newest);
+  EXPECT_TRUE(moved.templateReused);
+  EXPECT_EQ(moved.design->templateMethod, TemplateMethod::Mirror);  // as first fitted
+  EXPECT_TRUE(isWatertight(moved.design->solid.mesh));
+  const auto placed = std::find_if(moved.design->markers.begin(), moved.design->markers.end(),
+                                   [&](const ImplantMarker& m) { return m.id == surface->id; });
+  ASSERT_NE(placed, moved.design->markers.end());
+  EXPECT_NEAR((placed->position - surface->position).norm(), 0.0, 1e-9);
+  // The same defect, so about the same implant: within 3 % of the first one's volume.
+  EXPECT_NEAR(moved.design->solid.volume, proposed.design->solid.volume, 0.03 * proposed.design->solid.volume);
+  EXPECT_FALSE(preview.busy());
+}
+
+TEST(ImplantPreview, AMarkerOffEverySurfaceIsAProblemNotACrash) {
+  ImplantPreview preview;
+  ImplantDesignOptions options;
+  options.defectCentre = kDefectCentre;
+  options.markers = std::vector<ImplantMarker>{{"marker-1", MarkerKind::Edge, MarkerSide::Outside, Eigen::Vector3d(500.0, 0.0, 0.0)}};
+  const PreviewResult result = preview.waitFor(preview.request(defectiveEgg(), options, "egg"));
+  EXPECT_FALSE(result.design);
+  EXPECT_FALSE(result.problem.empty());
+}
+
+TEST(ImplantPreview, AnEditingSessionShowsTheDesignSeeThroughWithItsTemplateInTheIndex) {
+  const fs::path folder = fs::temp_directory_path() / "calvaria_implant_preview_test";
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  writeMesh(folder / "egg_with_defect.stl", *defectiveEgg());
+  Plan plan;
+  plan.id = "preview";
+  plan.date = "2026-12-14";
+  plan.inputs = {{"skull", InputKind::Mesh, "egg_with_defect.stl", std::nullopt}};
+  ImplantDesignEntity design;
+  design.id = "implant-design-1";
+  design.skull = "skull";
+  design.defectCentre = kDefectCentre;
+  plan.entities.push_back(design);
+  plan.nextEntityNumber = 2;
+  savePlan(plan, folder / "preview.plan.json");
+  {
+    EditingSession session(folder / "preview.plan.json", loadPlan(folder / "preview.plan.json"));
+    session.waitForPreview();
+    EXPECT_EQ(session.previewStatus().rfind("implant made in", 0), 0u) << session.previewStatus();
+    const render::Scene& scene = session.scene();
+    const auto implant = std::find_if(scene.meshes.begin(), scene.meshes.end(), [](const render::SceneMesh& m) { return m.name == "implant (preview)"; });
+    ASSERT_NE(implant, scene.meshes.end());
+    EXPECT_LT(implant->opacity, 1.0f);
+    EXPECT_GT(implant->mesh->indices.size(), 300u);
+    // Into the defect from outside: the template is met there, the bone is not.
+    const Eigen::Vector3d outward = kDefectCentre.normalized();
+    const Eigen::Vector3d from = kDefectCentre + 40.0 * outward;
+    EXPECT_TRUE(session.index().pick(from, -outward, layer::kTemplate));
+    const std::optional<PickResult> bone = session.index().pick(from, -outward, layer::kBone);
+    EXPECT_TRUE(!bone || (bone->position - kDefectCentre).norm() > 3.0);  // at most the inner table far below
+  }
+  fs::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace calvaria::interaction
