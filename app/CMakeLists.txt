@@ -16,6 +16,8 @@ add_executable(calvaria
   view_command.cpp
   viewer_panel.cpp
   editing_controls.cpp
+  planning_panel.cpp
+  product_maker.cpp
   view_script.cpp
 )
 target_compile_definitions(calvaria PRIVATE CALVARIA_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")

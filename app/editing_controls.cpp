@@ -26,6 +26,14 @@ void EditingControls::choose(char key) {
       if (tool_) tool_->cancel(context);
       tool_ = moveTool();
       break;
+    case 'v':
+      if (tool_) tool_->cancel(context);
+      tool_ = std::make_unique<interaction::SelectTool>();
+      break;
+    case 't':
+      if (tool_) tool_->cancel(context);
+      tool_ = std::make_unique<interaction::AdjustPlaneTool>();
+      break;
     case 'c':
     case 'p':
       if (tool_) tool_->cancel(context);
@@ -95,10 +103,23 @@ bool EditingControls::handle(const render::WindowInput& input, const EditCommand
     session_.save();
     message_ = "saved";
   }
+  if (commands.waitForImplant) {
+    session_.scene();  // asks for the design of the plan as it is now
+    session_.waitForPreview();
+  }
   for (const char key : input.typed) choose(key);
 
+  if (std::string notice = session_.takeNotice(); !notice.empty()) message_ = std::move(notice);
+  // The gizmo keeps its size on the screen whatever the zoom.
+  if (const std::optional<render::Gizmo> gizmo = toolGizmo()) {
+    const double size = interaction::gizmoSizeFor(camera, render::toEigen(gizmo->origin));
+    if (auto* move = dynamic_cast<interaction::MoveSegmentTool*>(tool_.get())) move->setGizmoSize(size);
+    if (auto* plane = dynamic_cast<interaction::AdjustPlaneTool*>(tool_.get())) plane->setGizmoSize(size);
+  }
   const interaction::Ray ray = interaction::rayThroughPixel(camera, input.cursorX + 0.5, input.cursorY + 0.5, width, height);
-  const std::optional<PickResult> hover = session_.index().pick(ray.origin, ray.direction);
+  const std::optional<PickResult> hover = session_.index().pick(ray.origin, ray.direction, layer::kBone);
+  hovered_.reset();
+  if (hover) hovered_ = hover->object;
   const auto& names = session_.toolContext().entityOfObject;
   underPointer_ = hover ? fmt::format("{} at ({:.1f}, {:.1f}, {:.1f}) mm", names.contains(hover->object) ? names.at(hover->object) : "bone",
                                       hover->position.x(), hover->position.y(), hover->position.z())
@@ -121,7 +142,21 @@ bool EditingControls::handle(const render::WindowInput& input, const EditCommand
   return true;
 }
 
+std::optional<render::Gizmo> EditingControls::toolGizmo() const {
+  const interaction::ToolContext& context = session_.toolContext();
+  if (const auto* move = dynamic_cast<const interaction::MoveSegmentTool*>(tool_.get())) return move->gizmo(context);
+  if (const auto* plane = dynamic_cast<const interaction::AdjustPlaneTool*>(tool_.get())) return plane->gizmo(context);
+  return std::nullopt;
+}
+
 void EditingControls::addToolOverlays(render::Scene& scene) const {
+  // The object under the pointer lights up where a click would take it: selecting and moving.
+  const bool picksObjects = dynamic_cast<const interaction::SelectTool*>(tool_.get()) || dynamic_cast<const interaction::MoveSegmentTool*>(tool_.get());
+  if (hovered_ && picksObjects)
+    if (const std::optional<std::size_t> mesh = session_.sceneMeshOf(*hovered_);
+        mesh && *mesh < scene.meshes.size() && scene.meshes[*mesh].highlight == render::Highlight::None)
+      scene.meshes[*mesh].highlight = render::Highlight::Hovered;
+  scene.gizmo = toolGizmo();
   // The points a tool has collected so far, over the bone so that none hides behind it.
   std::vector<Eigen::Vector3d> points;
   bool joined = false;
@@ -149,7 +184,16 @@ void EditingControls::drawStatusBar(float width, float height) const {
   ImGui::SetNextWindowSize(ImVec2(width, 26.0f));
   ImGui::Begin("status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
-  const std::string toolStatus = tool_ ? tool_->status() : "n navigate, m move segment, c/p cutting plane, l cut path, k cut, e/s markers, d/a/g measure";
+  std::string toolStatus = tool_ ? tool_->status() : "n navigate, v select, m move segment, c/p cutting plane, t adjust it, l cut path, k cut, e/s markers, d/a/g measure";
+  // Where the selected segment is, against where the cut left it, while the move tool waits.
+  const auto* move = dynamic_cast<const interaction::MoveSegmentTool*>(tool_.get());
+  const interaction::ToolContext& context = session_.toolContext();
+  if (move && !move->grabbing() && context.selection.pointOnObject && interaction::isSegment(context.selection.object, context)) {
+    const interaction::SegmentDisplacement shown =
+        interaction::displacementOf(interaction::poseOfObject(context.selection.object, context), *context.selection.pointOnObject);
+    toolStatus = fmt::format("{}: {:.1f} mm, {:.1f}° from where the cut left it", interaction::selectionText(context.selection),
+                             shown.millimetres, shown.degrees);
+  }
   const std::string& notSaved = session_.history().autosaveProblem();
   ImGui::Text("[%.*s] %s  |  %s  |  %s%s", int(activeTool().size()), activeTool().data(), toolStatus.c_str(),
               underPointer_.empty() ? "-" : underPointer_.c_str(), message_.c_str(),

@@ -1,6 +1,7 @@
 #pragma once
-// The viewer's editing tools for a plan: a palette (n navigate, m move segment, c cutting plane by
-// three points, p cutting plane perpendicular to the bone, Enter fits it, l cut path drawn on the
+// The viewer's editing tools for a plan: a palette (n navigate, v select, m move segment with its
+// gizmo, c cutting plane by three points, p cutting plane perpendicular to the bone, Enter fits it,
+// t adjusts the selected cutting plane with its gizmo, l cut path drawn on the
 // bone (click the first point again to close it, Enter to leave it open), k cuts the bone along the
 // newest plane or path; e edge markers, s surface markers, i the implant's outside or inside,
 // Ctrl+click deletes a marker; d measures a distance, a an angle, g the distance to the nearest
@@ -10,12 +11,14 @@
 #include <memory>
 #include <string>
 
+#include "calvaria/interaction/adjust_plane_tool.hpp"
 #include "calvaria/interaction/cut_path_tool.hpp"
 #include "calvaria/interaction/cutting_plane_tool.hpp"
 #include "calvaria/interaction/editing_session.hpp"
 #include "calvaria/interaction/marker_tool.hpp"
 #include "calvaria/interaction/measure_tool.hpp"
 #include "calvaria/interaction/move_segment_tool.hpp"
+#include "calvaria/interaction/select_tool.hpp"
 #include "calvaria/renderer/desktop_window.hpp"
 
 namespace calvaria::app {
@@ -23,6 +26,7 @@ namespace calvaria::app {
 // What this frame asks of the plan besides pointer and keys (Ctrl+Z, Ctrl+Shift+Z or Ctrl+Y, Ctrl+S).
 struct EditCommands {
   bool undo = false, redo = false, save = false;
+  bool waitForImplant = false;  // scripts only: wait for the implant preview
 };
 
 class EditingControls {
@@ -32,15 +36,20 @@ class EditingControls {
   // This frame's input. Returns true when the left button belongs to a tool (the camera must not
   // orbit with it).
   bool handle(const render::WindowInput& input, const EditCommands& commands, const render::CameraView& camera, int width, int height);
-  // The points the active tool has collected, drawn into this frame's copy of the scene.
+  // What the active tool shows, drawn into this frame's copy of the scene: the points it has
+  // collected, its gizmo, and the object under the pointer highlighted.
   void addToolOverlays(render::Scene& scene) const;
   // Between ImGui::NewFrame() and ImGui::Render(): the status bar along the bottom.
   void drawStatusBar(float width, float height) const;
 
   std::string_view activeTool() const { return tool_ ? tool_->name() : std::string_view("navigate"); }
+  // What a key does (the palette's buttons press the same keys).
+  void choose(char key);
+  // A line for the status bar, from the panel.
+  void say(std::string message) { message_ = std::move(message); }
 
  private:
-  void choose(char key);
+  std::optional<render::Gizmo> toolGizmo() const;
 
   interaction::EditingSession& session_;
   std::unique_ptr<interaction::Tool> tool_;  // null: navigate
@@ -48,6 +57,7 @@ class EditingControls {
   Eigen::Vector3d moveAxis_ = Eigen::Vector3d::UnitX();
   MarkerSide markerSide_ = MarkerSide::Outside;
   bool leftWasDown_ = false;
+  std::optional<ObjectId> hovered_;
   std::string underPointer_, message_;
 };
 

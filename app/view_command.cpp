@@ -18,6 +18,7 @@
 #include "calvaria/interaction/editing_session.hpp"
 #include "commands.hpp"
 #include "editing_controls.hpp"
+#include "planning_panel.hpp"
 #include "picture_inputs.hpp"
 #include "view_script.hpp"
 #include "viewer_panel.hpp"
@@ -80,9 +81,12 @@ void addViewCommand(CLI::App& app) {
       "Left drag orbits, right or middle drag pans, the wheel zooms; keys 1-6 give the anterior, posterior,\n"
       "left, right, superior and inferior views, o switches to orthographic, f fits, h hides the panel,\n"
       "Esc or q closes. The panel sets views, each object's visibility and opacity, and a section plane.\n"
-      "A plan given alone (without --products) opens for editing: n navigates, m moves a bone segment (x, y, z\n"
-      "pick the axis, r switches to rotating; 1 mm and 1 degree snaps, Shift drags freely), c draws a cutting\n"
-      "plane by three points, p by points along the cut (Enter fits it perpendicular to the bone), l draws a\n"
+      "A plan given alone (without --products) opens for editing, with a second panel: the tools, the plan's\n"
+      "entities to select, the selection's numbers, the undo history and a button that makes the products.\n"
+      "n navigates, v selects, m moves a bone segment (its gizmo's arrows translate, its rings rotate; pressed on\n"
+      "the bone, x, y, z pick the axis and r rotating; 1 mm and 1 degree snaps, Shift drags freely), c draws a\n"
+      "cutting plane by three points, p by points along the cut (Enter fits it perpendicular to the bone), t moves\n"
+      "or tilts the selected plane with its gizmo (its curve on the bone shown live), l draws a\n"
       "cut path on the bone (click the first point again to close it, Enter leaves it open), k cuts the bone\n"
       "along the newest plane or path into segments; e and s place edge and surface markers of the plan's\n"
       "implant design (i: the implant's outside or inside), a drag moves one along the bone, Ctrl+click\n"
@@ -168,6 +172,7 @@ void addViewCommand(CLI::App& app) {
     ImGui::GetIO().Fonts->Build();         // the font atlas the renderer's ImGui pass uploads
     ImGui_ImplGlfw_InitForVulkan(window.handle(), true);
     ViewerPanelState panel;
+    PlanningPanelState planning;
     CommandKeys commandKeys;
     int drawn = 0;
     auto lastFrame = std::chrono::steady_clock::now();
@@ -197,7 +202,12 @@ void addViewCommand(CLI::App& app) {
       navigate(camera, input, bounds, pixelsWide, pixelsHigh);
       render::Scene& shown = currentScene();
       if (!hidePanel) drawViewerPanel(shown, camera, bounds, pixelsWide / pixelsHigh, panel);
-      if (controls && !hidePanel) controls->drawStatusBar(pixelsWide, pixelsHigh);
+      if (controls && !hidePanel) {
+        // A narrow window starts with the plan panel folded, so that it leaves the bone to the mouse.
+        if (drawn == 0 && pixelsWide < 1000.0f) ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
+        drawPlanningPanel(*controls, *session, planning, pixelsWide);
+        controls->drawStatusBar(pixelsWide, pixelsHigh);
+      }
       ImGui::Render();
       const auto now = std::chrono::steady_clock::now();
       panel.frameMilliseconds = std::chrono::duration<double, std::milli>(now - lastFrame).count();

@@ -31,10 +31,10 @@ ViewScript::ViewScript(const std::filesystem::path& file) {
         event.left = value.get<bool>();
       else if (key == "keys" && value.is_string())
         event.keys = value.get<std::string>();
-      else if (key == "command" && value.is_string() && (value == "undo" || value == "redo" || value == "save"))
+      else if (key == "command" && value.is_string() && (value == "undo" || value == "redo" || value == "save" || value == "wait_for_implant"))
         event.command = value.get<std::string>();
       else
-        throw Error(where + "." + key + ": not understood (cursor [x, y], left true/false, keys \"…\", command undo/redo/save)");
+        throw Error(where + "." + key + ": not understood (cursor [x, y], left true/false, keys \"…\", command undo/redo/save/wait_for_implant)");
     }
     if (!events_.empty() && event.frame < events_.back().frame) throw Error(where + ": frames must not go backwards");
     events_.push_back(std::move(event));
@@ -52,6 +52,7 @@ render::WindowInput ViewScript::input(int frame, EditCommands& commands) {
     commands.undo |= event.command == "undo";
     commands.redo |= event.command == "redo";
     commands.save |= event.command == "save";
+    commands.waitForImplant |= event.command == "wait_for_implant";
   }
   input.cursorX = cursorX_, input.cursorY = cursorY_;
   input.left = left_;

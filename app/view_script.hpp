@@ -6,7 +6,9 @@
 //               {"frame": 5, "cursor": [190, 80], "left": false},
 //               {"frame": 6, "command": "save"}]}
 // Each event sets that frame's input: the cursor (pixels from the top-left), whether the left button
-// is held (kept until an event changes it), characters typed, and "undo", "redo" or "save".
+// is held (kept until an event changes it), characters typed, and "undo", "redo", "save" or
+// "wait_for_implant" (the frame waits until the implant preview of the plan as it is now is done, so
+// that a screenshot shows it whatever the machine's speed).
 
 #include <filesystem>
 #include <vector>

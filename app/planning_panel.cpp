@@ -1,0 +1,234 @@
+#include "planning_panel.hpp"
+
+#include <fmt/format.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <array>
+
+#include "calvaria/interaction/measure_tool.hpp"
+#include "calvaria/interaction/render_interop.hpp"
+
+namespace calvaria::app {
+namespace {
+
+struct PaletteEntry {
+  char key;
+  const char* label;
+  std::string_view tool;  // the name the active tool reports, to show it pressed
+};
+
+constexpr std::array<PaletteEntry, 15> kPalette{{
+    {'n', "navigate (n)", "navigate"},
+    {'v', "select (v)", "select"},
+    {'m', "move segment (m)", "move segment"},
+    {'c', "plane, 3 points (c)", "cutting plane"},
+    {'p', "plane along cut (p)", "cutting plane"},
+    {'t', "adjust plane (t)", "adjust plane"},
+    {'l', "cut path (l)", "cut path"},
+    {'k', "cut (k)", ""},
+    {'e', "edge markers (e)", "markers"},
+    {'s', "surface markers (s)", "markers"},
+    {'i', "outside/inside (i)", ""},
+    {'d', "distance (d)", "measure"},
+    {'a', "angle (a)", "measure"},
+    {'g', "to reference (g)", "measure"},
+    {'\n', "finish (Enter)", ""},
+}};
+
+void drawPalette(EditingControls& controls) {
+  const float spacing = ImGui::GetStyle().ItemSpacing.x;
+  const float buttonWidth = (ImGui::GetContentRegionAvail().x - 2.0f * spacing) / 3.0f;
+  for (std::size_t k = 0; k < kPalette.size(); ++k) {
+    const PaletteEntry& entry = kPalette[k];
+    if (k % 3) ImGui::SameLine();
+    const bool active = !entry.tool.empty() && controls.activeTool() == entry.tool;
+    if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+    if (ImGui::Button(entry.label, ImVec2(buttonWidth, 0))) controls.choose(entry.key);
+    if (active) ImGui::PopStyleColor();
+  }
+}
+
+const char* entityKind(const Entity& entity) {
+  return std::visit(
+      [](const auto& e) -> const char* {
+        using T = std::decay_t<decltype(e)>;
+        if constexpr (std::is_same_v<T, ReferencePoint>) return "reference point";
+        else if constexpr (std::is_same_v<T, ImplantDesignEntity>) return "implant design";
+        else if constexpr (std::is_same_v<T, CuttingPlaneEntity>) return "cutting plane";
+        else if constexpr (std::is_same_v<T, BoneSegmentEntity>) return "bone segment";
+        else if constexpr (std::is_same_v<T, CutPathEntity>) return "cut path";
+        else return "measurement";
+      },
+      entity);
+}
+
+void drawEntityList(interaction::EditingSession& session) {
+  const interaction::Selection& selected = session.toolContext().selection;
+  const render::Scene& scene = session.scene();
+  // The bones as drawn (segments, pieces not named yet, uncut bones), then the plan's other entities.
+  for (std::size_t k = 0; k < scene.meshes.size(); ++k) {
+    ImGui::PushID(static_cast<int>(k));
+    const bool chosen = scene.meshes[k].highlight == render::Highlight::Selected;
+    if (ImGui::Selectable(scene.meshes[k].name.c_str(), chosen)) session.selectSceneMesh(k);
+    ImGui::PopID();
+  }
+  for (const Entity& entity : session.history().plan().entities) {
+    if (std::holds_alternative<BoneSegmentEntity>(entity)) continue;  // listed with the bones above
+    const std::string& id = entityId(entity);
+    const std::string label = fmt::format("{}  ({})", id, entityKind(entity));
+    if (ImGui::Selectable(label.c_str(), selected.entity == id && selected.marker.empty())) session.select(id);
+    if (const auto* design = std::get_if<ImplantDesignEntity>(&entity)) {
+      ImGui::Indent();
+      for (const ImplantMarker& marker : design->markers) {
+        const std::string line = fmt::format("{}  {} {}", marker.id, markerKindName(marker.kind), markerSideName(marker.side));
+        if (ImGui::Selectable(line.c_str(), selected.entity == id && selected.marker == marker.id))
+          session.toolContext().selection = interaction::Selection{0, std::nullopt, id, marker.id};
+      }
+      ImGui::Unindent();
+    }
+  }
+}
+
+void drawSegmentProperties(interaction::EditingSession& session, PlanningPanelState& state) {
+  interaction::ToolContext& context = session.toolContext();
+  const interaction::Selection& selected = context.selection;
+  const Eigen::Isometry3d pose = interaction::poseOfObject(selected.object, context);
+  const Eigen::Vector3d pivot = pose * selected.pointOnObject.value_or(Eigen::Vector3d::Zero());
+  const interaction::SegmentDisplacement shown = interaction::displacementOf(pose, selected.pointOnObject.value_or(Eigen::Vector3d::Zero()));
+  ImGui::Text("%s: %.1f mm, %.1f deg from where the cut left it", interaction::selectionText(selected).c_str(), shown.millimetres,
+              shown.degrees);
+  ImGui::Text("pivot (%.1f, %.1f, %.1f) mm", pivot.x(), pivot.y(), pivot.z());
+  ImGui::InputFloat3("move by (mm)", state.moveBy.data(), "%.1f");
+  ImGui::InputFloat3("turn by (deg)", state.turnBy.data(), "%.1f");
+  if (ImGui::Button("apply")) {
+    interaction::moveSegment(context, selected.object, interaction::typedMove(state.moveBy.cast<double>(), state.turnBy.cast<double>(), pivot));
+    state.moveBy.setZero(), state.turnBy.setZero();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("put back")) interaction::moveSegment(context, selected.object, pose.inverse());
+}
+
+void drawPlaneProperties(EditingControls& controls, interaction::EditingSession& session, const CuttingPlaneEntity& cutting,
+                         PlanningPanelState& state) {
+  const Plane& plane = cutting.plane;
+  ImGui::Text("point (%.1f, %.1f, %.1f) mm", plane.point.x(), plane.point.y(), plane.point.z());
+  ImGui::Text("normal (%.3f, %.3f, %.3f)", plane.normal.x(), plane.normal.y(), plane.normal.z());
+  ImGui::InputFloat("offset (mm)", &state.planeOffset, 0.5f, 5.0f, "%.1f");
+  ImGui::InputFloat("tilt (deg, red)", &state.planeTiltFirst, 1.0f, 5.0f, "%.1f");
+  ImGui::InputFloat("tilt (deg, green)", &state.planeTiltSecond, 1.0f, 5.0f, "%.1f");
+  if (ImGui::Button("apply")) {
+    const Plane moved = interaction::adjustedPlane(plane, state.planeOffset, state.planeTiltFirst, state.planeTiltSecond);
+    interaction::setCuttingPlane(session.toolContext(), cutting.id, moved);
+    state.planeOffset = state.planeTiltFirst = state.planeTiltSecond = 0.0f;
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("cut along it")) {
+    controls.say(session.cutAlong(cutting.id)       ? "cut along " + cutting.id
+                 : !session.cutProblem().empty() ? "not cut: " + session.cutProblem()
+                                                 : cutting.id + " is cut already");
+  }
+}
+
+void drawProperties(EditingControls& controls, interaction::EditingSession& session, PlanningPanelState& state) {
+  interaction::ToolContext& context = session.toolContext();
+  const interaction::Selection selected = context.selection;
+  if (selected.empty()) {
+    ImGui::TextDisabled("nothing selected (v, then click; or pick from the list)");
+    return;
+  }
+  if (selected.object != 0 && interaction::isSegment(selected.object, context)) {
+    drawSegmentProperties(session, state);
+    return;
+  }
+  const Plan& plan = session.history().plan();
+  const Entity* entity = plan.findEntity(selected.entity);
+  if (!entity) {
+    ImGui::Text("%s (not a segment: cut the bone to move it)", interaction::selectionText(selected).c_str());
+    return;
+  }
+  if (const auto* cutting = std::get_if<CuttingPlaneEntity>(entity)) {
+    ImGui::Text("%s", cutting->id.c_str());
+    drawPlaneProperties(controls, session, *cutting, state);
+  } else if (const auto* path = std::get_if<CutPathEntity>(entity)) {
+    double length = 0.0;
+    for (std::size_t k = 1; k < path->points.size(); ++k) length += (path->points[k] - path->points[k - 1]).norm();
+    if (path->closed && path->points.size() > 2) length += (path->points.front() - path->points.back()).norm();
+    ImGui::Text("%s: %zu points, %s, %.1f mm drawn", path->id.c_str(), path->points.size(), path->closed ? "closed" : "open", length);
+    if (ImGui::Button("cut along it"))
+      controls.say(session.cutAlong(path->id)        ? "cut along " + path->id
+                   : !session.cutProblem().empty() ? "not cut: " + session.cutProblem()
+                                                   : path->id + " is cut already");
+  } else if (const auto* measurement = std::get_if<MeasurementEntity>(entity)) {
+    ImGui::Text("%s: %s", measurement->id.c_str(), interaction::measurementText(*measurement, plan).c_str());
+  } else if (const auto* design = std::get_if<ImplantDesignEntity>(entity)) {
+    const auto marker = std::find_if(design->markers.begin(), design->markers.end(), [&](const ImplantMarker& m) { return m.id == selected.marker; });
+    if (marker == design->markers.end()) {
+      ImGui::Text("%s: %zu markers", design->id.c_str(), design->markers.size());
+      return;
+    }
+    ImGui::Text("%s: %s marker (%s) at (%.1f, %.1f, %.1f) mm", marker->id.c_str(), markerKindName(marker->kind), markerSideName(marker->side),
+                marker->position.x(), marker->position.y(), marker->position.z());
+    if (ImGui::Button("delete marker")) {
+      const std::string designId = design->id, markerId = marker->id;
+      session.history().apply("delete " + markerId, [&](Plan& edited) {
+        for (Entity& e : edited.entities)
+          if (auto* d = std::get_if<ImplantDesignEntity>(&e); d && d->id == designId)
+            std::erase_if(d->markers, [&](const ImplantMarker& m) { return m.id == markerId; });
+      });
+      context.selection = {};
+    }
+  } else if (const auto* reference = std::get_if<ReferencePoint>(entity)) {
+    ImGui::Text("%s at (%.1f, %.1f, %.1f) mm", reference->id.c_str(), reference->position.x(), reference->position.y(), reference->position.z());
+  }
+}
+
+void drawHistory(EditingControls& controls, interaction::EditingSession& session) {
+  interaction::PlanHistory& history = session.history();
+  if (ImGui::Button("undo") && history.undo()) controls.say("undone");
+  ImGui::SameLine();
+  if (ImGui::Button("redo") && history.redo()) controls.say("redone");
+  ImGui::SameLine();
+  if (ImGui::Button("save")) {
+    session.save();
+    controls.say("saved");
+  }
+  const std::vector<std::string> steps = history.stepNames();
+  ImGui::BeginChild("steps", ImVec2(0, 110), true);
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    ImGui::PushID(static_cast<int>(k));
+    // Steps after the current one are the redo list, drawn dim.
+    if (k > history.currentStep()) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    if (ImGui::Selectable(steps[k].c_str(), k == history.currentStep())) {
+      while (history.currentStep() > k && history.undo()) {}
+      while (history.currentStep() < k && history.redo()) {}
+    }
+    if (k > history.currentStep()) ImGui::PopStyleColor();
+    ImGui::PopID();
+  }
+  ImGui::EndChild();
+}
+
+}  // namespace
+
+void drawPlanningPanel(EditingControls& controls, interaction::EditingSession& session, PlanningPanelState& state, float width) {
+  ImGui::SetNextWindowPos(ImVec2(width - 450.0f, 10.0f), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(440.0f, 0.0f), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Plan");
+  if (ImGui::CollapsingHeader("Tools", ImGuiTreeNodeFlags_DefaultOpen)) drawPalette(controls);
+  if (ImGui::CollapsingHeader("Plan", ImGuiTreeNodeFlags_DefaultOpen)) drawEntityList(session);
+  if (ImGui::CollapsingHeader("Selected", ImGuiTreeNodeFlags_DefaultOpen)) drawProperties(controls, session, state);
+  if (ImGui::CollapsingHeader("History", ImGuiTreeNodeFlags_DefaultOpen)) drawHistory(controls, session);
+  if (ImGui::CollapsingHeader("Products", ImGuiTreeNodeFlags_DefaultOpen)) {
+    const std::filesystem::path folder = productsFolderOf(session.planFile());
+    ImGui::BeginDisabled(state.products.running() || session.history().plan().products.empty());
+    if (ImGui::Button("make products")) state.products.start(session.history().plan(), session.planFile(), folder);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::TextWrapped("%s", state.products.status().empty() ? ("into " + folder.string()).c_str() : state.products.status().c_str());
+    if (!session.previewStatus().empty()) ImGui::TextWrapped("%s", session.previewStatus().c_str());
+  }
+  ImGui::End();
+}
+
+}  // namespace calvaria::app
