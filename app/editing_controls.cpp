@@ -84,6 +84,10 @@ void EditingControls::choose(char key) {
                                                   : newest + " is cut already";
       break;
     }
+    case 'u':
+      message_ = session_.takeProposedMarkers() ? "the proposed markers are the plan's now: drag them with e or s"
+                                                : "no proposed markers to take: wait for the implant, or its design has markers already";
+      break;
     case '\r':
     case '\n':
       if (auto* plane = dynamic_cast<interaction::CuttingPlaneTool*>(tool_.get())) plane->finish(context);

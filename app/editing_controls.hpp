@@ -4,7 +4,7 @@
 // t adjusts the selected cutting plane with its gizmo, l cut path drawn on the
 // bone (click the first point again to close it, Enter to leave it open), k cuts the bone along the
 // newest plane or path; e edge markers, s surface markers, i the implant's outside or inside,
-// Ctrl+click deletes a marker; d measures a distance, a an angle, g the distance to the nearest
+// Ctrl+click deletes a marker; u takes the implant preview's proposed markers into the plan; d measures a distance, a an angle, g the distance to the nearest
 // reference point; x, y, z the move's axis, r rotate or translate), the left mouse button driving the active tool through pointer events,
 // undo, redo and save, and a status bar saying what the tool wants and what is under the pointer.
 

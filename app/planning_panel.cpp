@@ -226,7 +226,10 @@ void drawPlanningPanel(EditingControls& controls, interaction::EditingSession& s
     ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::TextWrapped("%s", state.products.status().empty() ? ("into " + folder.string()).c_str() : state.products.status().c_str());
-    if (!session.previewStatus().empty()) ImGui::TextWrapped("%s", session.previewStatus().c_str());
+    if (!session.previewStatus().empty()) {
+      ImGui::TextWrapped("%s", session.previewStatus().c_str());
+      if (ImGui::Button("take the proposed markers (u)")) controls.choose('u');
+    }
   }
   ImGui::End();
 }

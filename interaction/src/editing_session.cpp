@@ -263,6 +263,7 @@ void EditingSession::askForPreview() {
     if (!preview_) preview_ = std::make_unique<ImplantPreview>();
     previewAsked_ = std::move(asked);
     previewRequest_ = preview_->request(skull->second, options, key);
+    previewRequestOf_ = design->id;
     previewStatus_ = fmt::format("designing the implant of {}", design->id);
     return;
   }
@@ -270,6 +271,7 @@ void EditingSession::askForPreview() {
 
 void EditingSession::showPreview(std::optional<PreviewResult> result) {
   if (!result) return;
+  previewShown_ = result->request;
   if (!result->design) {
     previewStatus_ = fmt::format("implant not made: {}", result->problem);
     return;
@@ -293,18 +295,32 @@ void EditingSession::showPreview(std::optional<PreviewResult> result) {
     scene_.meshes.push_back(shown);
   }
   previewMesh_ = std::move(shown);
+  previewDesign_ = design;
+  previewDesignOf_ = previewRequestOf_;
   // The template in the index, so that surface markers go onto it inside the defect.
   index_.addMesh(kTemplateObject, std::make_shared<const SurfaceIndex>(design.templateMesh), layer::kTemplate);
 }
 
+bool EditingSession::takeProposedMarkers() {
+  const Entity* entity = history_.plan().findEntity(previewDesignOf_);
+  const auto* design = entity ? std::get_if<ImplantDesignEntity>(entity) : nullptr;
+  if (!previewDesign_ || !design || !design->markers.empty()) return false;
+  history_.apply("take the proposed markers of " + design->id, [&](Plan& plan) {
+    for (Entity& e : plan.entities)
+      if (auto* edited = std::get_if<ImplantDesignEntity>(&e); edited && edited->id == previewDesignOf_) recordDesign(*edited, *previewDesign_, plan);
+  });
+  return true;
+}
+
 void EditingSession::waitForPreview() {
-  if (preview_ && previewRequest_ != 0) showPreview(preview_->waitFor(previewRequest_));
+  // A frame may have shown it already.
+  if (preview_ && previewRequest_ > previewShown_) showPreview(preview_->waitFor(previewRequest_));
 }
 
 void EditingSession::showMarkers() {
   // Every implant design's markers, in the four kinds' colours, drawn and pickable as one object of
   // balls (a marker sits half sunk in the bone, so its ball is met before the bone around it).
-  constexpr float kMarkerRadiusMm = 1.5f;
+  constexpr float kMarkerRadiusMm = 1.0f;  // at the proposal's 3 mm spacing the balls stay apart
   scene_.markers.clear();
   std::vector<PickSphere> spheres;
   std::vector<MarkerRef> refs;
@@ -397,7 +413,7 @@ const std::vector<render::Polyline>& EditingSession::curvesOnBone(const CuttingP
     PlaneSection section = planeSection(shown.surface->mesh(), local);
     for (SectionCurve& curve : section.curves)
       for (Eigen::Vector3d& p : curve.points) p = pose * p;
-    for (render::Polyline& line : render::sectionPolylines(section, glm::vec3(0.35f, 0.9f, 1.0f), 2.5f)) kept.lines.push_back(std::move(line));
+    for (render::Polyline& line : render::sectionPolylines(section, glm::vec3(1.0f, 0.9f, 0.25f), 3.0f)) kept.lines.push_back(std::move(line));
   }
   return kept.lines;
 }
@@ -409,8 +425,9 @@ void EditingSession::showSelection() {
     scene_.meshes[shown.sceneMesh].highlight = shown.object == selected.object ? render::Highlight::Selected : render::Highlight::None;
   for (std::size_t k = 0; k < shownPlanes_.size() && k < scene_.planes.size(); ++k) {
     const bool chosen = shownPlanes_[k] == selected.entity;
-    scene_.planes[k].colour = chosen ? glm::vec3(1.0f, 0.8f, 0.3f) : glm::vec3(0.3f, 0.75f, 1.0f);
-    scene_.planes[k].opacity = chosen ? 0.3f : 0.25f;
+    // Still the planes' blue, brighter (the yellow curve on the bone must stand out against it).
+    scene_.planes[k].colour = chosen ? glm::vec3(0.45f, 0.9f, 1.0f) : glm::vec3(0.3f, 0.75f, 1.0f);
+    scene_.planes[k].opacity = chosen ? 0.4f : 0.25f;
   }
   for (std::size_t k = 0; k < shownPaths_.size() && k < scene_.polylines.size(); ++k)
     scene_.polylines[k].width = shownPaths_[k] == selected.entity ? 5.0f : 3.0f;
@@ -418,7 +435,7 @@ void EditingSession::showSelection() {
   if (refs == context_.markersOfObject.end()) return;
   for (std::size_t k = 0; k < refs->second.size() && k < scene_.markers.size(); ++k) {
     const bool chosen = refs->second[k].design == selected.entity && refs->second[k].marker == selected.marker;
-    scene_.markers[k].radius = chosen ? 2.4f : 1.5f;
+    scene_.markers[k].radius = chosen ? 1.8f : 1.0f;
   }
 }
 

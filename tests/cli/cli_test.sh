@@ -254,6 +254,29 @@ if command -v xvfb-run >/dev/null; then
     { kinds=$(tr -d ' \n' <"$work/flap/measure.plan.json" | grep -o '"type":"measurement","id":"[a-z0-9-]*","kind":"[a-z_]*"' | grep -o '"kind":"[a-z_]*"' | tr '\n' ' ')
       if [[ "$kinds" == '"kind":"distance" "kind":"angle" "kind":"to_reference" ' ]]; then passed=$((passed + 1))
       else echo "FAIL the saved measurements are not a distance, an angle and one to the reference point: $kinds"; failed=$((failed + 1)); fi; }
+  # A cutting plane raised with its gizmo (t, a drag up its normal's arrow): the window shows its new
+  # curve on the bone (golden image), the saved plan the plane 12 mm higher (1 mm snaps), unturned.
+  printf '{"calvaria_plan": 1, "id": "plane", "title": "Plane", "date": "2026-12-14", "next_entity_number": 2, "inputs": [{"id": "skull", "kind": "mesh", "path": "ct_skull_40k.stl"}], "entities": [{"type": "cutting_plane", "id": "cutting-plane-1", "name": "Vertex", "point": [310, -30, 500], "normal": [0, 0, 1]}], "products": []}\n' >"$work/flap/plane.plan.json"
+  check "view raises a plane" 0 "${viewer[@]}" "$work/flap/plane.plan.json" --size 640x480 --view left --hide-panel \
+    --script "$scripts/raise_plane.json" --screenshot "$work/plane.png" &&
+    { if cmp -s "$work/plane.png" "$expected/view_raise_plane.png"; then passed=$((passed + 1)); else
+        echo "FAIL the raised plane's window differs from tests/cli/expected/view_raise_plane.png (see $work/plane.png)"
+        failed=$((failed + 1)); fi; } &&
+    { if tr -d ' \n' <"$work/flap/plane.plan.json" | grep -qF '"point":[310.0,-30.0,512.0],"normal":[0.0,0.0,1.0]'
+      then passed=$((passed + 1)); else echo "FAIL the saved plan does not hold the plane raised 12 mm"; failed=$((failed + 1)); fi; }
+  # The implant preview: a 30 mm craniectomy in the CT skull, a plan with an implant design and no
+  # markers; the window waits for the design made in the background, u takes its proposed markers
+  # into the plan, and the design made again from them is shown (golden image) and saved.
+  check "defect for the preview" 0 "$calvaria" defect "$data/ct_skull_40k.stl" --center 350.1,-3.7,525.8 --radius 30 \
+    --out "$work/flap/skull_with_defect.stl" --piece "$work/flap/removed_bone.stl"
+  printf '{"calvaria_plan": 1, "id": "preview", "title": "Preview", "date": "2026-12-14", "next_entity_number": 2, "inputs": [{"id": "skull", "kind": "mesh", "path": "skull_with_defect.stl"}], "entities": [{"type": "implant_design", "id": "implant-design-1", "skull": "skull", "defect_center": [350.1, -3.7, 525.8]}], "products": []}\n' >"$work/flap/preview.plan.json"
+  check "view previews the implant" 0 "${viewer[@]}" "$work/flap/preview.plan.json" --size 640x480 --view superior --hide-panel \
+    --script "$scripts/implant_preview.json" --screenshot "$work/preview.png" &&
+    { if cmp -s "$work/preview.png" "$expected/view_implant_preview.png"; then passed=$((passed + 1)); else
+        echo "FAIL the implant preview's window differs from tests/cli/expected/view_implant_preview.png (see $work/preview.png)"
+        failed=$((failed + 1)); fi; } &&
+    { markers=$(tr -d ' \n' <"$work/flap/preview.plan.json" | grep -o '"kind":"[a-z]*","side":"[a-z]*"' | wc -l)
+      if ((markers > 100)); then passed=$((passed + 1)); else echo "FAIL the proposed markers were not taken into the plan ($markers)"; failed=$((failed + 1)); fi; }
 else
   echo "FAIL xvfb-run is missing (scripts/install-deps.sh installs xvfb)"; failed=$((failed + 1))
 fi

@@ -6,6 +6,7 @@
 
 #include "calvaria/interaction/editing_session.hpp"
 #include "calvaria/interaction/implant_preview.hpp"
+#include "calvaria/interaction/marker_tool.hpp"
 #include "calvaria/planning/defect.hpp"
 #include "calvaria/planning/file_io.hpp"
 #include "calvaria/planning/mesh_io.hpp"
@@ -111,6 +112,45 @@ TEST(ImplantPreview, AnEditingSessionShowsTheDesignSeeThroughWithItsTemplateInTh
     EXPECT_TRUE(session.index().pick(from, -outward, layer::kTemplate));
     const std::optional<PickResult> bone = session.index().pick(from, -outward, layer::kBone);
     EXPECT_TRUE(!bone || (bone->position - kDefectCentre).norm() > 3.0);  // at most the inner table far below
+
+    // The proposed markers taken into the plan (one step), then one surface marker dragged 2 mm
+    // along the template: a new design follows, with that marker where it was dropped.
+    ASSERT_TRUE(session.takeProposedMarkers());
+    EXPECT_FALSE(session.takeProposedMarkers());  // the design has markers now
+    const auto& taken = std::get<ImplantDesignEntity>(*session.history().plan().findEntity("implant-design-1"));
+    ASSERT_GT(taken.markers.size(), 20u);
+    EXPECT_TRUE(taken.symmetryPlane);
+    session.scene();
+    session.waitForPreview();
+    const auto surface = std::find_if(taken.markers.begin(), taken.markers.end(), [](const ImplantMarker& m) { return m.kind == MarkerKind::Surface; });
+    ASSERT_NE(surface, taken.markers.end());
+    const ImplantMarker grabbed = *surface;
+    const std::shared_ptr<const render::MeshData> before = std::find_if(session.scene().meshes.begin(), session.scene().meshes.end(), [](const auto& m) {
+      return m.name == "implant (preview)";
+    })->mesh;
+    MarkerTool tool(MarkerKind::Surface, MarkerSide::Outside);
+    const Eigen::Vector3d side = outward.unitOrthogonal();
+    const auto at = [&](PointerAction action, const Eigen::Vector3d& target) {
+      PointerEvent e;
+      e.action = action, e.origin = target + 40.0 * outward, e.direction = -outward, e.buttons = button::kPrimary;
+      return e;
+    };
+    tool.handle(at(PointerAction::Press, grabbed.position), session.toolContext());
+    ASSERT_TRUE(tool.dragging());
+    tool.handle(at(PointerAction::Drag, grabbed.position + 1.0 * side), session.toolContext());
+    session.scene();  // the viewer's frame: asks for a design during the drag
+    tool.handle(at(PointerAction::Drag, grabbed.position + 2.0 * side), session.toolContext());
+    tool.handle(at(PointerAction::Release, grabbed.position + 2.0 * side), session.toolContext());
+    session.scene();
+    session.waitForPreview();
+    EXPECT_EQ(session.previewStatus().rfind("implant made in", 0), 0u) << session.previewStatus();
+    const auto& moved = std::get<ImplantDesignEntity>(*session.history().plan().findEntity("implant-design-1"));
+    const auto dropped = std::find_if(moved.markers.begin(), moved.markers.end(), [&](const ImplantMarker& m) { return m.id == grabbed.id; });
+    ASSERT_NE(dropped, moved.markers.end());
+    EXPECT_GT((dropped->position - grabbed.position).norm(), 1.0);
+    const auto shownNow = std::find_if(session.scene().meshes.begin(), session.scene().meshes.end(), [](const auto& m) { return m.name == "implant (preview)"; });
+    ASSERT_NE(shownNow, session.scene().meshes.end());
+    EXPECT_NE(shownNow->mesh, before);
   }
   fs::remove_all(folder);
 }

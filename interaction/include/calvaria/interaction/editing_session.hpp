@@ -67,6 +67,10 @@ class EditingSession {
   const std::string& previewStatus() const { return previewStatus_; }
   // Blocks until the design asked for by the plan as it is now is done and shown (tests).
   void waitForPreview();
+  // Puts the markers of the design last shown into the plan's implant design, with ids, and the
+  // defect centre and symmetry plane it used, as one step: a design that proposed its own markers
+  // then has markers to move one by one. False when no design is shown or its design has markers.
+  bool takeProposedMarkers();
 
   // What the session did on its own since it was last asked (a change undone because the bone
   // could not be cut after it), for the status bar; empty when nothing.
@@ -114,8 +118,11 @@ class EditingSession {
   std::map<std::string, std::shared_ptr<const TriMesh>> inputMeshes_;  // read once
   std::unique_ptr<ImplantPreview> preview_;  // made for the first design
   std::string previewAsked_, previewStatus_;
-  std::uint64_t previewRequest_ = 0;
+  std::uint64_t previewRequest_ = 0, previewShown_ = 0;  // the last asked for, the last shown
   std::optional<render::SceneMesh> previewMesh_;
+  std::optional<ImplantDesign> previewDesign_;  // the design shown
+  std::string previewDesignOf_;                 // its implant_design entity
+  std::string previewRequestOf_;                // the entity of the design asked for last
   std::optional<std::size_t> previewSceneMesh_;
 };
 
