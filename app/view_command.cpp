@@ -9,6 +9,8 @@
 
 #include "calvaria/interaction/camera.hpp"
 #include "calvaria/interaction/plan_scene.hpp"
+#include "calvaria/interaction/pointer_ray.hpp"
+#include "calvaria/interaction/render_interop.hpp"
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/file_io.hpp"
 #include "calvaria/renderer/desktop_window.hpp"
@@ -29,14 +31,22 @@ namespace {
 // The viewer's mouse and keys: left drag orbits, right or middle drag pans, the wheel zooms; 1-6 the
 // anatomical views (anterior, posterior, left, right, superior, inferior), o orthographic, f fit,
 // h hides the panel, Esc or q closes.
+// `anchor` is the bone picked under the mouse where the drag began (or, for the wheel, now): the
+// camera orbits about it and zooms toward it; without one, about the pivot.
 void navigate(render::OrbitCamera& camera, const render::WindowInput& input, const render::Bounds& bounds, float pixelsWide,
-              float pixelsHigh) {
-  if (input.left) camera.orbit(float(input.dragX) * 0.01f, float(input.dragY) * 0.01f);
+              float pixelsHigh, const std::optional<glm::vec3>& orbitAnchor, const std::optional<glm::vec3>& zoomAnchor) {
+  if (input.left) {
+    if (orbitAnchor) camera.orbitAbout(*orbitAnchor, float(input.dragX) * 0.01f, float(input.dragY) * 0.01f);
+    else camera.orbit(float(input.dragX) * 0.01f, float(input.dragY) * 0.01f);
+  }
   if (input.right || input.middle) {
     const float millimetresPerPixel = 2.0f * camera.distance() * std::tan(0.5f * glm::radians(30.0f)) / pixelsHigh;
     camera.pan(glm::vec2(-float(input.dragX), float(input.dragY)) * millimetresPerPixel);
   }
-  if (input.scroll != 0.0) camera.zoom(std::pow(1.1f, float(input.scroll)));
+  if (input.scroll != 0.0) {
+    if (zoomAnchor) camera.zoomToward(*zoomAnchor, std::pow(1.1f, float(input.scroll)));
+    else camera.zoom(std::pow(1.1f, float(input.scroll)));
+  }
   for (const char key : input.typed) {
     if (key >= '1' && key <= '6') {
       camera.setView(static_cast<render::AnatomicalView>(key - '1'));
@@ -78,19 +88,21 @@ bool isPlanFile(const std::string& input) { return std::filesystem::path(input).
 void addViewCommand(CLI::App& app) {
   auto* command = app.add_subcommand("view", "Look at meshes or a plan in a window");
   command->footer(
-      "Left drag orbits, right or middle drag pans, the wheel zooms; keys 1-6 give the anterior, posterior,\n"
-      "left, right, superior and inferior views, o switches to orthographic, f fits, h hides the panel,\n"
-      "Esc or q closes. The panel sets views, each object's visibility and opacity, and a section plane.\n"
+      "Left drag orbits, right or middle drag pans, the wheel zooms (with a plan open, about the bone under\n"
+      "the mouse); keys 1-6 give the anterior, posterior, left, right, superior and inferior views, o switches\n"
+      "to orthographic, f fits, h hides the panels, Esc or q closes. The panel sets views, each object's\n"
+      "visibility and opacity, and a section plane.\n"
       "A plan given alone (without --products) opens for editing, with a second panel: the tools, the plan's\n"
       "entities to select, the selection's numbers, the undo history and a button that makes the products.\n"
       "n navigates, v selects, m moves a bone segment (its gizmo's arrows translate, its rings rotate; pressed on\n"
       "the bone, x, y, z pick the axis and r rotating; 1 mm and 1 degree snaps, Shift drags freely), c draws a\n"
       "cutting plane by three points, p by points along the cut (Enter fits it perpendicular to the bone), t moves\n"
-      "or tilts the selected plane with its gizmo (its curve on the bone shown live), l draws a\n"
-      "cut path on the bone (click the first point again to close it, Enter leaves it open), k cuts the bone\n"
-      "along the newest plane or path into segments; e and s place edge and surface markers of the plan's\n"
-      "implant design (i: the implant's outside or inside), a drag moves one along the bone, Ctrl+click\n"
-      "deletes it; d, a and g measure a distance, an angle, and the distance to the nearest reference point;\n"
+      "or tilts the selected plane with its gizmo (its curve on the bone shown live), l draws a cut path on the\n"
+      "bone (click the first point again to close it, Enter leaves it open), k cuts the bone along the newest\n"
+      "plane or path into segments; e and s place edge and surface markers of the plan's implant design (i: the\n"
+      "implant's outside or inside), a drag moves one along the bone, Ctrl+click deletes it, u takes the\n"
+      "proposed markers of the implant (made again in the background after every change, drawn see-through)\n"
+      "into the plan; d, a and g measure a distance, an angle, and the distance to the nearest reference point;\n"
       "Ctrl+Z undoes, Ctrl+Shift+Z or Ctrl+Y redoes, Ctrl+S saves. Every change is autosaved beside the plan;\n"
       "--recover opens that autosave after a session that ended without saving.\n"
       "--frames and --screenshot draw a set number of frames and keep the last one as a PNG; --script replays\n"
@@ -174,6 +186,8 @@ void addViewCommand(CLI::App& app) {
     ViewerPanelState panel;
     PlanningPanelState planning;
     CommandKeys commandKeys;
+    std::optional<glm::vec3> orbitAnchor;  // the bone under the mouse where the orbit began
+    bool orbiting = false;
     int drawn = 0;
     auto lastFrame = std::chrono::steady_clock::now();
     while (!window.shouldClose()) {
@@ -199,7 +213,18 @@ void addViewCommand(CLI::App& app) {
       const float pixelsWide = float(std::max(framebuffer.width, 1u)), pixelsHigh = float(std::max(framebuffer.height, 1u));
       if (controls && controls->handle(input, commands, camera.cameraView(pixelsWide / pixelsHigh), int(pixelsWide), int(pixelsHigh)))
         input.left = false;  // the left button went to the tool: no orbiting with it
-      navigate(camera, input, bounds, pixelsWide, pixelsHigh);
+      // Orbit and zoom about the bone under the mouse (when a plan is open: its index picks it).
+      const auto boneUnderMouse = [&]() -> std::optional<glm::vec3> {
+        if (!session) return std::nullopt;
+        const interaction::Ray ray = interaction::rayThroughPixel(camera.cameraView(pixelsWide / pixelsHigh), input.cursorX + 0.5,
+                                                                  input.cursorY + 0.5, int(pixelsWide), int(pixelsHigh));
+        const std::optional<PickResult> hit = session->index().pick(ray.origin, ray.direction, layer::kBone);
+        if (!hit) return std::nullopt;
+        return render::toGlm(hit->position);
+      };
+      if (input.left && !orbiting) orbitAnchor = boneUnderMouse();
+      orbiting = input.left;
+      navigate(camera, input, bounds, pixelsWide, pixelsHigh, orbitAnchor, input.scroll != 0.0 ? boneUnderMouse() : std::nullopt);
       render::Scene& shown = currentScene();
       if (!hidePanel) drawViewerPanel(shown, camera, bounds, pixelsWide / pixelsHigh, panel);
       if (controls && !hidePanel) {

@@ -84,6 +84,21 @@ void OrbitCamera::orbit(float yawRadians, float pitchRadians) {
   orientation_ = glm::normalize(glm::angleAxis(-yawRadians, up) * glm::angleAxis(-pitchRadians, right) * orientation_);
 }
 
+void OrbitCamera::orbitAbout(const glm::vec3& centre, float yawRadians, float pitchRadians) {
+  const glm::vec3 up = orientation_ * glm::vec3(0.0f, 1.0f, 0.0f);
+  const glm::vec3 right = orientation_ * glm::vec3(1.0f, 0.0f, 0.0f);
+  const glm::quat turn = glm::angleAxis(-yawRadians, up) * glm::angleAxis(-pitchRadians, right);
+  orientation_ = glm::normalize(turn * orientation_);
+  pivot_ = centre + turn * (pivot_ - centre);
+}
+
+void OrbitCamera::zoomToward(const glm::vec3& point, float factor) {
+  if (factor <= 0.0f) return;
+  const float scale = std::max(distance_ / factor, 1.0f) / distance_;  // as zoom() clamps it
+  distance_ *= scale;
+  pivot_ = point + scale * (pivot_ - point);
+}
+
 void OrbitCamera::pan(const glm::vec2& millimetres) {
   pivot_ += orientation_ * glm::vec3(millimetres.x, millimetres.y, 0.0f);
 }

@@ -64,6 +64,31 @@ TEST(OrbitCamera, OrbitPanAndZoomMoveTheEyeAsExpected) {
   EXPECT_NEAR(camera.distance(), distance / 2.0f, 1e-3f);
 }
 
+// Where a world point is drawn, in normalised device coordinates.
+glm::vec2 drawnAt(const OrbitCamera& camera, const glm::vec3& point) {
+  const CameraView view = camera.cameraView(4.0f / 3.0f);
+  const glm::vec4 clip = view.projection * view.view * glm::vec4(point, 1.0f);
+  return glm::vec2(clip) / clip.w;
+}
+
+TEST(OrbitCamera, OrbitingAndZoomingAboutAPickedPointKeepItWhereItIsDrawn) {
+  for (const bool orthographic : {false, true}) {
+    OrbitCamera camera;
+    camera.setView(AnatomicalView::Left);
+    camera.fitTo(box());
+    camera.setOrthographic(orthographic);
+    const glm::vec3 picked(50.0f, -30.0f, 60.0f);  // on the box's left face, up and forward of the pivot
+    const glm::vec2 before = drawnAt(camera, picked);
+    const float distanceToPicked = glm::length(camera.eye() - picked);
+    camera.orbitAbout(picked, 0.4f, -0.25f);
+    EXPECT_NEAR(glm::length(drawnAt(camera, picked) - before), 0.0f, 1e-5f);
+    EXPECT_NEAR(glm::length(camera.eye() - picked), distanceToPicked, 1e-3f);  // the eye circled it
+    camera.zoomToward(picked, 2.0f);
+    EXPECT_NEAR(glm::length(drawnAt(camera, picked) - before), 0.0f, 1e-5f);
+    EXPECT_NEAR(glm::length(camera.eye() - picked), 0.5f * distanceToPicked, 1e-3f);
+  }
+}
+
 TEST(OrbitCamera, OrthographicKeepsThePivotSizeOfPerspective) {
   OrbitCamera camera;
   camera.setView(AnatomicalView::Anterior);

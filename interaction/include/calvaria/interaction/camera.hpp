@@ -34,6 +34,12 @@ class OrbitCamera {
   void orbit(float yawRadians, float pitchRadians);  // about the pivot: yaw about the view's up, pitch about its right
   void pan(const glm::vec2& millimetres);             // moves pivot and eye together, in the view plane
   void zoom(float factor);                            // distance (and orthographic height) times 1/factor
+  // About the point picked under the mouse: the camera turns as orbit() turns it, and the pivot
+  // turns about `centre` with it, so that `centre` stays where it is in the picture.
+  void orbitAbout(const glm::vec3& centre, float yawRadians, float pitchRadians);
+  // Toward the point under the mouse: eye and pivot move toward it, the distance times 1/factor,
+  // and the point stays where it is in the picture.
+  void zoomToward(const glm::vec3& point, float factor);
 
   void setOrthographic(bool orthographic) { orthographic_ = orthographic; }
   bool orthographic() const { return orthographic_; }
