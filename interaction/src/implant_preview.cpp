@@ -78,6 +78,7 @@ PreviewResult ImplantPreview::design(const Request& request) {
       options.templateMesh = fitted_->mesh;
       options.defectCentre = fitted_->defectCentre;
       options.symmetryPlane = fitted_->symmetryPlane;
+      options.located = fitted_->located;
     }
     if (indexedSkull_ != request.skull) {
       skullIndex_ = std::make_unique<SurfaceIndex>(*request.skull);
@@ -89,7 +90,8 @@ PreviewResult ImplantPreview::design(const Request& request) {
       made.templateReason = fitted_->reason;
       if (!made.symmetryPlane) made.symmetryPlane = fitted_->symmetryPlane;
     } else {
-      fitted_ = FittedTemplate{request.templateKey, made.templateMesh, made.patch.centre, made.symmetryPlane, made.templateMethod, made.templateReason};
+      fitted_ = FittedTemplate{request.templateKey, made.templateMesh, made.patch.centre, made.symmetryPlane, made.templateMethod, made.templateReason,
+                               LocatedDefect{made.patch, made.defectRadius, made.borderGuide}};
     }
     result.templateReused = reuse;
     result.design = std::move(made);

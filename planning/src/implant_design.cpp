@@ -21,12 +21,6 @@ DefectPatch patchFromSphere(const SphereFit& sphere, const Eigen::Vector3d& near
   return DefectPatch::from(sphere.centre + sphere.radius * axis, axis);
 }
 
-struct LocatedDefect {
-  DefectPatch patch;
-  double radius = 0.0;  // mm, the border's largest distance from the axis
-  TriMesh guide;        // the sphere the border was found near: the border guide of the final proposal
-};
-
 // Centres the patch on the defect: traces the border near the sphere through the bone around it and
 // moves the centre to the border's centroid, up to three times.
 LocatedDefect locateDefect(const SurfaceIndex& skull, Eigen::Vector3d centre, const ImplantDesignOptions& options) {
@@ -83,7 +77,9 @@ ImplantDesign designImplant(const SurfaceIndex& skullIndex, const ImplantDesignO
   }
 
   Eigen::Vector3d hint;
-  if (options.defectCentre) {
+  if (options.located) {
+    hint = options.located->patch.centre;
+  } else if (options.defectCentre) {
     hint = *options.defectCentre;
     if (!hint.allFinite()) throw Error("implant: the defect centre must be three finite numbers");
     if (!skullIndex.closestPoint(hint, 60.0))
@@ -93,10 +89,10 @@ ImplantDesign designImplant(const SurfaceIndex& skullIndex, const ImplantDesignO
     design.found = findDefect(skullIndex, *design.symmetryPlane, options.search);
     hint = design.found->centre;
   }
-  const LocatedDefect located = locateDefect(skullIndex, hint, options);
+  const LocatedDefect located = options.located ? *options.located : locateDefect(skullIndex, hint, options);
   design.patch = located.patch;
   design.defectRadius = located.radius;
-  const SurfaceIndex guideIndex(located.guide);
+  design.borderGuide = located.guide;
   const DefectRegion region{design.patch.centre, design.defectRadius + 2.0, options.templateRingWidth};
 
   // The template.
@@ -149,6 +145,7 @@ ImplantDesign designImplant(const SurfaceIndex& skullIndex, const ImplantDesignO
   } else {
     MarkerProposalOptions proposal = options.proposal;
     proposal.proposeInside = !options.solid.thickness;
+    const SurfaceIndex guideIndex(located.guide);
     const MarkerProposal proposed = proposeMarkers(skullIndex, templateIndex, design.patch, proposal, &guideIndex);
     design.markers = proposed.markers;
     design.medianBoneThickness = proposed.medianBoneThickness;

@@ -56,6 +56,23 @@ TEST(ImplantDesign, MirroredImplantRestoresAOneSidedDefect) {
   EXPECT_GT(design.solid.thicknessMin, 5.0);  // the bone is 7 mm thick; the border wall is slanted a little
 }
 
+// What the implant preview relies on: the defect as an earlier design located it, given back with
+// the same markers, gives the very same implant as searching for it again.
+TEST(ImplantDesign, TheDefectLocatedBeforeGivesTheSameImplantWithoutASearch) {
+  const Case& c = leftDefect();
+  ImplantDesignOptions options;
+  options.defectCentre = c.spec.centre;
+  const ImplantDesign first = designImplant(c.defect.defective, options);
+  options.markers = first.markers;
+  const ImplantDesign searched = designImplant(c.defect.defective, options);
+  options.located = LocatedDefect{first.patch, first.defectRadius, first.borderGuide};
+  const ImplantDesign reused = designImplant(c.defect.defective, options);
+  ASSERT_EQ(reused.solid.mesh.V.rows(), searched.solid.mesh.V.rows());
+  ASSERT_EQ(reused.solid.mesh.F, searched.solid.mesh.F);
+  EXPECT_LT((reused.solid.mesh.V - searched.solid.mesh.V).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_NEAR((reused.patch.centre - first.patch.centre).norm(), 0.0, 1e-12);
+}
+
 TEST(ImplantDesign, FindsAOneSidedDefectWithoutBeingTold) {
   const Case& c = leftDefect();
   const ImplantDesign design = designImplant(c.defect.defective);

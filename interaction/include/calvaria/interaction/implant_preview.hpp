@@ -3,8 +3,9 @@
 // thread, so that dragging a marker never waits for it: requests that come faster than designs
 // are made are dropped but for the newest, and the session shows the newest design finished. The
 // template surface (mirrored skull, fitted sphere) does not depend on the markers, so it is fitted
-// once per template key and reused, and the skull's index is built once per skull: a marker drag
-// costs the markers' smoothing, triangulation and the solid, not a new fit.
+// once per template key and reused with the defect as located then, and the skull's index is built
+// once per skull: a marker drag costs the markers' smoothing, triangulation and the solid, not a new
+// fit or search.
 
 #include <chrono>
 #include <condition_variable>
@@ -59,6 +60,7 @@ class ImplantPreview {
     std::optional<Plane> symmetryPlane;
     TemplateMethod method = TemplateMethod::Mirror;
     std::string reason;
+    LocatedDefect located;  // the defect as located with it: not searched for again either
   };
   void work();
   PreviewResult design(const Request& request);

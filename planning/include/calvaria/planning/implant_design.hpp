@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "calvaria/planning/defect_finder.hpp"
+#include "calvaria/planning/defect_patch.hpp"
 #include "calvaria/planning/implant_markers.hpp"
 #include "calvaria/planning/implant_solid.hpp"
 #include "calvaria/planning/marker_smoothing.hpp"
@@ -20,12 +21,22 @@
 
 namespace calvaria {
 
+// Where a design located the defect: the patch frame on it, its size, and the sphere its border
+// was traced near (the border guide of the marker proposal). An earlier design's, given back in the
+// options, spares a design that only moves markers the search.
+struct LocatedDefect {
+  DefectPatch patch;
+  double radius = 0.0;  // mm, the border's largest distance from the axis
+  TriMesh guide;
+};
+
 struct ImplantDesignOptions {
   TemplateMethod templateMethod = TemplateMethod::Automatic;
   std::optional<TriMesh> templateMesh;            // for TemplateMethod::Mesh
   std::optional<Eigen::Vector3d> defectCentre;    // a hint; otherwise the defect is found
   std::optional<Plane> symmetryPlane;             // otherwise estimated
   std::optional<std::vector<ImplantMarker>> markers;  // placed markers; otherwise proposed
+  std::optional<LocatedDefect> located;           // as an earlier design located it; otherwise located from the centre
   double templateRingWidth = 20.0;  // mm of bone around the defect the template is fitted to
   double midlineMargin = 10.0;      // mm: a defect border this close to the symmetry plane counts as midline
   bool bendSphereToRing = true;     // the sphere template bent onto the ring (bent_sphere_template.hpp)
@@ -39,6 +50,7 @@ struct ImplantDesign {
   ImplantSolid solid;
   DefectPatch patch;
   double defectRadius = 0.0;                 // mm, largest distance of the outer border from the axis
+  TriMesh borderGuide;                       // the sphere the border was traced near
   std::optional<FoundDefect> found;          // how the defect was found, when it was not given
   std::optional<Plane> symmetryPlane;
   TemplateMethod templateMethod = TemplateMethod::Mirror;  // the one used
