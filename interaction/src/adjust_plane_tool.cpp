@@ -10,17 +10,6 @@
 namespace calvaria::interaction {
 namespace {
 
-CuttingPlaneEntity* cuttingPlaneNamed(Plan& plan, const std::string& id) {
-  for (Entity& entity : plan.entities)
-    if (auto* plane = std::get_if<CuttingPlaneEntity>(&entity); plane && plane->id == id) return plane;
-  return nullptr;
-}
-
-const CuttingPlaneEntity* cuttingPlaneNamed(const Plan& plan, const std::string& id) {
-  const Entity* entity = plan.findEntity(id);
-  return entity ? std::get_if<CuttingPlaneEntity>(entity) : nullptr;
-}
-
 Eigen::AngleAxisd turn(double degrees, const Eigen::Vector3d& axis) { return Eigen::AngleAxisd(degrees * EIGEN_PI / 180.0, axis); }
 
 }  // namespace
@@ -41,14 +30,14 @@ Plane adjustedPlane(const Plane& plane, double offsetMm, double tiltFirstDegrees
 }
 
 bool setCuttingPlane(ToolContext& context, const std::string& id, const Plane& plane) {
-  if (!cuttingPlaneNamed(context.history.plan(), id)) return false;
-  context.history.apply("move " + id, [&](Plan& plan) { cuttingPlaneNamed(plan, id)->plane = plane; });
+  if (!entityNamed<CuttingPlaneEntity>(context.history.plan(), id)) return false;
+  context.history.apply("move " + id, [&](Plan& plan) { entityNamed<CuttingPlaneEntity>(plan, id)->plane = plane; });
   return true;
 }
 
 std::string planeToAdjust(const ToolContext& context) {
   const Plan& plan = context.history.plan();
-  if (cuttingPlaneNamed(plan, context.selection.entity)) return context.selection.entity;
+  if (entityNamed<CuttingPlaneEntity>(plan, context.selection.entity)) return context.selection.entity;
   std::string newest;
   for (const Entity& entity : plan.entities)
     if (const auto* plane = std::get_if<CuttingPlaneEntity>(&entity)) newest = plane->id;
@@ -60,7 +49,7 @@ AdjustPlaneTool::AdjustPlaneTool() {
 }
 
 std::optional<render::Gizmo> AdjustPlaneTool::gizmo(const ToolContext& context) const {
-  const CuttingPlaneEntity* entity = cuttingPlaneNamed(context.history.plan(), drag_ ? drag_->plane : planeToAdjust(context));
+  const CuttingPlaneEntity* entity = entityNamed<CuttingPlaneEntity>(context.history.plan(), drag_ ? drag_->plane : planeToAdjust(context));
   if (!entity) return std::nullopt;
   const Eigen::Matrix3d axes = drag_ ? drag_->axes : planeGizmoAxes(entity->plane);
   render::Gizmo shown;
@@ -99,7 +88,7 @@ void AdjustPlaneTool::handle(const PointerEvent& event, ToolContext& context) {
     }
     Drag drag;
     drag.plane = id;
-    drag.start = cuttingPlaneNamed(context.history.plan(), id)->plane;
+    drag.start = entityNamed<CuttingPlaneEntity>(context.history.plan(), id)->plane;
     drag.axes = planeGizmoAxes(drag.start);
     drag.handle = *handle;
     if (handle->mode == MoveMode::Rotate) {
@@ -135,7 +124,7 @@ void AdjustPlaneTool::handle(const PointerEvent& event, ToolContext& context) {
     drag_->moved = true;
     const std::string id = drag_->plane;
     context.history.update([&](Plan& edited) {
-      if (CuttingPlaneEntity* entity = cuttingPlaneNamed(edited, id)) entity->plane = plane;
+      if (CuttingPlaneEntity* entity = entityNamed<CuttingPlaneEntity>(edited, id)) entity->plane = plane;
     });
     const char* what = drag_->handle.mode == MoveMode::Rotate ? "tilted" : drag_->handle.axis == 2 ? "moved" : "slid";
     status_ = fmt::format("{} {} {:.1f} {}", id, what, shown, drag_->handle.mode == MoveMode::Rotate ? "°" : "mm");

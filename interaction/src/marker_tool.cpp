@@ -6,12 +6,6 @@
 namespace calvaria::interaction {
 namespace {
 
-ImplantDesignEntity* designNamed(Plan& plan, const std::string& id) {
-  for (Entity& entity : plan.entities)
-    if (auto* design = std::get_if<ImplantDesignEntity>(&entity); design && design->id == id) return design;
-  return nullptr;
-}
-
 std::string kindText(MarkerKind kind, MarkerSide side) { return fmt::format("{} marker ({})", markerKindName(kind), markerSideName(side)); }
 
 }  // namespace
@@ -47,7 +41,7 @@ void MarkerTool::press(const PointerEvent& event, ToolContext& context) {
     const MarkerRef ref = *hit;
     if ((event.modifiers & modifier::kControl) != 0) {
       context.history.apply("delete " + ref.marker, [&](Plan& plan) {
-        if (ImplantDesignEntity* design = designNamed(plan, ref.design))
+        if (ImplantDesignEntity* design = entityNamed<ImplantDesignEntity>(plan, ref.design))
           std::erase_if(design->markers, [&](const ImplantMarker& m) { return m.id == ref.marker; });
       });
       status_ = "deleted " + ref.marker;
@@ -81,7 +75,7 @@ void MarkerTool::press(const PointerEvent& event, ToolContext& context) {
     };
     do id = plan.newEntityId("marker");
     while (taken(id));
-    designNamed(plan, design)->markers.push_back(ImplantMarker{id, kind_, side_, bone->position});
+    entityNamed<ImplantDesignEntity>(plan, design)->markers.push_back(ImplantMarker{id, kind_, side_, bone->position});
   });
   status_ = fmt::format("added {} ({}) at ({:.1f}, {:.1f}, {:.1f}) mm", id, kindText(kind_, side_), bone->position.x(), bone->position.y(),
                         bone->position.z());
@@ -94,7 +88,7 @@ void MarkerTool::drag(const PointerEvent& event, ToolContext& context) {
   if (!bone) return;
   const MarkerRef ref = *grabbed_;
   context.history.update([&](Plan& plan) {
-    if (ImplantDesignEntity* design = designNamed(plan, ref.design))
+    if (ImplantDesignEntity* design = entityNamed<ImplantDesignEntity>(plan, ref.design))
       for (ImplantMarker& marker : design->markers)
         if (marker.id == ref.marker) marker.position = bone->position;
   });

@@ -11,12 +11,6 @@
 namespace calvaria::interaction {
 namespace {
 
-BoneSegmentEntity* segmentNamed(Plan& plan, const std::string& id) {
-  for (Entity& entity : plan.entities)
-    if (auto* segment = std::get_if<BoneSegmentEntity>(&entity); segment && segment->id == id) return segment;
-  return nullptr;
-}
-
 void setPose(BoneSegmentEntity& segment, const Eigen::Isometry3d& pose) {
   segment.rotation = Eigen::Quaterniond(pose.linear()).normalized();
   segment.translation = pose.translation();
@@ -43,11 +37,11 @@ std::optional<BoneSegmentEntity> segmentShownBy(ObjectId object, const ToolConte
 
 // Puts the segment at `pose` in `plan`, adding `naming` first when the plan does not have it yet.
 void placeSegment(Plan& plan, const std::string& id, const Eigen::Isometry3d& pose, const std::optional<BoneSegmentEntity>& naming) {
-  if (naming && !segmentNamed(plan, id)) {
+  if (naming && !entityNamed<BoneSegmentEntity>(plan, id)) {
     plan.newEntityId("bone-segment");  // the id segmentShownBy handed out
     plan.entities.push_back(*naming);
   }
-  if (BoneSegmentEntity* segment = segmentNamed(plan, id)) setPose(*segment, pose);
+  if (BoneSegmentEntity* segment = entityNamed<BoneSegmentEntity>(plan, id)) setPose(*segment, pose);
 }
 
 int axisIndex(const Eigen::Vector3d& axis) {

@@ -12,21 +12,14 @@
 #include "calvaria/interaction/select_tool.hpp"
 #include "calvaria/planning/file_io.hpp"
 #include "calvaria/planning/primitive_meshes.hpp"
+#include "pointer_events.hpp"
 
 namespace calvaria::interaction {
 namespace {
 
 constexpr ObjectId kBall = 2, kPiece = 3, kMarkers = 9;
 
-PointerEvent pointer(PointerAction action, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, std::uint32_t modifiers = 0) {
-  PointerEvent event;
-  event.action = action;
-  event.origin = origin;
-  event.direction = direction;
-  event.buttons = action == PointerAction::Hover ? 0 : button::kPrimary;
-  event.modifiers = modifiers;
-  return event;
-}
+using testing::pointer;
 
 double degreesBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / EIGEN_PI;

@@ -13,6 +13,7 @@
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/file_io.hpp"
 #include "calvaria/planning/primitive_meshes.hpp"
+#include "pointer_events.hpp"
 
 namespace calvaria::interaction {
 namespace {
@@ -26,15 +27,7 @@ Plan emptyPlan() {
   return plan;
 }
 
-PointerEvent pointer(PointerAction action, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, std::uint32_t modifiers = 0) {
-  PointerEvent event;
-  event.action = action;
-  event.origin = origin;
-  event.direction = direction;
-  event.buttons = action == PointerAction::Hover ? 0 : button::kPrimary;
-  event.modifiers = modifiers;
-  return event;
-}
+using testing::pointer;
 
 // A click on the surface point seen from `outside` toward `target`.
 PointerEvent click(const Eigen::Vector3d& outside, const Eigen::Vector3d& target) {

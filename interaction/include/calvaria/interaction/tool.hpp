@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "calvaria/interaction/plan_history.hpp"
@@ -54,6 +55,15 @@ struct ToolContext {
 // The marker a ray meets: a marker lies on the bone, half sunk, so it counts as met when its ball
 // is met first, or within its own size of the bone beside it. nullopt: none.
 std::optional<MarkerRef> markerUnderRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, const ToolContext& context);
+
+// The plan entity of kind T with this id; null when there is none (or it is of another kind).
+template <typename T, typename P>
+auto* entityNamed(P& plan, const std::string& id) {
+  using Found = std::conditional_t<std::is_const_v<P>, const T, T>;
+  for (auto& entity : plan.entities)
+    if (Found* found = std::get_if<T>(&entity); found && found->id == id) return found;
+  return static_cast<Found*>(nullptr);
+}
 
 // Where the plan puts an index object: its bone_segment's pose; identity for a piece no entity
 // names yet and for an uncut bone.
