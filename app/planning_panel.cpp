@@ -107,6 +107,20 @@ void drawSegmentProperties(interaction::EditingSession& session, PlanningPanelSt
   }
   ImGui::SameLine();
   if (ImGui::Button("put back")) interaction::moveSegment(context, selected.object, pose.inverse());
+  // A named segment's colour is the plan's: one step when the picker is let go.
+  const auto* segment = interaction::entityNamed<BoneSegmentEntity>(session.history().plan(), selected.entity);
+  if (!segment) return;
+  const std::optional<std::size_t> mesh = session.sceneMeshOf(selected.object);
+  if (!mesh) return;
+  glm::vec3& colour = session.scene().meshes[*mesh].colour;  // edited live, kept on release
+  ImGui::ColorEdit3("colour", &colour.x, ImGuiColorEditFlags_NoInputs);
+  if (ImGui::IsItemDeactivatedAfterEdit()) {
+    const std::string id = segment->id;
+    const Eigen::Vector3d chosen(colour.x, colour.y, colour.z);
+    session.history().apply("colour " + id, [&](Plan& plan) {
+      if (BoneSegmentEntity* edited = interaction::entityNamed<BoneSegmentEntity>(plan, id)) edited->colour = chosen;
+    });
+  }
 }
 
 void drawPlaneProperties(EditingControls& controls, interaction::EditingSession& session, const CuttingPlaneEntity& cutting,
@@ -212,8 +226,8 @@ void drawHistory(EditingControls& controls, interaction::EditingSession& session
 }  // namespace
 
 void drawPlanningPanel(EditingControls& controls, interaction::EditingSession& session, PlanningPanelState& state, float width) {
-  ImGui::SetNextWindowPos(ImVec2(width - 450.0f, 10.0f), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(440.0f, 0.0f), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(width - 500.0f, 10.0f), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(490.0f, 0.0f), ImGuiCond_FirstUseEver);
   ImGui::Begin("Plan");
   if (ImGui::CollapsingHeader("Tools", ImGuiTreeNodeFlags_DefaultOpen)) drawPalette(controls);
   if (ImGui::CollapsingHeader("Plan", ImGuiTreeNodeFlags_DefaultOpen)) drawEntityList(session);

@@ -35,6 +35,8 @@ void drawViewerPanel(render::Scene& scene, render::OrbitCamera& camera, const re
     ImGui::SetNextItemWidth(110);
     ImGui::SliderFloat("##opacity", &object.opacity, 0.05f, 1.0f, "%.2f");
     ImGui::SameLine();
+    ImGui::ColorEdit3("##colour", &object.colour.x, ImGuiColorEditFlags_NoInputs);  // for this view; a segment's is kept in the plan
+    ImGui::SameLine();
     ImGui::TextUnformatted(object.name.c_str());
     ImGui::PopID();
   }
