@@ -22,6 +22,7 @@ add_library(planning
   src/surface_sampling.cpp
   src/symmetry_plane.cpp
   src/plane_section.cpp
+  src/outer_surface.cpp
   src/plane_cut.cpp
   src/cut_path.cpp
   src/bone_cut.cpp

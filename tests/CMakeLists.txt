@@ -27,6 +27,7 @@ add_executable(planning_tests
   planning/implant_design_test.cpp
   planning/implant_plan_test.cpp
   planning/plane_section_test.cpp
+  planning/outer_surface_test.cpp
   planning/scene_index_test.cpp
   planning/plane_cut_test.cpp
   planning/cut_path_test.cpp
