@@ -186,9 +186,8 @@ void drawProperties(EditingControls& controls, interaction::EditingSession& sess
     if (ImGui::Button("delete marker")) {
       const std::string designId = design->id, markerId = marker->id;
       session.history().apply("delete " + markerId, [&](Plan& edited) {
-        for (Entity& e : edited.entities)
-          if (auto* d = std::get_if<ImplantDesignEntity>(&e); d && d->id == designId)
-            std::erase_if(d->markers, [&](const ImplantMarker& m) { return m.id == markerId; });
+        if (ImplantDesignEntity* d = interaction::entityNamed<ImplantDesignEntity>(edited, designId))
+          std::erase_if(d->markers, [&](const ImplantMarker& m) { return m.id == markerId; });
       });
       context.selection = {};
     }

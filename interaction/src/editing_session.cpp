@@ -306,8 +306,7 @@ bool EditingSession::takeProposedMarkers() {
   const auto* design = entity ? std::get_if<ImplantDesignEntity>(entity) : nullptr;
   if (!previewDesign_ || !design || !design->markers.empty()) return false;
   history_.apply("take the proposed markers of " + design->id, [&](Plan& plan) {
-    for (Entity& e : plan.entities)
-      if (auto* edited = std::get_if<ImplantDesignEntity>(&e); edited && edited->id == previewDesignOf_) recordDesign(*edited, *previewDesign_, plan);
+    if (ImplantDesignEntity* edited = entityNamed<ImplantDesignEntity>(plan, previewDesignOf_)) recordDesign(*edited, *previewDesign_, plan);
   });
   return true;
 }
