@@ -29,6 +29,10 @@ add_library(planning
   src/solid_parts.cpp
   src/osteotomy_cuts.cpp
   src/plane_fit.cpp
+  src/polyline.cpp
+  src/strip_template.cpp
+  src/template_unfolding.cpp
+  src/template_mesh.cpp
   src/cut_report.cpp
   src/template_surface.cpp
   src/thin_plate_spline.cpp
@@ -58,8 +62,8 @@ add_library(planning
   src/implant_marker.cpp
 )
 add_library(calvaria::planning ALIAS planning)
-# GCC 12 reports false -Wmaybe-uninitialized positives inside CGAL's filtered predicates.
-set_source_files_properties(src/mesh_boolean.cpp src/mesh_simplify.cpp src/cgal_surface_mesh.cpp src/self_intersection.cpp src/marker_triangulation.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# GCC 12 reports false -Wmaybe-uninitialized positives inside CGAL's filtered predicates and Boost.Geometry.
+set_source_files_properties(src/mesh_boolean.cpp src/mesh_simplify.cpp src/cgal_surface_mesh.cpp src/self_intersection.cpp src/marker_triangulation.cpp src/template_mesh.cpp src/template_unfolding.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 # The exact geometry (CGAL's corefinement and self-intersection tests, the cut paths' kerf) is
 # optimised in every build, assertions kept: the thousand random cuts of the tests take minutes
 # instead of a quarter of an hour in the Debug build.
