@@ -33,6 +33,8 @@ add_library(planning
   src/strip_template.cpp
   src/template_unfolding.cpp
   src/template_mesh.cpp
+  src/template_positioning.cpp
+  src/template_printout.cpp
   src/cut_report.cpp
   src/template_surface.cpp
   src/thin_plate_spline.cpp
@@ -62,6 +64,8 @@ add_library(planning
   src/implant_marker.cpp
 )
 add_library(calvaria::planning ALIAS planning)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(cairo REQUIRED IMPORTED_TARGET cairo)  # the printed templates
 # GCC 12 reports false -Wmaybe-uninitialized positives inside CGAL's filtered predicates and Boost.Geometry.
 set_source_files_properties(src/mesh_boolean.cpp src/mesh_simplify.cpp src/cgal_surface_mesh.cpp src/self_intersection.cpp src/marker_triangulation.cpp src/template_mesh.cpp src/template_unfolding.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 # The exact geometry (CGAL's corefinement and self-intersection tests, the cut paths' kerf) is
@@ -74,4 +78,4 @@ endif()
 target_include_directories(planning PUBLIC include PRIVATE src)
 target_link_libraries(planning
   PUBLIC Eigen3::Eigen
-  PRIVATE calvaria_options Teem::teem ZLIB::ZLIB OpenSSL::Crypto nlohmann_json::nlohmann_json CGAL::CGAL embree fmt::fmt Threads::Threads)
+  PRIVATE calvaria_options PkgConfig::cairo Teem::teem ZLIB::ZLIB OpenSSL::Crypto nlohmann_json::nlohmann_json CGAL::CGAL embree fmt::fmt Threads::Threads)

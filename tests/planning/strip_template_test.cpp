@@ -26,27 +26,6 @@ namespace {
 
 constexpr double kRadius = 80.0, kHeight = 40.0, kHalfAngle = EIGEN_PI / 3.0;
 
-// The cylinder patch x = R cos θ, y = R sin θ, |θ| ≤ 60°, 0 ≤ z ≤ 40, faces outward, 1° by 1 mm.
-TriMesh cylinderPatch() {
-  const int around = 120, up = 40;
-  TriMesh mesh;
-  mesh.V.resize((around + 1) * (up + 1), 3);
-  for (int i = 0; i <= around; ++i)
-    for (int j = 0; j <= up; ++j) {
-      const double theta = -kHalfAngle + 2.0 * kHalfAngle * i / around;
-      mesh.V.row(i * (up + 1) + j) << kRadius * std::cos(theta), kRadius * std::sin(theta), kHeight * j / up;
-    }
-  mesh.F.resize(2 * around * up, 3);
-  int f = 0;
-  for (int i = 0; i < around; ++i)
-    for (int j = 0; j < up; ++j) {
-      const int a = i * (up + 1) + j, b = (i + 1) * (up + 1) + j;
-      mesh.F.row(f++) << a, b, b + 1;  // θ then z: (θ̂ × ẑ) is outward
-      mesh.F.row(f++) << a, b + 1, a + 1;
-    }
-  return mesh;
-}
-
 Eigen::Vector3d onCylinder(double thetaDegrees, double z) {
   const double theta = thetaDegrees * EIGEN_PI / 180.0;
   return {kRadius * std::cos(theta), kRadius * std::sin(theta), z};
@@ -99,7 +78,7 @@ void expectMeshOnBone(const TriMesh& mesh, const TriMesh& bone) {
 }
 
 TEST(StripTemplate, OnACylinderTheCurvesAreArcsAndStraightLines) {
-  const TriMesh patch = cylinderPatch();
+  const TriMesh patch = testing::cylinderPatch(kRadius, kHalfAngle, kHeight);
   const std::array<Eigen::Vector3d, 3> mainPoints{onCylinder(-40.0, 20.3), onCylinder(0.0, 19.8), onCylinder(40.0, 20.3)};
   const std::array<Eigen::Vector3d, 2> crossPoints{onCylinder(20.0, 20.0), onCylinder(-30.0, 20.0)};
   const StripTemplate strips = makeStripTemplate(patch, mainPoints, crossPoints);
@@ -192,7 +171,7 @@ TEST(StripTemplate, OnTheOuterTableOfAShellCapTheMainCurveRunsRimToRim) {
 }
 
 TEST(StripTemplate, BadPointsAndWidthsAreRefusedSayingWhich) {
-  const TriMesh patch = cylinderPatch();
+  const TriMesh patch = testing::cylinderPatch(kRadius, kHalfAngle, kHeight);
   const std::array<Eigen::Vector3d, 2> mainPoints{onCylinder(-40.0, 20.0), onCylinder(40.0, 20.0)};
   const auto refusal = [&](std::span<const Eigen::Vector3d> main, std::span<const Eigen::Vector3d> cross, double width = kStripWidthMm) {
     try {

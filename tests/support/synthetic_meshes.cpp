@@ -30,6 +30,26 @@ TriMesh uvSphere(double radius, int rings, int segments, const Eigen::Vector3d& 
   return sphereMesh(centre, radius, rings, segments);
 }
 
+TriMesh cylinderPatch(double radius, double halfAngle, double height) {
+  const int around = static_cast<int>(std::lround(2.0 * halfAngle * 180.0 / EIGEN_PI)), up = static_cast<int>(std::lround(height));
+  TriMesh mesh;
+  mesh.V.resize((around + 1) * (up + 1), 3);
+  for (int i = 0; i <= around; ++i)
+    for (int j = 0; j <= up; ++j) {
+      const double theta = -halfAngle + 2.0 * halfAngle * i / around;
+      mesh.V.row(i * (up + 1) + j) << radius * std::cos(theta), radius * std::sin(theta), height * j / up;
+    }
+  mesh.F.resize(2 * around * up, 3);
+  int f = 0;
+  for (int i = 0; i < around; ++i)
+    for (int j = 0; j < up; ++j) {
+      const int a = i * (up + 1) + j, b = (i + 1) * (up + 1) + j;
+      mesh.F.row(f++) << a, b, b + 1;  // θ then z: (θ̂ × ẑ) is outward
+      mesh.F.row(f++) << a, b + 1, a + 1;
+    }
+  return mesh;
+}
+
 TriMesh sphericalShell(double outerRadius, double innerRadius, int rings, int segments) {
   TriMesh shell = uvSphere(outerRadius, rings, segments);
   TriMesh inner = uvSphere(innerRadius, rings, segments);

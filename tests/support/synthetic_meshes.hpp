@@ -34,6 +34,10 @@ TriMesh cubeWithDegenerateSlivers();
 // A spherical "skull" shell: the outer sphere and the inner one facing inward, bone between them.
 TriMesh sphericalShell(double outerRadius, double innerRadius, int rings = 96, int segments = 192);
 
+// An open patch of the cylinder of `radius` about the z axis: x = r cos θ, y = r sin θ for
+// |θ| ≤ halfAngle (radians), 0 ≤ z ≤ height; faces outward, on a grid of 1° by 1 mm.
+TriMesh cylinderPatch(double radius, double halfAngle, double height);
+
 // An egg-shaped skull shell with 7 mm of bone, mirror-symmetric about x = 0 only: longer behind than
 // in front (95/85 mm), taller above than below (75/60 mm), 70 mm to each side.
 TriMesh eggSkull();
