@@ -17,11 +17,12 @@ std::pair<int, int> parsePictureSize(const std::string& text, const char* option
   return {width, height};
 }
 
-render::Scene sceneOfInputs(const std::vector<std::string>& inputs, const std::string& productsFolder, float boneOpacity) {
+render::Scene sceneOfInputs(const std::vector<std::string>& inputs, const std::string& productsFolder, float boneOpacity,
+                            render::SegmentPlacement placement) {
   render::Scene scene;
   for (const std::string& input : inputs) {
     if (std::filesystem::path(input).extension() == ".json") {
-      const render::Scene planned = render::planScene(loadPlan(input), input, productsFolder);
+      const render::Scene planned = render::planScene(loadPlan(input), input, productsFolder, placement);
       scene.meshes.insert(scene.meshes.end(), planned.meshes.begin(), planned.meshes.end());
     } else {
       scene.meshes.push_back(render::meshFileObject(input, scene.meshes.empty() ? render::kBoneColour : render::kImplantColour));

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "calvaria/interaction/plan_scene.hpp"
 #include "calvaria/interaction/scene.hpp"
 
 namespace calvaria::app {
@@ -14,7 +15,8 @@ std::pair<int, int> parsePictureSize(const std::string& text, const char* option
 
 // Meshes and plans given on the command line as one scene: a plan shows its mesh inputs, or with
 // `productsFolder` what `calvaria run` made there; of loose meshes the first is bone and the others
-// implants. Bone is drawn at `boneOpacity`.
-render::Scene sceneOfInputs(const std::vector<std::string>& inputs, const std::string& productsFolder, float boneOpacity);
+// implants. Bone is drawn at `boneOpacity`; an osteotomy's segments where `placement` says.
+render::Scene sceneOfInputs(const std::vector<std::string>& inputs, const std::string& productsFolder, float boneOpacity,
+                            render::SegmentPlacement placement = render::SegmentPlacement::Planned);
 
 }  // namespace calvaria::app

@@ -58,7 +58,8 @@ const char* entityKind(const Entity& entity) {
         else if constexpr (std::is_same_v<T, CuttingPlaneEntity>) return "cutting plane";
         else if constexpr (std::is_same_v<T, BoneSegmentEntity>) return "bone segment";
         else if constexpr (std::is_same_v<T, CutPathEntity>) return "cut path";
-        else return "measurement";
+        else if constexpr (std::is_same_v<T, MeasurementEntity>) return "measurement";
+        else return "strip template";
       },
       entity);
 }

@@ -59,6 +59,7 @@ add_library(planning
   src/products/defect_product.cpp
   src/products/implant_product.cpp
   src/products/osteotomy_product.cpp
+  src/products/strip_template_product.cpp
   src/implant_plan.cpp
   src/template_method.cpp
   src/implant_marker.cpp

@@ -32,13 +32,6 @@ std::optional<Eigen::Vector3d> pointInside(const TriMesh& segment, const Surface
   return std::nullopt;
 }
 
-glm::mat4 toGlm(const Eigen::Isometry3d& pose) {
-  glm::mat4 m(1.0f);
-  for (int column = 0; column < 4; ++column)
-    for (int row = 0; row < 3; ++row) m[column][row] = static_cast<float>(pose.matrix()(row, column));
-  return m;
-}
-
 }  // namespace
 
 EditingSession::EditingSession(const std::filesystem::path& planFile, Plan plan)
@@ -196,7 +189,7 @@ void EditingSession::syncWithPlan() {
     mesh.name = segment->id;
     if (const auto colour = segment->colour) mesh.colour = glm::vec3(float(colour->x()), float(colour->y()), float(colour->z()));
     const Eigen::Isometry3d pose = segment->pose();
-    mesh.transform = toGlm(pose);
+    mesh.transform = render::toGlm(pose);
     index_.setPose(shown.object, pose);
   }
   scene_.planes.clear();

@@ -10,12 +10,32 @@
 
 namespace calvaria {
 
-int outermostFace(const TriMesh& segment, const Eigen::Vector3d& centre) {
+namespace {
+
+bool isExcluded(const std::vector<char>& excluded, int face) { return !excluded.empty() && excluded[static_cast<std::size_t>(face)]; }
+
+}  // namespace
+
+std::vector<char> facesOnPlanes(const TriMesh& segment, std::span<const Plane> planes, double offset) {
+  constexpr double kOnPlaneMm = 1e-3;
+  std::vector<char> on(static_cast<std::size_t>(segment.F.rows()), 0);
+  for (Eigen::Index f = 0; f < segment.F.rows(); ++f)
+    for (const Plane& plane : planes) {
+      bool all = true;
+      for (int k = 0; k < 3 && all; ++k)
+        all = std::abs(std::abs(plane.signedDistance(segment.V.row(segment.F(f, k)).transpose())) - offset) < kOnPlaneMm;
+      if (all) on[static_cast<std::size_t>(f)] = 1;
+    }
+  return on;
+}
+
+int outermostFace(const TriMesh& segment, const Eigen::Vector3d& centre, const std::vector<char>& excluded) {
   if (segment.empty()) throw Error("outer surface: the segment has no faces");
   const Eigen::MatrixX3d normals = faceNormals(segment);
   int best = 0;
   double farthest = -std::numeric_limits<double>::infinity();
   for (int f = 0; f < static_cast<int>(segment.F.rows()); ++f) {
+    if (isExcluded(excluded, f)) continue;
     const double out = (faceCentroid(segment, f) - centre).dot(normals.row(f).transpose());
     if (out > farthest) farthest = out, best = f;
   }
@@ -28,9 +48,13 @@ OuterSurface growOuterSurface(const TriMesh& segment, const Eigen::Vector3d& cen
     throw Error(fmt::format("outer surface: the growing threshold must lie between 0 and 180 degrees, not {}", options.thresholdDegrees));
   const int faceCount = static_cast<int>(segment.F.rows());
   OuterSurface grown;
-  grown.seedFace = options.seedFace ? *options.seedFace : outermostFace(segment, centre);
+  if (!options.excludedFaces.empty() && options.excludedFaces.size() != static_cast<std::size_t>(faceCount))
+    throw Error(fmt::format("outer surface: {} faces are flagged as excluded, the segment has {}", options.excludedFaces.size(), faceCount));
+  grown.seedFace = options.seedFace ? *options.seedFace : outermostFace(segment, centre, options.excludedFaces);
   if (grown.seedFace < 0 || grown.seedFace >= faceCount)
     throw Error(fmt::format("outer surface: the seed face {} is not one of the segment's {} faces", grown.seedFace, faceCount));
+  if (isExcluded(options.excludedFaces, grown.seedFace))
+    throw Error(fmt::format("outer surface: the seed face {} is a cut face, not bone surface", grown.seedFace));
 
   // Faces across each edge: neighbours of a face are the other faces of its edges' runs.
   const std::vector<detail::HalfEdge> edges = detail::sortedHalfEdges(segment);
@@ -51,7 +75,7 @@ OuterSurface growOuterSurface(const TriMesh& segment, const Eigen::Vector3d& cen
   for (std::size_t next = 0; next < queue.size(); ++next) {
     const int face = queue[next];
     for (const int other : neighbours[static_cast<std::size_t>(face)]) {
-      if (taken[static_cast<std::size_t>(other)]) continue;
+      if (taken[static_cast<std::size_t>(other)] || isExcluded(options.excludedFaces, other)) continue;
       if (normals.row(face).dot(normals.row(other)) < cosThreshold) continue;
       taken[static_cast<std::size_t>(other)] = 1;
       queue.push_back(other);

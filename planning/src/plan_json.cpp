@@ -300,6 +300,29 @@ Entity readEntity(const Json& json, const std::string& path, const std::filesyst
     r.finish();
     return segment;
   }
+  if (type == "strip_template") {
+    StripTemplateEntity strips;
+    strips.id = r.string("id");
+    strips.name = r.string("name", "");
+    strips.segment = r.string("segment");
+    strips.mainPoints = readPoints(r, "main_points");
+    if (strips.mainPoints.size() < 2) r.fail(r.at("main_points"), "must hold at least two points");
+    if (r.has("cross_points")) strips.crossPoints = readPoints(r, "cross_points");
+    strips.stripWidthMm = r.optionalPositive("strip_width_mm");
+    strips.growingThresholdDegrees = r.optionalPositive("growing_threshold_deg");
+    if (strips.growingThresholdDegrees && *strips.growingThresholdDegrees >= 180.0)
+      r.fail(r.at("growing_threshold_deg"), "must be below 180 degrees");
+    if (r.has("outer_seed")) strips.outerSeed = r.point("outer_seed");
+    if (r.has("references")) {
+      const Json& list = r.list("references");
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        if (!list[i].is_string()) r.fail(indexed(r.at("references"), i), "expected the id of a reference_point entity, found " + typeName(list[i]));
+        strips.references.push_back(list[i].get<std::string>());
+      }
+    }
+    r.finish();
+    return strips;
+  }
   r.fail(r.at("type"), "unknown entity type \"" + type + "\"");
 }
 
@@ -380,12 +403,29 @@ Product readProduct(const Json& json, const std::string& path, const std::filesy
     r.finish();
     return product;
   }
+  if (type == "strip_template") {
+    StripTemplateProduct product;
+    product.id = r.string("id");
+    product.design = r.string("template");
+    product.file = outputFileName(r, "template_" + product.id + ".pdf");
+    if (std::filesystem::path(product.file).extension() != ".pdf") r.fail(r.at("file"), "the printed template is a PDF: its name ends in .pdf");
+    const std::string paper = r.string("paper", paperSizeName(product.paper));
+    const std::optional<PaperSize> named = paperSizeNamed(paper);
+    if (!named) r.fail(r.at("paper"), "expected \"a4\" or \"letter\", found \"" + paper + "\"");
+    product.paper = *named;
+    r.finish();
+    return product;
+  }
   r.fail(r.at("type"), "unknown product type \"" + type + "\"");
 }
 
 // The files a product writes into the output folder.
 std::vector<std::pair<std::string, std::string>> outputFiles(const Product& product) {
   if (const auto* defect = std::get_if<DefectProduct>(&product)) return {{"file", defect->file}, {"piece_file", defect->pieceFile}};
+  if (const auto* strips = std::get_if<StripTemplateProduct>(&product)) {
+    const TemplateFiles files = templateFiles(*strips);
+    return {{"file", files.pdf}, {"file (its SVG)", files.svg}, {"file (its STL)", files.stl}};
+  }
   return {{"file", std::visit([](const auto& p) { return p.file; }, product)}};
 }
 
@@ -458,10 +498,32 @@ void checkReferences(const Plan& plan, const std::filesystem::path& file) {
           throw PlanError(file, where + ".compare_with", "names no defect product listed before this one: \"" + p->compareWith + "\"");
       }
     }
+    if (const auto* p = std::get_if<StripTemplateProduct>(&product)) {
+      const Entity* entity = plan.findEntity(p->design);
+      if (!entity || !std::holds_alternative<StripTemplateEntity>(*entity))
+        throw PlanError(file, where + ".template", "names no strip_template entity of this plan: \"" + p->design + "\"");
+      const auto& strips = std::get<StripTemplateEntity>(*entity);
+      const Entity* segment = plan.findEntity(strips.segment);
+      if (!segment || !std::holds_alternative<BoneSegmentEntity>(*segment))
+        throw PlanError(file, "entity " + strips.id + ".segment", "names no bone_segment entity of this plan: \"" + strips.segment + "\"");
+      const std::string& osteotomy = std::get<BoneSegmentEntity>(*segment).osteotomy;
+      const bool cutBefore = std::any_of(plan.products.begin(), plan.products.begin() + static_cast<std::ptrdiff_t>(i),
+                                         [&](const Product& earlier) { return productId(earlier) == osteotomy; });
+      if (!cutBefore)
+        throw PlanError(file, where + ".template", "its segment \"" + strips.segment + "\" is cut out by osteotomy \"" + osteotomy +
+                                                       "\", which must be listed before this product");
+      for (std::size_t k = 0; k < strips.references.size(); ++k) {
+        const Entity* reference = plan.findEntity(strips.references[k]);
+        if (!reference || !std::holds_alternative<ReferencePoint>(*reference))
+          throw PlanError(file, indexed("entity " + strips.id + ".references", k),
+                          "names no reference_point entity of this plan: \"" + strips.references[k] + "\"");
+      }
+    }
     for (const auto& [key, name] : outputFiles(product))
       if (!outputs.insert(name).second) throw PlanError(file, where + "." + key, "another product already writes \"" + name + "\"");
-    // An implant is not bone to build on; an osteotomy makes several meshes, not one.
-    if (!std::holds_alternative<ImplantProduct>(product) && !std::holds_alternative<OsteotomyProduct>(product))
+    // An implant or a template is not bone to build on; an osteotomy makes several meshes, not one.
+    if (!std::holds_alternative<ImplantProduct>(product) && !std::holds_alternative<OsteotomyProduct>(product) &&
+        !std::holds_alternative<StripTemplateProduct>(product))
       meshesSoFar.insert(productId(product));
   }
   for (std::size_t i = 0; i < plan.entities.size(); ++i)
@@ -517,6 +579,11 @@ std::string segmentFileName(const OsteotomyProduct& product, std::size_t n) {
   return file.stem().string() + "_" + std::to_string(n) + file.extension().string();
 }
 
+TemplateFiles templateFiles(const StripTemplateProduct& product) {
+  const std::string stem = std::filesystem::path(product.file).stem().string();
+  return {product.file, stem + ".svg", stem + ".stl"};
+}
+
 std::string Plan::newEntityId(const std::string& prefix) { return prefix + "-" + std::to_string(nextEntityNumber++); }
 
 const std::string& entityId(const Entity& entity) {
@@ -526,8 +593,8 @@ const std::string& productId(const Product& product) {
   return std::visit([](const auto& p) -> const std::string& { return p.id; }, product);
 }
 std::string productType(const Product& product) {
-  static const char* const names[] = {"clean_mesh", "mesh_from_volume", "defect", "implant", "osteotomy"};
-  static_assert(std::variant_size_v<Product> == 5, "name every product type");
+  static const char* const names[] = {"clean_mesh", "mesh_from_volume", "defect", "implant", "osteotomy", "strip_template"};
+  static_assert(std::variant_size_v<Product> == 6, "name every product type");
   return names[product.index()];
 }
 
@@ -629,6 +696,23 @@ Json entityJson(const Entity& entity) {
     j["translation"] = pointJson(segment->translation);
     return j;
   }
+  if (const auto* strips = std::get_if<StripTemplateEntity>(&entity)) {
+    Json j{{"type", "strip_template"}, {"id", strips->id}};
+    if (!strips->name.empty()) j["name"] = strips->name;
+    j["segment"] = strips->segment;
+    const auto pointsJson = [](const std::vector<Eigen::Vector3d>& points) {
+      Json list = Json::array();
+      for (const Eigen::Vector3d& p : points) list.push_back(pointJson(p));
+      return list;
+    };
+    j["main_points"] = pointsJson(strips->mainPoints);
+    j["cross_points"] = pointsJson(strips->crossPoints);
+    if (strips->stripWidthMm) j["strip_width_mm"] = *strips->stripWidthMm;
+    if (strips->growingThresholdDegrees) j["growing_threshold_deg"] = *strips->growingThresholdDegrees;
+    if (strips->outerSeed) j["outer_seed"] = pointJson(*strips->outerSeed);
+    if (!strips->references.empty()) j["references"] = strips->references;
+    return j;
+  }
   const auto& design = std::get<ImplantDesignEntity>(entity);
   Json j;
   j["type"] = "implant_design";
@@ -668,9 +752,16 @@ Json productJson(const Product& product) {
     if (!p->compareWith.empty()) j["compare_with"] = p->compareWith;
     return j;
   }
+  if (const auto* p = std::get_if<StripTemplateProduct>(&product)) {
+    j["template"] = p->design;
+    j["file"] = p->file;
+    j["paper"] = paperSizeName(p->paper);
+    return j;
+  }
   std::visit(
       [&](const auto& p) {
-        if constexpr (!std::is_same_v<std::decay_t<decltype(p)>, ImplantProduct>) j["input"] = p.input;
+        using Type = std::decay_t<decltype(p)>;
+        if constexpr (!std::is_same_v<Type, ImplantProduct> && !std::is_same_v<Type, StripTemplateProduct>) j["input"] = p.input;
         j["file"] = p.file;
       },
       product);

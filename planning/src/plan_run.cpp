@@ -95,7 +95,8 @@ RunResult runPlan(const Plan& plan, const std::filesystem::path& planFile, const
           else if constexpr (std::is_same_v<Type, MeshFromVolumeProduct>) figures = detail::makeMeshFromVolume(p, context);
           else if constexpr (std::is_same_v<Type, DefectProduct>) figures = detail::makeDefect(p, context);
           else if constexpr (std::is_same_v<Type, ImplantProduct>) figures = detail::makeImplant(p, context);
-          else figures = detail::makeOsteotomy(p, context);
+          else if constexpr (std::is_same_v<Type, OsteotomyProduct>) figures = detail::makeOsteotomy(p, context);
+          else figures = detail::makeStripTemplate(p, context);
           for (auto& [key, value] : figures.items()) entry[key] = value;
           if constexpr (std::is_same_v<Type, OsteotomyProduct>) {
             entry.erase("file");  // the segments' files are listed with them
@@ -104,6 +105,11 @@ RunResult runPlan(const Plan& plan, const std::filesystem::path& planFile, const
             result.files.push_back(outputFolder / p.file);
           }
           if constexpr (std::is_same_v<Type, DefectProduct>) result.files.push_back(outputFolder / p.pieceFile);
+          if constexpr (std::is_same_v<Type, StripTemplateProduct>) {
+            const TemplateFiles files = templateFiles(p);
+            result.files.push_back(outputFolder / files.svg);
+            result.files.push_back(outputFolder / files.stl);
+          }
         },
         product);
     if (options.progress) options.progress(id, 1.0);

@@ -18,6 +18,12 @@ namespace calvaria {
 PaperDimensions paperDimensions(PaperSize paper) {
   return paper == PaperSize::A4 ? PaperDimensions{210.0, 297.0} : PaperDimensions{215.9, 279.4};
 }
+const char* paperSizeName(PaperSize paper) { return paper == PaperSize::A4 ? "a4" : "letter"; }
+std::optional<PaperSize> paperSizeNamed(const std::string& name) {
+  if (name == "a4") return PaperSize::A4;
+  if (name == "letter") return PaperSize::Letter;
+  return std::nullopt;
+}
 
 namespace {
 

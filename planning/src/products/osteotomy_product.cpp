@@ -58,6 +58,7 @@ ReportJson makeOsteotomy(const OsteotomyProduct& product, const ProductContext& 
     if (const BoneSegmentEntity* entity = named[k]) {
       const Eigen::AngleAxisd turn(entity->rotation);
       entry["segments"][k]["segment"] = entity->id;
+      context.made[unmovedSegmentKey(entity->id)] = segment;
       entry["segments"][k]["moved"] = {{"translation_mm", roundedPoint(entity->translation)},
                                        {"rotation_deg", rounded(turn.angle() * 180.0 / EIGEN_PI, 1e-3)}};
       transformMesh(segment, entity->rotation.toRotationMatrix(), entity->translation);

@@ -33,8 +33,14 @@ ReportJson makeCleanMesh(const CleanMeshProduct& product, const ProductContext& 
 ReportJson makeMeshFromVolume(const MeshFromVolumeProduct& product, const ProductContext& context);
 ReportJson makeDefect(const DefectProduct& product, const ProductContext& context);
 ReportJson makeImplant(const ImplantProduct& product, const ProductContext& context);
-// Writes one file per segment (segmentFileName) and leaves them in context.made as "<id>/<n>".
+// Writes one file per segment (segmentFileName) and leaves them in context.made as "<id>/<n>",
+// moved; each segment a bone_segment entity names also unmoved, under unmovedSegmentKey.
 ReportJson makeOsteotomy(const OsteotomyProduct& product, const ProductContext& context);
+// Writes the PDF, SVG and STL of a strip_template entity's template.
+ReportJson makeStripTemplate(const StripTemplateProduct& product, const ProductContext& context);
+
+// Where a bone_segment entity's segment, where the cut left it, is kept in context.made.
+inline std::string unmovedSegmentKey(const std::string& segmentId) { return "bone_segment:" + segmentId; }
 
 // The figures of a mesh as they appear in every report.
 ReportJson statisticsJson(const MeshStatistics& stats);

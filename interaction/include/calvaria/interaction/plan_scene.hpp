@@ -21,11 +21,21 @@ inline constexpr std::array<glm::vec3, 6> kSegmentColours{{{0.89f, 0.85f, 0.76f}
                                                           {0.92f, 0.66f, 0.75f},
                                                           {0.85f, 0.85f, 0.55f}}};
 
+inline constexpr glm::vec3 kTemplateColour{0.30f, 0.62f, 0.78f};
+// The aluminium foil a strip template is copied onto (template paper): drawn this far out from
+// the bone, so that it lies on it instead of flickering through it.
+inline constexpr double kTemplateFoilMm = 0.3;
+
+// Where the bone segments of an osteotomy are shown: where the plan moves them, or where the cut
+// left them (before they are repositioned, which is where the templates go on the patient).
+enum class SegmentPlacement { Planned, AsCut };
+
 // Without `productsFolder`: the plan's mesh inputs, as bone. With it: what `calvaria run` made there
 // (the skull with its defect as bone, each implant in the implant colour, each segment of an
-// osteotomy in its own tint). Throws FileError for a
+// osteotomy in its own tint, each strip template on its segment). Throws FileError for a
 // product that is not made yet, naming it and how to make it.
-Scene planScene(const Plan& plan, const std::filesystem::path& planFile, const std::filesystem::path& productsFolder = {});
+Scene planScene(const Plan& plan, const std::filesystem::path& planFile, const std::filesystem::path& productsFolder = {},
+                SegmentPlacement placement = SegmentPlacement::Planned);
 
 // A mesh file as a scene mesh of the given colour.
 SceneMesh meshFileObject(const std::filesystem::path& file, const glm::vec3& colour);

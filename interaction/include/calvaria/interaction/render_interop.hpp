@@ -1,6 +1,7 @@
 #pragma once
 // The one place where planning's Eigen meshes become the renderer's GLM data.
 
+#include <Eigen/Geometry>
 #include <glm/glm.hpp>
 #include <memory>
 
@@ -12,6 +13,12 @@ namespace calvaria::render {
 
 inline glm::vec3 toGlm(const Eigen::Vector3d& v) { return {float(v.x()), float(v.y()), float(v.z())}; }
 inline Eigen::Vector3d toEigen(const glm::vec3& v) { return {v.x, v.y, v.z}; }
+inline glm::mat4 toGlm(const Eigen::Isometry3d& pose) {
+  glm::mat4 m(1.0f);
+  for (int column = 0; column < 4; ++column)
+    for (int row = 0; row < 3; ++row) m[column][row] = static_cast<float>(pose.matrix()(row, column));
+  return m;
+}
 
 // Where faces meet at more than this, the edge is drawn sharp: a saw cut's face, a box's edge. Bone's
 // own folds stay well under it.

@@ -11,8 +11,10 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <span>
 #include <vector>
 
+#include "calvaria/planning/plane.hpp"
 #include "calvaria/planning/tri_mesh.hpp"
 
 namespace calvaria {
@@ -22,6 +24,9 @@ inline constexpr double kGrowingThresholdDegrees = 25.0;  // the template paper'
 struct OuterSurfaceOptions {
   double thresholdDegrees = kGrowingThresholdDegrees;
   std::optional<int> seedFace;  // a face of the segment; otherwise outermostFace()
+  // Per face of the segment, non-zero: never taken, however gently it turns (the faces a saw cut,
+  // where a rounded rim would otherwise let the growing run on round the edge). Empty: none.
+  std::vector<char> excludedFaces;
 };
 
 struct OuterSurface {
@@ -33,10 +38,15 @@ struct OuterSurface {
 
 // The face that stands farthest out from `centre` along its own normal ((centroid − centre)·normal
 // largest): on a skull segment, a face of the outer table turned away from the head's centre.
-int outermostFace(const TriMesh& segment, const Eigen::Vector3d& centre);
+// Faces flagged in `excluded` (if not empty) are passed over.
+int outermostFace(const TriMesh& segment, const Eigen::Vector3d& centre, const std::vector<char>& excluded = {});
 
-// Throws Error for an empty segment, a seed that is not one of its faces, or a threshold outside
-// (0°, 180°).
+// The faces of the segment that lie on one of the planes or on a plane parallel to it at `offset`
+// on either side (a saw's cut faces, half its kerf away from the cutting plane), as excludedFaces.
+std::vector<char> facesOnPlanes(const TriMesh& segment, std::span<const Plane> planes, double offset);
+
+// Throws Error for an empty segment, a seed that is not one of its faces (or is excluded), or a
+// threshold outside (0°, 180°).
 OuterSurface growOuterSurface(const TriMesh& segment, const Eigen::Vector3d& centre, const OuterSurfaceOptions& options = {});
 
 }  // namespace calvaria

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "calvaria/planning/implant_marker.hpp"
+#include "calvaria/planning/paper_size.hpp"
 #include "calvaria/planning/plane.hpp"
 #include "calvaria/planning/template_method.hpp"
 
@@ -99,7 +100,23 @@ struct BoneSegmentEntity {
   Eigen::Isometry3d pose() const;
 };
 
-using Entity = std::variant<ReferencePoint, ImplantDesignEntity, CuttingPlaneEntity, BoneSegmentEntity, CutPathEntity, MeasurementEntity>;
+// A strip cutting template on a bone segment (strip_template.hpp), as the surgeon laid it out: points
+// on the segment where it lies before it is moved, which is where the template goes on the patient.
+// What is left out takes the planning core's defaults.
+struct StripTemplateEntity {
+  std::string id;
+  std::string name;
+  std::string segment;                       // id of a bone_segment entity
+  std::vector<Eigen::Vector3d> mainPoints;   // mm, LPS, on the segment's outside, in order along the main curve
+  std::vector<Eigen::Vector3d> crossPoints;  // mm, LPS, on the main curve: one vertical strip each
+  std::optional<double> stripWidthMm;        // kStripWidthMm
+  std::optional<double> growingThresholdDegrees;  // kGrowingThresholdDegrees, for the segment's outer surface
+  std::optional<Eigen::Vector3d> outerSeed;  // a point on the segment's outside to grow it from; found otherwise
+  std::vector<std::string> references;       // ids of reference_point entities the printout measures from
+};
+
+using Entity = std::variant<ReferencePoint, ImplantDesignEntity, CuttingPlaneEntity, BoneSegmentEntity, CutPathEntity, MeasurementEntity,
+                            StripTemplateEntity>;
 
 // Parameters a plan may override; the defaults are the values used when a plan says nothing.
 struct PlanParameters {
@@ -158,10 +175,24 @@ struct OsteotomyProduct {
   double kerfMm = 1.0;
 };
 
+// The printed pattern and the mesh of a strip_template entity: `file` is the PDF; the SVG and the
+// template mesh (STL, where the template lies on the unmoved segment) have the same stem.
+struct StripTemplateProduct {
+  std::string id;
+  std::string design;  // id of a strip_template entity
+  std::string file;
+  PaperSize paper = PaperSize::A4;
+};
+
+struct TemplateFiles {
+  std::string pdf, svg, stl;
+};
+TemplateFiles templateFiles(const StripTemplateProduct& product);
+
 // The file of an osteotomy's n-th segment (n from 1).
 std::string segmentFileName(const OsteotomyProduct& product, std::size_t n);
 
-using Product = std::variant<CleanMeshProduct, MeshFromVolumeProduct, DefectProduct, ImplantProduct, OsteotomyProduct>;
+using Product = std::variant<CleanMeshProduct, MeshFromVolumeProduct, DefectProduct, ImplantProduct, OsteotomyProduct, StripTemplateProduct>;
 
 struct Plan {
   std::string id;     // identifies the plan on every printout

@@ -10,17 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "calvaria/planning/paper_size.hpp"
 #include "calvaria/planning/template_positioning.hpp"
 #include "calvaria/planning/template_unfolding.hpp"
 
 namespace calvaria {
-
-enum class PaperSize { A4, Letter };
-
-struct PaperDimensions {
-  double widthMm = 0.0, heightMm = 0.0;
-};
-PaperDimensions paperDimensions(PaperSize paper);
 
 struct TemplatePrintout {
   std::string planId, planDate;  // the date as ISO 8601 (YYYY-MM-DD)

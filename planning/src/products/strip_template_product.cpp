@@ -1,0 +1,116 @@
+// A strip_template entity made into what goes to the operating room: the outer surface of its
+// segment where the cut left it, the strips on it, the 1:1 printout and the template mesh.
+#include <fmt/format.h>
+
+#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/mesh_io.hpp"
+#include "calvaria/planning/osteotomy_cuts.hpp"
+#include "calvaria/planning/outer_surface.hpp"
+#include "calvaria/planning/strip_template.hpp"
+#include "calvaria/planning/surface_index.hpp"
+#include "calvaria/planning/template_mesh.hpp"
+#include "calvaria/planning/template_printout.hpp"
+#include "../report_numbers.hpp"
+#include "product_makers.hpp"
+
+namespace calvaria::detail {
+namespace {
+
+const char* lineName(StripLine line) { return line == kCentreLine ? "centre" : line == kLowSideLine ? "low side" : "high side"; }
+
+}  // namespace
+
+ReportJson makeStripTemplate(const StripTemplateProduct& product, const ProductContext& context) {
+  const auto& entity = std::get<StripTemplateEntity>(*context.plan.findEntity(product.design));
+  const auto& segmentEntity = std::get<BoneSegmentEntity>(*context.plan.findEntity(entity.segment));
+  const std::string what = fmt::format("strip template '{}'", entity.id);
+  const auto found = context.made.find(unmovedSegmentKey(segmentEntity.id));
+  if (found == context.made.end()) throw Error(fmt::format("{}: its segment '{}' was not cut out by osteotomy '{}'", what, segmentEntity.id, segmentEntity.osteotomy));
+  const TriMesh& segment = found->second;
+  const auto& osteotomy = std::get<OsteotomyProduct>(*context.plan.findProduct(segmentEntity.osteotomy));
+  const TriMesh& skull = sourceMesh(osteotomy.input, context);
+  const Eigen::Vector3d skullCentre = 0.5 * (skull.V.colwise().minCoeff() + skull.V.colwise().maxCoeff()).transpose();
+
+  StripTemplate strips;
+  OuterSurface outer;
+  try {
+    OuterSurfaceOptions growing;
+    growing.thresholdDegrees = entity.growingThresholdDegrees.value_or(kGrowingThresholdDegrees);
+    // The saw's plane cuts are no bone surface: the growing never crosses onto them.
+    const OsteotomyCuts cuts = osteotomyCuts(osteotomy, context.plan);
+    growing.excludedFaces = facesOnPlanes(segment, cuts.planes, 0.5 * cuts.options.kerfMm);
+    if (entity.outerSeed) {
+      const std::optional<SurfacePoint> seed = SurfaceIndex(segment).closestPoint(*entity.outerSeed, kTemplatePointToleranceMm);
+      if (!seed) throw Error(fmt::format("its outer seed lies more than {:g} mm from segment '{}'", kTemplatePointToleranceMm, segmentEntity.id));
+      growing.seedFace = static_cast<int>(seed->face);
+    }
+    outer = growOuterSurface(segment, skullCentre, growing);
+    StripTemplateOptions options;
+    options.stripWidthMm = entity.stripWidthMm.value_or(kStripWidthMm);
+    strips = makeStripTemplate(outer.surface, entity.mainPoints, entity.crossPoints, options);
+  } catch (const Error& error) {
+    throw Error(fmt::format("{} on segment '{}': {}", what, segmentEntity.id, error.what()));
+  }
+  if (context.progress) context.progress(0.4);
+  const FlatPattern pattern = unfoldTemplate(strips);
+  const TriMesh mesh = stripTemplateMesh(strips);
+
+  // The checks of the paper's figures: the flat lines keep the curves' lengths, the mesh lies on the bone.
+  double longestFlatError = 0.0, farthestFromBone = 0.0;
+  ReportJson stripsJson = ReportJson::array();
+  for (std::size_t k = 0; k < strips.strips.size(); ++k) {
+    const TemplateStrip& strip = strips.strips[k];
+    ReportJson lines = ReportJson::array();
+    for (const StripLine line : {kCentreLine, kLowSideLine, kHighSideLine}) {
+      const FlatLine& flat = pattern.strips[k].lines[line];
+      longestFlatError = std::max(longestFlatError, std::abs(flat.length() - flat.curveLengthMm));
+      lines.push_back({{"line", lineName(line)}, {"curve_length_mm", rounded(flat.curveLengthMm)}, {"flat_length_mm", rounded(flat.length())}});
+    }
+    ReportJson stripJson{{"id", strip.id}, {"kind", strip.kind == StripKind::Horizontal ? "horizontal" : "vertical"}, {"lines", lines}};
+    if (strip.kind == StripKind::Vertical) stripJson["along_main_curve_mm"] = rounded(strip.mainPosition);
+    stripsJson.push_back(std::move(stripJson));
+  }
+  const SurfaceIndex bone(outer.surface);
+  for (Eigen::Index v = 0; v < mesh.V.rows(); ++v)
+    if (const auto on = bone.closestPoint(mesh.V.row(v).transpose())) farthestFromBone = std::max(farthestFromBone, on->distance);
+
+  TemplatePrintout printout;
+  printout.planId = context.plan.id;
+  printout.planDate = context.plan.date.substr(0, 10);
+  printout.segmentName = segmentEntity.name.empty() ? segmentEntity.id : segmentEntity.name;
+  printout.stripWidthMm = strips.stripWidthMm;
+  printout.ends = stripEnds(strips, pattern);
+  printout.paper = product.paper;
+  std::vector<NamedPoint> references;
+  for (const std::string& id : entity.references) {
+    const auto& point = std::get<ReferencePoint>(*context.plan.findEntity(id));
+    references.push_back({point.name.empty() ? point.id : point.name, point.position});
+  }
+  printout.distances = positioningDistances(printout.ends, references);
+
+  const TemplateFiles files = templateFiles(product);
+  const PrintoutSheets sheets = writeTemplatePrintout(pattern, printout, context.outputFolder / files.pdf, context.outputFolder / files.svg);
+  writeMesh(context.outputFolder / files.stl, mesh);
+
+  ReportJson positioning = ReportJson::array();
+  for (const PositioningDistance& distance : printout.distances)
+    positioning.push_back({{"end", distance.end}, {"reference", distance.reference}, {"distance_mm", rounded(distance.distanceMm, 0.01)}});
+  return {{"template", entity.id},
+          {"segment", segmentEntity.id},
+          {"svg", files.svg},
+          {"stl", files.stl},
+          {"outer_surface", {{"faces", outer.faces.size()}, {"area_mm2", rounded(outer.area, 0.01)}}},
+          {"main_plane", {{"point", roundedPoint(strips.mainPlane.point)}, {"normal", roundedPoint(strips.mainPlane.normal, 1e-6)},
+                          {"rms_of_points_mm", rounded(strips.mainPlaneRmsMm)}}},
+          {"strip_width_mm", strips.stripWidthMm},
+          {"strip_count", strips.strips.size()},
+          {"strips", stripsJson},
+          {"max_flat_length_error_mm", rounded(longestFlatError, 1e-6)},
+          {"template_mesh", {{"triangles", mesh.F.rows()}, {"max_distance_to_bone_mm", rounded(farthestFromBone, 1e-6)}}},
+          {"pattern_mm", {rounded(pattern.bounds.sizes().x(), 0.01), rounded(pattern.bounds.sizes().y(), 0.01)}},
+          {"paper", paperSizeName(product.paper)},
+          {"sheets", sheets.pages()},
+          {"positioning", positioning}};
+}
+
+}  // namespace calvaria::detail
