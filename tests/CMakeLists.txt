@@ -34,6 +34,7 @@ add_executable(planning_tests
   planning/plane_fit_test.cpp
   planning/strip_template_test.cpp
   planning/template_printout_test.cpp
+  planning/template_plan_test.cpp
 )
 # Tests of internal helpers (the point index) see the core's private headers.
 target_include_directories(planning_tests PRIVATE "${PROJECT_SOURCE_DIR}/planning/src")

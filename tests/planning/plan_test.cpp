@@ -77,6 +77,31 @@ TEST(Plan, ErrorsNameTheFieldAtFault) {
             "plan.json: entities[0].osteotomy: names no osteotomy product of this plan: \"x\"");
   EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "bone_segment", "id": "b", "osteotomy": "x", "seed": [0, 0, 0], "rotation": [2, 0, 0, 0]}])")),
             "plan.json: entities[0].rotation: expected a unit quaternion [w, x, y, z] (its length must be 1)");
+  // Strip templates: on a bone segment cut out before them, measured from reference points, printed as a PDF.
+  const std::string plane = R"({"type": "cutting_plane", "id": "c", "point": [0, 0, 0], "normal": [1, 0, 0]})";
+  const std::string segment = R"({"type": "bone_segment", "id": "b", "osteotomy": "o", "seed": [1, 0, 0]})";
+  const auto templateEntity = [](const std::string& extra) {
+    return R"({"type": "strip_template", "id": "t", "segment": "b", "main_points": [[0, 0, 0], [1, 0, 0]])" + extra + "}";
+  };
+  const std::string osteotomy = R"({"type": "osteotomy", "id": "o", "input": "m", "planes": ["c"]})";
+  const std::string printout = R"({"type": "strip_template", "id": "s", "template": "t"})";
+  const auto entities = [&](const std::string& strips) { return ", \"entities\": [" + plane + ", " + segment + ", " + point + ", " + strips + "]"; };
+  EXPECT_EQ(planErrorOf(minimalPlan(entities(templateEntity("")), printout + ", " + osteotomy)),
+            "plan.json: products[0].template: its segment \"b\" is cut out by osteotomy \"o\", which must be listed before this product");
+  EXPECT_EQ(planErrorOf(minimalPlan(entities(templateEntity(R"(, "references": ["c"])")), osteotomy + ", " + printout)),
+            "plan.json: entity t.references[0]: names no reference_point entity of this plan: \"c\"");
+  EXPECT_EQ(planErrorOf(minimalPlan(entities(templateEntity(R"(, "strip_width_mm": 0)")), osteotomy + ", " + printout)),
+            "plan.json: entities[3].strip_width_mm: must be positive");
+  EXPECT_EQ(planErrorOf(minimalPlan(entities(R"({"type": "strip_template", "id": "t", "segment": "b", "main_points": [[0, 0, 0]]})"), osteotomy + ", " + printout)),
+            "plan.json: entities[3].main_points: must hold at least two points");
+  EXPECT_EQ(planErrorOf(minimalPlan(entities(templateEntity("")), osteotomy + R"(, {"type": "strip_template", "id": "s", "template": "t", "file": "t.svg"})")),
+            "plan.json: products[1].file: the printed template is a PDF: its name ends in .pdf");
+  EXPECT_EQ(planErrorOf(minimalPlan(entities(templateEntity("")), osteotomy + R"(, {"type": "strip_template", "id": "s", "template": "t", "paper": "a3"})")),
+            "plan.json: products[1].paper: expected \"a4\" or \"letter\", found \"a3\"");
+  EXPECT_EQ(planErrorOf(minimalPlan(entities(templateEntity("")), osteotomy + R"(, {"type": "strip_template", "id": "s", "template": "b"})")),
+            "plan.json: products[1].template: names no strip_template entity of this plan: \"b\"");
+  EXPECT_EQ(planErrorOf(minimalPlan(entities(R"({"type": "strip_template", "id": "t", "segment": "c", "main_points": [[0, 0, 0], [1, 0, 0]]})"), osteotomy + ", " + printout)),
+            "plan.json: entity t.segment: names no bone_segment entity of this plan: \"c\"");
 }
 
 TEST(Plan, NewerVersionIsRefusedWithAClearMessage) {
