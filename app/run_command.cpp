@@ -55,7 +55,9 @@ void addDemoCommand(CLI::App& app) {
   command->footer(
       "Runs assets/plans/demo.plan.json, draws the skull with its defect and the implant from the left, from\n"
       "above and from the front into pictures/ beside the products; then runs assets/plans/osteotomy.plan.json\n"
-      "(the skull cut by two planes, its frontal bone advanced) into osteotomy/ and draws it from the left.");
+      "(the skull cut by two planes, its frontal bone advanced) into osteotomy/ and draws it from the left; then\n"
+      "assets/plans/templates.plan.json (frontal and occipital bone moved, a strip cutting template for each, as\n"
+      "1:1 PDF, SVG and STL) into templates/, drawn before and after the segments are moved.");
   static std::string output = "calvaria-demo";
   command->add_option("--out", output, "folder for the products (default ./calvaria-demo)");
   command->callback([] {
@@ -79,6 +81,19 @@ void addDemoCommand(CLI::App& app) {
     const std::filesystem::path picture = std::filesystem::path(output) / "pictures" / "osteotomy_left.png";
     pictures.write(render::planScene(loadPlan(osteotomyPlan), osteotomyPlan, osteotomyFolder), left, picture);
     std::printf("  %s\n", picture.string().c_str());
+    const std::filesystem::path templatePlan = assetFolder() / "plans" / "templates.plan.json";
+    const std::filesystem::path templateFolder = std::filesystem::path(output) / "templates";
+    runAndReport(templatePlan, templateFolder.string(), false);
+    const Plan templates = loadPlan(templatePlan);
+    for (const auto& [placement, name] : {std::pair{render::SegmentPlacement::AsCut, "as_cut"}, std::pair{render::SegmentPlacement::Planned, "planned"}})
+      for (const auto view : {render::AnatomicalView::Anterior, render::AnatomicalView::Left}) {
+        PictureOptions options;
+        options.view = view;
+        const std::filesystem::path drawn =
+            std::filesystem::path(output) / "pictures" / ("templates_" + std::string(name) + "_" + std::string(render::anatomicalViewName(view)) + ".png");
+        pictures.write(render::planScene(templates, templatePlan, templateFolder, placement), options, drawn);
+        std::printf("  %s\n", drawn.string().c_str());
+      }
     std::printf("demo products are in %s (see report.json there)\n", std::filesystem::absolute(output).string().c_str());
   });
 }

@@ -44,3 +44,8 @@ target_link_libraries(cut_bench PRIVATE calvaria::planning nlohmann_json::nlohma
 add_executable(implant_preview_bench implant_preview_bench.cpp)
 target_compile_definitions(implant_preview_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(implant_preview_bench PRIVATE calvaria::interaction calvaria::planning calvaria_options)
+
+# Strip templates on the bundled template plan's segments (see template_bench.cpp).
+add_executable(template_bench template_bench.cpp)
+target_compile_definitions(template_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+target_link_libraries(template_bench PRIVATE calvaria::planning calvaria_options)

@@ -158,6 +158,22 @@ within() {  # within NAME VALUE OP LIMIT
 }
 within "demo implant mean deviation" "$(figure mean)" "<=" 1.0
 within "demo implant HD95" "$(figure hd95)" "<=" 2.0
+# The demo's strip templates: A4 pages in points, one sheet each, drawn on their segments where the
+# cut left them (golden image); a main point 20 mm off the forehead stops the run by name, no PDF.
+check "template pdf" 0 pdfinfo "$work/demo1/templates/template_frontal_bone.pdf" &&
+  contains "template pdf is A4" "$work/out" "595.276 x 841.89 pts (A4)" && contains "template pdf has one page" "$work/out" "Pages:           1"
+contains "demo templates are reported" "$work/demo1/templates/report.json" '"type": "strip_template"'
+check "render templates as cut" 0 "$calvaria" render "$assets/plans/templates.plan.json" --products "$work/demo1/templates" --as-cut \
+  --view anterior --size 320x240 --out "$work/templates.png" &&
+  { if cmp -s "$work/templates.png" "$expected/render_templates_as_cut.png"; then passed=$((passed + 1)); else
+      echo "FAIL the templates' picture differs from tests/cli/expected/render_templates_as_cut.png (see $work/templates.png)"
+      failed=$((failed + 1)); fi; }
+mkdir -p "$work/tpl/plans" "$work/tpl/meshes"
+cp "$assets/meshes/skull.obj" "$work/tpl/meshes/"
+sed 's/\[-36.0, -70.2, 159.5\]/[-36.0, -90.2, 159.5]/' "$assets/plans/templates.plan.json" >"$work/tpl/plans/bad.plan.json"
+check "template point off the segment" 2 "$calvaria" run "$work/tpl/plans/bad.plan.json" --out "$work/tpl/out" &&
+  contains "template point off the segment" "$work/err" "strip template 'strip-template-9' on segment 'bone-segment-4': main point 1"
+[[ ! -e "$work/tpl/out/template_frontal_bone.pdf" ]] || { echo "FAIL a refused template still printed"; failed=$((failed + 1)); }
 within "demo implant Dice" "$(figure dice_voxel_0_5_mm)" ">=" 0.85
 
 # render: the demo's skull with its defect and its implant, as a PNG of the size asked for, the same
