@@ -65,6 +65,10 @@ void EditingControls::choose(char key) {
       if (tool_) tool_->cancel(context);
       tool_ = std::make_unique<interaction::CutPathTool>();
       break;
+    case 'w':
+      if (tool_) tool_->cancel(context);
+      tool_ = std::make_unique<interaction::TemplateTool>();
+      break;
     case 'x':
     case 'y':
     case 'z':
@@ -92,6 +96,7 @@ void EditingControls::choose(char key) {
     case '\n':
       if (auto* plane = dynamic_cast<interaction::CuttingPlaneTool*>(tool_.get())) plane->finish(context);
       if (auto* path = dynamic_cast<interaction::CutPathTool*>(tool_.get())) path->finish(context);
+      if (auto* strips = dynamic_cast<interaction::TemplateTool*>(tool_.get())) strips->finish(context);
       break;
     default:
       break;
@@ -167,6 +172,8 @@ void EditingControls::addToolOverlays(render::Scene& scene) const {
   if (const auto* plane = dynamic_cast<const interaction::CuttingPlaneTool*>(tool_.get())) points = plane->points();
   if (const auto* path = dynamic_cast<const interaction::CutPathTool*>(tool_.get())) points = path->points(), joined = true;
   if (const auto* measure = dynamic_cast<const interaction::MeasureTool*>(tool_.get())) points = measure->points(), joined = true;
+  if (const auto* strips = dynamic_cast<const interaction::TemplateTool*>(tool_.get()))
+    if (const std::optional<Eigen::Vector3d> first = strips->firstPoint(session_.toolContext())) points = {*first};
   if (points.empty()) return;
   render::PointSet dots;
   dots.colour = glm::vec3(1.0f, 0.55f, 0.1f);
@@ -188,7 +195,7 @@ void EditingControls::drawStatusBar(float width, float height) const {
   ImGui::SetNextWindowSize(ImVec2(width, 26.0f));
   ImGui::Begin("status", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
-  std::string toolStatus = tool_ ? tool_->status() : "n navigate, v select, m move segment, c/p cutting plane, t adjust it, l cut path, k cut, e/s markers, d/a/g measure";
+  std::string toolStatus = tool_ ? tool_->status() : "n navigate, v select, m move segment, c/p cutting plane, t adjust it, l cut path, k cut, w strip template, e/s markers, d/a/g measure";
   // Where the selected segment is, against where the cut left it, while the move tool waits.
   const auto* move = dynamic_cast<const interaction::MoveSegmentTool*>(tool_.get());
   const interaction::ToolContext& context = session_.toolContext();

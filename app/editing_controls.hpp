@@ -19,6 +19,7 @@
 #include "calvaria/interaction/measure_tool.hpp"
 #include "calvaria/interaction/move_segment_tool.hpp"
 #include "calvaria/interaction/select_tool.hpp"
+#include "calvaria/interaction/template_tool.hpp"
 #include "calvaria/renderer/desktop_window.hpp"
 
 namespace calvaria::app {

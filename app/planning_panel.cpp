@@ -18,7 +18,7 @@ struct PaletteEntry {
   std::string_view tool;  // the name the active tool reports, to show it pressed
 };
 
-constexpr std::array<PaletteEntry, 15> kPalette{{
+constexpr std::array<PaletteEntry, 16> kPalette{{
     {'n', "navigate (n)", "navigate"},
     {'v', "select (v)", "select"},
     {'m', "move segment (m)", "move segment"},
@@ -27,6 +27,7 @@ constexpr std::array<PaletteEntry, 15> kPalette{{
     {'t', "adjust plane (t)", "adjust plane"},
     {'l', "cut path (l)", "cut path"},
     {'k', "cut (k)", ""},
+    {'w', "strip template (w)", "strip template"},
     {'e', "edge markers (e)", "markers"},
     {'s', "surface markers (s)", "markers"},
     {'i', "outside/inside (i)", ""},
@@ -145,6 +146,54 @@ void drawPlaneProperties(EditingControls& controls, interaction::EditingSession&
   }
 }
 
+// The template's flat pattern as it will be printed (cut outline, strip lines and ids), scaled to the
+// panel's width.
+void drawFlatPattern(const FlatPattern& pattern) {
+  const float width = ImGui::GetContentRegionAvail().x;
+  const Eigen::Vector2d size = pattern.bounds.sizes();
+  if (size.x() <= 0.0 || size.y() <= 0.0) return;
+  const float scale = std::min(width / float(size.x()), 220.0f / float(size.y()));
+  const ImVec2 corner = ImGui::GetCursorScreenPos();
+  const auto at = [&](const Eigen::Vector2d& p) {
+    return ImVec2(corner.x + scale * float(p.x() - pattern.bounds.min().x()), corner.y + scale * float(pattern.bounds.max().y() - p.y()));
+  };
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  for (const FlatStrip& strip : pattern.strips) {
+    for (const FlatLine& line : strip.lines) draw->AddLine(at(line.start), at(line.end), IM_COL32(120, 170, 200, 255), 1.0f);
+    draw->AddText(at(strip.labelPosition), IM_COL32(230, 230, 230, 255), strip.id.c_str());
+  }
+  for (const std::vector<Eigen::Vector2d>& ring : pattern.cutOutline)
+    for (std::size_t k = 0; k < ring.size(); ++k) draw->AddLine(at(ring[k]), at(ring[(k + 1) % ring.size()]), IM_COL32(255, 255, 255, 255), 1.5f);
+  ImGui::Dummy(ImVec2(width, scale * float(size.y()) + 4.0f));
+}
+
+void drawTemplateProperties(interaction::EditingSession& session, const StripTemplateEntity& strips) {
+  ImGui::Text("%s on %s: %zu main points, %zu vertical strips", strips.id.c_str(), strips.segment.c_str(), strips.mainPoints.size(),
+              strips.crossPoints.size());
+  float width = static_cast<float>(strips.stripWidthMm.value_or(kStripWidthMm));
+  // One undo step per drag of the slider; the strips follow it.
+  interaction::PlanHistory& history = session.history();
+  if (ImGui::SliderFloat("strip width (mm)", &width, 2.0f, 12.0f, "%.1f")) {
+    if (!history.dragging()) history.begin("strip width of " + strips.id);
+    const std::string id = strips.id;
+    history.update([&](Plan& plan) {
+      if (StripTemplateEntity* edited = interaction::entityNamed<StripTemplateEntity>(plan, id)) edited->stripWidthMm = width;
+    });
+  }
+  if (ImGui::IsItemDeactivatedAfterEdit() && history.dragging()) history.commit();
+  const interaction::EditingSession::TemplateView* view = session.templateView(strips.id);
+  if (!view) return;
+  if (!view->problem.empty()) {
+    ImGui::TextWrapped("not made: %s", view->problem.c_str());
+    return;
+  }
+  if (!view->pattern) return;
+  double longest = 0.0;
+  for (const FlatStrip& strip : view->pattern->strips) longest = std::max(longest, strip.lines[kCentreLine].curveLengthMm);
+  ImGui::Text("pattern %.0f x %.0f mm, strips up to %.1f mm long", view->pattern->bounds.sizes().x(), view->pattern->bounds.sizes().y(), longest);
+  drawFlatPattern(*view->pattern);
+}
+
 void drawProperties(EditingControls& controls, interaction::EditingSession& session, PlanningPanelState& state) {
   interaction::ToolContext& context = session.toolContext();
   const interaction::Selection selected = context.selection;
@@ -192,6 +241,8 @@ void drawProperties(EditingControls& controls, interaction::EditingSession& sess
       });
       context.selection = {};
     }
+  } else if (const auto* strips = std::get_if<StripTemplateEntity>(entity)) {
+    drawTemplateProperties(session, *strips);
   } else if (const auto* reference = std::get_if<ReferencePoint>(entity)) {
     ImGui::Text("%s at (%.1f, %.1f, %.1f) mm", reference->id.c_str(), reference->position.x(), reference->position.y(), reference->position.z());
   }

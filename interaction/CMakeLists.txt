@@ -13,6 +13,7 @@ add_library(interaction
   src/cutting_plane_tool.cpp
   src/adjust_plane_tool.cpp
   src/cut_path_tool.cpp
+  src/template_tool.cpp
   src/marker_tool.cpp
   src/measure_tool.cpp
   src/move_segment_tool.cpp

@@ -35,6 +35,7 @@ add_library(planning
   src/template_mesh.cpp
   src/template_positioning.cpp
   src/template_printout.cpp
+  src/segment_template.cpp
   src/cut_report.cpp
   src/template_surface.cpp
   src/thin_plate_spline.cpp

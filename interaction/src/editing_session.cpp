@@ -15,6 +15,7 @@
 #include "calvaria/planning/mesh_io.hpp"
 #include "calvaria/planning/osteotomy_cuts.hpp"
 #include "calvaria/planning/plane_section.hpp"
+#include "calvaria/planning/segment_template.hpp"
 
 namespace calvaria::interaction {
 namespace {
@@ -215,10 +216,79 @@ void EditingSession::syncWithPlan() {
       planes.insert(cutting->id);
     }
   std::erase_if(planeCurves_, [&](const auto& kept) { return !planes.contains(kept.first); });
+  showTemplates();
   showMarkers();
   showMeasurements();
   askForPreview();
   shownRevision_ = history_.revision();
+}
+
+void EditingSession::showTemplates() {
+  const Plan& plan = history_.plan();
+  scene_.points.clear();
+  std::set<std::string> present;
+  for (const Entity& entity : plan.entities) {
+    const auto* strips = std::get_if<StripTemplateEntity>(&entity);
+    if (!strips) continue;
+    present.insert(strips->id);
+    ShownTemplate& kept = templates_[strips->id];
+    const ShownBone* bone = nullptr;
+    for (const ShownBone& shown : shown_)
+      if (const auto named = context_.entityOfObject.find(shown.object); named != context_.entityOfObject.end() && named->second == strips->segment)
+        bone = &shown;
+    const BoneSegmentEntity* segment = entityNamed<BoneSegmentEntity>(plan, strips->segment);
+    const Product* osteotomy = segment ? plan.findProduct(segment->osteotomy) : nullptr;
+    if (!bone || !segment || !osteotomy || !std::holds_alternative<OsteotomyProduct>(*osteotomy)) {
+      kept = {"", {std::nullopt, std::nullopt, fmt::format("its segment '{}' is not cut out", strips->segment)}};
+      continue;
+    }
+    // Made again only when what it is made from changes; a move of the segment only moves it.
+    std::string signature = builtSignature_ + "|" + strips->segment;
+    for (const auto* points : {&strips->mainPoints, &strips->crossPoints}) {
+      signature += "|";
+      for (const Eigen::Vector3d& p : *points) signature += fmt::format("{},{},{};", p.x(), p.y(), p.z());
+    }
+    for (const std::optional<double>& value : {strips->stripWidthMm, strips->growingThresholdDegrees})
+      signature += value ? fmt::format("|{}", *value) : "|-";
+    if (strips->outerSeed) signature += fmt::format("|{},{},{}", strips->outerSeed->x(), strips->outerSeed->y(), strips->outerSeed->z());
+    if (kept.signature != signature) {
+      const auto& cut = std::get<OsteotomyProduct>(*osteotomy);
+      kept = {signature, {}};
+      try {
+        const SegmentTemplate made =
+            templateOnSegment(*strips, bone->surface->mesh(), boundingBoxCentre(*inputMeshes_.at(cut.input)), osteotomyCuts(cut, plan));
+        kept.view.pattern = unfoldTemplate(made.strips);
+        kept.view.strips = made.strips;
+      } catch (const Error& error) {
+        kept.view.problem = error.what();
+      }
+    }
+    // Drawn where the plan moves the segment, with the points it was laid out by.
+    const Eigen::Isometry3d pose = segment->pose();
+    if (kept.view.strips)
+      for (const TemplateStrip& strip : kept.view.strips->strips)
+        for (const Polyline& line : strip.lines) {
+          render::Polyline drawn;
+          drawn.colour = render::kTemplateColour;
+          drawn.width = 2.5f;
+          for (const Eigen::Vector3d& p : line) drawn.points.push_back(render::toGlm(pose * p));
+          scene_.polylines.push_back(std::move(drawn));
+        }
+    render::PointSet points;
+    points.colour = render::kTemplateColour;
+    points.size = 7.0f;
+    points.onTop = true;
+    for (const auto* indicated : {&strips->mainPoints, &strips->crossPoints})
+      for (const Eigen::Vector3d& p : *indicated) points.points.push_back(render::toGlm(pose * p));
+    scene_.points.push_back(std::move(points));
+  }
+  std::erase_if(templates_, [&](const auto& kept) { return !present.contains(kept.first); });
+}
+
+const EditingSession::TemplateView* EditingSession::templateView(const std::string& entity) {
+  scene();  // brought up to the plan as it is now
+  const auto found = templates_.find(entity);
+  return found == templates_.end() ? nullptr : &found->second.view;
 }
 
 void EditingSession::askForPreview() {

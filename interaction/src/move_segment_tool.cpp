@@ -79,6 +79,17 @@ std::optional<std::string> moveSegment(ToolContext& context, ObjectId object, co
   return segment->id;
 }
 
+std::optional<std::string> nameSegmentIn(Plan& plan, ObjectId object, ToolContext& context) {
+  bool unnamed = false;
+  const std::optional<BoneSegmentEntity> segment = segmentShownBy(object, context, unnamed);
+  if (!segment) return std::nullopt;
+  if (unnamed) {
+    placeSegment(plan, segment->id, segment->pose(), segment);
+    context.entityOfObject[object] = segment->id;
+  }
+  return segment->id;
+}
+
 Eigen::Isometry3d typedMove(const Eigen::Vector3d& translationMm, const Eigen::Vector3d& rotationDegrees, const Eigen::Vector3d& pivot) {
   const auto turn = [](double degrees, const Eigen::Vector3d& axis) { return Eigen::AngleAxisd(degrees * EIGEN_PI / 180.0, axis); };
   Eigen::Isometry3d move = Eigen::Isometry3d::Identity();

@@ -4,9 +4,7 @@
 
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/mesh_io.hpp"
-#include "calvaria/planning/osteotomy_cuts.hpp"
-#include "calvaria/planning/outer_surface.hpp"
-#include "calvaria/planning/strip_template.hpp"
+#include "calvaria/planning/segment_template.hpp"
 #include "calvaria/planning/surface_index.hpp"
 #include "calvaria/planning/template_mesh.hpp"
 #include "calvaria/planning/template_printout.hpp"
@@ -28,29 +26,14 @@ ReportJson makeStripTemplate(const StripTemplateProduct& product, const ProductC
   if (found == context.made.end()) throw Error(fmt::format("{}: its segment '{}' was not cut out by osteotomy '{}'", what, segmentEntity.id, segmentEntity.osteotomy));
   const TriMesh& segment = found->second;
   const auto& osteotomy = std::get<OsteotomyProduct>(*context.plan.findProduct(segmentEntity.osteotomy));
-  const TriMesh& skull = sourceMesh(osteotomy.input, context);
-  const Eigen::Vector3d skullCentre = 0.5 * (skull.V.colwise().minCoeff() + skull.V.colwise().maxCoeff()).transpose();
-
-  StripTemplate strips;
-  OuterSurface outer;
+  SegmentTemplate made;
   try {
-    OuterSurfaceOptions growing;
-    growing.thresholdDegrees = entity.growingThresholdDegrees.value_or(kGrowingThresholdDegrees);
-    // The saw's plane cuts are no bone surface: the growing never crosses onto them.
-    const OsteotomyCuts cuts = osteotomyCuts(osteotomy, context.plan);
-    growing.excludedFaces = facesOnPlanes(segment, cuts.planes, 0.5 * cuts.options.kerfMm);
-    if (entity.outerSeed) {
-      const std::optional<SurfacePoint> seed = SurfaceIndex(segment).closestPoint(*entity.outerSeed, kTemplatePointToleranceMm);
-      if (!seed) throw Error(fmt::format("its outer seed lies more than {:g} mm from segment '{}'", kTemplatePointToleranceMm, segmentEntity.id));
-      growing.seedFace = static_cast<int>(seed->face);
-    }
-    outer = growOuterSurface(segment, skullCentre, growing);
-    StripTemplateOptions options;
-    options.stripWidthMm = entity.stripWidthMm.value_or(kStripWidthMm);
-    strips = makeStripTemplate(outer.surface, entity.mainPoints, entity.crossPoints, options);
+    made = templateOnSegment(entity, segment, boundingBoxCentre(sourceMesh(osteotomy.input, context)), osteotomyCuts(osteotomy, context.plan));
   } catch (const Error& error) {
     throw Error(fmt::format("{} on segment '{}': {}", what, segmentEntity.id, error.what()));
   }
+  const OuterSurface& outer = made.outer;
+  const StripTemplate& strips = made.strips;
   if (context.progress) context.progress(0.4);
   const FlatPattern pattern = unfoldTemplate(strips);
   const TriMesh mesh = stripTemplateMesh(strips);

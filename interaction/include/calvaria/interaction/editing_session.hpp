@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "calvaria/interaction/implant_preview.hpp"
+#include "calvaria/planning/strip_template.hpp"
+#include "calvaria/planning/template_unfolding.hpp"
 #include "calvaria/interaction/scene.hpp"
 #include "calvaria/interaction/tool.hpp"
 
@@ -79,6 +81,16 @@ class EditingSession {
   // Writes the plan to its file, atomically, and drops the autosave.
   void save();
 
+  // A strip template as the plan lays it out now, on its segment: its strips (where the cut left the
+  // segment) and flat pattern, or why it cannot be made (which point, which strip).
+  struct TemplateView {
+    std::optional<StripTemplate> strips;
+    std::optional<FlatPattern> pattern;
+    std::string problem;
+  };
+  // nullptr: no strip_template entity of that id.
+  const TemplateView* templateView(const std::string& entity);
+
  private:
   // A segment of an osteotomy, or a bone no osteotomy cuts, as drawn and as picked.
   struct ShownBone {
@@ -96,6 +108,7 @@ class EditingSession {
   const std::vector<render::Polyline>& curvesOnBone(const CuttingPlaneEntity& plane);
   void showMarkers();
   void showMeasurements();
+  void showTemplates();
   void showSelection();
   void askForPreview();
   void showPreview(std::optional<PreviewResult> result);
@@ -111,6 +124,11 @@ class EditingSession {
   std::vector<std::string> shownPlanes_;  // the cutting plane entity of each scene plane
   std::vector<std::string> shownPaths_;   // the cut path entity of each of the first scene polylines
   std::map<std::string, PlaneCurves> planeCurves_;
+  struct ShownTemplate {
+    std::string signature;  // what it was made from: its points and options, and the cut
+    TemplateView view;
+  };
+  std::map<std::string, ShownTemplate> templates_;
   std::string notice_;
   std::uint64_t shownRevision_ = 0;
   std::string builtSignature_;

@@ -35,6 +35,12 @@ bool isSegment(ObjectId object, const ToolContext& context);
 // names it yet. Returns the segment's id; nullopt when the object is no segment.
 std::optional<std::string> moveSegment(ToolContext& context, ObjectId object, const Eigen::Isometry3d& move);
 
+// The id of the bone_segment entity an index object shows; a piece no entity names yet is named in
+// `plan` (the plan a history step is editing, before anything else in that step takes an id) as its
+// first move would name it. nullopt: the object is no segment. After the step, the object shows the
+// entity: context.entityOfObject says so.
+std::optional<std::string> nameSegmentIn(Plan& plan, ObjectId object, ToolContext& context);
+
 // A typed move: rotations by the given degrees about the x, then y, then z axis through `pivot`,
 // then a translation (mm along x, y, z).
 Eigen::Isometry3d typedMove(const Eigen::Vector3d& translationMm, const Eigen::Vector3d& rotationDegrees, const Eigen::Vector3d& pivot);
