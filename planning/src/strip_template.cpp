@@ -80,7 +80,7 @@ MainCurve mainCurveThrough(const TriMesh& surface, const SurfaceIndex& index, st
   main.curve = std::move(*curve);
   for (std::size_t k = 0; k < points.size(); ++k) {
     const double off = distanceToPolyline(main.curve, points[k]);
-    if (off > kTemplatePointToleranceMm)
+    if (off > kOffCurveToleranceMm)
       throw Error(fmt::format("main point {} lies {:.1f} mm from the main intersection curve: the points do not lie near one plane "
                               "perpendicular to the bone (rms {:.1f} mm)",
                               k + 1, off, fit->rmsDistanceMm));
@@ -172,9 +172,9 @@ StripTemplate makeStripTemplate(const TriMesh& surface, std::span<const Eigen::V
   for (std::size_t k = 0; k < crossPoints.size(); ++k) {
     if (!crossPoints[k].allFinite()) throw Error(fmt::format("cross point {} is not a number", k + 1));
     const double off = distanceToPolyline(main.curve, crossPoints[k]);
-    if (off > kTemplatePointToleranceMm)
+    if (off > kOffCurveToleranceMm)
       throw Error(fmt::format("cross point {} {} lies {:.1f} mm from the main intersection curve (at most {:g} mm)", k + 1,
-                              pointText(crossPoints[k]), off, kTemplatePointToleranceMm));
+                              pointText(crossPoints[k]), off, kOffCurveToleranceMm));
     const double s = arcPosition(main.curve, crossPoints[k]);
     if (s < 0.5 * width || s > mainLength - 0.5 * width)
       throw Error(fmt::format("cross point {} lies {:.1f} mm from an end of the main curve: its {:g} mm strip would run off the segment",

@@ -280,6 +280,19 @@ if command -v xvfb-run >/dev/null; then
         failed=$((failed + 1)); fi; } &&
     { if tr -d ' \n' <"$work/flap/plane.plan.json" | grep -qF '"point":[310.0,-30.0,512.0],"normal":[0.0,0.0,1.0]'
       then passed=$((passed + 1)); else echo "FAIL the saved plan does not hold the plane raised 12 mm"; failed=$((failed + 1)); fi; }
+  # A strip template laid out with the template tool (w) on the frontal bone the plan moves: four
+  # clicks along the forehead, Enter, three on its main curve, Enter, save. The window shows the
+  # strips (golden image); the saved plan holds the points and prints the template.
+  printf '{"calvaria_plan": 1, "id": "frontal", "title": "Frontal advancement", "date": "2026-12-14", "next_entity_number": 6, "inputs": [{"id": "skull-mesh", "kind": "mesh", "path": "../meshes/skull.obj"}], "entities": [{"type": "cutting_plane", "id": "cutting-plane-1", "name": "Above the orbits", "point": [0, -80, 125], "normal": [0, 0.3, 1]}, {"type": "cutting_plane", "id": "cutting-plane-2", "name": "Behind the forehead", "point": [0, -40, 150], "normal": [0, 1, 0]}, {"type": "bone_segment", "id": "bone-segment-3", "name": "Frontal bone", "osteotomy": "osteotomy", "seed": [0, -80, 150], "rotation": [0.999391, -0.034899, 0, 0], "translation": [0, -8, 2]}], "products": [{"type": "osteotomy", "id": "osteotomy", "input": "skull-mesh", "file": "skull_segment.stl", "planes": ["cutting-plane-1", "cutting-plane-2"], "kerf_mm": 1}]}\n' >"$work/tpl/plans/frontal.plan.json"
+  check "view lays out a template" 0 "${viewer[@]}" "$work/tpl/plans/frontal.plan.json" --size 640x480 --view anterior --hide-panel \
+    --script "$scripts/strip_template.json" --screenshot "$work/strips.png" &&
+    { if cmp -s "$work/strips.png" "$expected/view_strip_template.png"; then passed=$((passed + 1)); else
+        echo "FAIL the template laid out in the window differs from tests/cli/expected/view_strip_template.png (see $work/strips.png)"
+        failed=$((failed + 1)); fi; } &&
+    { counts=$(tr -d ' \n' <"$work/tpl/plans/frontal.plan.json" | grep -o '"main_points":\[\[[^]]*\],\[[^]]*\],\[[^]]*\],\[[^]]*\]\],"cross_points":\[\[[^]]*\],\[[^]]*\],\[[^]]*\]\]' | wc -l)
+      if [[ "$counts" == 1 ]]; then passed=$((passed + 1)); else echo "FAIL the saved plan does not hold a template of 4 main and 3 cross points"; failed=$((failed + 1)); fi; } &&
+    check "print the laid out template" 0 "$calvaria" run "$work/tpl/plans/frontal.plan.json" --out "$work/tpl/printed" &&
+    check "the laid out template's pdf" 0 pdfinfo "$work/tpl/printed/template_frontal_bone.pdf"
   # The implant preview: a 30 mm craniectomy in the CT skull, a plan with an implant design and no
   # markers; the window waits for the design made in the background, u takes its proposed markers
   # into the plan, and the design made again from them is shown (golden image) and saved.

@@ -185,6 +185,9 @@ TEST(StripTemplate, BadPointsAndWidthsAreRefusedSayingWhich) {
   EXPECT_NE(refusal(one, {}).find("at least two points"), std::string::npos);
   const std::array<Eigen::Vector3d, 2> offBone{onCylinder(-40.0, 20.0), onCylinder(40.0, 20.0) * 1.1};
   EXPECT_NE(refusal(offBone, {}).find("main point 2"), std::string::npos) << refusal(offBone, {});
+  // A V of points describes no plane perpendicular to the bone: the first lies 6.7 mm off it.
+  const std::array<Eigen::Vector3d, 3> vee{onCylinder(-40.0, 10.0), onCylinder(0.0, 30.0), onCylinder(40.0, 10.0)};
+  EXPECT_NE(refusal(vee, {}).find("main point 1 lies 6.7 mm from the main intersection curve"), std::string::npos) << refusal(vee, {});
   const std::array<Eigen::Vector3d, 1> offCurve{onCylinder(0.0, 30.0)};
   EXPECT_NE(refusal(mainPoints, offCurve).find("cross point 1"), std::string::npos);
   const std::array<Eigen::Vector3d, 1> atTheEnd{onCylinder(59.0, 20.0)};

@@ -24,8 +24,13 @@
 namespace calvaria {
 
 inline constexpr double kStripWidthMm = 5.0;  // the template paper's strips (4 mm on the small orbital rim)
-// How far an indicated point may lie from the outer surface, or a cross point from the main curve.
+// How far an indicated point may lie from the outer surface.
 inline constexpr double kTemplatePointToleranceMm = 2.0;
+// How far a main or cross point may lie from the main curve: the main points only indicate the
+// plane, which stands perpendicular to the bone, so a row of clicks across an inclined forehead lies
+// a few mm off it at its ends, and a cross point is taken where the curve passes nearest it; farther,
+// the points do not describe one plane, or the click was not meant for the curve.
+inline constexpr double kOffCurveToleranceMm = 5.0;
 
 struct StripTemplateOptions {
   double stripWidthMm = kStripWidthMm;
@@ -58,7 +63,8 @@ struct StripTemplate {
 };
 
 // Throws Error, saying which point or strip, for fewer than two main points, a point farther than
-// kTemplatePointToleranceMm off the surface or off the main curve, a plane that misses the segment
+// kTemplatePointToleranceMm off the surface or kOffCurveToleranceMm off the main curve, a plane that
+// misses the segment
 // or cuts it in a closed loop, strips that overlap or run off the main curve's ends, and a strip
 // width the segment is too narrow for.
 StripTemplate makeStripTemplate(const TriMesh& surface, std::span<const Eigen::Vector3d> mainPoints,
