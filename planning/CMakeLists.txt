@@ -23,6 +23,7 @@ add_library(planning
   src/symmetry_plane.cpp
   src/plane_section.cpp
   src/outer_surface.cpp
+  src/shell_thickening.cpp
   src/plane_cut.cpp
   src/cut_path.cpp
   src/bone_cut.cpp

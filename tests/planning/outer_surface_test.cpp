@@ -10,7 +10,9 @@
 
 #include "calvaria/planning/bone_cut.hpp"
 #include "calvaria/planning/error.hpp"
+#include "calvaria/planning/mesh_topology.hpp"
 #include "calvaria/planning/outer_surface.hpp"
+#include "calvaria/planning/shell_thickening.hpp"
 #include "synthetic_meshes.hpp"
 
 namespace calvaria {
@@ -78,6 +80,24 @@ TEST(OuterSurface, BadOptionsAreRefused) {
     EXPECT_THROW(growOuterSurface(cap, Eigen::Vector3d::Zero(), options), Error) << seed;
   }
   EXPECT_THROW(growOuterSurface(TriMesh{}, Eigen::Vector3d::Zero()), Error);
+}
+
+// The reverse: the grown outer table given 1 mm inward is a closed, consistently oriented solid
+// between radii 50 and 49 mm, its volume the shell's 2π(R³ − r³)(1 − cos θ)/3 within 1 %.
+TEST(OuterSurface, TheOuterTableThickenedInwardIsAClosedShell) {
+  const OuterSurface outer = growOuterSurface(shellCap(), Eigen::Vector3d::Zero());
+  const TriMesh solid = thickenInward(outer.surface, kShellThicknessMm);
+  const MeshStatistics stats = meshStatistics(solid);
+  EXPECT_TRUE(stats.watertight);
+  EXPECT_EQ(stats.inconsistentEdges, 0u);
+  EXPECT_EQ(stats.components, 1);
+  const Eigen::VectorXd radii = solid.V.rowwise().norm();
+  EXPECT_NEAR(radii.minCoeff(), 49.0, 0.01);
+  const double oneMinusCos = 1.0 - 30.0 / 50.0;  // the cap's half angle, cut at z = 30
+  const double shell = 2.0 * EIGEN_PI * (std::pow(50.0, 3) - std::pow(49.0, 3)) * oneMinusCos / 3.0;
+  EXPECT_NEAR(stats.volume, shell, 0.01 * shell);
+  EXPECT_THROW(thickenInward(outer.surface, 0.0), Error);
+  EXPECT_THROW(thickenInward(testing::sphericalShell(50.0, 44.0, 12, 24)), Error);  // closed: no border
 }
 
 }  // namespace
