@@ -514,9 +514,20 @@ void checkReferences(const Plan& plan, const std::filesystem::path& file) {
                                                        "\", which must be listed before this product");
       for (std::size_t k = 0; k < strips.references.size(); ++k) {
         const Entity* reference = plan.findEntity(strips.references[k]);
-        if (!reference || !std::holds_alternative<ReferencePoint>(*reference))
+        const bool otherTemplate = reference && std::holds_alternative<StripTemplateEntity>(*reference) && strips.references[k] != strips.id;
+        if (!reference || !(std::holds_alternative<ReferencePoint>(*reference) || otherTemplate))
           throw PlanError(file, indexed("entity " + strips.id + ".references", k),
-                          "names no reference_point entity of this plan: \"" + strips.references[k] + "\"");
+                          "names no reference_point or other strip_template entity of this plan: \"" + strips.references[k] + "\"");
+        if (otherTemplate) {
+          const auto& other = std::get<StripTemplateEntity>(*reference);
+          const Entity* otherSegment = plan.findEntity(other.segment);
+          if (!otherSegment || !std::holds_alternative<BoneSegmentEntity>(*otherSegment) ||
+              !std::any_of(plan.products.begin(), plan.products.begin() + static_cast<std::ptrdiff_t>(i), [&](const Product& earlier) {
+                return productId(earlier) == std::get<BoneSegmentEntity>(*otherSegment).osteotomy;
+              }))
+            throw PlanError(file, indexed("entity " + strips.id + ".references", k),
+                            "the template \"" + other.id + "\" must lie on a segment cut out before this product");
+        }
       }
     }
     for (const auto& [key, name] : outputFiles(product))

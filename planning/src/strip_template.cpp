@@ -16,6 +16,10 @@
 namespace calvaria {
 namespace {
 
+// A main plane whose normal leans less than this towards the head's top or bottom stands upright:
+// its strips keep the order of the points.
+constexpr double kLevelPlaneZ = 0.1;
+
 std::string pointText(const Eigen::Vector3d& p) { return fmt::format("({:.1f}, {:.1f}, {:.1f})", p.x(), p.y(), p.z()); }
 
 // The open section curve of `plane` that passes nearest `near`; nullopt when the plane misses the
@@ -73,8 +77,11 @@ MainCurve mainCurveThrough(const TriMesh& surface, const SurfaceIndex& index, st
   MainCurve main{fit->plane, fit->rmsDistanceMm, {}};
   // "Up" is chosen so that (along the curve) × up is the bone's outward normal: the flat pattern,
   // drawn with the curve to the right and up upwards, shows the template as seen from outside.
-  const Eigen::Vector3d along = points.back() - points.front();
+  Eigen::Vector3d along = points.back() - points.front();
   if (along.cross(main.plane.normal).dot(meanNormal) < 0.0) main.plane.normal = -main.plane.normal;
+  // Printed right side up: where "up" can point to the top of the head (LPS +z), it does, and the
+  // curve then runs from the last point to the first.
+  if (main.plane.normal.z() < -kLevelPlaneZ) main.plane.normal = -main.plane.normal, along = -along;
   std::optional<Polyline> curve = sectionCurveNear(surface, main.plane, points.front(), "the main cutting plane");
   if (!curve) throw Error("the main cutting plane misses the segment");
   main.curve = std::move(*curve);

@@ -89,7 +89,9 @@ TEST(Plan, ErrorsNameTheFieldAtFault) {
   EXPECT_EQ(planErrorOf(minimalPlan(entities(templateEntity("")), printout + ", " + osteotomy)),
             "plan.json: products[0].template: its segment \"b\" is cut out by osteotomy \"o\", which must be listed before this product");
   EXPECT_EQ(planErrorOf(minimalPlan(entities(templateEntity(R"(, "references": ["c"])")), osteotomy + ", " + printout)),
-            "plan.json: entity t.references[0]: names no reference_point entity of this plan: \"c\"");
+            "plan.json: entity t.references[0]: names no reference_point or other strip_template entity of this plan: \"c\"");
+  EXPECT_EQ(planErrorOf(minimalPlan(entities(templateEntity(R"(, "references": ["t"])")), osteotomy + ", " + printout)),
+            "plan.json: entity t.references[0]: names no reference_point or other strip_template entity of this plan: \"t\"");
   EXPECT_EQ(planErrorOf(minimalPlan(entities(templateEntity(R"(, "strip_width_mm": 0)")), osteotomy + ", " + printout)),
             "plan.json: entities[3].strip_width_mm: must be positive");
   EXPECT_EQ(planErrorOf(minimalPlan(entities(R"({"type": "strip_template", "id": "t", "segment": "b", "main_points": [[0, 0, 0]]})"), osteotomy + ", " + printout)),

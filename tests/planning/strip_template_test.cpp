@@ -134,6 +134,13 @@ TEST(StripTemplate, OnACylinderTheCurvesAreArcsAndStraightLines) {
   const TriMesh mesh = stripTemplateMesh(strips);
   expectMeshOnBone(mesh, patch);
   EXPECT_EQ(meshStatistics(mesh).components, 1);
+
+  // Points given the other way round: the pattern still prints with the top (+z) up, so the curve
+  // still runs from −60° to +60°.
+  const std::array<Eigen::Vector3d, 3> reversed{mainPoints[2], mainPoints[1], mainPoints[0]};
+  const StripTemplate turned = makeStripTemplate(patch, reversed, crossPoints);
+  EXPECT_GT(turned.mainPlane.normal.z(), 0.0);
+  EXPECT_LT(turned.mainStrip().lines[kCentreLine].front().y(), 0.0);
   // The mesh's area is the bone's between the strips' planes (chords of a 1° polygon: within 0.2 %).
   const double area = meshStatistics(mesh).area;
   const double sideArc = kRadius * std::asin(2.5 / kRadius);  // a cross-plane's side, measured on the arc

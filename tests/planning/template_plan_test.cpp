@@ -21,6 +21,12 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kTemplatePlan = fs::path(CALVARIA_ASSETS) / "plans" / "templates.plan.json";
 
+StripTemplateEntity& entityNamed(Plan& plan, const std::string& id) {
+  for (Entity& entity : plan.entities)
+    if (auto* strips = std::get_if<StripTemplateEntity>(&entity); strips && strips->id == id) return *strips;
+  throw std::runtime_error("no template " + id);
+}
+
 class TemplatePlan : public ::testing::Test {
  protected:
   void SetUp() override { folder_ = testing::freshTestFolder("calvaria_templates"); }
@@ -74,11 +80,27 @@ TEST_F(TemplatePlan, EachMovedSegmentGetsATemplateOnItsBone) {
     EXPECT_EQ(readFileBytes(folder_ / "a" / file), readFileBytes(folder_ / "b" / file)) << file;
 }
 
+TEST_F(TemplatePlan, ATemplateIsPlacedFromTheNearestEndsOfATemplatePlacedBefore) {
+  Plan plan = loadPlan(kTemplatePlan);
+  entityNamed(plan, "strip-template-10").references = {"strip-template-9"};
+  const RunResult result = runPlan(plan, kTemplatePlan, folder_ / "out");
+  const auto report = nlohmann::json::parse(readFileBytes(result.report));
+  const auto& positioning = report["products"][2]["positioning"];
+  ASSERT_EQ(positioning.size(), 8u);  // each of the occipital template's 8 ends
+  for (const auto& distance : positioning) {
+    EXPECT_EQ(distance["reference"].get<std::string>().rfind("Frontal template ", 0), 0u) << distance;
+    // The frontal bone's strips end at y ≤ −40.5 mm (its cut), the occipital bone's at y ≥ 40.5 mm.
+    EXPECT_GT(distance["distance_mm"].get<double>(), 81.0) << distance;
+  }
+  // The nearest ends of the two: the tops of their middle vertical strips, either side of the vertex
+  // (both patterns print with the top of the head up).
+  EXPECT_EQ(positioning[5]["end"], "V2.2");
+  EXPECT_EQ(positioning[5]["reference"], "Frontal template V2.2");
+}
+
 TEST_F(TemplatePlan, APointOffTheSegmentStopsTheRunByNameWithNoPrintout) {
   Plan plan = loadPlan(kTemplatePlan);
-  for (Entity& entity : plan.entities)
-    if (auto* strips = std::get_if<StripTemplateEntity>(&entity); strips && strips->id == "strip-template-9")
-      strips->mainPoints[0].y() -= 10.0;  // 10 mm in front of the forehead
+  entityNamed(plan, "strip-template-9").mainPoints[0].y() -= 10.0;  // 10 mm in front of the forehead
   try {
     runPlan(plan, kTemplatePlan, folder_ / "out");
     FAIL() << "no error";

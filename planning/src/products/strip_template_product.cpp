@@ -2,6 +2,8 @@
 // segment where the cut left it, the strips on it, the 1:1 printout and the template mesh.
 #include <fmt/format.h>
 
+#include <span>
+
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/mesh_io.hpp"
 #include "calvaria/planning/segment_template.hpp"
@@ -16,22 +18,43 @@ namespace {
 
 const char* lineName(StripLine line) { return line == kCentreLine ? "centre" : line == kLowSideLine ? "low side" : "high side"; }
 
+// The template a strip_template entity makes on its segment where the cut left it. Throws Error
+// naming the template.
+SegmentTemplate segmentTemplateOf(const StripTemplateEntity& entity, const ProductContext& context) {
+  const auto& segmentEntity = std::get<BoneSegmentEntity>(*context.plan.findEntity(entity.segment));
+  const std::string what = fmt::format("strip template '{}'", entity.id);
+  const auto found = context.made.find(unmovedSegmentKey(segmentEntity.id));
+  if (found == context.made.end())
+    throw Error(fmt::format("{}: its segment '{}' was not cut out by osteotomy '{}'", what, segmentEntity.id, segmentEntity.osteotomy));
+  const auto& osteotomy = std::get<OsteotomyProduct>(*context.plan.findProduct(segmentEntity.osteotomy));
+  try {
+    return templateOnSegment(entity, found->second, boundingBoxCentre(sourceMesh(osteotomy.input, context)), osteotomyCuts(osteotomy, context.plan));
+  } catch (const Error& error) {
+    throw Error(fmt::format("{} on segment '{}': {}", what, segmentEntity.id, error.what()));
+  }
+}
+
+// From each of `ends` to the nearest strip end of another template (placed before this one).
+std::vector<PositioningDistance> distancesToTemplate(std::span<const StripEnd> ends, const StripTemplateEntity& other, const ProductContext& context) {
+  const SegmentTemplate made = segmentTemplateOf(other, context);
+  const std::vector<StripEnd> otherEnds = stripEnds(made.strips, unfoldTemplate(made.strips));
+  const std::string otherName = other.name.empty() ? other.id : other.name;
+  std::vector<PositioningDistance> distances;
+  for (const StripEnd& end : ends) {
+    const StripEnd* nearest = &otherEnds.front();
+    for (const StripEnd& candidate : otherEnds)
+      if ((candidate.point - end.point).norm() < (nearest->point - end.point).norm()) nearest = &candidate;
+    distances.push_back({end.id, otherName + " " + nearest->id, (nearest->point - end.point).norm()});
+  }
+  return distances;
+}
+
 }  // namespace
 
 ReportJson makeStripTemplate(const StripTemplateProduct& product, const ProductContext& context) {
   const auto& entity = std::get<StripTemplateEntity>(*context.plan.findEntity(product.design));
   const auto& segmentEntity = std::get<BoneSegmentEntity>(*context.plan.findEntity(entity.segment));
-  const std::string what = fmt::format("strip template '{}'", entity.id);
-  const auto found = context.made.find(unmovedSegmentKey(segmentEntity.id));
-  if (found == context.made.end()) throw Error(fmt::format("{}: its segment '{}' was not cut out by osteotomy '{}'", what, segmentEntity.id, segmentEntity.osteotomy));
-  const TriMesh& segment = found->second;
-  const auto& osteotomy = std::get<OsteotomyProduct>(*context.plan.findProduct(segmentEntity.osteotomy));
-  SegmentTemplate made;
-  try {
-    made = templateOnSegment(entity, segment, boundingBoxCentre(sourceMesh(osteotomy.input, context)), osteotomyCuts(osteotomy, context.plan));
-  } catch (const Error& error) {
-    throw Error(fmt::format("{} on segment '{}': {}", what, segmentEntity.id, error.what()));
-  }
+  const SegmentTemplate made = segmentTemplateOf(entity, context);
   const OuterSurface& outer = made.outer;
   const StripTemplate& strips = made.strips;
   if (context.progress) context.progress(0.4);
@@ -65,11 +88,17 @@ ReportJson makeStripTemplate(const StripTemplateProduct& product, const ProductC
   printout.ends = stripEnds(strips, pattern);
   printout.paper = product.paper;
   std::vector<NamedPoint> references;
+  std::vector<PositioningDistance> toTemplates;
   for (const std::string& id : entity.references) {
-    const auto& point = std::get<ReferencePoint>(*context.plan.findEntity(id));
-    references.push_back({point.name.empty() ? point.id : point.name, point.position});
+    const Entity* reference = context.plan.findEntity(id);
+    if (const auto* point = std::get_if<ReferencePoint>(reference)) references.push_back({point->name.empty() ? point->id : point->name, point->position});
+    else {
+      const std::vector<PositioningDistance> more = distancesToTemplate(printout.ends, std::get<StripTemplateEntity>(*reference), context);
+      toTemplates.insert(toTemplates.end(), more.begin(), more.end());
+    }
   }
   printout.distances = positioningDistances(printout.ends, references);
+  printout.distances.insert(printout.distances.end(), toTemplates.begin(), toTemplates.end());
 
   const TemplateFiles files = templateFiles(product);
   const PrintoutSheets sheets = writeTemplatePrintout(pattern, printout, context.outputFolder / files.pdf, context.outputFolder / files.svg);

@@ -112,7 +112,9 @@ struct StripTemplateEntity {
   std::optional<double> stripWidthMm;        // kStripWidthMm
   std::optional<double> growingThresholdDegrees;  // kGrowingThresholdDegrees, for the segment's outer surface
   std::optional<Eigen::Vector3d> outerSeed;  // a point on the segment's outside to grow it from; found otherwise
-  std::vector<std::string> references;       // ids of reference_point entities the printout measures from
+  // What the printout measures the strip ends from: ids of reference_point entities, or of other
+  // strip_template entities (placed before this one in the operating room: their nearest strip end).
+  std::vector<std::string> references;
 };
 
 using Entity = std::variant<ReferencePoint, ImplantDesignEntity, CuttingPlaneEntity, BoneSegmentEntity, CutPathEntity, MeasurementEntity,

@@ -7,7 +7,9 @@
 // curves (the centre and the two sides) run across the segment to its border.
 //
 //   surface      the segment's outer surface (outer_surface.hpp), outward normals, mm
-//   mainPoints   two or more points on it, in order: the main curve runs from the first to the last
+//   mainPoints   two or more points on it, in order: the main curve runs from the first to the last,
+//                or from the last to the first where that puts the pattern's "up" towards the top of
+//                the head (LPS +z), so that the pattern prints right side up
 //   crossPoints  points on (or near) the main curve, one per vertical strip
 //   →            the main plane and the strips: "H" along the main curve, then "V1", "V2", … in order
 //                along it
@@ -54,7 +56,7 @@ struct TemplateStrip {
 };
 
 struct StripTemplate {
-  Plane mainPlane;              // its normal points "up": to the side of the horizontal strip's high line
+  Plane mainPlane;              // its normal points "up" (to the horizontal strip's high line), (along the curve) × up outward
   double mainPlaneRmsMm = 0.0;  // of the indicated points from the main plane
   double stripWidthMm = kStripWidthMm;
   std::vector<TemplateStrip> strips;  // the horizontal strip first
