@@ -28,6 +28,12 @@ contains() {  # contains NAME FILE PHRASE
   passed=$((passed + 1))
 }
 
+golden() {  # golden ACTUAL NAME: the picture must equal tests/cli/expected/NAME byte for byte
+  if cmp -s "$1" "$expected/$2"; then passed=$((passed + 1)); else
+    echo "FAIL $(basename "$1") differs from tests/cli/expected/$2 (see $1)"; failed=$((failed + 1)); return 1
+  fi
+}
+
 # Every bad file: exit 2, exactly one line on stderr, naming the file and the problem, no stack trace.
 while IFS=$'\t' read -r file phrase; do
   [[ -z "$file" || "$file" == \#* ]] && continue
@@ -165,9 +171,7 @@ check "template pdf" 0 pdfinfo "$work/demo1/templates/template_frontal_bone.pdf"
 contains "demo templates are reported" "$work/demo1/templates/report.json" '"type": "strip_template"'
 check "render templates as cut" 0 "$calvaria" render "$assets/plans/templates.plan.json" --products "$work/demo1/templates" --as-cut \
   --view anterior --size 320x240 --out "$work/templates.png" &&
-  { if cmp -s "$work/templates.png" "$expected/render_templates_as_cut.png"; then passed=$((passed + 1)); else
-      echo "FAIL the templates' picture differs from tests/cli/expected/render_templates_as_cut.png (see $work/templates.png)"
-      failed=$((failed + 1)); fi; }
+  golden "$work/templates.png" render_templates_as_cut.png
 mkdir -p "$work/tpl/plans" "$work/tpl/meshes"
 cp "$assets/meshes/skull.obj" "$work/tpl/meshes/"
 sed 's/\[-36.0, -70.2, 159.5\]/[-36.0, -90.2, 159.5]/' "$assets/plans/templates.plan.json" >"$work/tpl/plans/bad.plan.json"
@@ -230,9 +234,7 @@ if command -v xvfb-run >/dev/null; then
     cp "$assets/plans/osteotomy.plan.json" "$work/edit/plans/"
   check "view edits" 0 "${viewer[@]}" "$work/edit/plans/osteotomy.plan.json" --size 320x240 --view left --hide-panel \
     --script "$scripts/drag_frontal_bone.json" --screenshot "$work/edited.png" &&
-    { if cmp -s "$work/edited.png" "$expected/view_drag_frontal_bone.png"; then passed=$((passed + 1)); else
-        echo "FAIL the edited plan's window differs from tests/cli/expected/view_drag_frontal_bone.png (see $work/edited.png)"
-        failed=$((failed + 1)); fi; } &&
+    golden "$work/edited.png" view_drag_frontal_bone.png &&
     { if tr -d ' \n' <"$work/edit/plans/osteotomy.plan.json" | grep -qF '"name":"Frontalbone","osteotomy":"osteotomy","seed":[0.0,-80.0,150.0],"rotation":[1.0,0.0,0.0,0.0],"translation":[0.0,-10.0,19.0]'
       then passed=$((passed + 1)); else echo "FAIL the saved plan does not hold the 19 mm move"; failed=$((failed + 1)); fi; }
   [[ ! -e "$work/edit/plans/osteotomy.plan.json.autosave" ]] || { echo "FAIL the save left the autosave"; failed=$((failed + 1)); }
@@ -248,9 +250,7 @@ if command -v xvfb-run >/dev/null; then
     printf '{"calvaria_plan": 1, "id": "flap", "title": "Flap", "date": "2026-12-13", "inputs": [{"id": "skull", "kind": "mesh", "path": "ct_skull_40k.stl"}], "products": []}\n' >"$work/flap/flap.plan.json"
   check "view draws a cut path" 0 "${viewer[@]}" "$work/flap/flap.plan.json" --size 640x480 --view superior --hide-panel \
     --script "$scripts/draw_flap_path.json" --screenshot "$work/flap.png" &&
-    { if cmp -s "$work/flap.png" "$expected/view_draw_flap_path.png"; then passed=$((passed + 1)); else
-        echo "FAIL the flap drawn in the window differs from tests/cli/expected/view_draw_flap_path.png (see $work/flap.png)"
-        failed=$((failed + 1)); fi; } &&
+    golden "$work/flap.png" view_draw_flap_path.png &&
     contains "view saved the closed path" "$work/flap/flap.plan.json" '"closed": true' &&
     contains "view saved the osteotomy along it" "$work/flap/flap.plan.json" '"paths": ['
   # Markers of an implant design on the CT skull: e and three clicks (edge, outside), s and two
@@ -275,9 +275,7 @@ if command -v xvfb-run >/dev/null; then
   printf '{"calvaria_plan": 1, "id": "plane", "title": "Plane", "date": "2026-12-14", "next_entity_number": 2, "inputs": [{"id": "skull", "kind": "mesh", "path": "ct_skull_40k.stl"}], "entities": [{"type": "cutting_plane", "id": "cutting-plane-1", "name": "Vertex", "point": [310, -30, 500], "normal": [0, 0, 1]}], "products": []}\n' >"$work/flap/plane.plan.json"
   check "view raises a plane" 0 "${viewer[@]}" "$work/flap/plane.plan.json" --size 640x480 --view left --hide-panel \
     --script "$scripts/raise_plane.json" --screenshot "$work/plane.png" &&
-    { if cmp -s "$work/plane.png" "$expected/view_raise_plane.png"; then passed=$((passed + 1)); else
-        echo "FAIL the raised plane's window differs from tests/cli/expected/view_raise_plane.png (see $work/plane.png)"
-        failed=$((failed + 1)); fi; } &&
+    golden "$work/plane.png" view_raise_plane.png &&
     { if tr -d ' \n' <"$work/flap/plane.plan.json" | grep -qF '"point":[310.0,-30.0,512.0],"normal":[0.0,0.0,1.0]'
       then passed=$((passed + 1)); else echo "FAIL the saved plan does not hold the plane raised 12 mm"; failed=$((failed + 1)); fi; }
   # A strip template laid out with the template tool (w) on the frontal bone the plan moves: four
@@ -286,9 +284,7 @@ if command -v xvfb-run >/dev/null; then
   printf '{"calvaria_plan": 1, "id": "frontal", "title": "Frontal advancement", "date": "2026-12-14", "next_entity_number": 6, "inputs": [{"id": "skull-mesh", "kind": "mesh", "path": "../meshes/skull.obj"}], "entities": [{"type": "cutting_plane", "id": "cutting-plane-1", "name": "Above the orbits", "point": [0, -80, 125], "normal": [0, 0.3, 1]}, {"type": "cutting_plane", "id": "cutting-plane-2", "name": "Behind the forehead", "point": [0, -40, 150], "normal": [0, 1, 0]}, {"type": "bone_segment", "id": "bone-segment-3", "name": "Frontal bone", "osteotomy": "osteotomy", "seed": [0, -80, 150], "rotation": [0.999391, -0.034899, 0, 0], "translation": [0, -8, 2]}], "products": [{"type": "osteotomy", "id": "osteotomy", "input": "skull-mesh", "file": "skull_segment.stl", "planes": ["cutting-plane-1", "cutting-plane-2"], "kerf_mm": 1}]}\n' >"$work/tpl/plans/frontal.plan.json"
   check "view lays out a template" 0 "${viewer[@]}" "$work/tpl/plans/frontal.plan.json" --size 640x480 --view anterior --hide-panel \
     --script "$scripts/strip_template.json" --screenshot "$work/strips.png" &&
-    { if cmp -s "$work/strips.png" "$expected/view_strip_template.png"; then passed=$((passed + 1)); else
-        echo "FAIL the template laid out in the window differs from tests/cli/expected/view_strip_template.png (see $work/strips.png)"
-        failed=$((failed + 1)); fi; } &&
+    golden "$work/strips.png" view_strip_template.png &&
     { counts=$(tr -d ' \n' <"$work/tpl/plans/frontal.plan.json" | grep -o '"main_points":\[\[[^]]*\],\[[^]]*\],\[[^]]*\],\[[^]]*\]\],"cross_points":\[\[[^]]*\],\[[^]]*\],\[[^]]*\]\]' | wc -l)
       if [[ "$counts" == 1 ]]; then passed=$((passed + 1)); else echo "FAIL the saved plan does not hold a template of 4 main and 3 cross points"; failed=$((failed + 1)); fi; } &&
     check "print the laid out template" 0 "$calvaria" run "$work/tpl/plans/frontal.plan.json" --out "$work/tpl/printed" &&
@@ -301,9 +297,7 @@ if command -v xvfb-run >/dev/null; then
   printf '{"calvaria_plan": 1, "id": "preview", "title": "Preview", "date": "2026-12-14", "next_entity_number": 2, "inputs": [{"id": "skull", "kind": "mesh", "path": "skull_with_defect.stl"}], "entities": [{"type": "implant_design", "id": "implant-design-1", "skull": "skull", "defect_center": [350.1, -3.7, 525.8]}], "products": []}\n' >"$work/flap/preview.plan.json"
   check "view previews the implant" 0 "${viewer[@]}" "$work/flap/preview.plan.json" --size 640x480 --view superior --hide-panel \
     --script "$scripts/implant_preview.json" --screenshot "$work/preview.png" &&
-    { if cmp -s "$work/preview.png" "$expected/view_implant_preview.png"; then passed=$((passed + 1)); else
-        echo "FAIL the implant preview's window differs from tests/cli/expected/view_implant_preview.png (see $work/preview.png)"
-        failed=$((failed + 1)); fi; } &&
+    golden "$work/preview.png" view_implant_preview.png &&
     { markers=$(tr -d ' \n' <"$work/flap/preview.plan.json" | grep -o '"kind":"[a-z]*","side":"[a-z]*"' | wc -l)
       if ((markers > 100)); then passed=$((passed + 1)); else echo "FAIL the proposed markers were not taken into the plan ($markers)"; failed=$((failed + 1)); fi; }
 else
