@@ -28,8 +28,11 @@ std::pair<glm::vec3, glm::vec3> planeAxes(const glm::vec3& normal) {
   return {u, glm::cross(n, u)};
 }
 
-void addRectangle(std::vector<ScreenVertex>& out, glm::vec2 low, glm::vec2 high, const glm::vec4& top, const glm::vec4& bottom) {
-  const ScreenVertex a{low, top}, b{{high.x, low.y}, top}, c{high, bottom}, d{{low.x, high.y}, bottom};
+constexpr glm::vec4 kNoAnchor{0.0f};  // pixels from the picture's top-left corner
+
+void addRectangle(std::vector<ScreenVertex>& out, glm::vec2 low, glm::vec2 high, const glm::vec4& top, const glm::vec4& bottom,
+                  const glm::vec4& anchor = kNoAnchor) {
+  const ScreenVertex a{low, top, anchor}, b{{high.x, low.y}, top, anchor}, c{high, bottom, anchor}, d{{low.x, high.y}, bottom, anchor};
   out.insert(out.end(), {a, b, c, a, c, d});
 }
 
@@ -39,10 +42,11 @@ float textWidth(const std::string& text) {
 }
 
 // Text with its top-left corner at `corner`, on a dark box so that it reads over bone and background.
-void addText(std::vector<ScreenVertex>& out, const std::string& text, glm::vec2 corner, const glm::vec3& colour) {
+void addText(std::vector<ScreenVertex>& out, const std::string& text, glm::vec2 corner, const glm::vec3& colour,
+             const glm::vec4& anchor = kNoAnchor) {
   const float width = textWidth(text), height = kTextScale * 7.0f, pad = 4.0f;
   const glm::vec4 box(0.0f, 0.0f, 0.0f, 0.55f);
-  addRectangle(out, corner - glm::vec2(pad), corner + glm::vec2(width + pad, height + pad), box, box);
+  addRectangle(out, corner - glm::vec2(pad), corner + glm::vec2(width + pad, height + pad), box, box, anchor);
   std::string copy = text;
   std::vector<char> buffer(copy.size() * 64 * 16 + 64);  // stb_easy_font: at most about 60 quads per letter
   unsigned char unused[4] = {255, 255, 255, 255};
@@ -55,7 +59,8 @@ void addText(std::vector<ScreenVertex>& out, const std::string& text, glm::vec2 
       std::memcpy(xyz, buffer.data() + (q * 4 + k) * 16, sizeof xyz);
       corners[k] = corner + kTextScale * glm::vec2(xyz[0], xyz[1]);
     }
-    out.insert(out.end(), {{corners[0], ink}, {corners[1], ink}, {corners[2], ink}, {corners[0], ink}, {corners[2], ink}, {corners[3], ink}});
+    out.insert(out.end(), {{corners[0], ink, anchor}, {corners[1], ink, anchor}, {corners[2], ink, anchor},
+                           {corners[0], ink, anchor}, {corners[2], ink, anchor}, {corners[3], ink, anchor}});
   }
 }
 
@@ -88,7 +93,7 @@ void addLegend(std::vector<ScreenVertex>& out, const Legend& legend, int width, 
 
 }  // namespace
 
-OverlayGeometry overlayGeometry(const Scene& scene, const glm::mat4& viewProjection, int width, int height) {
+OverlayGeometry overlayGeometry(const Scene& scene, int width, int height) {
   OverlayGeometry geometry;
   for (const Polyline& line : scene.polylines)
     addPolyline(line.onTop ? geometry.linesOnTop : geometry.lines, line.points, line.closed, glm::vec4(line.colour, 1.0f), line.width);
@@ -128,13 +133,9 @@ OverlayGeometry overlayGeometry(const Scene& scene, const glm::mat4& viewProject
     }
   }
 
-  for (const Label& label : scene.labels) {
-    const glm::vec4 clip = viewProjection * glm::vec4(label.anchor, 1.0f);
-    if (clip.w <= 0.0f) continue;  // behind the eye
-    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
-    const glm::vec2 pixel((0.5f * ndc.x + 0.5f) * float(width), (0.5f - 0.5f * ndc.y) * float(height));
-    addText(geometry.screenTriangles, label.text, pixel + glm::vec2(10.0f, -10.0f - kTextScale * 7.0f), label.colour);
-  }
+  // Each view places a label beside where its anchor falls (screen.vert), so both eyes read it.
+  for (const Label& label : scene.labels)
+    addText(geometry.screenTriangles, label.text, glm::vec2(10.0f, -10.0f - kTextScale * 7.0f), label.colour, glm::vec4(label.anchor, 1.0f));
   if (scene.legend) addLegend(geometry.screenTriangles, *scene.legend, width, height);
   return geometry;
 }

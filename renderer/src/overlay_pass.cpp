@@ -31,7 +31,8 @@ OverlayPass::OverlayPass(const GpuContext& context, const SceneUniforms& uniform
   PipelineSpec screen{shader_code::screenVertex(), shader_code::flatFragment(),
                       {{0, sizeof(ScreenVertex), VK_VERTEX_INPUT_RATE_VERTEX}},
                       {{0, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(ScreenVertex, pixel)},
-                       {1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(ScreenVertex, colour)}}};
+                       {1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(ScreenVertex, colour)},
+                       {2, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(ScreenVertex, anchor)}}};
   screen.depthTest = false;
   screen.depthWrite = false;
   screen.blend = true;
@@ -50,7 +51,7 @@ void OverlayPass::fill(Stream& stream, const void* data, std::size_t count, std:
 
 void OverlayPass::prepare(const Scene& scene) {
   const VkExtent2D extent = uniforms_.extent();
-  const OverlayGeometry geometry = overlayGeometry(scene, uniforms_.viewProjection(0), int(extent.width), int(extent.height));
+  const OverlayGeometry geometry = overlayGeometry(scene, int(extent.width), int(extent.height));
   fill(planeTriangles_, geometry.planeTriangles.data(), geometry.planeTriangles.size(), sizeof(WorldVertex));
   fill(lineSegments_, geometry.lines.data(), geometry.lines.size(), sizeof(LineSegment));
   fill(lineSegmentsOnTop_, geometry.linesOnTop.data(), geometry.linesOnTop.size(), sizeof(LineSegment));

@@ -161,6 +161,7 @@ TEST_F(OffscreenRendererTest, SeeThroughSkullShowsWhatIsInside) {
 TEST_F(OffscreenRendererTest, StereoDrawsBothEyesInOnePassAsTwoMonoRendersWould) {
   Scene scene;
   scene.meshes.push_back(sceneMesh(testing::eggSkull(), {0.89f, 0.85f, 0.76f}));
+  scene.labels.push_back({glm::vec3(0.0f, -85.0f, 0.0f), "42.0 mm"});  // each eye places it
   OrbitCamera camera;
   camera.setView(AnatomicalView::Anterior);
   camera.fitTo(sceneBounds(scene));
@@ -172,6 +173,9 @@ TEST_F(OffscreenRendererTest, StereoDrawsBothEyesInOnePassAsTwoMonoRendersWould)
   const std::array<RgbaImage, 2> stereo = renderer_->renderStereo(scene, eyes, kWidth, kHeight);
   expectGolden(stereo[0], "stereo_left");
   EXPECT_NE(stereo[0].pixels, stereo[1].pixels);
+  // The label's white letters in both eyes, not only the first.
+  for (int eye = 0; eye < 2; ++eye)
+    EXPECT_GT(pixelsWhere(stereo[eye], [](const std::uint8_t* p) { return p[0] > 235 && p[1] > 235 && p[2] > 235; }).count, 40) << "eye " << eye;
   for (int eye = 0; eye < 2; ++eye)
     EXPECT_EQ(stereo[eye].pixels, renderer_->render(scene, eyes[eye], kWidth, kHeight).pixels) << "eye " << eye;
 }
@@ -243,6 +247,7 @@ TEST_F(OffscreenRendererTest, OverlaysDrawMarkersPlanesWithTheirCurvesLinesPoint
   scene.polylines.push_back({{{-60.0f, -70.0f, -30.0f}, {0.0f, -85.0f, -30.0f}, {60.0f, -70.0f, -30.0f}}, false, {1.0f, 0.85f, 0.2f}, 3.0f});
   scene.points.push_back({{{-40.0f, -80.0f, -50.0f}, {40.0f, -80.0f, -50.0f}}, {1.0f, 1.0f, 1.0f}, 7.0f});
   scene.labels.push_back({glm::vec3(0.0f, -85.0f, -30.0f), "42.0 mm"});
+  scene.labels.push_back({glm::vec3(0.0f, -2000.0f, 0.0f), "behind the eye"});  // left out: the golden has one label
   scene.gizmo = Gizmo{glm::vec3(0.0f, -90.0f, 40.0f), glm::mat3(1.0f), 30.0f, true, 2, 0b111u};
   // From the front and a little to the patient's right and above, so that the plane shows as a square.
   OrbitCamera camera;

@@ -1,5 +1,5 @@
-// The overlays as the CPU lays them out, before any GPU: segments, plane squares, labels at their
-// anchors, the legend's bands in the map's colours.
+// The overlays as the CPU lays them out, before any GPU: segments, plane squares, labels beside their
+// anchors (each view places them), the legend's bands in the map's colours.
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -16,7 +16,7 @@ TEST(OverlayGeometry, PolylinesPointsAndPlanesBecomeSegmentsAndTriangles) {
   scene.polylines.push_back({{{0, 0, 0}, {0, 0, 5}}, false, {1, 1, 1}, 2.0f, true});
   scene.points.push_back({{{1, 2, 3}}, {1, 1, 1}, 6.0f});
   scene.planes.push_back({{0, 0, 0}, {0, 0, 1}, 20.0f});
-  const OverlayGeometry geometry = overlayGeometry(scene, glm::mat4(1.0f), 320, 240);
+  const OverlayGeometry geometry = overlayGeometry(scene, 320, 240);
   // 3 segments of the closed triangle, 1 point, 4 plane outline edges; 1 segment on top.
   EXPECT_EQ(geometry.lines.size(), 3u + 1u + 4u);
   EXPECT_EQ(geometry.linesOnTop.size(), 1u);
@@ -28,27 +28,30 @@ TEST(OverlayGeometry, PolylinesPointsAndPlanesBecomeSegmentsAndTriangles) {
   }
 }
 
-TEST(OverlayGeometry, LabelsSitBesideTheirAnchorsAndBehindTheEyeAreLeftOut) {
+TEST(OverlayGeometry, LabelsAreLaidOutBesideTheirAnchorsForEachViewToPlace) {
   Scene scene;
   scene.labels.push_back({{0, 0, 0}, "12.5 mm"});
-  scene.labels.push_back({{0, 0, 50}, "behind"});
-  // Eye at z = 10 looking down -z: the origin is in front, z = 50 behind.
-  const glm::mat4 viewProjection = glm::perspectiveRH_ZO(1.0f, 4.0f / 3.0f, 1.0f, 100.0f) *
-                                   glm::lookAtRH(glm::vec3(0, 0, 10), glm::vec3(0), glm::vec3(0, 1, 0));
-  const OverlayGeometry geometry = overlayGeometry(scene, viewProjection, 320, 240);
-  ASSERT_FALSE(geometry.screenTriangles.empty());
+  scene.legend = Legend{{ColourMap::Viridis, 0.0f, 4.0f}, ""};
+  const OverlayGeometry geometry = overlayGeometry(scene, 320, 240);
   glm::vec2 low(1e9f), high(-1e9f);
-  for (const ScreenVertex& v : geometry.screenTriangles) low = glm::min(low, v.pixel), high = glm::max(high, v.pixel);
-  // The anchor is the picture's centre (160, 120): the label's box starts just right of it and above.
-  EXPECT_NEAR(low.x, 166.0f, 1.0f);
-  EXPECT_GT(high.x, 166.0f + 50.0f);  // seven letters at 2x
-  EXPECT_LT(high.y, 120.0f);
+  std::size_t anchored = 0;
+  for (const ScreenVertex& v : geometry.screenTriangles) {
+    if (v.anchor.w == 0.0f) continue;  // the legend: pixels of the picture
+    ++anchored;
+    EXPECT_EQ(v.anchor, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    low = glm::min(low, v.pixel), high = glm::max(high, v.pixel);
+  }
+  ASSERT_GT(anchored, 6u);  // the box and the letters
+  // The label's box starts just right of its anchor and above it (pixels, y down).
+  EXPECT_NEAR(low.x, 6.0f, 1e-4f);
+  EXPECT_GT(high.x, 6.0f + 50.0f);  // seven letters at 2x
+  EXPECT_LT(high.y, 0.0f);
 }
 
 TEST(OverlayGeometry, LegendBandsTakeTheMapsColours) {
   Scene scene;
   scene.legend = Legend{{ColourMap::Viridis, 0.0f, 4.0f}, ""};
-  const OverlayGeometry geometry = overlayGeometry(scene, glm::mat4(1.0f), 320, 240);
+  const OverlayGeometry geometry = overlayGeometry(scene, 320, 240);
   // The first band's top edge is the maximum, the last band's bottom the minimum.
   ASSERT_GE(geometry.screenTriangles.size(), 32u * 6u);
   EXPECT_EQ(glm::vec3(geometry.screenTriangles.front().colour), mappedColour(scene.legend->colouring, 4.0f));

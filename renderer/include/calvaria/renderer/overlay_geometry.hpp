@@ -21,9 +21,13 @@ struct WorldVertex {
   glm::vec4 colour;
 };
 
+// A flat triangle's corner in pixels. With anchor.w = 1 the pixel is an offset from where the world
+// point anchor.xyz falls in each view (a label, placed per eye with multiview, left out by a view
+// that has the anchor behind it); with anchor.w = 0 it is from the top-left corner (the legend).
 struct ScreenVertex {
-  glm::vec2 pixel;  // from the top-left corner, y down
+  glm::vec2 pixel;  // y down
   glm::vec4 colour;
+  glm::vec4 anchor;
 };
 
 struct OverlayGeometry {
@@ -33,8 +37,7 @@ struct OverlayGeometry {
   std::vector<ScreenVertex> screenTriangles;
 };
 
-// `viewProjection` places the labels (the first view's, with multiview); `width` and `height` are the
-// picture's size in pixels.
-OverlayGeometry overlayGeometry(const Scene& scene, const glm::mat4& viewProjection, int width, int height);
+// `width` and `height` are the picture's size in pixels.
+OverlayGeometry overlayGeometry(const Scene& scene, int width, int height);
 
 }  // namespace calvaria::render
