@@ -1,4 +1,4 @@
-// The printed strip template: the PDF's pages are A4 in points, its 100 mm scale bar comes out of a
+// The printed strip template: the PDF's pages are A4 (or Letter) in points, its 100 mm scale bar comes out of a
 // 254 dpi rasterisation (pdftoppm) 1000 ± 3 px long (0.3 mm), the SVG's unit is the mm, a pattern
 // wider than the paper is tiled, the plan's date is the PDF's creation date and printing again gives
 // the same bytes, and a bad date leaves no file behind.
@@ -112,6 +112,19 @@ TEST(TemplatePrintout, PrintsAtTrueSizeOnA4) {
   EXPECT_EQ(fileBytes(folder / "again.pdf"), pdf);
   EXPECT_EQ(fileBytes(folder / "again.svg"), svg);
   if (!::testing::Test::HasFailure()) fs::remove_all(folder);  // kept to look at when a check fails
+}
+
+TEST(TemplatePrintout, LetterPagesAreLetterInPoints) {
+  Printable printable = cylinderTemplate(80.0);
+  printable.printout.paper = PaperSize::Letter;
+  const fs::path folder = freshFolder("letter");
+  writeTemplatePrintout(printable.pattern, printable.printout, folder / "t.pdf", folder / "t.svg");
+  const std::string pdf = fileBytes(folder / "t.pdf");
+  std::smatch box;
+  ASSERT_TRUE(std::regex_search(pdf, box, std::regex(R"(/MediaBox \[\s*0 0 ([0-9.]+) ([0-9.]+)\s*\])")));
+  EXPECT_NEAR(std::stod(box[1].str()), 612.0, 0.01);  // 8.5 x 11 in
+  EXPECT_NEAR(std::stod(box[2].str()), 792.0, 0.01);
+  if (!::testing::Test::HasFailure()) fs::remove_all(folder);
 }
 
 TEST(TemplatePrintout, APatternLargerThanThePaperIsTiled) {
