@@ -9,16 +9,16 @@
 
 namespace calvaria::render {
 
-SceneMesh meshFileObject(const std::filesystem::path& file, const glm::vec3& colour) {
+namespace {
+
+SceneMesh meshObject(const TriMesh& mesh, const std::filesystem::path& file, const glm::vec3& colour) {
   SceneMesh object;
   object.name = file.filename().string();
-  object.mesh = meshData(readMesh(file));
+  object.mesh = meshData(mesh);
   object.colour = colour;
   object.closed = true;  // skulls and implants are closed solids: capped in a section view
   return object;
 }
-
-namespace {
 
 std::filesystem::path madeFile(const std::filesystem::path& path, const std::filesystem::path& planFile, const std::filesystem::path& productsFolder) {
   if (!std::filesystem::exists(path))
@@ -39,15 +39,15 @@ const BoneSegmentEntity* namedSegment(const Plan& plan, const OsteotomyProduct& 
 SceneMesh templateObject(const std::filesystem::path& file) {
   TriMesh mesh = readMesh(file);
   mesh.V += kTemplateFoilMm * vertexNormals(mesh);
-  SceneMesh object;
-  object.name = file.filename().string();
-  object.mesh = meshData(mesh);
-  object.colour = kTemplateColour;
+  SceneMesh object = meshObject(mesh, file, kTemplateColour);
+  object.closed = false;  // a sheet, not a solid
   object.backColour = kTemplateColour * 0.6f;
   return object;
 }
 
 }  // namespace
+
+SceneMesh meshFileObject(const std::filesystem::path& file, const glm::vec3& colour) { return meshObject(readMesh(file), file, colour); }
 
 Scene planScene(const Plan& plan, const std::filesystem::path& planFile, const std::filesystem::path& productsFolder, SegmentPlacement placement) {
   Scene scene;
@@ -65,9 +65,10 @@ Scene planScene(const Plan& plan, const std::filesystem::path& planFile, const s
           if (n == 1) throw FileError(path, "not made yet; run `calvaria run " + planFile.string() + " --out " + productsFolder.string() + "` first");
           break;
         }
-        SceneMesh object = meshFileObject(path, kSegmentColours[(n - 1) % kSegmentColours.size()]);
+        const TriMesh mesh = readMesh(path);
+        SceneMesh object = meshObject(mesh, path, kSegmentColours[(n - 1) % kSegmentColours.size()]);
         if (placement == SegmentPlacement::AsCut)
-          if (const BoneSegmentEntity* segment = namedSegment(plan, *osteotomy, readMesh(path))) object.transform = toGlm(segment->pose().inverse());
+          if (const BoneSegmentEntity* segment = namedSegment(plan, *osteotomy, mesh)) object.transform = toGlm(segment->pose().inverse());
         scene.meshes.push_back(std::move(object));
       }
       continue;

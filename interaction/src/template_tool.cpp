@@ -11,15 +11,8 @@ namespace calvaria::interaction {
 
 std::string templateFileName(const Plan& plan, const std::string& segmentName) {
   std::set<std::string> written;
-  for (const Product& product : plan.products) {
-    if (const auto* strips = std::get_if<StripTemplateProduct>(&product)) {
-      const TemplateFiles files = templateFiles(*strips);
-      written.insert({files.pdf, files.svg, files.stl});
-    } else {
-      written.insert(std::visit([](const auto& p) { return p.file; }, product));
-    }
-    if (const auto* defect = std::get_if<DefectProduct>(&product)) written.insert(defect->pieceFile);
-  }
+  for (const Product& product : plan.products)
+    for (const auto& [field, file] : productOutputFiles(product)) written.insert(file);
   std::string stem = "template_";
   for (const char c : segmentName) stem += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(static_cast<unsigned char>(c))) : '_';
   const auto taken = [&](const std::string& candidate) {

@@ -419,16 +419,6 @@ Product readProduct(const Json& json, const std::string& path, const std::filesy
   r.fail(r.at("type"), "unknown product type \"" + type + "\"");
 }
 
-// The files a product writes into the output folder.
-std::vector<std::pair<std::string, std::string>> outputFiles(const Product& product) {
-  if (const auto* defect = std::get_if<DefectProduct>(&product)) return {{"file", defect->file}, {"piece_file", defect->pieceFile}};
-  if (const auto* strips = std::get_if<StripTemplateProduct>(&product)) {
-    const TemplateFiles files = templateFiles(*strips);
-    return {{"file", files.pdf}, {"file (its SVG)", files.svg}, {"file (its STL)", files.stl}};
-  }
-  return {{"file", std::visit([](const auto& p) { return p.file; }, product)}};
-}
-
 void checkReferences(const Plan& plan, const std::filesystem::path& file) {
   std::set<std::string> ids, outputs, meshesSoFar;
   const auto claim = [&](const std::string& id, const std::string& where) {
@@ -530,7 +520,7 @@ void checkReferences(const Plan& plan, const std::filesystem::path& file) {
         }
       }
     }
-    for (const auto& [key, name] : outputFiles(product))
+    for (const auto& [key, name] : productOutputFiles(product))
       if (!outputs.insert(name).second) throw PlanError(file, where + "." + key, "another product already writes \"" + name + "\"");
     // An implant or a template is not bone to build on; an osteotomy makes several meshes, not one.
     if (!std::holds_alternative<ImplantProduct>(product) && !std::holds_alternative<OsteotomyProduct>(product) &&
@@ -588,6 +578,15 @@ double measurementValue(const MeasurementEntity& measurement, const Eigen::Vecto
 std::string segmentFileName(const OsteotomyProduct& product, std::size_t n) {
   const std::filesystem::path file(product.file);
   return file.stem().string() + "_" + std::to_string(n) + file.extension().string();
+}
+
+std::vector<std::pair<std::string, std::string>> productOutputFiles(const Product& product) {
+  if (const auto* defect = std::get_if<DefectProduct>(&product)) return {{"file", defect->file}, {"piece_file", defect->pieceFile}};
+  if (const auto* strips = std::get_if<StripTemplateProduct>(&product)) {
+    const TemplateFiles files = templateFiles(*strips);
+    return {{"file", files.pdf}, {"file (its SVG)", files.svg}, {"file (its STL)", files.stl}};
+  }
+  return {{"file", std::visit([](const auto& p) { return p.file; }, product)}};
 }
 
 TemplateFiles templateFiles(const StripTemplateProduct& product) {

@@ -1,5 +1,7 @@
 #include "calvaria/planning/plane_section.hpp"
 
+#include "calvaria/planning/polyline.hpp"
+
 #include <algorithm>
 #include <map>
 
@@ -13,8 +15,7 @@ EdgeKey edgeKey(int a, int b) { return a < b ? EdgeKey{a, b} : EdgeKey{b, a}; }
 }  // namespace
 
 double SectionCurve::length() const {
-  double total = 0.0;
-  for (std::size_t k = 0; k + 1 < points.size(); ++k) total += (points[k + 1] - points[k]).norm();
+  double total = polylineLength(points);
   if (closed && points.size() > 2) total += (points.front() - points.back()).norm();
   return total;
 }

@@ -78,15 +78,11 @@ Eigen::Vector3d directionAtArcLength(std::span<const Eigen::Vector3d> line, doub
   return chord.normalized();
 }
 
-Polyline polylinePart(std::span<const Eigen::Vector3d> line, double from, double to) {
-  Polyline part;
-  if (line.empty()) return part;
-  part.push_back(pointAtArcLength(line, from));
-  const std::vector<double> s = arcLengths(line);
-  for (std::size_t k = 0; k < line.size(); ++k)
-    if (s[k] > from && s[k] < to) part.push_back(line[k]);
-  part.push_back(pointAtArcLength(line, to));
-  return part;
+std::vector<double> heightsAbove(std::span<const Eigen::Vector3d> line, const Plane& plane) {
+  std::vector<double> heights;
+  heights.reserve(line.size());
+  for (const Eigen::Vector3d& p : line) heights.push_back(plane.signedDistance(p));
+  return heights;
 }
 
 std::vector<double> levelCrossings(std::span<const Eigen::Vector3d> line, std::span<const double> height, double level) {

@@ -39,13 +39,6 @@ std::optional<Polyline> sectionCurveNear(const TriMesh& surface, const Plane& pl
   return std::move(best->points);
 }
 
-std::vector<double> heightsAbove(const Polyline& line, const Plane& plane) {
-  std::vector<double> heights;
-  heights.reserve(line.size());
-  for (const Eigen::Vector3d& p : line) heights.push_back(plane.signedDistance(p));
-  return heights;
-}
-
 // Turns `line` so that it runs the way `direction` points (its ends compared).
 void orientAlong(Polyline& line, const Eigen::Vector3d& direction) {
   if ((line.back() - line.front()).dot(direction) < 0.0) std::reverse(line.begin(), line.end());

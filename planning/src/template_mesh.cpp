@@ -57,8 +57,7 @@ std::vector<Region> verticalRegions(const StripTemplate& strips, const TemplateS
   const double half = 0.5 * strips.stripWidthMm;
   for (std::size_t line = 0; line < 3; ++line) {
     const Polyline& points = whole[line].points;
-    std::vector<double> heights;
-    for (const Eigen::Vector3d& p : points) heights.push_back(strips.mainPlane.signedDistance(p));
+    const std::vector<double> heights = heightsAbove(points, strips.mainPlane);
     const double crossing = strip.crossing[line];
     // The nearest crossing of each side plane before and after the main plane's.
     lowEnd[line] = 0.0, highStart[line] = polylineLength(points);

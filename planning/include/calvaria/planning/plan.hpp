@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -195,6 +196,10 @@ TemplateFiles templateFiles(const StripTemplateProduct& product);
 std::string segmentFileName(const OsteotomyProduct& product, std::size_t n);
 
 using Product = std::variant<CleanMeshProduct, MeshFromVolumeProduct, DefectProduct, ImplantProduct, OsteotomyProduct, StripTemplateProduct>;
+
+// The files a product writes into the run's folder, each with the field of the plan that names it
+// (an osteotomy's numbered segments are not listed: they follow from its `file`).
+std::vector<std::pair<std::string, std::string>> productOutputFiles(const Product& product);
 
 struct Plan {
   std::string id;     // identifies the plan on every printout

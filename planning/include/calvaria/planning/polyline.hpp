@@ -7,6 +7,8 @@
 #include <span>
 #include <vector>
 
+#include "calvaria/planning/plane.hpp"
+
 namespace calvaria {
 
 using Polyline = std::vector<Eigen::Vector3d>;
@@ -30,8 +32,8 @@ Eigen::Vector3d pointAtArcLength(std::span<const Eigen::Vector3d> line, double s
 // s + window/2 so that a faceted surface's kinks do not turn it.
 Eigen::Vector3d directionAtArcLength(std::span<const Eigen::Vector3d> line, double s, double window);
 
-// The part of the line between arc lengths `from` and `to` (from < to), its ends interpolated.
-Polyline polylinePart(std::span<const Eigen::Vector3d> line, double from, double to);
+// Each point's signed distance from `plane`: the heights levelCrossings finds levels of.
+std::vector<double> heightsAbove(std::span<const Eigen::Vector3d> line, const Plane& plane);
 
 // The arc lengths at which the signed function `height` of the points (linear along each
 // segment) crosses `level`, in order along the line.
