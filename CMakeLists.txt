@@ -45,6 +45,7 @@ find_package(Threads REQUIRED)
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)  # the dev preset is Debug on purpose
 find_package(CGAL 5.5 REQUIRED)
 find_package(embree 3.13 REQUIRED)
+find_package(OpenXR REQUIRED)
 
 add_subdirectory(planning)
 add_subdirectory(interaction)

@@ -9,6 +9,8 @@ target_link_libraries(calvaria_test_support PUBLIC calvaria::planning PRIVATE ca
 set(CALVARIA_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
 set(CALVARIA_ASSETS "${PROJECT_SOURCE_DIR}/assets")
 
+add_subdirectory(xr_runtime)
+
 add_executable(planning_tests
   planning/tri_mesh_test.cpp
   planning/mesh_topology_test.cpp
