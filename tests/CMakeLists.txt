@@ -72,3 +72,18 @@ add_executable(interaction_tests interaction/camera_test.cpp interaction/tools_t
 target_compile_definitions(interaction_tests PRIVATE CALVARIA_TEST_DATA="${CALVARIA_TEST_DATA}" CALVARIA_ASSETS="${CALVARIA_ASSETS}")
 target_link_libraries(interaction_tests PRIVATE calvaria_test_support calvaria::interaction GTest::gtest_main calvaria_options)
 gtest_discover_tests(interaction_tests PROPERTIES LABELS interaction DISCOVERY_TIMEOUT 60)
+
+# The simulated headset through the Khronos loader (label xr, as the VR tests).
+find_package(Vulkan REQUIRED)
+add_executable(xr_runtime_tests xr/simulated_runtime_test.cpp)
+target_compile_definitions(xr_runtime_tests PRIVATE CALVARIA_SIMULATED_XR_MANIFEST="${CALVARIA_SIMULATED_XR_MANIFEST}")
+target_compile_options(xr_runtime_tests PRIVATE -Wno-missing-field-initializers)
+target_link_libraries(xr_runtime_tests PRIVATE OpenXR::openxr_loader Vulkan::Vulkan nlohmann_json::nlohmann_json GTest::gtest_main
+                      calvaria_options)
+add_dependencies(xr_runtime_tests calvaria_simulated_xr)
+gtest_discover_tests(xr_runtime_tests PROPERTIES LABELS xr DISCOVERY_TIMEOUT 60)
+
+# A client we did not write: Debian's hello_xr runs a few hundred frames against the simulated headset.
+find_program(HELLO_XR hello_xr REQUIRED)
+add_test(NAME xr_hello_xr COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/xr/hello_xr_check.sh" "${HELLO_XR}" "${CALVARIA_SIMULATED_XR_MANIFEST}")
+set_tests_properties(xr_hello_xr PROPERTIES LABELS xr TIMEOUT 300)
