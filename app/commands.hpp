@@ -16,5 +16,6 @@ void addRunCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addViewCommand(CLI::App& app);
+void addVrCommand(CLI::App& app);
 
 }  // namespace calvaria::app

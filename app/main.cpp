@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   calvaria::app::addDemoCommand(app);
   calvaria::app::addRenderCommand(app);
   calvaria::app::addViewCommand(app);
+  calvaria::app::addVrCommand(app);
   try {
     app.parse(argc, argv);
     return 0;

@@ -9,6 +9,7 @@ add_library(renderer
   src/desktop_window.cpp
   src/gpu_context.cpp
   src/gpu_resources.cpp
+  src/headset_target.cpp
   src/imgui_pass.cpp
   src/mesh_pass.cpp
   src/offscreen_renderer.cpp

@@ -1,4 +1,11 @@
-# The xr layer (see DESIGN.md); its code arrives with its issue.
-add_library(xr INTERFACE)
+# The xr layer (see DESIGN.md): OpenXR instance and session, the frame loop into the renderer's
+# multiview pass, controllers turned into the tools' pointer events.
+add_library(xr STATIC
+  src/headset.cpp
+  src/world_placement.cpp
+  src/xr_error.cpp
+)
 add_library(calvaria::xr ALIAS xr)
-target_link_libraries(xr INTERFACE calvaria::renderer calvaria::interaction)
+target_include_directories(xr PUBLIC include)
+target_compile_options(xr PRIVATE -Wno-missing-field-initializers)
+target_link_libraries(xr PUBLIC calvaria::renderer calvaria::interaction OpenXR::openxr_loader OpenXR::headers PRIVATE calvaria_options)

@@ -72,10 +72,14 @@ GpuContext::GpuContext(const GpuContextOptions& options) {
   instanceInfo.enabledExtensionCount = static_cast<std::uint32_t>(instanceExtensionNames.size());
   instanceInfo.ppEnabledExtensionNames = instanceExtensionNames.data();
   if (validation) instanceInfo.pNext = &messengerInfo;  // also reports on instance creation itself
-  const VkResult created = vkCreateInstance(&instanceInfo, nullptr, &instance_);
-  if (created == VK_ERROR_INCOMPATIBLE_DRIVER)
-    throw RenderError("no Vulkan 1.3 driver found (on a machine without a GPU install Mesa's lavapipe: mesa-vulkan-drivers)");
-  checkVulkan(created, "vkCreateInstance");
+  if (options.createInstance) {
+    instance_ = options.createInstance(instanceInfo);
+  } else {
+    const VkResult created = vkCreateInstance(&instanceInfo, nullptr, &instance_);
+    if (created == VK_ERROR_INCOMPATIBLE_DRIVER)
+      throw RenderError("no Vulkan 1.3 driver found (on a machine without a GPU install Mesa's lavapipe: mesa-vulkan-drivers)");
+    checkVulkan(created, "vkCreateInstance");
+  }
 
   try {
     if (validation) {
@@ -86,10 +90,16 @@ GpuContext::GpuContext(const GpuContextOptions& options) {
     // The device: Vulkan 1.3, a graphics queue, and the requested name if any.
     std::string wanted = options.deviceNameContains;
     if (const char* fromEnvironment = std::getenv("CALVARIA_GPU"); fromEnvironment && *fromEnvironment) wanted = fromEnvironment;
-    std::uint32_t count = 0;
-    CALVARIA_VK(vkEnumeratePhysicalDevices(instance_, &count, nullptr));
-    std::vector<VkPhysicalDevice> devices(count);
-    CALVARIA_VK(vkEnumeratePhysicalDevices(instance_, &count, devices.data()));
+    std::vector<VkPhysicalDevice> devices;
+    if (options.choosePhysicalDevice) {
+      devices = {options.choosePhysicalDevice(instance_)};
+      wanted.clear();  // the headset's GPU, whatever its name
+    } else {
+      std::uint32_t count = 0;
+      CALVARIA_VK(vkEnumeratePhysicalDevices(instance_, &count, nullptr));
+      devices.resize(count);
+      CALVARIA_VK(vkEnumeratePhysicalDevices(instance_, &count, devices.data()));
+    }
     int bestRank = 1 << 30;
     std::string seen;
     for (VkPhysicalDevice candidate : devices) {
@@ -138,7 +148,8 @@ GpuContext::GpuContext(const GpuContextOptions& options) {
     deviceInfo.pQueueCreateInfos = &queueInfo;
     deviceInfo.enabledExtensionCount = static_cast<std::uint32_t>(deviceExtensionNames.size());
     deviceInfo.ppEnabledExtensionNames = deviceExtensionNames.data();
-    CALVARIA_VK(vkCreateDevice(physicalDevice_, &deviceInfo, nullptr, &device_));
+    if (options.createDevice) device_ = options.createDevice(physicalDevice_, deviceInfo);
+    else CALVARIA_VK(vkCreateDevice(physicalDevice_, &deviceInfo, nullptr, &device_));
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
 
     VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};

@@ -98,6 +98,20 @@ GpuImage::GpuImage(const GpuContext& context, const GpuImageSpec& spec) : device
   }
 }
 
+ImageView::ImageView(const GpuContext& context, VkImage image, VkFormat format, VkImageAspectFlags aspect, std::uint32_t layers)
+    : device_(context.device()) {
+  VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  viewInfo.image = image;
+  viewInfo.viewType = layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
+  viewInfo.format = format;
+  viewInfo.subresourceRange = {aspect, 0, 1, 0, layers};
+  CALVARIA_VK(vkCreateImageView(device_, &viewInfo, nullptr, &view_));
+}
+
+ImageView::~ImageView() {
+  if (view_) vkDestroyImageView(device_, view_, nullptr);
+}
+
 GpuImage& GpuImage::operator=(GpuImage&& other) noexcept {
   if (this != &other) {
     release();

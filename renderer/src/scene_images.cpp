@@ -28,54 +28,65 @@ SceneImages::SceneImages(const GpuContext& context, VkExtent2D extent, std::uint
 
 VkImage SceneImages::result() const { return samples_ != VK_SAMPLE_COUNT_1_BIT ? resolved_.handle() : colour_.handle(); }
 
-void SceneImages::record(VkCommandBuffer commands, const SceneRenderer& renderer, const Scene& scene) const {
-  const bool multisampled = samples_ != VK_SAMPLE_COUNT_1_BIT;
+void recordSceneDraw(VkCommandBuffer commands, const SceneAttachments& target, const SceneRenderer& renderer, const Scene& scene) {
+  const bool multisampled = target.resolve != VK_NULL_HANDLE;
   const VkPipelineStageFlags2 colourStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
   const VkPipelineStageFlags2 depthStages = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
   // From UNDEFINED: the previous frame's contents are not needed. The source stages wait for the
   // previous frame's copy out of the result before it is overwritten.
-  transitionImage(commands, colour_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, layers_, VK_IMAGE_LAYOUT_UNDEFINED,
+  transitionImage(commands, target.colour, VK_IMAGE_ASPECT_COLOR_BIT, target.layers, VK_IMAGE_LAYOUT_UNDEFINED,
                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | colourStage, 0, colourStage,
                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
   if (multisampled)
-    transitionImage(commands, resolved_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, layers_, VK_IMAGE_LAYOUT_UNDEFINED,
+    transitionImage(commands, target.resolve, VK_IMAGE_ASPECT_COLOR_BIT, target.layers, VK_IMAGE_LAYOUT_UNDEFINED,
                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | colourStage, 0, colourStage,
                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
-  transitionImage(commands, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, layers_, VK_IMAGE_LAYOUT_UNDEFINED,
+  transitionImage(commands, target.depth, VK_IMAGE_ASPECT_DEPTH_BIT, target.layers, VK_IMAGE_LAYOUT_UNDEFINED,
                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, depthStages, 0, depthStages,
                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
 
   VkRenderingAttachmentInfo colour{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  colour.imageView = colour_.view();
+  colour.imageView = target.colourView;
   colour.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
   colour.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
   colour.storeOp = multisampled ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
   colour.clearValue.color = {{scene.background.r, scene.background.g, scene.background.b, 1.0f}};
   if (multisampled) {
     colour.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
-    colour.resolveImageView = resolved_.view();
+    colour.resolveImageView = target.resolveView;
     colour.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
   }
   VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  depth.imageView = depth_.view();
+  depth.imageView = target.depthView;
   depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
   depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depth.storeOp = target.keepDepth ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
   depth.clearValue.depthStencil = {1.0f, 0};
   VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  rendering.renderArea = {{0, 0}, extent_};
+  rendering.renderArea = {{0, 0}, target.extent};
   rendering.layerCount = 1;                        // with multiview the view mask selects the layers instead
-  rendering.viewMask = layers_ > 1 ? 0b11 : 0;
+  rendering.viewMask = target.layers > 1 ? 0b11 : 0;
   rendering.colorAttachmentCount = 1;
   rendering.pColorAttachments = &colour;
   rendering.pDepthAttachment = &depth;
   vkCmdBeginRendering(commands, &rendering);
   renderer.record(commands, scene);
   vkCmdEndRendering(commands);
+  if (target.keepDepth)
+    transitionImage(commands, target.depth, VK_IMAGE_ASPECT_DEPTH_BIT, target.layers, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                    VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, depthStages, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                    VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0);
+}
 
+void SceneImages::record(VkCommandBuffer commands, const SceneRenderer& renderer, const Scene& scene) const {
+  const bool multisampled = samples_ != VK_SAMPLE_COUNT_1_BIT;
+  recordSceneDraw(commands,
+                  {colour_.handle(), multisampled ? resolved_.handle() : VK_NULL_HANDLE, depth_.handle(), colour_.view(),
+                   multisampled ? resolved_.view() : VK_NULL_HANDLE, depth_.view(), extent_, layers_, false},
+                  renderer, scene);
   transitionImage(commands, result(), VK_IMAGE_ASPECT_COLOR_BIT, layers_, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, colourStage, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
 }
 
 std::vector<RgbaImage> readBack(const GpuContext& context, const SceneImages& images) {

@@ -22,6 +22,12 @@ struct GpuContextOptions {
   std::vector<std::string> deviceExtensions;    // e.g. VK_KHR_swapchain
   // When set, only a queue family for which this says yes is taken (one that can present to a window).
   std::function<bool(VkInstance, VkPhysicalDevice, std::uint32_t family)> canPresent;
+  // A headset's runtime makes the instance and the device itself (OpenXR's XR_KHR_vulkan_enable2) and
+  // names the GPU the headset is on: when set, these replace vkCreateInstance, the choice of device
+  // and vkCreateDevice, with the create infos the context would have used.
+  std::function<VkInstance(const VkInstanceCreateInfo&)> createInstance;
+  std::function<VkPhysicalDevice(VkInstance)> choosePhysicalDevice;
+  std::function<VkDevice(VkPhysicalDevice, const VkDeviceCreateInfo&)> createDevice;
 };
 
 class GpuContext {

@@ -65,6 +65,23 @@ class GpuImage {
   GpuImageSpec spec_;
 };
 
+// A view over all layers of an image someone else owns (a headset swapchain's image).
+class ImageView {
+ public:
+  ImageView(const GpuContext& context, VkImage image, VkFormat format, VkImageAspectFlags aspect, std::uint32_t layers);
+  ~ImageView();
+  ImageView(ImageView&& other) noexcept : device_(other.device_), view_(other.view_) { other.view_ = VK_NULL_HANDLE; }
+  ImageView& operator=(ImageView&&) = delete;
+  ImageView(const ImageView&) = delete;
+  ImageView& operator=(const ImageView&) = delete;
+
+  VkImageView handle() const { return view_; }
+
+ private:
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkImageView view_ = VK_NULL_HANDLE;
+};
+
 // An RGBA8 texture filled with `rgba` (width * height * 4 bytes) through a staging buffer, ready to be
 // sampled (SHADER_READ_ONLY_OPTIMAL).
 GpuImage uploadImage(const GpuContext& context, const std::uint8_t* rgba, std::uint32_t width, std::uint32_t height);

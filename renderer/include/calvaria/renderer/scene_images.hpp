@@ -19,6 +19,22 @@ inline constexpr VkFormat kSceneDepthFormat = VK_FORMAT_D32_SFLOAT;
 // Four samples if the device offers them for both colour and depth, else one.
 VkSampleCountFlagBits sceneSamples(const GpuContext& context);
 
+// The images one scene draw renders into: colour (resolved into `resolve` when multisampled, else
+// `resolve` is null) and depth, each with a view over `layers` layers (two with multiview).
+struct SceneAttachments {
+  VkImage colour, resolve, depth;
+  VkImageView colourView, resolveView, depthView;
+  VkExtent2D extent;
+  std::uint32_t layers;
+  // Store the depth and leave it in DEPTH_STENCIL_ATTACHMENT_OPTIMAL (a headset's compositor reprojects
+  // with it); else it is dropped after the draw.
+  bool keepDepth;
+};
+
+// Clears, draws the prepared `renderer` and resolves; the colour result (the resolve image, or the
+// colour image when single-sampled) is left in COLOR_ATTACHMENT_OPTIMAL with its writes done.
+void recordSceneDraw(VkCommandBuffer commands, const SceneAttachments& attachments, const SceneRenderer& renderer, const Scene& scene);
+
 class SceneImages {
  public:
   SceneImages(const GpuContext& context, VkExtent2D extent, std::uint32_t layers, VkSampleCountFlagBits samples);

@@ -1,0 +1,97 @@
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+#include <vector>
+
+#include "asset_location.hpp"
+#include "calvaria/interaction/camera.hpp"
+#include "calvaria/interaction/editing_session.hpp"
+#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/plan.hpp"
+#include "calvaria/xr/headset.hpp"
+#include "calvaria/xr/world_placement.hpp"
+#include "calvaria/xr/xr_error.hpp"
+#include "commands.hpp"
+#include "picture_inputs.hpp"
+
+namespace calvaria::app {
+namespace {
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
+}  // namespace
+
+void addVrCommand(CLI::App& app) {
+  auto* command = app.add_subcommand("vr", "Plan in a headset (OpenXR)");
+  command->footer(
+      "Opens the plan in the headset through the OpenXR runtime that is active (Monado, SteamVR, a vendor's), the\n"
+      "skull life size in front of you at working height. Without a plan it shows the bundled osteotomy plan.\n"
+      "Without a headset, the simulated one that the build makes can stand in (see the README):\n"
+      "  XR_RUNTIME_JSON=build/release/tests/xr_runtime/calvaria_simulated_xr.json calvaria vr case.plan.json\n"
+      "--frames ends the session after that many frames (for checks).");
+  static std::string planFile;
+  static int frames = 0;
+  static bool validation = false;
+  command->add_option("PLAN", planFile, "the plan (.json)");
+  command->add_option("--frames", frames, "end the session after this many frames")->check(CLI::PositiveNumber);
+  command->add_flag("--vulkan-validation", validation, "run with the Vulkan validation layer (any error fails the run)");
+  command->callback([] {
+    std::optional<interaction::EditingSession> session;
+    render::Scene looked;
+    if (!planFile.empty()) session.emplace(planFile, loadPlan(planFile));
+    else looked = sceneOfInputs({(assetFolder() / "plans" / "osteotomy.plan.json").string()}, "", 1.0f);
+    const auto currentScene = [&]() -> const render::Scene& { return session ? session->scene() : looked; };
+
+    std::optional<xr::Headset> opened;
+    try {
+      opened.emplace(xr::HeadsetOptions{validation});
+    } catch (const xr::NoRuntimeError& e) {
+      throw Error(e.what());
+    } catch (const xr::XrError& e) {
+      if (e.result() == XR_ERROR_FORM_FACTOR_UNAVAILABLE) throw Error(e.what());
+      throw;
+    }
+    xr::Headset& headset = *opened;
+    std::optional<glm::mat4> stageFromPlan;  // placed in front of the head at the first frame shown
+    std::vector<double> frameMilliseconds, cpuMilliseconds;
+    int shown = 0;
+    bool exitRequested = false;
+    while (headset.pollEvents()) {
+      if (!headset.running()) {  // idle until the runtime says the session is ready
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        continue;
+      }
+      const auto start = std::chrono::steady_clock::now();
+      const xr::HeadsetFrame frame = headset.beginFrame();
+      const render::Scene& scene = currentScene();
+      std::array<render::CameraView, 2> eyes{};
+      if (frame.shouldRender) {
+        if (!stageFromPlan) stageFromPlan = xr::placeInFrontOf(frame.stageFromHead, render::sceneBounds(scene));
+        for (std::size_t eye = 0; eye < 2; ++eye) eyes[eye] = xr::eyeView(frame.stageFromEye[eye], frame.fov[eye], *stageFromPlan);
+      }
+      const render::FrameTiming timing = headset.endFrame(frame, scene, eyes);
+      if (frame.shouldRender) {
+        ++shown;
+        frameMilliseconds.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        cpuMilliseconds.push_back(frameMilliseconds.back() - timing.gpuWaitMilliseconds);
+      }
+      if (frames > 0 && shown >= frames && !exitRequested) {
+        headset.requestExit();
+        exitRequested = true;
+      }
+    }
+    headset.gpu().checkValidation();
+    std::printf("calvaria vr: %d frames on %s (%s space), eyes %ux%u%s, drawn on %s; median frame %.1f ms, of it %.2f ms on the CPU\n",
+                shown, headset.runtimeName().c_str(), headset.roomSpaceName().c_str(), headset.eyeExtent().width,
+                headset.eyeExtent().height, headset.submitsDepth() ? " with depth" : "", headset.gpu().deviceName().c_str(),
+                median(frameMilliseconds), median(cpuMilliseconds));
+  });
+}
+
+}  // namespace calvaria::app
