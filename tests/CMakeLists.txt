@@ -87,3 +87,8 @@ gtest_discover_tests(xr_runtime_tests PROPERTIES LABELS xr DISCOVERY_TIMEOUT 60)
 find_program(HELLO_XR hello_xr REQUIRED)
 add_test(NAME xr_hello_xr COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/xr/hello_xr_check.sh" "${HELLO_XR}" "${CALVARIA_SIMULATED_XR_MANIFEST}")
 set_tests_properties(xr_hello_xr PROPERTIES LABELS xr TIMEOUT 300)
+
+# `calvaria vr` in the simulated headset: a scripted session, golden eye images in xr/expected/.
+add_test(NAME xr_vr_session COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/xr/vr_session_check.sh" "$<TARGET_FILE:calvaria>"
+         "${CALVARIA_SIMULATED_XR_MANIFEST}" "${CALVARIA_ASSETS}")
+set_tests_properties(xr_vr_session PROPERTIES LABELS xr TIMEOUT 300)

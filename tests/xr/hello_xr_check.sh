@@ -24,9 +24,13 @@ SCRIPT
 export XR_RUNTIME_JSON="$manifest" CALVARIA_XR_SCRIPT="$work/script.txt" CALVARIA_XR_CAPTURE_DIR="$work/frames" \
   CALVARIA_XR_REPORT="$work/report.json" XR_ENABLE_API_LAYERS=XR_APILAYER_LUNARG_core_validation \
   XR_CORE_VALIDATION_EXPORT_TYPE=text XR_CORE_VALIDATION_FILE_NAME="$work/validation.txt"
-# hello_xr quits when a key is pressed: keep its stdin open and silent.
-timeout 240 "$hello_xr" -g Vulkan2 < <(sleep 300) >"$work/hello_xr.log" 2>&1
+# hello_xr quits when a key is pressed: its stdin is a pipe held open, silent, until it is done.
+mkfifo "$work/keys"
+sleep 300 >"$work/keys" 2>/dev/null &
+holder=$!
+timeout 240 "$hello_xr" -g Vulkan2 <"$work/keys" >"$work/hello_xr.log" 2>&1
 status=$?
+kill "$holder" 2>/dev/null
 [[ $status -eq 0 ]] || { fail "hello_xr exited $status"; tail -20 "$work/hello_xr.log"; }
 grep -q "XR_SESSION_STATE_IDLE->XR_SESSION_STATE_EXITING" "$work/hello_xr.log" || fail "hello_xr never saw the session exit"
 if [[ -s "$work/validation.txt" ]]; then fail "core validation reported:"; head -20 "$work/validation.txt"; fi
