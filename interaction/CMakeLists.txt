@@ -3,6 +3,7 @@
 find_package(glm REQUIRED)
 add_library(interaction
   src/camera.cpp
+  src/hand_grab.cpp
   src/plan_scene.cpp
   src/render_interop.cpp
   src/plan_history.cpp

@@ -16,6 +16,14 @@ void setPose(BoneSegmentEntity& segment, const Eigen::Isometry3d& pose) {
   segment.translation = pose.translation();
 }
 
+int axisIndex(const Eigen::Vector3d& axis) {
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(std::abs(axis[k]) - 1.0) < 1e-9) return k;
+  return -1;
+}
+
+}  // namespace
+
 // The bone_segment entity an index object shows; for a piece no entity names yet, the one its first
 // move adds (with the id the plan hands out next), and `unnamed` set.
 std::optional<BoneSegmentEntity> segmentShownBy(ObjectId object, const ToolContext& context, bool& unnamed) {
@@ -43,14 +51,6 @@ void placeSegment(Plan& plan, const std::string& id, const Eigen::Isometry3d& po
   }
   if (BoneSegmentEntity* segment = entityNamed<BoneSegmentEntity>(plan, id)) setPose(*segment, pose);
 }
-
-int axisIndex(const Eigen::Vector3d& axis) {
-  for (int k = 0; k < 3; ++k)
-    if (std::abs(std::abs(axis[k]) - 1.0) < 1e-9) return k;
-  return -1;
-}
-
-}  // namespace
 
 SegmentDisplacement displacementOf(const Eigen::Isometry3d& pose, const Eigen::Vector3d& pointOnObject) {
   SegmentDisplacement shown;

@@ -6,6 +6,7 @@
 
 #include "calvaria/interaction/cut_path_tool.hpp"
 #include "calvaria/interaction/cutting_plane_tool.hpp"
+#include "calvaria/interaction/hand_grab.hpp"
 #include "calvaria/interaction/marker_tool.hpp"
 #include "calvaria/interaction/measure_tool.hpp"
 #include "calvaria/interaction/move_segment_tool.hpp"
@@ -317,6 +318,52 @@ TEST_F(MoveSegment, EscapeDuringADragPutsTheSegmentBackAndAddsNoStep) {
   // Pressing on nothing grabs nothing.
   tool.handle(pointer(PointerAction::Press, Eigen::Vector3d(100.0, 5.0, 50.0), down), *context_);
   EXPECT_FALSE(tool.grabbing());
+}
+
+// The headset's grip: the hand closed beside the ball takes it, the ball follows the hand's shift
+// and turn (snapped to 1 mm and 1 degree), opening the hand keeps it as one undo step.
+TEST_F(MoveSegment, AHandHoldsTheSegmentInSixDegreesOfFreedomAndOpeningKeepsOneStep) {
+  const std::string before = formatPlan(history_->plan());
+  HandGrab grab;
+  const Eigen::Isometry3d handAtClose(Eigen::Translation3d(5.0, 5.0, 22.0));  // 12 mm above the ball's top
+  const Eigen::Vector3d down = -Eigen::Vector3d::UnitZ();
+  ASSERT_TRUE(grab.close(handAtClose, handAtClose.translation(), down, *context_));
+  ASSERT_TRUE(grab.holding());
+  EXPECT_EQ(context_->selection.entity, "bone-segment-1");
+  const Eigen::Vector3d held = *grab.heldPoint();
+  EXPECT_NEAR((held - Eigen::Vector3d(5.0, 5.0, 10.0)).norm(), 0.0, 0.05);  // the nearest bone, the top
+  int ticks = 0;
+  for (int step = 1; step <= 20; ++step) {  // over 20 frames: 10.3 mm along y and 5.4 degrees about z
+    Eigen::Isometry3d hand = Eigen::Translation3d(0.0, 0.515 * step, 0.0) * handAtClose;
+    hand = Eigen::Translation3d(hand.translation()) * Eigen::AngleAxisd(0.27 * step * EIGEN_PI / 180.0, Eigen::Vector3d::UnitZ()) *
+           Eigen::Translation3d(-hand.translation()) * hand;
+    if (grab.follow(hand, *context_)) ++ticks;
+  }
+  EXPECT_GE(ticks, 10);  // a tick for every mm or degree stepped (the haptic pulses)
+  EXPECT_NEAR(grab.displacement()->millimetres, 10.0, 1e-9);
+  EXPECT_NEAR(grab.displacement()->degrees, 5.0, 1e-9);
+  EXPECT_NEAR((*grab.heldPoint() - (held + Eigen::Vector3d(0.0, 10.0, 0.0))).norm(), 0.0, 1e-9);
+  grab.open(*context_);
+  EXPECT_FALSE(grab.holding());
+  // The held point moved 10 mm along y; the turn is 5 degrees about z through it.
+  EXPECT_NEAR((segment().pose() * held - (held + Eigen::Vector3d(0.0, 10.0, 0.0))).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(Eigen::AngleAxisd(segment().rotation).angle() * 180.0 / EIGEN_PI, 5.0, 1e-9);
+  EXPECT_NEAR(index_.pick(Eigen::Vector3d(5.0, 15.0, 50.0), down)->position.z(), 10.0, 0.1);
+  ASSERT_EQ(history_->stepNames().size(), 2u);
+  EXPECT_EQ(history_->stepNames()[1], "move block");
+  ASSERT_TRUE(history_->undo());
+  EXPECT_EQ(formatPlan(history_->plan()), before);
+  index_.setPose(kSegment, segment().pose());  // as the editing session does after an undo
+  // Far from the bone and pointing past it, the hand takes nothing.
+  const Eigen::Isometry3d away(Eigen::Translation3d(100.0, 0.0, 0.0));
+  EXPECT_FALSE(grab.close(away, away.translation(), Eigen::Vector3d::UnitX(), *context_));
+  // Pointing at it from afar takes it; a cancel puts it back and adds no step.
+  ASSERT_TRUE(grab.close(away, Eigen::Vector3d(5.0, 5.0, 100.0), down, *context_));
+  grab.follow(Eigen::Translation3d(7.0, 0.0, 0.0) * away, *context_);
+  EXPECT_NEAR(segment().translation.x(), 7.0, 1e-9);
+  grab.cancel(*context_);
+  EXPECT_EQ(segment().translation, Eigen::Vector3d::Zero());
+  EXPECT_EQ(history_->stepNames().size(), 2u);
 }
 
 TEST(PlanHistory, EveryStepIsAutosavedBesideThePlanAndOfferedBackUntilThePlanIsSaved) {

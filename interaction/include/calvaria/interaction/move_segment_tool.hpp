@@ -41,6 +41,12 @@ std::optional<std::string> moveSegment(ToolContext& context, ObjectId object, co
 // entity: context.entityOfObject says so.
 std::optional<std::string> nameSegmentIn(Plan& plan, ObjectId object, ToolContext& context);
 
+// The bone_segment entity an index object shows; for a piece no entity names yet, the one its first
+// move adds (with the id the plan hands out next), and `unnamed` set. nullopt: no segment.
+std::optional<BoneSegmentEntity> segmentShownBy(ObjectId object, const ToolContext& context, bool& unnamed);
+// Puts the segment at `pose` in `plan`, adding `naming` first when the plan does not have it yet.
+void placeSegment(Plan& plan, const std::string& id, const Eigen::Isometry3d& pose, const std::optional<BoneSegmentEntity>& naming);
+
 // A typed move: rotations by the given degrees about the x, then y, then z axis through `pivot`,
 // then a translation (mm along x, y, z).
 Eigen::Isometry3d typedMove(const Eigen::Vector3d& translationMm, const Eigen::Vector3d& rotationDegrees, const Eigen::Vector3d& pivot);
