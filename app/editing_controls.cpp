@@ -105,6 +105,28 @@ void EditingControls::choose(char key) {
 
 bool EditingControls::handle(const render::WindowInput& input, const EditCommands& commands, const render::CameraView& camera, int width,
                              int height) {
+  apply(commands);
+  for (const char key : input.typed) choose(key);
+  sizeGizmoFor(camera);
+  const interaction::Ray ray = interaction::rayThroughPixel(camera, input.cursorX + 0.5, input.cursorY + 0.5, width, height);
+  const bool pressed = input.left && !leftWasDown_, released = !input.left && leftWasDown_;
+  leftWasDown_ = input.left;
+  interaction::PointerEvent event;
+  event.origin = ray.origin;
+  event.direction = ray.direction;
+  event.buttons = interaction::button::kPrimary;
+  event.action = pressed ? interaction::PointerAction::Press
+                 : released ? interaction::PointerAction::Release
+                 : input.left ? interaction::PointerAction::Drag
+                              : interaction::PointerAction::Hover;
+  if (event.action == interaction::PointerAction::Hover) event.buttons = 0;
+  event.modifiers = (input.shift ? interaction::modifier::kShift : 0u) | (input.control ? interaction::modifier::kControl : 0u);
+  const bool taken = pointer(event);
+  if (input.escape && tool_) tool_->cancel(session_.toolContext());
+  return taken;
+}
+
+void EditingControls::apply(const EditCommands& commands) {
   interaction::PlanHistory& history = session_.history();
   if (commands.undo && history.undo()) message_ = "undone";
   if (commands.redo && history.redo()) message_ = "redone";
@@ -116,38 +138,29 @@ bool EditingControls::handle(const render::WindowInput& input, const EditCommand
     session_.scene();  // asks for the design of the plan as it is now
     session_.waitForPreview();
   }
-  for (const char key : input.typed) choose(key);
-
   if (std::string notice = session_.takeNotice(); !notice.empty()) message_ = std::move(notice);
+}
+
+void EditingControls::sizeGizmoFor(const render::CameraView& camera) {
   // The gizmo keeps its size on the screen whatever the zoom.
   if (const std::optional<render::Gizmo> gizmo = toolGizmo()) {
     const double size = interaction::gizmoSizeFor(camera, render::toEigen(gizmo->origin));
     if (auto* move = dynamic_cast<interaction::MoveSegmentTool*>(tool_.get())) move->setGizmoSize(size);
     if (auto* plane = dynamic_cast<interaction::AdjustPlaneTool*>(tool_.get())) plane->setGizmoSize(size);
   }
-  const interaction::Ray ray = interaction::rayThroughPixel(camera, input.cursorX + 0.5, input.cursorY + 0.5, width, height);
-  const std::optional<PickResult> hover = session_.index().pick(ray.origin, ray.direction, layer::kBone);
+}
+
+bool EditingControls::pointer(const interaction::PointerEvent& event) {
+  const std::optional<PickResult> hover = session_.index().pick(event.origin, event.direction, layer::kBone);
   hovered_.reset();
   if (hover) hovered_ = hover->object;
   const auto& names = session_.toolContext().entityOfObject;
   underPointer_ = hover ? fmt::format("{} at ({:.1f}, {:.1f}, {:.1f}) mm", names.contains(hover->object) ? names.at(hover->object) : "bone",
                                       hover->position.x(), hover->position.y(), hover->position.z())
                         : "";
-  const bool pressed = input.left && !leftWasDown_, released = !input.left && leftWasDown_;
-  leftWasDown_ = input.left;
+  hoverPoint_ = hover ? std::optional<Eigen::Vector3d>(hover->position) : std::nullopt;
   if (!tool_) return false;
-  interaction::PointerEvent event;
-  event.origin = ray.origin;
-  event.direction = ray.direction;
-  event.buttons = interaction::button::kPrimary;
-  event.action = pressed ? interaction::PointerAction::Press
-                 : released ? interaction::PointerAction::Release
-                 : input.left ? interaction::PointerAction::Drag
-                              : interaction::PointerAction::Hover;
-  if (event.action == interaction::PointerAction::Hover) event.buttons = 0;
-  event.modifiers = (input.shift ? interaction::modifier::kShift : 0u) | (input.control ? interaction::modifier::kControl : 0u);
   tool_->handle(event, session_.toolContext());
-  if (input.escape) tool_->cancel(session_.toolContext());
   return true;
 }
 
@@ -190,11 +203,7 @@ void EditingControls::addToolOverlays(render::Scene& scene) const {
   if (joined && line.points.size() > 1) scene.polylines.push_back(std::move(line));
 }
 
-void EditingControls::drawStatusBar(float width, float height) const {
-  ImGui::SetNextWindowPos(ImVec2(0.0f, height - 26.0f));
-  ImGui::SetNextWindowSize(ImVec2(width, 26.0f));
-  ImGui::Begin("status", nullptr,
-               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
+std::string EditingControls::statusLine() const {
   std::string toolStatus = tool_ ? tool_->status() : "n navigate, v select, m move segment, c/p cutting plane, t adjust it, l cut path, k cut, w strip template, e/s markers, d/a/g measure";
   // Where the selected segment is, against where the cut left it, while the move tool waits.
   const auto* move = dynamic_cast<const interaction::MoveSegmentTool*>(tool_.get());
@@ -206,9 +215,16 @@ void EditingControls::drawStatusBar(float width, float height) const {
                              shown.millimetres, shown.degrees);
   }
   const std::string& notSaved = session_.history().autosaveProblem();
-  ImGui::Text("[%.*s] %s  |  %s  |  %s%s", int(activeTool().size()), activeTool().data(), toolStatus.c_str(),
-              underPointer_.empty() ? "-" : underPointer_.c_str(), message_.c_str(),
-              notSaved.empty() ? "" : ("  |  NOT AUTOSAVED: " + notSaved).c_str());
+  return fmt::format("[{}] {}  |  {}  |  {}{}", activeTool(), toolStatus, underPointer_.empty() ? "-" : underPointer_, message_,
+                     notSaved.empty() ? "" : "  |  NOT AUTOSAVED: " + notSaved);
+}
+
+void EditingControls::drawStatusBar(float width, float height) const {
+  ImGui::SetNextWindowPos(ImVec2(0.0f, height - 26.0f));
+  ImGui::SetNextWindowSize(ImVec2(width, 26.0f));
+  ImGui::Begin("status", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
+  ImGui::TextUnformatted(statusLine().c_str());
   ImGui::End();
 }
 

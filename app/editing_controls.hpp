@@ -37,6 +37,17 @@ class EditingControls {
   // This frame's input. Returns true when the left button belongs to a tool (the camera must not
   // orbit with it).
   bool handle(const render::WindowInput& input, const EditCommands& commands, const render::CameraView& camera, int width, int height);
+  // The parts of handle() that are not the mouse, for the headset: undo, redo, save.
+  void apply(const EditCommands& commands);
+  // Keeps the gizmo a fixed share of what `camera` sees.
+  void sizeGizmoFor(const render::CameraView& camera);
+  // A pointer event from any source (the mouse, a controller's ray): what is under it (for the
+  // status line and the highlight), then the active tool. True when a tool took it.
+  bool pointer(const interaction::PointerEvent& event);
+  // Where the last pointer met the bone (the headset draws its ray to there).
+  const std::optional<Eigen::Vector3d>& pointerOnBone() const { return hoverPoint_; }
+  // The status line: the tool's words, what is under the pointer, the last message.
+  std::string statusLine() const;
   // What the active tool shows, drawn into this frame's copy of the scene: the points it has
   // collected, its gizmo, and the object under the pointer highlighted.
   void addToolOverlays(render::Scene& scene) const;
@@ -59,6 +70,7 @@ class EditingControls {
   MarkerSide markerSide_ = MarkerSide::Outside;
   bool leftWasDown_ = false;
   std::optional<ObjectId> hovered_;
+  std::optional<Eigen::Vector3d> hoverPoint_;
   std::string underPointer_, message_;
 };
 

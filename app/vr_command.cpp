@@ -1,4 +1,7 @@
+#include <imgui.h>
+
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -10,14 +13,28 @@
 #include "calvaria/interaction/editing_session.hpp"
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/plan.hpp"
+#include "calvaria/xr/controller_actions.hpp"
 #include "calvaria/xr/headset.hpp"
 #include "calvaria/xr/world_placement.hpp"
 #include "calvaria/xr/xr_error.hpp"
 #include "commands.hpp"
+#include "editing_controls.hpp"
 #include "picture_inputs.hpp"
+#include "vr_controls.hpp"
 
 namespace calvaria::app {
 namespace {
+
+// The bindings file: --bindings, else $XDG_CONFIG_HOME/calvaria/vr_bindings.json (~/.config) when it is there.
+xr::BindingTable bindingsFor(const std::string& given) {
+  if (!given.empty()) return xr::bindingsWithFile(given);
+  std::filesystem::path config;
+  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) config = xdg;
+  else if (const char* home = std::getenv("HOME"); home && *home) config = std::filesystem::path(home) / ".config";
+  const std::filesystem::path file = config / "calvaria" / "vr_bindings.json";
+  if (!config.empty() && std::filesystem::exists(file)) return xr::bindingsWithFile(file);
+  return xr::defaultBindings();
+}
 
 double median(std::vector<double> values) {
   if (values.empty()) return 0.0;
@@ -32,14 +49,20 @@ void addVrCommand(CLI::App& app) {
   command->footer(
       "Opens the plan in the headset through the OpenXR runtime that is active (Monado, SteamVR, a vendor's), the\n"
       "skull life size in front of you at working height. Without a plan it shows the bundled osteotomy plan.\n"
+      "The right controller's ray and trigger work the tools as the mouse does in `calvaria view`; a grip holds a\n"
+      "bone segment (1 mm and 1 degree snaps, one undo step a grab); both grips on nothing move, turn and scale\n"
+      "the skull; the left menu button opens the menu on that hand; X undoes, Y redoes. --bindings (or\n"
+      "~/.config/calvaria/vr_bindings.json) rebinds the controllers, e.g.\n"
+      "  { \"/interaction_profiles/oculus/touch_controller\": { \"menu\": [\"/user/hand/right/input/b/click\"] } }\n"
       "Without a headset, the simulated one that the build makes can stand in (see the README):\n"
       "  XR_RUNTIME_JSON=build/release/tests/xr_runtime/calvaria_simulated_xr.json calvaria vr case.plan.json\n"
       "--frames ends the session after that many frames (for checks).");
-  static std::string planFile;
+  static std::string planFile, bindingsFile;
   static int frames = 0;
   static bool validation = false;
   command->add_option("PLAN", planFile, "the plan (.json)");
   command->add_option("--frames", frames, "end the session after this many frames")->check(CLI::PositiveNumber);
+  command->add_option("--bindings", bindingsFile, "controller bindings to use instead of the defaults (JSON)");
   command->add_flag("--vulkan-validation", validation, "run with the Vulkan validation layer (any error fails the run)");
   command->callback([] {
     std::optional<interaction::EditingSession> session;
@@ -58,6 +81,20 @@ void addVrCommand(CLI::App& app) {
       throw;
     }
     xr::Headset& headset = *opened;
+    xr::ControllerActions hands(headset.instance(), headset.session(), bindingsFor(bindingsFile));
+    // The menu's ImGui, its display the panel on the left hand.
+    IMGUI_CHECKVERSION();
+    ImGuiContext* ui = ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;
+    ImGui::GetIO().Fonts->Build();
+    ImGui::GetIO().DisplaySize = ImVec2(kMenuWidthPixels, kMenuHeightPixels);
+    ImGui::GetIO().DeltaTime = 1.0f / 90.0f;
+    std::optional<EditingControls> controls;
+    std::optional<VrControls> vr;
+    if (session) {
+      controls.emplace(*session);
+      vr.emplace(*session, *controls);
+    }
     std::optional<glm::mat4> stageFromPlan;  // placed in front of the head at the first frame shown
     std::vector<double> frameMilliseconds, cpuMilliseconds;
     int shown = 0;
@@ -69,13 +106,29 @@ void addVrCommand(CLI::App& app) {
       }
       const auto start = std::chrono::steady_clock::now();
       const xr::HeadsetFrame frame = headset.beginFrame();
-      const render::Scene& scene = currentScene();
+      render::Scene scene;
       std::array<render::CameraView, 2> eyes{};
+      const ImDrawData* menu = nullptr;
       if (frame.shouldRender) {
-        if (!stageFromPlan) stageFromPlan = xr::placeInFrontOf(frame.stageFromHead, render::sceneBounds(scene));
+        if (!stageFromPlan) stageFromPlan = xr::placeInFrontOf(frame.stageFromHead, render::sceneBounds(currentScene()));
+        // Inputs and poses for the time this frame will be seen.
+        hands.sync(headset.roomSpace(), frame.displayTime);
+        ImGui::NewFrame();
+        if (vr) {
+          vr->update(hands, *stageFromPlan, xr::eyeView(frame.stageFromEye[0], frame.fov[0], *stageFromPlan));
+          for (const HapticPulse& pulse : vr->takePulses()) hands.pulse(pulse.hand, pulse.amplitude, pulse.nanoseconds);
+          if (vr->takeResetView()) stageFromPlan = xr::placeInFrontOf(frame.stageFromHead, render::sceneBounds(currentScene()));
+        }
+        ImGui::Render();
+        scene = currentScene();  // a copy for this frame (cheap: the meshes are shared)
+        if (vr) {
+          controls->addToolOverlays(scene);
+          vr->addOverlays(scene, *stageFromPlan);
+          if (vr->menuOpen()) menu = ImGui::GetDrawData();
+        }
         for (std::size_t eye = 0; eye < 2; ++eye) eyes[eye] = xr::eyeView(frame.stageFromEye[eye], frame.fov[eye], *stageFromPlan);
       }
-      const render::FrameTiming timing = headset.endFrame(frame, scene, eyes);
+      const render::FrameTiming timing = headset.endFrame(frame, scene, eyes, menu);
       if (frame.shouldRender) {
         ++shown;
         frameMilliseconds.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
@@ -86,6 +139,7 @@ void addVrCommand(CLI::App& app) {
         exitRequested = true;
       }
     }
+    ImGui::DestroyContext(ui);
     headset.gpu().checkValidation();
     std::printf("calvaria vr: %d frames on %s (%s space), eyes %ux%u%s, drawn on %s; median frame %.1f ms, of it %.2f ms on the CPU\n",
                 shown, headset.runtimeName().c_str(), headset.roomSpaceName().c_str(), headset.eyeExtent().width,

@@ -33,6 +33,7 @@ calvaria_shader(lit.frag lit_marker.frag MARKER)
 calvaria_shader(lit.frag lit_marker_section.frag MARKER SECTION_VIEW)
 calvaria_shader(flat.frag flat.frag)
 calvaria_shader(imgui.vert imgui.vert)
+calvaria_shader(imgui_world.vert imgui_world.vert)
 calvaria_shader(imgui.frag imgui.frag)
 
 add_custom_target(calvaria_shaders ALL DEPENDS ${spirv_files})

@@ -12,7 +12,7 @@ namespace calvaria::render {
 ImGuiPass::ImGuiPass(const GpuContext& context, const TargetFormat& format)
     : context_(context),
       layout_(context.device(), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, VK_SHADER_STAGE_VERTEX_BIT,
-              4 * sizeof(float)) {
+              2 * sizeof(glm::mat4)) {  // the screen's scale and offset, or the world panel's two matrices
   const VkDevice device = context_.device();
   try {
     unsigned char* pixels = nullptr;
@@ -38,6 +38,8 @@ ImGuiPass::ImGuiPass(const GpuContext& context, const TargetFormat& format)
     spec.depthWrite = false;
     spec.blend = true;
     pipeline_ = buildPipeline(context_, layout_.pipelineLayout(), format, spec);
+    spec.vertexShader = shader_code::imguiWorldVertex();
+    worldPipeline_ = buildPipeline(context_, layout_.pipelineLayout(), format, spec);
   } catch (...) {
     release();
     throw;
@@ -49,6 +51,7 @@ ImGuiPass::~ImGuiPass() { release(); }
 void ImGuiPass::release() {
   const VkDevice device = context_.device();
   pipeline_ = Pipeline();
+  worldPipeline_ = Pipeline();
   if (sampler_) vkDestroySampler(device, sampler_, nullptr);
   sampler_ = VK_NULL_HANDLE;
 }
@@ -70,9 +73,10 @@ void ImGuiPass::prepare(const ImDrawData& data) {
   }
 }
 
-void ImGuiPass::record(VkCommandBuffer commands, const ImDrawData& data, VkExtent2D extent) const {
+void ImGuiPass::record(VkCommandBuffer commands, const ImDrawData& data, VkExtent2D extent,
+                       const std::array<glm::mat4, 2>* clipFromPanel) const {
   if (data.TotalVtxCount == 0) return;
-  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.handle());
+  vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, (clipFromPanel ? worldPipeline_ : pipeline_).handle());
   layout_.bind(commands);
   const VkDeviceSize offset = 0;
   const VkBuffer vertexBuffer = vertices_.handle();
@@ -81,11 +85,17 @@ void ImGuiPass::record(VkCommandBuffer commands, const ImDrawData& data, VkExten
   // ImGui's pixels (y down from DisplayPos) to clip space; the renderer's viewport is flipped, +y up.
   const float ui[4] = {2.0f / data.DisplaySize.x, -2.0f / data.DisplaySize.y, -1.0f - data.DisplayPos.x * 2.0f / data.DisplaySize.x,
                        1.0f + data.DisplayPos.y * 2.0f / data.DisplaySize.y};
-  vkCmdPushConstants(commands, layout_.pipelineLayout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof ui, ui);
+  if (clipFromPanel) vkCmdPushConstants(commands, layout_.pipelineLayout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(*clipFromPanel), clipFromPanel->data());
+  else vkCmdPushConstants(commands, layout_.pipelineLayout(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof ui, ui);
+  const VkRect2D whole{{0, 0}, extent};
   int vertexOffset = 0, indexOffset = 0;
   for (int list = 0; list < data.CmdListsCount; ++list) {
     const ImDrawList& drawList = *data.CmdLists[list];
     for (const ImDrawCmd& command : drawList.CmdBuffer) {
+      if (clipFromPanel) {  // on a panel in the world: no scissors
+        vkCmdDrawIndexed(commands, command.ElemCount, 1, indexOffset + int(command.IdxOffset), vertexOffset + int(command.VtxOffset), 0);
+        continue;
+      }
       // Scissors are in framebuffer pixels from the top-left, like ImGui's clip rectangles.
       const float x0 = std::max(command.ClipRect.x - data.DisplayPos.x, 0.0f), y0 = std::max(command.ClipRect.y - data.DisplayPos.y, 0.0f);
       const float x1 = std::min(command.ClipRect.z - data.DisplayPos.x, float(extent.width));
@@ -98,7 +108,6 @@ void ImGuiPass::record(VkCommandBuffer commands, const ImDrawData& data, VkExten
     vertexOffset += drawList.VtxBuffer.Size;
     indexOffset += drawList.IdxBuffer.Size;
   }
-  const VkRect2D whole{{0, 0}, extent};
   vkCmdSetScissor(commands, 0, 1, &whole);
 }
 

@@ -36,8 +36,22 @@ void addRectangle(std::vector<ScreenVertex>& out, glm::vec2 low, glm::vec2 high,
   out.insert(out.end(), {a, b, c, a, c, d});
 }
 
+// The text as stb_easy_font can draw it: it has ASCII only, so a degree sign is written out.
+std::string drawable(const std::string& text) {
+  std::string out;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    if (text.compare(k, 2, "\u00b0") == 0) {
+      out += " deg";
+      ++k;
+    } else {
+      out += text[k];
+    }
+  }
+  return out;
+}
+
 float textWidth(const std::string& text) {
-  std::string copy = text;
+  std::string copy = drawable(text);
   return kTextScale * float(stb_easy_font_width(copy.data()));
 }
 
@@ -47,7 +61,7 @@ void addText(std::vector<ScreenVertex>& out, const std::string& text, glm::vec2 
   const float width = textWidth(text), height = kTextScale * 7.0f, pad = 4.0f;
   const glm::vec4 box(0.0f, 0.0f, 0.0f, 0.55f);
   addRectangle(out, corner - glm::vec2(pad), corner + glm::vec2(width + pad, height + pad), box, box, anchor);
-  std::string copy = text;
+  std::string copy = drawable(text);
   std::vector<char> buffer(copy.size() * 64 * 16 + 64);  // stb_easy_font: at most about 60 quads per letter
   unsigned char unused[4] = {255, 255, 255, 255};
   const int quads = stb_easy_font_print(0.0f, 0.0f, copy.data(), unused, buffer.data(), static_cast<int>(buffer.size()));

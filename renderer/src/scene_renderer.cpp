@@ -1,5 +1,7 @@
 #include "calvaria/renderer/scene_renderer.hpp"
 
+#include <algorithm>
+
 namespace calvaria::render {
 
 SceneRenderer::SceneRenderer(const GpuContext& context, const TargetFormat& format)
@@ -10,6 +12,15 @@ void SceneRenderer::prepare(const Scene& scene, std::span<const CameraView> view
   meshes_.prepare(scene);
   overlays_.prepare(scene);
   ui_ = ui;
+  clipFromPanel_.reset();
+  if (ui_ && scene.panelInWorld) {
+    std::array<glm::mat4, 2> placed{};
+    for (std::size_t v = 0; v < 2; ++v) {
+      const CameraView& view = views[std::min(v, views.size() - 1)];
+      placed[v] = view.projection * view.view * *scene.panelInWorld;
+    }
+    clipFromPanel_ = placed;
+  }
   if (ui_) {
     if (!imgui_) imgui_ = std::make_unique<ImGuiPass>(context_, format_);
     imgui_->prepare(*ui_);
@@ -27,7 +38,7 @@ void SceneRenderer::record(VkCommandBuffer commands, const Scene& scene) const {
   meshes_.record(commands, scene);
   overlays_.recordPlanes(commands);
   overlays_.recordLinesAndText(commands);
-  if (ui_) imgui_->record(commands, *ui_, extent);
+  if (ui_) imgui_->record(commands, *ui_, extent, clipFromPanel_ ? &*clipFromPanel_ : nullptr);
 }
 
 }  // namespace calvaria::render

@@ -37,6 +37,9 @@ constexpr std::uint32_t kFlatFragment[] = {
 constexpr std::uint32_t kImguiVertex[] = {
 #include "imgui.vert.spv.inc"
 };
+constexpr std::uint32_t kImguiWorldVertex[] = {
+#include "imgui_world.vert.spv.inc"
+};
 constexpr std::uint32_t kImguiFragment[] = {
 #include "imgui.frag.spv.inc"
 };
@@ -54,6 +57,7 @@ std::span<const std::uint32_t> litMarkerFragment() { return kLitMarkerFragment; 
 std::span<const std::uint32_t> litMarkerSectionFragment() { return kLitMarkerSectionFragment; }
 std::span<const std::uint32_t> flatFragment() { return kFlatFragment; }
 std::span<const std::uint32_t> imguiVertex() { return kImguiVertex; }
+std::span<const std::uint32_t> imguiWorldVertex() { return kImguiWorldVertex; }
 std::span<const std::uint32_t> imguiFragment() { return kImguiFragment; }
 
 }  // namespace calvaria::render::shader_code

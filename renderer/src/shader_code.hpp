@@ -17,6 +17,7 @@ std::span<const std::uint32_t> litMarkerFragment();         // lit.frag with MAR
 std::span<const std::uint32_t> litMarkerSectionFragment();  // lit.frag with MARKER and SECTION_VIEW
 std::span<const std::uint32_t> flatFragment();
 std::span<const std::uint32_t> imguiVertex();
+std::span<const std::uint32_t> imguiWorldVertex();  // a panel placed in the world
 std::span<const std::uint32_t> imguiFragment();
 
 }  // namespace calvaria::render::shader_code

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# `calvaria vr` in the simulated headset: a scripted session on the bundled osteotomy plan with the
-# OpenXR core validation layer and the Vulkan validation layer on, its submitted eye images compared
-# with tests/xr/expected/, its report checked; and the one-line refusal when no runtime is there.
+# `calvaria vr` in the simulated headset, with the OpenXR core validation layer and the Vulkan
+# validation layer on: looking round the bundled osteotomy plan, then a planning session (markers,
+# a segment carried 10 mm, the menu's Undo and Save) checked in the saved plan; the submitted eye
+# images compared with tests/xr/expected/; and the one-line refusal when no runtime is there.
 #   vr_session_check.sh CALVARIA MANIFEST ASSETS [ACCEPT_DIR]
 set -uo pipefail
-calvaria=$1 manifest=$2 assets=$3 accept=${4:-}
+calvaria=$1 manifest=$2 assets=$(cd "$3" && pwd) accept=${4:-}
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -36,6 +37,37 @@ done
 # The head moved and turned, the skull did not: the eyes' pictures change between the frames.
 cmp -s "$work/frames/frame_00001_eye0.png" "$work/frames/frame_00020_eye0.png" && fail "the picture did not follow the head"
 
+# Planning in the headset: the menu picks the edge marker tool, the trigger places three markers,
+# the grip carries the frontal bone 10 mm, the menu's Undo takes the move back and Save writes the
+# plan. Checked in the saved plan, the haptic pulses (one per 1 mm snap step), and golden eye images.
+sed "s|@ASSETS@|$assets|" "$here/plan_in_vr.plan.json" >"$work/case.plan.json"
+rm -rf "$work/frames" && mkdir -p "$work/frames"
+XR_RUNTIME_JSON="$manifest" CALVARIA_XR_SCRIPT="$here/scripts/plan_in_vr.txt" CALVARIA_XR_CAPTURE_DIR="$work/frames" \
+  CALVARIA_XR_REPORT="$work/report.json" XR_ENABLE_API_LAYERS=XR_APILAYER_LUNARG_core_validation \
+  XR_CORE_VALIDATION_EXPORT_TYPE=text XR_CORE_VALIDATION_FILE_NAME="$work/validation_planning.txt" \
+  "$calvaria" vr "$work/case.plan.json" --vulkan-validation >"$work/out" 2>"$work/err"
+status=$?
+[[ $status -eq 0 ]] || { fail "planning in vr exited $status"; cat "$work/err"; }
+if [[ -s "$work/validation_planning.txt" ]]; then fail "OpenXR core validation reported:"; head -20 "$work/validation_planning.txt"; fi
+plan=$(tr -d ' \n' <"$work/case.plan.json")
+markers=$(grep -o '"kind":"edge","side":"outside"' <<<"$plan" | wc -l)
+[[ $markers -eq 3 ]] || fail "the saved plan has $markers edge markers, expected 3"
+grep -q '"id":"bone-segment-3","name":"Frontalbone","osteotomy":"osteotomy","seed":\[0.0,-80.0,150.0\],"rotation":\[1.0,0.0,0.0,0.0\],"translation":\[0.0,-10.0,0.0\]' <<<"$plan" ||
+  fail "the frontal bone is not back where it was after Undo"
+[[ ! -e "$work/case.plan.json.autosave" ]] || fail "the autosave is still there after Save"
+snaps=$(grep -c '"amplitude": 0.349' "$work/report.json")
+[[ $snaps -eq 10 ]] || fail "$snaps haptic pulses on snap steps, expected 10 (10 mm in 1 mm steps)"
+grep -q '"amplitude": 0.150' "$work/report.json" || fail "no haptic pulse when the ray met the bone"
+for frame in 00028 00044 00064; do
+  for eye in 0 1; do
+    name="vr_plan_${frame}_eye$eye.png"
+    actual="$work/frames/frame_${frame}_eye$eye.png"
+    [[ -f "$actual" ]] || { fail "frame $frame eye $eye not submitted"; continue; }
+    if [[ -n "$accept" ]]; then cp "$actual" "$accept/$name"; continue; fi
+    cmp -s "$actual" "$here/expected/$name" || { fail "$name differs from tests/xr/expected (kept in /tmp/$name)"; cp "$actual" "/tmp/$name"; }
+  done
+done
+
 # No runtime: one line naming the way out, exit 2.
 XR_RUNTIME_JSON="$work/no_such_runtime.json" "$calvaria" vr >"$work/out" 2>"$work/err"
 status=$?
@@ -43,5 +75,5 @@ status=$?
 [[ $(wc -l <"$work/err") -eq 1 ]] || { fail "without a runtime: not one line on stderr"; cat "$work/err"; }
 grep -q "no OpenXR runtime found — install Monado or SteamVR, or use \`calvaria view\`" "$work/err" || { fail "no-runtime message"; cat "$work/err"; }
 
-[[ $failed -eq 0 ]] && echo "calvaria vr: 30 scripted frames (29 shown) in the simulated headset, 4 golden eye images, no validation messages; no runtime: exit 2"
+[[ $failed -eq 0 ]] && echo "calvaria vr: looking round (29 frames) and planning (3 markers, a 10 mm carry, Undo, Save) in the simulated headset, 10 golden eye images, no validation messages; no runtime: exit 2"
 exit $failed

@@ -276,7 +276,8 @@ HeadsetFrame Headset::beginFrame() {
   return frame;
 }
 
-render::FrameTiming Headset::endFrame(const HeadsetFrame& frame, const render::Scene& scene, const std::array<render::CameraView, 2>& eyes) {
+render::FrameTiming Headset::endFrame(const HeadsetFrame& frame, const render::Scene& scene, const std::array<render::CameraView, 2>& eyes,
+                                     const ImDrawData* ui) {
   XrFrameEndInfo end{XR_TYPE_FRAME_END_INFO};
   end.displayTime = frame.displayTime;
   end.environmentBlendMode = XR_ENVIRONMENT_BLEND_MODE_OPAQUE;
@@ -297,7 +298,7 @@ render::FrameTiming Headset::endFrame(const HeadsetFrame& frame, const render::S
     const std::uint32_t colour = acquire(colourSwapchain_);
     std::optional<std::uint32_t> depth;
     if (depthSwapchain_) depth = acquire(depthSwapchain_);
-    timing = target_->drawFrame(scene, eyes, colour, depth);
+    timing = target_->drawFrame(scene, eyes, colour, depth, ui);
     CALVARIA_XR(xrReleaseSwapchainImage(colourSwapchain_, nullptr));
     if (depthSwapchain_) CALVARIA_XR(xrReleaseSwapchainImage(depthSwapchain_, nullptr));
     const XrRect2Di rect{{0, 0}, {static_cast<std::int32_t>(eyeExtent_.width), static_cast<std::int32_t>(eyeExtent_.height)}};

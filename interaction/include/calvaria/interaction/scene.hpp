@@ -130,6 +130,9 @@ struct Scene {
   std::optional<Gizmo> gizmo;
   std::optional<Legend> legend;
   std::optional<SectionPlane> section;
+  // Where the frame's ImGui panels go when not over the picture: a panel in the world (the headset's
+  // menu on the off hand), as the transform from its pixels (x right, y down) to world mm.
+  std::optional<glm::mat4> panelInWorld;
   glm::vec3 background{0.16f, 0.18f, 0.21f};  // linear RGB
 };
 

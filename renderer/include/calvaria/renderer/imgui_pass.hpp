@@ -7,6 +7,10 @@
 
 #include <vulkan/vulkan.h>
 
+#include <array>
+
+#include <glm/mat4x4.hpp>
+
 #include "calvaria/renderer/gpu_context.hpp"
 #include "calvaria/renderer/gpu_resources.hpp"
 #include "calvaria/renderer/pass_layout.hpp"
@@ -26,8 +30,11 @@ class ImGuiPass {
 
   // Copies the frame's vertices; the GPU must be done with the previous frame.
   void prepare(const ImDrawData& data);
-  // Inside the dynamic-rendering scope of a picture `extent` in size.
-  void record(VkCommandBuffer commands, const ImDrawData& data, VkExtent2D extent) const;
+  // Inside the dynamic-rendering scope of a picture `extent` in size: over the picture, or, with
+  // `clipFromPanel` (per view: the panel's pixels to clip space), on a panel placed in the world,
+  // drawn over the scene (clip rectangles are not applied there: a panel's window does not scroll).
+  void record(VkCommandBuffer commands, const ImDrawData& data, VkExtent2D extent,
+              const std::array<glm::mat4, 2>* clipFromPanel = nullptr) const;
 
  private:
   void release();
@@ -35,7 +42,7 @@ class ImGuiPass {
   PassLayout layout_;
   VkSampler sampler_ = VK_NULL_HANDLE;
   GpuImage atlas_;
-  Pipeline pipeline_;
+  Pipeline pipeline_, worldPipeline_;
   GpuBuffer vertices_, indices_;
 };
 

@@ -5,7 +5,9 @@
 
 #include <vulkan/vulkan.h>
 
+#include <array>
 #include <memory>
+#include <optional>
 #include <span>
 
 #include "calvaria/interaction/scene.hpp"
@@ -37,6 +39,7 @@ class SceneRenderer {
   OverlayPass overlays_;
   std::unique_ptr<ImGuiPass> imgui_;  // made with the first frame that has panels
   const ImDrawData* ui_ = nullptr;
+  std::optional<std::array<glm::mat4, 2>> clipFromPanel_;  // the panel in the world, per view
 };
 
 }  // namespace calvaria::render

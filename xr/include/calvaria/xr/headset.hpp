@@ -56,8 +56,10 @@ class Headset {
   bool running() const { return running_; }
   // xrWaitFrame, xrBeginFrame and the views at the predicted display time (only while running).
   HeadsetFrame beginFrame();
-  // Draws `scene` for the frame's eyes (when it should render) and submits it with its depth.
-  render::FrameTiming endFrame(const HeadsetFrame& frame, const render::Scene& scene, const std::array<render::CameraView, 2>& eyes);
+  // Draws `scene` for the frame's eyes (when it should render) and submits it with its depth; `ui`:
+  // ImGui panels, on the scene's panelInWorld.
+  render::FrameTiming endFrame(const HeadsetFrame& frame, const render::Scene& scene, const std::array<render::CameraView, 2>& eyes,
+                               const ImDrawData* ui = nullptr);
   // Asks the runtime to end the session; the loop ends when its events say so.
   void requestExit();
 

@@ -1,0 +1,70 @@
+#pragma once
+// The headset's hands on a plan. The right hand's ray is the desktop's mouse: its trigger drives
+// the active tool through the same pointer events (cutting planes, cuts, markers, measurements,
+// templates). Either grip holds a bone segment in six degrees of freedom (one undo step a grab,
+// 1 mm and 1 degree snaps, the move read out beside it); both grips closed on nothing move, turn
+// and scale the whole skull (world in hand). The left hand's menu button opens the menu, an ImGui
+// panel on that hand worked with the ray (tools, undo, redo, save, reset view, what is shown); X
+// undoes and Y redoes. Haptic pulses on every snap step and when the ray first meets the bone.
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "calvaria/interaction/editing_session.hpp"
+#include "calvaria/interaction/hand_grab.hpp"
+#include "calvaria/xr/controller_actions.hpp"
+#include "editing_controls.hpp"
+
+namespace calvaria::app {
+
+// The menu panel: its pixels, and its size on the hand.
+inline constexpr float kMenuWidthPixels = 420.0f, kMenuHeightPixels = 330.0f;
+inline constexpr float kMenuMetresPerPixel = 0.0005f;  // 21 cm x 16.5 cm
+
+struct HapticPulse {
+  xr::Hand hand;
+  float amplitude;
+  std::int64_t nanoseconds;
+};
+
+class VrControls {
+ public:
+  VrControls(interaction::EditingSession& session, EditingControls& controls);
+
+  // This frame's hands (in the room) acting on the plan, which `stageFromPlan` places in the room
+  // (world in hand changes it). `eye` sizes the gizmo. Call between ImGui::NewFrame and Render,
+  // with ImGui's display size at the menu's.
+  void update(const xr::ControllerActions& hands, glm::mat4& stageFromPlan, const render::CameraView& eye);
+  // The rays, the hands, the held segment's read-out, and the menu's place, in this frame's scene.
+  void addOverlays(render::Scene& scene, const glm::mat4& stageFromPlan) const;
+
+  std::vector<HapticPulse> takePulses() { return std::exchange(pulses_, {}); }
+  bool menuOpen() const { return menuOpen_; }
+  // The menu asked to put the skull back in front of the head.
+  bool takeResetView() { return std::exchange(resetView_, false); }
+
+ private:
+  struct WorldGrab {  // both hands on the skull
+    glm::vec3 left, right;
+    glm::mat4 stageFromPlan;
+  };
+  void drawMenu();
+  std::optional<glm::vec2> menuPixelUnderRay(const glm::mat4& stageFromAim) const;
+
+  interaction::EditingSession& session_;
+  EditingControls& controls_;
+  interaction::HandGrab grab_;
+  std::optional<xr::Hand> grabbingHand_;
+  std::optional<WorldGrab> worldGrab_;
+  std::array<xr::HandState, 2> was_{};
+  bool menuOpen_ = false, resetView_ = false, rayOnBone_ = false;
+  std::optional<glm::vec2> menuPointer_;
+  glm::mat4 stageFromMenu_{1.0f};
+  std::array<xr::HandState, 2> now_{};
+  std::vector<HapticPulse> pulses_;
+};
+
+}  // namespace calvaria::app
