@@ -1,6 +1,8 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <atomic>
+#include <csignal>
 #include <cstdlib>
 #include <chrono>
 #include <cstdio>
@@ -35,6 +37,10 @@ xr::BindingTable bindingsFor(const std::string& given) {
   if (!config.empty() && std::filesystem::exists(file)) return xr::bindingsWithFile(file);
   return xr::defaultBindings();
 }
+
+// Ctrl+C ends the session the way the runtime expects (stopping, then exiting), not by a kill.
+std::atomic<bool> interrupted = false;
+void onInterrupt(int) { interrupted = true; }
 
 double median(std::vector<double> values) {
   if (values.empty()) return 0.0;
@@ -96,16 +102,25 @@ void addVrCommand(CLI::App& app) {
       vr.emplace(*session, *controls);
     }
     std::optional<glm::mat4> stageFromPlan;  // placed in front of the head at the first frame shown
-    std::vector<double> frameMilliseconds, cpuMilliseconds;
+    std::vector<double> frameMilliseconds, cpuMilliseconds, inputMilliseconds, recordMilliseconds;
     int shown = 0;
     bool exitRequested = false;
+    interrupted = false;
+    std::signal(SIGINT, &onInterrupt);
+    std::signal(SIGTERM, &onInterrupt);
     while (headset.pollEvents()) {
+      if (interrupted && !headset.running()) break;  // not begun yet: nothing to end
+      if (interrupted && !exitRequested) {
+        headset.requestExit();
+        exitRequested = true;
+      }
       if (!headset.running()) {  // idle until the runtime says the session is ready
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
         continue;
       }
       const auto start = std::chrono::steady_clock::now();
       const xr::HeadsetFrame frame = headset.beginFrame();
+      const auto began = std::chrono::steady_clock::now();
       render::Scene scene;
       std::array<render::CameraView, 2> eyes{};
       const ImDrawData* menu = nullptr;
@@ -128,9 +143,12 @@ void addVrCommand(CLI::App& app) {
         }
         for (std::size_t eye = 0; eye < 2; ++eye) eyes[eye] = xr::eyeView(frame.stageFromEye[eye], frame.fov[eye], *stageFromPlan);
       }
+      const auto ready = std::chrono::steady_clock::now();
       const render::FrameTiming timing = headset.endFrame(frame, scene, eyes, menu);
       if (frame.shouldRender) {
         ++shown;
+        inputMilliseconds.push_back(std::chrono::duration<double, std::milli>(ready - began).count());
+        recordMilliseconds.push_back(timing.cpuMilliseconds);
         frameMilliseconds.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
         cpuMilliseconds.push_back(frameMilliseconds.back() - timing.gpuWaitMilliseconds);
       }
@@ -139,12 +157,17 @@ void addVrCommand(CLI::App& app) {
         exitRequested = true;
       }
     }
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
     ImGui::DestroyContext(ui);
     headset.gpu().checkValidation();
-    std::printf("calvaria vr: %d frames on %s (%s space), eyes %ux%u%s, drawn on %s; median frame %.1f ms, of it %.2f ms on the CPU\n",
+    // Medians: the whole frame, and the part outside the GPU wait (the hands and tools, the scene, and
+    // the recording; the rest is the runtime's own frame calls).
+    std::printf("calvaria vr: %d frames on %s (%s space), eyes %ux%u%s, drawn on %s; median frame %.1f ms, of it %.2f ms on the CPU "
+                "(hands and tools %.3f ms, recording %.3f ms)\n",
                 shown, headset.runtimeName().c_str(), headset.roomSpaceName().c_str(), headset.eyeExtent().width,
                 headset.eyeExtent().height, headset.submitsDepth() ? " with depth" : "", headset.gpu().deviceName().c_str(),
-                median(frameMilliseconds), median(cpuMilliseconds));
+                median(frameMilliseconds), median(cpuMilliseconds), median(inputMilliseconds), median(recordMilliseconds));
   });
 }
 

@@ -67,7 +67,7 @@ void VrControls::update(const xr::ControllerActions& hands, glm::mat4& stageFrom
   interaction::ToolContext& context = session_.toolContext();
 
   // The menu hangs above the left hand, tilted toward the eyes.
-  if (pressedNow(0, &xr::HandState::menu)) menuOpen_ = !menuOpen_;
+  if (pressedNow(0, &xr::HandState::menu) || pressedNow(1, &xr::HandState::menu)) menuOpen_ = !menuOpen_;  // either, as bound
   if (left.gripTracked)
     stageFromMenu_ = left.stageFromGrip * glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.06f, -0.04f)) *
                      glm::rotate(glm::mat4(1.0f), glm::radians(-35.0f), glm::vec3(1, 0, 0)) *

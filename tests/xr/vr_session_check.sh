@@ -68,6 +68,51 @@ for frame in 00028 00044 00064; do
   done
 done
 
+# The simulated controllers as each of the five profiles the bindings are suggested for: the runtime
+# checks every binding path against the profile and binds the hands to it.
+for profile in khr/simple_controller oculus/touch_controller valve/index_controller htc/vive_controller microsoft/motion_controller; do
+  printf 'frames 3\nview_size 64 48\nprofile /interaction_profiles/%s\n' "$profile" >"$work/profile.txt"
+  XR_RUNTIME_JSON="$manifest" CALVARIA_XR_SCRIPT="$work/profile.txt" CALVARIA_XR_REPORT="$work/profile.json" \
+    "$calvaria" vr "$work/case.plan.json" >"$work/out" 2>"$work/err" || { fail "as $profile: exit $?"; cat "$work/err"; continue; }
+  grep -q "\"interaction_profile\": \"/interaction_profiles/$profile\"" "$work/profile.json" || fail "the hands were not bound as $profile"
+done
+
+# Rebinding: the menu on the right controller's B. Pressed, B opens the menu (the picture changes);
+# without the rebinding B is redo, and the picture stays as it was.
+printf 'frames 8\nview_size 160 120\ncapture 6\nat 2\n/user/hand/right/input/b/click 0\nat 3\n/user/hand/right/input/b/click 1\nat 4\n/user/hand/right/input/b/click 0\n' >"$work/b.txt"
+printf 'frames 8\nview_size 160 120\ncapture 6\n' >"$work/nothing.txt"
+echo '{ "/interaction_profiles/oculus/touch_controller": { "menu": ["/user/hand/right/input/b/click"] } }' >"$work/bindings.json"
+for run in rebound:b:--bindings=$work/bindings.json default:b: baseline:nothing:; do
+  IFS=: read -r name script option <<<"$run"
+  mkdir -p "$work/$name"
+  XR_RUNTIME_JSON="$manifest" CALVARIA_XR_SCRIPT="$work/$script.txt" CALVARIA_XR_CAPTURE_DIR="$work/$name" \
+    "$calvaria" vr "$work/case.plan.json" $option >"$work/out" 2>"$work/err" || { fail "$name: exit $?"; cat "$work/err"; }
+done
+cmp -s "$work/rebound/frame_00006_eye0.png" "$work/baseline/frame_00006_eye0.png" && fail "B did not open the menu it was rebound to"
+cmp -s "$work/default/frame_00006_eye0.png" "$work/baseline/frame_00006_eye0.png" || fail "B opened something without the rebinding"
+echo '{ "/interaction_profiles/oculus/touch_controller": { "teleport": ["/user/hand/right/input/b/click"] } }' >"$work/unknown.json"
+echo '{ "/interaction_profiles/oculus/touch_controller": ' >"$work/broken.json"
+echo '{ "/interaction_profiles/oculus/touch_controller": { "menu": ["/user/hand/left/input/a/click"] } }' >"$work/wrong_path.json"
+for bad in "unknown.json:unknown action 'teleport'" "broken.json:not a JSON file" "wrong_path.json:refused the bindings for /interaction_profiles/oculus/touch_controller"; do
+  file=${bad%%:*} phrase=${bad#*:}
+  XR_RUNTIME_JSON="$manifest" "$calvaria" vr "$work/case.plan.json" --bindings "$work/$file" >"$work/out" 2>"$work/err"
+  status=$?
+  [[ $status -eq 2 && $(wc -l <"$work/err") -eq 1 ]] || { fail "bindings $file: exit $status, $(wc -l <"$work/err") lines"; cat "$work/err"; }
+  grep -qF "$phrase" "$work/err" || { fail "bindings $file: '$phrase' not said"; cat "$work/err"; }
+done
+
+# Ctrl+C ends a session that has no end of its own (the headset paced at 90 Hz of wall time) cleanly.
+XR_RUNTIME_JSON="$manifest" CALVARIA_XR_VIEW_SIZE=160x120 CALVARIA_XR_REAL_TIME=1 CALVARIA_XR_REPORT="$work/interrupted.json" \
+  "$calvaria" vr >"$work/out" 2>"$work/err" &
+session=$!
+for _ in $(seq 100); do grep -q '"focused"' "$work/interrupted.json" 2>/dev/null && break; sleep 0.1; done
+sleep 1
+kill -INT "$session"
+wait "$session"
+status=$?
+[[ $status -eq 0 ]] || { fail "after Ctrl+C: exit $status"; cat "$work/err"; }
+tail -n 8 "$work/interrupted.json" | grep -q '"exiting"' || fail "after Ctrl+C the session did not end in exiting"
+
 # No runtime: one line naming the way out, exit 2.
 XR_RUNTIME_JSON="$work/no_such_runtime.json" "$calvaria" vr >"$work/out" 2>"$work/err"
 status=$?
@@ -75,5 +120,5 @@ status=$?
 [[ $(wc -l <"$work/err") -eq 1 ]] || { fail "without a runtime: not one line on stderr"; cat "$work/err"; }
 grep -q "no OpenXR runtime found — install Monado or SteamVR, or use \`calvaria view\`" "$work/err" || { fail "no-runtime message"; cat "$work/err"; }
 
-[[ $failed -eq 0 ]] && echo "calvaria vr: looking round (29 frames) and planning (3 markers, a 10 mm carry, Undo, Save) in the simulated headset, 10 golden eye images, no validation messages; no runtime: exit 2"
+[[ $failed -eq 0 ]] && echo "calvaria vr: looking round (29 frames) and planning (3 markers, a 10 mm carry, Undo, Save) in the simulated headset, 10 golden eye images, no validation messages; five profiles, rebinding, Ctrl+C; no runtime: exit 2"
 exit $failed

@@ -271,6 +271,7 @@ void Session::changeState(XrSessionState next) {
   event.time = displayTimeOf(std::max(0L, waitedFrame));
   instance->pushEvent(&event, sizeof(event));
   instance->report.sessionStates.push_back(stateName(next));
+  writeReport(*instance);  // so that a test can follow the session while it runs
 }
 
 void destroySessionObjects(Session* session) {
