@@ -21,6 +21,7 @@ add_executable(calvaria
   view_script.cpp
   vr_command.cpp
   vr_controls.cpp
+  vr_spectator.cpp
 )
 target_compile_definitions(calvaria PRIVATE CALVARIA_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(calvaria PRIVATE calvaria::planning calvaria::interaction calvaria::renderer calvaria::xr

@@ -22,7 +22,10 @@
 #include "commands.hpp"
 #include "editing_controls.hpp"
 #include "picture_inputs.hpp"
+#include "calvaria/planning/file_io.hpp"
+#include "calvaria/renderer/render_error.hpp"
 #include "vr_controls.hpp"
+#include "vr_spectator.hpp"
 
 namespace calvaria::app {
 namespace {
@@ -62,13 +65,19 @@ void addVrCommand(CLI::App& app) {
       "  { \"/interaction_profiles/oculus/touch_controller\": { \"menu\": [\"/user/hand/right/input/b/click\"] } }\n"
       "Without a headset, the simulated one that the build makes can stand in (see the README):\n"
       "  XR_RUNTIME_JSON=build/release/tests/xr_runtime/calvaria_simulated_xr.json calvaria vr case.plan.json\n"
-      "--frames ends the session after that many frames (for checks).");
-  static std::string planFile, bindingsFile;
+      "--spectator opens a desktop window beside the headset for a class or a colleague: the surgeon's left eye\n"
+      "(eye) or the surgeon seen from behind the right shoulder (third). --frames ends the session after that\n"
+      "many frames (for checks); Ctrl+C ends it.");
+  static std::string planFile, bindingsFile, spectatorName, spectatorSize = "960x540", screenshot;
   static int frames = 0;
   static bool validation = false;
   command->add_option("PLAN", planFile, "the plan (.json)");
   command->add_option("--frames", frames, "end the session after this many frames")->check(CLI::PositiveNumber);
   command->add_option("--bindings", bindingsFile, "controller bindings to use instead of the defaults (JSON)");
+  command->add_option("--spectator", spectatorName, "a desktop window showing the left eye (eye) or the surgeon from behind (third)")
+      ->check(CLI::IsMember({"eye", "third"}));
+  command->add_option("--spectator-size", spectatorSize, "the spectator window's size WIDTHxHEIGHT (default 960x540)");
+  command->add_option("--screenshot", screenshot, "write the spectator's last frame to this PNG file");
   command->add_flag("--vulkan-validation", validation, "run with the Vulkan validation layer (any error fails the run)");
   command->callback([] {
     std::optional<interaction::EditingSession> session;
@@ -77,9 +86,27 @@ void addVrCommand(CLI::App& app) {
     else looked = sceneOfInputs({(assetFolder() / "plans" / "osteotomy.plan.json").string()}, "", 1.0f);
     const auto currentScene = [&]() -> const render::Scene& { return session ? session->scene() : looked; };
 
+    if (!screenshot.empty() && spectatorName.empty()) throw Error("--screenshot: it is the spectator's picture: give --spectator too");
+    if (!screenshot.empty() && std::filesystem::path(screenshot).extension() != ".png")
+      throw Error("--screenshot: " + screenshot + ": the picture must be a .png file");
+    // The spectator's window first: the Vulkan the runtime makes must be able to show it.
+    std::optional<render::DesktopWindow> window;
+    xr::HeadsetOptions options;
+    options.vulkanValidation = validation;
+    if (!spectatorName.empty()) {
+      const auto [width, height] = parsePictureSize(spectatorSize, "--spectator-size");
+      try {
+        window.emplace("Calvaria — spectator", width, height);
+      } catch (const render::RenderError& e) {
+        throw Error(std::string("--spectator: ") + e.what());
+      }
+      options.instanceExtensions = render::DesktopWindow::requiredInstanceExtensions();
+      options.deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
+      options.canPresent = &render::DesktopWindow::canPresent;
+    }
     std::optional<xr::Headset> opened;
     try {
-      opened.emplace(xr::HeadsetOptions{validation});
+      opened.emplace(options);
     } catch (const xr::NoRuntimeError& e) {
       throw Error(e.what());
     } catch (const xr::XrError& e) {
@@ -101,6 +128,8 @@ void addVrCommand(CLI::App& app) {
       controls.emplace(*session);
       vr.emplace(*session, *controls);
     }
+    std::optional<Spectator> spectator;
+    if (window) spectator.emplace(*spectatorViewNamed(spectatorName), *window, headset.gpu());
     std::optional<glm::mat4> stageFromPlan;  // placed in front of the head at the first frame shown
     std::vector<double> frameMilliseconds, cpuMilliseconds, inputMilliseconds, recordMilliseconds;
     int shown = 0;
@@ -151,6 +180,7 @@ void addVrCommand(CLI::App& app) {
         recordMilliseconds.push_back(timing.cpuMilliseconds);
         frameMilliseconds.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
         cpuMilliseconds.push_back(frameMilliseconds.back() - timing.gpuWaitMilliseconds);
+        if (spectator) spectator->draw(scene, frame, *stageFromPlan);  // after the headset's frame, outside its time
       }
       if (frames > 0 && shown >= frames && !exitRequested) {
         headset.requestExit();
@@ -160,6 +190,10 @@ void addVrCommand(CLI::App& app) {
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
     ImGui::DestroyContext(ui);
+    if (spectator && !screenshot.empty()) {
+      if (spectator->framesDrawn() == 0) throw Error("--screenshot: the spectator window drew no frame");
+      writeFileAtomically(screenshot, render::encodePng(spectator->target().screenshot()));
+    }
     headset.gpu().checkValidation();
     // Medians: the whole frame, and the part outside the GPU wait (the hands and tools, the scene, and
     // the recording; the rest is the runtime's own frame calls).

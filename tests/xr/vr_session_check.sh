@@ -68,6 +68,23 @@ for frame in 00028 00044 00064; do
   done
 done
 
+# The spectator window (under a virtual display): the left eye, and the surgeon seen from behind,
+# at the frame where the frontal bone is carried 10 mm.
+if command -v xvfb-run >/dev/null; then
+  for view in eye third; do
+    sed "s|@ASSETS@|$assets|" "$here/plan_in_vr.plan.json" >"$work/spectated.plan.json"
+    XR_RUNTIME_JSON="$manifest" CALVARIA_XR_SCRIPT="$here/scripts/plan_in_vr.txt" CALVARIA_XR_FRAMES=44 \
+      xvfb-run -a -s "-screen 0 1280x1024x24" "$calvaria" vr "$work/spectated.plan.json" --spectator "$view" \
+      --spectator-size 320x180 --screenshot "$work/spectator_$view.png" --vulkan-validation >"$work/out" 2>"$work/err" ||
+      { fail "spectator $view: exit $?"; cat "$work/err"; continue; }
+    name="vr_spectator_$view.png"
+    if [[ -n "$accept" ]]; then cp "$work/spectator_$view.png" "$accept/$name"; continue; fi
+    cmp -s "$work/spectator_$view.png" "$here/expected/$name" || { fail "$name differs (kept in /tmp/$name)"; cp "$work/spectator_$view.png" "/tmp/$name"; }
+  done
+else
+  fail "xvfb-run is missing (scripts/install-deps.sh installs xvfb)"
+fi
+
 # The simulated controllers as each of the five profiles the bindings are suggested for: the runtime
 # checks every binding path against the profile and binds the hands to it.
 for profile in khr/simple_controller oculus/touch_controller valve/index_controller htc/vive_controller microsoft/motion_controller; do
@@ -120,5 +137,5 @@ status=$?
 [[ $(wc -l <"$work/err") -eq 1 ]] || { fail "without a runtime: not one line on stderr"; cat "$work/err"; }
 grep -q "no OpenXR runtime found — install Monado or SteamVR, or use \`calvaria view\`" "$work/err" || { fail "no-runtime message"; cat "$work/err"; }
 
-[[ $failed -eq 0 ]] && echo "calvaria vr: looking round (29 frames) and planning (3 markers, a 10 mm carry, Undo, Save) in the simulated headset, 10 golden eye images, no validation messages; five profiles, rebinding, Ctrl+C; no runtime: exit 2"
+[[ $failed -eq 0 ]] && echo "calvaria vr: looking round (29 frames) and planning (3 markers, a 10 mm carry, Undo, Save) in the simulated headset, 10 golden eye images, two spectator views, no validation messages; five profiles, rebinding, Ctrl+C; no runtime: exit 2"
 exit $failed

@@ -118,6 +118,9 @@ void Headset::createGpu(const HeadsetOptions& options) {
 
   render::GpuContextOptions gpuOptions;
   gpuOptions.validation = options.vulkanValidation;
+  gpuOptions.instanceExtensions = options.instanceExtensions;
+  gpuOptions.deviceExtensions = options.deviceExtensions;
+  gpuOptions.canPresent = options.canPresent;
   gpuOptions.createInstance = [&](const VkInstanceCreateInfo& vulkanInfo) {
     XrVulkanInstanceCreateInfoKHR info{XR_TYPE_VULKAN_INSTANCE_CREATE_INFO_KHR};
     info.systemId = system_;

@@ -6,6 +6,7 @@
 // multiview pass. Any conformant runtime, no runtime-specific code.
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -32,6 +33,9 @@ class NoRuntimeError : public std::runtime_error {
 
 struct HeadsetOptions {
   bool vulkanValidation = false;
+  // What a desktop window beside the headset (the spectator) needs of the Vulkan the runtime makes.
+  std::vector<std::string> instanceExtensions, deviceExtensions;
+  std::function<bool(VkInstance, VkPhysicalDevice, std::uint32_t family)> canPresent;
 };
 
 // One frame as the runtime predicts it: when it will be shown and where the eyes will be then.
