@@ -189,6 +189,13 @@ void addVrCommand(CLI::App& app) {
     }
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
+    if (headset.lost()) {
+      ImGui::DestroyContext(ui);
+      throw Error("the OpenXR runtime lost the session after " + std::to_string(shown) + " frames (the headset was unplugged or the runtime stopped)" +
+                  (session && interaction::recoverableAutosave(planFile)
+                       ? "; the changes not saved are autosaved: `calvaria view " + planFile + " --recover` opens them"
+                       : ""));
+    }
     ImGui::DestroyContext(ui);
     if (spectator && !screenshot.empty()) {
       if (spectator->framesDrawn() == 0) throw Error("--screenshot: the spectator window drew no frame");

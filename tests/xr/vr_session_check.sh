@@ -118,6 +118,22 @@ for bad in "unknown.json:unknown action 'teleport'" "broken.json:not a JSON file
   grep -qF "$phrase" "$work/err" || { fail "bindings $file: '$phrase' not said"; cat "$work/err"; }
 done
 
+# A headset without STAGE space (LOCAL then) and without depth submission; a session lost mid-way
+# (the headset unplugged): one line, exit 2, the change made before it autosaved.
+printf 'frames 5\nview_size 64 48\noffer stage no\noffer depth no\n' >"$work/plain.txt"
+XR_RUNTIME_JSON="$manifest" CALVARIA_XR_SCRIPT="$work/plain.txt" CALVARIA_XR_REPORT="$work/plain.json" \
+  "$calvaria" vr >"$work/out" 2>"$work/err" || { fail "without stage and depth: exit $?"; cat "$work/err"; }
+grep -q "4 frames on Calvaria simulated headset (local space), eyes 64x48, drawn" "$work/out" || { fail "without stage and depth"; cat "$work/out"; }
+grep -q '"frames_with_depth": 0' "$work/plain.json" || fail "depth submitted to a runtime without the extension"
+sed "s|@ASSETS@|$assets|" "$here/plan_in_vr.plan.json" >"$work/lost.plan.json"
+{ echo "lose_session 20"; grep -v '^capture' "$here/scripts/plan_in_vr.txt"; } >"$work/lost.txt"
+XR_RUNTIME_JSON="$manifest" CALVARIA_XR_SCRIPT="$work/lost.txt" "$calvaria" vr "$work/lost.plan.json" >"$work/out" 2>"$work/err"
+status=$?
+[[ $status -eq 2 && $(wc -l <"$work/err") -eq 1 ]] || { fail "lost session: exit $status, $(wc -l <"$work/err") lines"; cat "$work/err"; }
+grep -q "the OpenXR runtime lost the session after 20 frames (the headset was unplugged or the runtime stopped); the changes not saved are autosaved" "$work/err" ||
+  { fail "lost session message"; cat "$work/err"; }
+[[ $(grep -o '"kind": *"edge"' "$work/lost.plan.json.autosave" | wc -l) -eq 1 ]] || fail "the marker placed before the loss is not in the autosave"
+
 # Ctrl+C ends a session that has no end of its own (the headset paced at 90 Hz of wall time) cleanly.
 XR_RUNTIME_JSON="$manifest" CALVARIA_XR_VIEW_SIZE=160x120 CALVARIA_XR_REAL_TIME=1 CALVARIA_XR_REPORT="$work/interrupted.json" \
   "$calvaria" vr >"$work/out" 2>"$work/err" &

@@ -189,6 +189,7 @@ ActionInput readInput(const Session& session, const Action& action, XrPath subac
 
 XRAPI_ATTR XrResult XRAPI_CALL syncActions(XrSession handle, const XrActionsSyncInfo* info) {
   CALVARIA_SESSION(handle);
+  if (session->lost) return XR_ERROR_SESSION_LOST;
   if (!info || info->type != XR_TYPE_ACTIONS_SYNC_INFO) return XR_ERROR_VALIDATION_FAILURE;
   for (std::uint32_t k = 0; k < info->countActiveActionSets; ++k) {
     ActionSet* set = live<ActionSet>(reinterpret_cast<std::uint64_t>(info->activeActionSets[k].actionSet));

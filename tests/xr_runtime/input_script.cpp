@@ -75,6 +75,14 @@ InputScript InputScript::parse(const std::string& text, const std::string& name)
       readNumbers();
       if (numbers.empty()) fail("capture takes frame numbers");
       for (float value : numbers) script.captureFrames.insert(static_cast<long>(value));
+    } else if (word == "offer") {
+      if (rest.size() != 2 || (rest[0] != "stage" && rest[0] != "depth") || (rest[1] != "yes" && rest[1] != "no"))
+        fail("offer takes stage or depth, then yes or no");
+      (rest[0] == "stage" ? script.offerStage : script.offerDepth) = rest[1] == "yes";
+    } else if (word == "lose_session") {
+      readNumbers();
+      if (numbers.size() != 1 || numbers[0] < 0) fail("lose_session takes the frame after which the session is lost");
+      script.loseSessionAfter = static_cast<long>(numbers[0]);
     } else if (word == "at") {
       readNumbers();
       if (numbers.size() != 1 || numbers[0] < 0) fail("at takes one frame number");

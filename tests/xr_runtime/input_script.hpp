@@ -7,6 +7,9 @@
 //   view_size 640 480                    recommended size of each eye's image
 //   profile /interaction_profiles/oculus/touch_controller
 //   capture 10 299                       frames whose submitted eye images are written to PNG
+//   offer stage no                       a headset without STAGE space (or: offer depth no, no
+//                                        XR_KHR_composition_layer_depth)
+//   lose_session 20                      the session is lost after frame 20 (a headset unplugged)
 //   at 0                                 the keyframes below are at frame 0
 //   /user/head 0 1.6 0  0 0 0            a pose: x y z in metres, yaw pitch roll in degrees
 //   /user/hand/right/input/aim/pose 0.2 1.4 -0.3  0 -20 0
@@ -45,6 +48,8 @@ class InputScript {
   std::optional<std::pair<int, int>> viewSize;
   std::string profile;
   std::set<long> captureFrames;
+  bool offerStage = true, offerDepth = true;
+  std::optional<long> loseSessionAfter;
 
   // The track's value at a (fractional) frame, or nothing without such a track.
   std::optional<SimulatedPose> pose(const std::string& path, double frame) const;

@@ -74,22 +74,6 @@ XRAPI_ATTR XrResult XRAPI_CALL enumerateApiLayerProperties(uint32_t, uint32_t* c
   return XR_SUCCESS;
 }
 
-XRAPI_ATTR XrResult XRAPI_CALL enumerateInstanceExtensionProperties(const char* layerName, uint32_t capacity, uint32_t* count,
-                                                                    XrExtensionProperties* properties) {
-  if (layerName && *layerName) return XR_ERROR_API_LAYER_NOT_PRESENT;
-  std::vector<XrExtensionProperties> offered;
-  for (const ExtensionOffer& offer : kExtensions) {
-    XrExtensionProperties item{XR_TYPE_EXTENSION_PROPERTIES};
-    std::snprintf(item.extensionName, sizeof(item.extensionName), "%s", offer.name);
-    item.extensionVersion = offer.version;
-    offered.push_back(item);
-  }
-  if (properties)
-    for (std::uint32_t k = 0; k < capacity; ++k)
-      if (properties[k].type != XR_TYPE_EXTENSION_PROPERTIES) return XR_ERROR_VALIDATION_FAILURE;
-  return enumerate(capacity, count, properties, offered);
-}
-
 std::uint32_t environmentNumber(const char* name, std::uint32_t fallback) {
   const char* text = std::getenv(name);
   if (!text || !*text) return fallback;
@@ -130,6 +114,28 @@ Settings loadSettings() {
   return settings;
 }
 
+XRAPI_ATTR XrResult XRAPI_CALL enumerateInstanceExtensionProperties(const char* layerName, uint32_t capacity, uint32_t* count,
+                                                                    XrExtensionProperties* properties) {
+  if (layerName && *layerName) return XR_ERROR_API_LAYER_NOT_PRESENT;
+  std::vector<XrExtensionProperties> offered;
+  bool depth = true;
+  try {
+    depth = loadSettings().script.offerDepth;  // before any instance: the script says what the headset has
+  } catch (const std::exception&) {
+  }
+  for (const ExtensionOffer& offer : kExtensions) {
+    if (!depth && std::string(offer.name) == XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME) continue;
+    XrExtensionProperties item{XR_TYPE_EXTENSION_PROPERTIES};
+    std::snprintf(item.extensionName, sizeof(item.extensionName), "%s", offer.name);
+    item.extensionVersion = offer.version;
+    offered.push_back(item);
+  }
+  if (properties)
+    for (std::uint32_t k = 0; k < capacity; ++k)
+      if (properties[k].type != XR_TYPE_EXTENSION_PROPERTIES) return XR_ERROR_VALIDATION_FAILURE;
+  return enumerate(capacity, count, properties, offered);
+}
+
 XRAPI_ATTR XrResult XRAPI_CALL createInstance(const XrInstanceCreateInfo* info, XrInstance* instance) {
   if (!info || !instance || info->type != XR_TYPE_INSTANCE_CREATE_INFO) return XR_ERROR_VALIDATION_FAILURE;
   if (XR_VERSION_MAJOR(info->applicationInfo.apiVersion) != 1) return XR_ERROR_API_VERSION_UNSUPPORTED;
@@ -149,6 +155,8 @@ XRAPI_ATTR XrResult XRAPI_CALL createInstance(const XrInstanceCreateInfo* info, 
     std::fprintf(stderr, "calvaria simulated headset: %s\n", error.what());
     return XR_ERROR_INITIALIZATION_FAILED;
   }
+  if (!made->settings.script.offerDepth && made->extensions.count(XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME))
+    return XR_ERROR_EXTENSION_NOT_PRESENT;
   std::lock_guard lock(runtimeLock());
   *instance = reinterpret_cast<XrInstance>(track(made.release()));
   return XR_SUCCESS;

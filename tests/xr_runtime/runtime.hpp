@@ -132,6 +132,7 @@ struct Session {
   Instance* instance;
   XrSessionState state = XR_SESSION_STATE_UNKNOWN;
   bool running = false, exitPending = false;
+  bool lost = false;  // after LOSS_PENDING every call on the session answers XR_ERROR_SESSION_LOST
   VkInstance vulkanInstance;
   VkPhysicalDevice physicalDevice;
   VkDevice device;

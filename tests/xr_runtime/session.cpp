@@ -83,6 +83,7 @@ XRAPI_ATTR XrResult XRAPI_CALL destroySession(XrSession handle) {
 
 XRAPI_ATTR XrResult XRAPI_CALL beginSession(XrSession handle, const XrSessionBeginInfo* info) {
   CALVARIA_SESSION(handle);
+  if (session->lost) return XR_ERROR_SESSION_LOST;
   if (!info || info->type != XR_TYPE_SESSION_BEGIN_INFO) return XR_ERROR_VALIDATION_FAILURE;
   if (info->primaryViewConfigurationType != XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO) return XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED;
   if (session->running) return XR_ERROR_SESSION_RUNNING;
@@ -101,6 +102,7 @@ void stop(Session& session) {
 
 XRAPI_ATTR XrResult XRAPI_CALL endSession(XrSession handle) {
   CALVARIA_SESSION(handle);
+  if (session->lost) return XR_ERROR_SESSION_LOST;
   if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
   if (session->state != XR_SESSION_STATE_STOPPING) return XR_ERROR_SESSION_NOT_STOPPING;
   session->running = false;
@@ -112,6 +114,7 @@ XRAPI_ATTR XrResult XRAPI_CALL endSession(XrSession handle) {
 
 XRAPI_ATTR XrResult XRAPI_CALL requestExitSession(XrSession handle) {
   CALVARIA_SESSION(handle);
+  if (session->lost) return XR_ERROR_SESSION_LOST;
   if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
   session->exitPending = true;
   stop(*session);
@@ -120,6 +123,7 @@ XRAPI_ATTR XrResult XRAPI_CALL requestExitSession(XrSession handle) {
 
 XRAPI_ATTR XrResult XRAPI_CALL waitFrame(XrSession handle, const XrFrameWaitInfo* info, XrFrameState* state) {
   CALVARIA_SESSION(handle);
+  if (session->lost) return XR_ERROR_SESSION_LOST;
   if (!state || state->type != XR_TYPE_FRAME_STATE || (info && info->type != XR_TYPE_FRAME_WAIT_INFO)) return XR_ERROR_VALIDATION_FAILURE;
   if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
   if (session->instance->settings.realTime && session->waitedFrame >= 0) {
@@ -137,6 +141,7 @@ XRAPI_ATTR XrResult XRAPI_CALL waitFrame(XrSession handle, const XrFrameWaitInfo
 
 XRAPI_ATTR XrResult XRAPI_CALL beginFrame(XrSession handle, const XrFrameBeginInfo* info) {
   CALVARIA_SESSION(handle);
+  if (session->lost) return XR_ERROR_SESSION_LOST;
   if (info && info->type != XR_TYPE_FRAME_BEGIN_INFO) return XR_ERROR_VALIDATION_FAILURE;
   if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
   if (session->waitedFrame < 0) return XR_ERROR_CALL_ORDER_INVALID;
@@ -180,6 +185,7 @@ XrResult checkProjection(Session& session, const XrCompositionLayerProjection& l
 
 XRAPI_ATTR XrResult XRAPI_CALL endFrame(XrSession handle, const XrFrameEndInfo* info) {
   CALVARIA_SESSION(handle);
+  if (session->lost) return XR_ERROR_SESSION_LOST;
   if (!info || info->type != XR_TYPE_FRAME_END_INFO) return XR_ERROR_VALIDATION_FAILURE;
   if (!session->running) return XR_ERROR_SESSION_NOT_RUNNING;
   if (!session->frameBegun) return XR_ERROR_CALL_ORDER_INVALID;
@@ -221,6 +227,14 @@ XRAPI_ATTR XrResult XRAPI_CALL endFrame(XrSession handle, const XrFrameEndInfo* 
     session->changeState(XR_SESSION_STATE_VISIBLE);
     session->changeState(XR_SESSION_STATE_FOCUSED);
   }
+  // A headset unplugged, as the script asks: the session is lost after this frame.
+  const std::optional<long> lose = session->instance->settings.script.loseSessionAfter;
+  if (lose && frame >= *lose) {
+    session->lost = true;
+    session->running = false;
+    session->changeState(XR_SESSION_STATE_LOSS_PENDING);
+    return XR_SUCCESS;
+  }
   const long limit = session->instance->settings.frameLimit;
   if (limit > 0 && session->framesEnded >= limit && !session->exitPending) {
     session->exitPending = true;
@@ -232,6 +246,7 @@ XRAPI_ATTR XrResult XRAPI_CALL endFrame(XrSession handle, const XrFrameEndInfo* 
 XRAPI_ATTR XrResult XRAPI_CALL locateViews(XrSession handle, const XrViewLocateInfo* info, XrViewState* state, uint32_t capacity,
                                            uint32_t* count, XrView* views) {
   CALVARIA_SESSION(handle);
+  if (session->lost) return XR_ERROR_SESSION_LOST;
   if (!info || !state || info->type != XR_TYPE_VIEW_LOCATE_INFO || state->type != XR_TYPE_VIEW_STATE) return XR_ERROR_VALIDATION_FAILURE;
   if (info->viewConfigurationType != XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO) return XR_ERROR_VIEW_CONFIGURATION_TYPE_UNSUPPORTED;
   if (info->displayTime <= 0) return XR_ERROR_TIME_INVALID;

@@ -27,16 +27,24 @@ bool validPose(const XrPosef& pose) {
   Session* session = live<Session>(reinterpret_cast<std::uint64_t>(handle));            \
   if (!session) return XR_ERROR_HANDLE_INVALID
 
+// The spaces this headset has: all three, or without STAGE when the script says so.
+bool offered(const Session& session, XrReferenceSpaceType type) {
+  if (type == XR_REFERENCE_SPACE_TYPE_STAGE && !session.instance->settings.script.offerStage) return false;
+  return std::find(std::begin(kReferenceSpaces), std::end(kReferenceSpaces), type) != std::end(kReferenceSpaces);
+}
+
 XRAPI_ATTR XrResult XRAPI_CALL enumerateReferenceSpaces(XrSession handle, uint32_t capacity, uint32_t* count, XrReferenceSpaceType* spaces) {
   CALVARIA_SESSION(handle);
-  return enumerate(capacity, count, spaces, std::vector<XrReferenceSpaceType>(std::begin(kReferenceSpaces), std::end(kReferenceSpaces)));
+  std::vector<XrReferenceSpaceType> types;
+  for (XrReferenceSpaceType type : kReferenceSpaces)
+    if (offered(*session, type)) types.push_back(type);
+  return enumerate(capacity, count, spaces, types);
 }
 
 XRAPI_ATTR XrResult XRAPI_CALL createReferenceSpace(XrSession handle, const XrReferenceSpaceCreateInfo* info, XrSpace* space) {
   CALVARIA_SESSION(handle);
   if (!info || !space || info->type != XR_TYPE_REFERENCE_SPACE_CREATE_INFO) return XR_ERROR_VALIDATION_FAILURE;
-  if (std::find(std::begin(kReferenceSpaces), std::end(kReferenceSpaces), info->referenceSpaceType) == std::end(kReferenceSpaces))
-    return XR_ERROR_REFERENCE_SPACE_UNSUPPORTED;
+  if (!offered(*session, info->referenceSpaceType)) return XR_ERROR_REFERENCE_SPACE_UNSUPPORTED;
   if (!validPose(info->poseInReferenceSpace)) return XR_ERROR_POSE_INVALID;
   auto* made = new Space{session, info->referenceSpaceType, nullptr, XR_NULL_PATH, info->poseInReferenceSpace};
   session->spaces.push_back(made);
@@ -47,8 +55,7 @@ XRAPI_ATTR XrResult XRAPI_CALL createReferenceSpace(XrSession handle, const XrRe
 XRAPI_ATTR XrResult XRAPI_CALL getReferenceSpaceBoundsRect(XrSession handle, XrReferenceSpaceType type, XrExtent2Df* bounds) {
   CALVARIA_SESSION(handle);
   if (!bounds) return XR_ERROR_VALIDATION_FAILURE;
-  if (std::find(std::begin(kReferenceSpaces), std::end(kReferenceSpaces), type) == std::end(kReferenceSpaces))
-    return XR_ERROR_REFERENCE_SPACE_UNSUPPORTED;
+  if (!offered(*session, type)) return XR_ERROR_REFERENCE_SPACE_UNSUPPORTED;
   if (type != XR_REFERENCE_SPACE_TYPE_STAGE) {
     *bounds = {0.0f, 0.0f};
     return XR_SPACE_BOUNDS_UNAVAILABLE;

@@ -237,10 +237,11 @@ bool Headset::pollEvents() {
       } else if (state_ == XR_SESSION_STATE_EXITING || state_ == XR_SESSION_STATE_LOSS_PENDING) {
         running_ = false;
         over_ = true;
+        lost_ = state_ == XR_SESSION_STATE_LOSS_PENDING;
       }
     } else if (event.type == XR_TYPE_EVENT_DATA_INSTANCE_LOSS_PENDING) {
       running_ = false;
-      over_ = true;
+      over_ = lost_ = true;
     }
     event = {XR_TYPE_EVENT_DATA_BUFFER};
   }

@@ -58,6 +58,8 @@ class Headset {
   // Handles the runtime's events; false once the session is over (exiting, or lost): leave the loop.
   bool pollEvents();
   bool running() const { return running_; }
+  // The runtime lost the session (the headset unplugged, the runtime stopped): the loop ends.
+  bool lost() const { return lost_; }
   // xrWaitFrame, xrBeginFrame and the views at the predicted display time (only while running).
   HeadsetFrame beginFrame();
   // Draws `scene` for the frame's eyes (when it should render) and submits it with its depth; `ui`:
@@ -91,7 +93,7 @@ class Headset {
   std::unique_ptr<render::GpuContext> gpu_;
   XrSession session_ = XR_NULL_HANDLE;
   XrSessionState state_ = XR_SESSION_STATE_UNKNOWN;
-  bool running_ = false, over_ = false;
+  bool running_ = false, over_ = false, lost_ = false;
   XrSpace roomSpace_ = XR_NULL_HANDLE;
   std::string roomSpaceName_;
   VkExtent2D eyeExtent_{};
