@@ -152,10 +152,12 @@ void VrControls::drawMenu() {
     const char* label;
     char key;
   };
-  constexpr ToolButton kTools[] = {{"Navigate", 'n'}, {"Select", 'v'},      {"Move", 'm'},    {"Plane: 3 points", 'c'},
-                                   {"Plane: along cut", 'p'}, {"Adjust plane", 't'}, {"Cut path", 'l'}, {"Cut", 'k'},
-                                   {"Template", 'w'}, {"Edge markers", 'e'}, {"Surface markers", 's'}, {"Distance", 'd'},
-                                   {"Angle", 'a'},    {"To landmark", 'g'}, {"Finish", '\r'}};
+  constexpr ToolButton kTools[] = {{"Navigate", 'n'},        {"Select", 'v'},         {"Move", 'm'},
+                                   {"Plane: 3 points", 'c'}, {"Plane: along cut", 'p'}, {"Adjust plane", 't'},
+                                   {"Cut path", 'l'},        {"Cut", 'k'},              {"Template", 'w'},
+                                   {"Edge markers", 'e'},    {"Surface markers", 's'},  {"Inside/outside", 'i'},
+                                   {"Distance", 'd'},        {"Angle", 'a'},            {"To landmark", 'g'},
+                                   {"Take proposed", 'u'},   {"Finish", '\r'}};
   int column = 0;
   for (const ToolButton& tool : kTools) {
     if (column++ % 3 != 0) ImGui::SameLine();
@@ -172,6 +174,19 @@ void VrControls::drawMenu() {
   ImGui::SameLine();
   if (ImGui::Button("Reset view", ImVec2(95.0f, 30.0f))) resetView_ = true;
   if (!grab_.holding()) controls_.apply(commands);
+  // Parameters: the grip's snapping; and what is shown.
+  bool snapping = snap_;
+  if (ImGui::Checkbox("Snap 1 mm, 1 deg", &snapping)) {
+    snap_ = snapping;
+    grab_.setSnap(snap_ ? interaction::MoveSnap{} : interaction::MoveSnap{0.0, 0.0});
+  }
+  std::vector<render::SceneMesh>& meshes = session_.scene().meshes;
+  for (std::size_t k = 0; k < meshes.size(); ++k) {
+    if (k % 2 == 1) ImGui::SameLine(210.0f);  // two to a row, in columns
+    ImGui::PushID(static_cast<int>(k));
+    ImGui::Checkbox(meshes[k].name.empty() ? "bone" : meshes[k].name.c_str(), &meshes[k].visible);
+    ImGui::PopID();
+  }
   ImGui::Text("%zu step%s, at %zu", history.stepNames().size(), history.stepNames().size() == 1 ? "" : "s", history.currentStep() + 1);
   ImGui::TextWrapped("%s", controls_.statusLine().c_str());
   ImGui::End();

@@ -4,7 +4,7 @@
 // templates). Either grip holds a bone segment in six degrees of freedom (one undo step a grab,
 // 1 mm and 1 degree snaps, the move read out beside it); both grips closed on nothing move, turn
 // and scale the whole skull (world in hand). The left hand's menu button opens the menu, an ImGui
-// panel on that hand worked with the ray (tools, undo, redo, save, reset view, what is shown); X
+// panel on that hand worked with the ray (tools, undo, redo, save, reset view, snapping, what is shown); X
 // undoes and Y redoes. Haptic pulses on every snap step and when the ray first meets the bone.
 
 #include <array>
@@ -21,8 +21,8 @@
 namespace calvaria::app {
 
 // The menu panel: its pixels, and its size on the hand.
-inline constexpr float kMenuWidthPixels = 420.0f, kMenuHeightPixels = 330.0f;
-inline constexpr float kMenuMetresPerPixel = 0.0005f;  // 21 cm x 16.5 cm
+inline constexpr float kMenuWidthPixels = 420.0f, kMenuHeightPixels = 380.0f;
+inline constexpr float kMenuMetresPerPixel = 0.0005f;  // 21 cm x 19 cm
 
 struct HapticPulse {
   xr::Hand hand;
@@ -60,7 +60,7 @@ class VrControls {
   std::optional<xr::Hand> grabbingHand_;
   std::optional<WorldGrab> worldGrab_;
   std::array<xr::HandState, 2> was_{};
-  bool menuOpen_ = false, resetView_ = false, rayOnBone_ = false;
+  bool menuOpen_ = false, resetView_ = false, rayOnBone_ = false, snap_ = true;
   std::optional<glm::vec2> menuPointer_;
   glm::mat4 stageFromMenu_{1.0f};
   std::array<xr::HandState, 2> now_{};
