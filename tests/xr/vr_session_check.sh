@@ -68,6 +68,15 @@ for frame in 00028 00044 00064; do
   done
 done
 
+# World in hand: both grips on nothing spread 20 -> 30 cm and turn: the skull grows 1.5 times and turns.
+rm -rf "$work/frames" && mkdir -p "$work/frames"
+XR_RUNTIME_JSON="$manifest" CALVARIA_XR_SCRIPT="$here/scripts/world_in_hand.txt" CALVARIA_XR_CAPTURE_DIR="$work/frames" \
+  "$calvaria" vr "$work/case.plan.json" >"$work/out" 2>"$work/err" || { fail "world in hand: exit $?"; cat "$work/err"; }
+if [[ -n "$accept" ]]; then cp "$work/frames/frame_00020_eye0.png" "$accept/vr_world_in_hand.png"
+else cmp -s "$work/frames/frame_00020_eye0.png" "$here/expected/vr_world_in_hand.png" ||
+  { fail "vr_world_in_hand.png differs (kept in /tmp)"; cp "$work/frames/frame_00020_eye0.png" /tmp/vr_world_in_hand.png; }
+fi
+
 # The spectator window (under a virtual display): the left eye, and the surgeon seen from behind,
 # at the frame where the frontal bone is carried 10 mm.
 if command -v xvfb-run >/dev/null; then
@@ -153,5 +162,5 @@ status=$?
 [[ $(wc -l <"$work/err") -eq 1 ]] || { fail "without a runtime: not one line on stderr"; cat "$work/err"; }
 grep -q "no OpenXR runtime found — install Monado or SteamVR, or use \`calvaria view\`" "$work/err" || { fail "no-runtime message"; cat "$work/err"; }
 
-[[ $failed -eq 0 ]] && echo "calvaria vr: looking round (29 frames) and planning (3 markers, a 10 mm carry, Undo, Save) in the simulated headset, 10 golden eye images, two spectator views, no validation messages; five profiles, rebinding, Ctrl+C; no runtime: exit 2"
+[[ $failed -eq 0 ]] && echo "calvaria vr: looking round (29 frames) and planning (3 markers, a 10 mm carry, Undo, Save) in the simulated headset, 11 golden eye images (world in hand too), two spectator views, no validation messages; five profiles, rebinding, Ctrl+C; no runtime: exit 2"
 exit $failed
