@@ -16,6 +16,7 @@
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/plan.hpp"
 #include "calvaria/xr/controller_actions.hpp"
+#include "calvaria/xr/hand_tracking.hpp"
 #include "calvaria/xr/headset.hpp"
 #include "calvaria/xr/world_placement.hpp"
 #include "calvaria/xr/xr_error.hpp"
@@ -115,6 +116,8 @@ void addVrCommand(CLI::App& app) {
     }
     xr::Headset& headset = *opened;
     xr::ControllerActions hands(headset.instance(), headset.session(), bindingsFor(bindingsFile));
+    std::optional<xr::HandTracking> bareHands;
+    if (headset.tracksHands()) bareHands.emplace(headset.instance(), headset.session());
     // The menu's ImGui, its display the panel on the left hand.
     IMGUI_CHECKVERSION();
     ImGuiContext* ui = ImGui::CreateContext();
@@ -157,9 +160,14 @@ void addVrCommand(CLI::App& app) {
         if (!stageFromPlan) stageFromPlan = xr::placeInFrontOf(frame.stageFromHead, render::sceneBounds(currentScene()));
         // Inputs and poses for the time this frame will be seen.
         hands.sync(headset.roomSpace(), frame.displayTime);
+        std::array<xr::HandState, 2> held{hands.hand(xr::Hand::Left), hands.hand(xr::Hand::Right)};
+        if (bareHands) {  // a hand without its controller stands in for it
+          bareHands->locate(headset.roomSpace(), frame.displayTime);
+          bareHands->standIn(held);
+        }
         ImGui::NewFrame();
         if (vr) {
-          vr->update(hands, *stageFromPlan, xr::eyeView(frame.stageFromEye[0], frame.fov[0], *stageFromPlan));
+          vr->update(held, *stageFromPlan, xr::eyeView(frame.stageFromEye[0], frame.fov[0], *stageFromPlan));
           for (const HapticPulse& pulse : vr->takePulses()) hands.pulse(pulse.hand, pulse.amplitude, pulse.nanoseconds);
           if (vr->takeResetView()) stageFromPlan = xr::placeInFrontOf(frame.stageFromHead, render::sceneBounds(currentScene()));
         }
@@ -167,7 +175,10 @@ void addVrCommand(CLI::App& app) {
         scene = currentScene();  // a copy for this frame (cheap: the meshes are shared)
         if (vr) {
           controls->addToolOverlays(scene);
-          vr->addOverlays(scene, *stageFromPlan);
+          std::array<const std::array<glm::vec3, 26>*, 2> joints{};
+          for (xr::Hand hand : {xr::Hand::Left, xr::Hand::Right})
+            if (bareHands && bareHands->joints(hand) && !hands.hand(hand).aimTracked) joints[static_cast<int>(hand)] = &*bareHands->joints(hand);
+          vr->addOverlays(scene, *stageFromPlan, joints);
           if (vr->menuOpen()) menu = ImGui::GetDrawData();
         }
         for (std::size_t eye = 0; eye < 2; ++eye) eyes[eye] = xr::eyeView(frame.stageFromEye[eye], frame.fov[eye], *stageFromPlan);

@@ -57,8 +57,8 @@ std::optional<glm::vec2> VrControls::menuPixelUnderRay(const glm::mat4& stageFro
   return glm::vec2(pixel);
 }
 
-void VrControls::update(const xr::ControllerActions& hands, glm::mat4& stageFromPlan, const render::CameraView& eye) {
-  for (xr::Hand hand : {xr::Hand::Left, xr::Hand::Right}) now_[index(hand)] = hands.hand(hand);
+void VrControls::update(const std::array<xr::HandState, 2>& hands, glm::mat4& stageFromPlan, const render::CameraView& eye) {
+  now_ = hands;
   const xr::HandState& left = now_[0];
   const xr::HandState& right = now_[1];
   const auto pressedNow = [&](int hand, bool xr::HandState::*button) { return now_[hand].*button && !(was_[hand].*button); };
@@ -192,13 +192,18 @@ void VrControls::drawMenu() {
   ImGui::End();
 }
 
-void VrControls::addOverlays(render::Scene& scene, const glm::mat4& stageFromPlan) const {
+void VrControls::addOverlays(render::Scene& scene, const glm::mat4& stageFromPlan,
+                             const std::array<const std::array<glm::vec3, 26>*, 2>& joints) const {
   const glm::mat4 planFromStage = glm::inverse(stageFromPlan);
   const auto inPlan = [&](const glm::vec3& stagePoint) { return glm::vec3(planFromStage * glm::vec4(stagePoint, 1.0f)); };
+  const float millimetresPerMetre = glm::length(glm::vec3(planFromStage[0]));
   for (int hand = 0; hand < 2; ++hand) {
     const xr::HandState& state = now_[hand];
-    if (state.gripTracked)
+    if (joints[hand]) {  // a tracked hand: a small ball at each joint
+      for (const glm::vec3& joint : *joints[hand]) scene.markers.push_back({inPlan(joint), glm::vec3(0.9f, 0.75f, 0.65f), 0.006f * millimetresPerMetre});
+    } else if (state.gripTracked) {
       scene.markers.push_back({inPlan(glm::vec3(state.stageFromGrip[3])), glm::vec3(0.85f, 0.85f, 0.9f), 6.0f});
+    }
     if (!state.aimTracked || hand != 1) continue;
     // The ray to what it meets: the menu, the bone, or a metre out.
     const glm::vec3 start(state.stageFromAim[3]), direction(-state.stageFromAim[2]);

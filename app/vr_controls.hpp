@@ -37,9 +37,12 @@ class VrControls {
   // This frame's hands (in the room) acting on the plan, which `stageFromPlan` places in the room
   // (world in hand changes it). `eye` sizes the gizmo. Call between ImGui::NewFrame and Render,
   // with ImGui's display size at the menu's.
-  void update(const xr::ControllerActions& hands, glm::mat4& stageFromPlan, const render::CameraView& eye);
-  // The rays, the hands, the held segment's read-out, and the menu's place, in this frame's scene.
-  void addOverlays(render::Scene& scene, const glm::mat4& stageFromPlan) const;
+  // `hands`: the controllers, or the tracked hands standing in for them.
+  void update(const std::array<xr::HandState, 2>& hands, glm::mat4& stageFromPlan, const render::CameraView& eye);
+  // The rays, the hands (with `joints`, a tracked hand's joints in the room), the held segment's
+  // read-out, and the menu's place, in this frame's scene.
+  void addOverlays(render::Scene& scene, const glm::mat4& stageFromPlan,
+                   const std::array<const std::array<glm::vec3, 26>*, 2>& joints = {}) const;
 
   std::vector<HapticPulse> takePulses() { return std::exchange(pulses_, {}); }
   bool menuOpen() const { return menuOpen_; }

@@ -2,6 +2,7 @@
 # multiview pass, controllers turned into the tools' pointer events.
 add_library(xr STATIC
   src/controller_actions.cpp
+  src/hand_tracking.cpp
   src/headset.cpp
   src/world_placement.cpp
   src/xr_error.cpp

@@ -68,6 +68,28 @@ for frame in 00028 00044 00064; do
   done
 done
 
+# The same session with bare hands (XR_EXT_hand_tracking, no controllers): the palms point, pinches
+# select (the left one opens the menu), a fist carries the bone.
+sed "s|@ASSETS@|$assets|" "$here/plan_in_vr.plan.json" >"$work/hands.plan.json"
+{ echo "offer controllers no"
+  sed -e 's|/user/hand/right/input/aim/pose|/user/hand/right/hand|; s|/user/hand/left/input/grip/pose|/user/hand/left/hand|' \
+      -e 's|/user/hand/left/input/menu/click|/user/hand/left/pinch|; s|/user/hand/right/input/trigger/value|/user/hand/right/pinch|' \
+      -e 's|/user/hand/right/input/squeeze/value|/user/hand/right/grasp|; s|^capture .*|capture 44|' "$here/scripts/plan_in_vr.txt"; } >"$work/hands.txt"
+rm -rf "$work/frames" && mkdir -p "$work/frames"
+XR_RUNTIME_JSON="$manifest" CALVARIA_XR_SCRIPT="$work/hands.txt" CALVARIA_XR_CAPTURE_DIR="$work/frames" CALVARIA_XR_REPORT="$work/hands.json" \
+  XR_ENABLE_API_LAYERS=XR_APILAYER_LUNARG_core_validation XR_CORE_VALIDATION_EXPORT_TYPE=text \
+  XR_CORE_VALIDATION_FILE_NAME="$work/validation_hands.txt" "$calvaria" vr "$work/hands.plan.json" >"$work/out" 2>"$work/err" ||
+  { fail "bare hands: exit $?"; cat "$work/err"; }
+if [[ -s "$work/validation_hands.txt" ]]; then fail "OpenXR core validation reported (bare hands):"; head -20 "$work/validation_hands.txt"; fi
+grep -q '"interaction_profile": ""' "$work/hands.json" || fail "bare hands: a controller profile was bound"
+plan=$(tr -d ' \n' <"$work/hands.plan.json")
+[[ $(grep -o '"kind":"edge","side":"outside"' <<<"$plan" | wc -l) -eq 3 ]] || fail "bare hands: not 3 edge markers in the saved plan"
+grep -q '"translation":\[0.0,-10.0,0.0\]' <<<"$plan" || fail "bare hands: the frontal bone is not back after Undo"
+if [[ -n "$accept" ]]; then cp "$work/frames/frame_00044_eye0.png" "$accept/vr_bare_hands.png"
+else cmp -s "$work/frames/frame_00044_eye0.png" "$here/expected/vr_bare_hands.png" ||
+  { fail "vr_bare_hands.png differs (kept in /tmp)"; cp "$work/frames/frame_00044_eye0.png" /tmp/vr_bare_hands.png; }
+fi
+
 # World in hand: both grips on nothing spread 20 -> 30 cm and turn: the skull grows 1.5 times and turns.
 rm -rf "$work/frames" && mkdir -p "$work/frames"
 XR_RUNTIME_JSON="$manifest" CALVARIA_XR_SCRIPT="$here/scripts/world_in_hand.txt" CALVARIA_XR_CAPTURE_DIR="$work/frames" \
@@ -162,5 +184,5 @@ status=$?
 [[ $(wc -l <"$work/err") -eq 1 ]] || { fail "without a runtime: not one line on stderr"; cat "$work/err"; }
 grep -q "no OpenXR runtime found — install Monado or SteamVR, or use \`calvaria view\`" "$work/err" || { fail "no-runtime message"; cat "$work/err"; }
 
-[[ $failed -eq 0 ]] && echo "calvaria vr: looking round (29 frames) and planning (3 markers, a 10 mm carry, Undo, Save) in the simulated headset, 11 golden eye images (world in hand too), two spectator views, no validation messages; five profiles, rebinding, Ctrl+C; no runtime: exit 2"
+[[ $failed -eq 0 ]] && echo "calvaria vr: looking round (29 frames) and planning (3 markers, a 10 mm carry, Undo, Save; with controllers and with bare hands) in the simulated headset, 12 golden eye images (bare hands and world in hand too), two spectator views, no validation messages; five profiles, rebinding, Ctrl+C; no runtime: exit 2"
 exit $failed

@@ -12,6 +12,7 @@ add_library(calvaria_simulated_xr MODULE
   swapchain.cpp
   actions.cpp
   interaction_profiles.cpp
+  hand_tracking.cpp
   input_script.cpp
 )
 # Vulkan and OpenXR structs are set up as {TYPE} with the rest zeroed, as both APIs intend.

@@ -137,6 +137,7 @@ XRAPI_ATTR XrResult XRAPI_CALL attachSessionActionSets(XrSession handle, const X
   }
   Instance& instance = *session->instance;
   const std::string& wanted = instance.settings.script.profile;
+  if (!instance.settings.script.offerControllers) return XR_SUCCESS;  // bare hands: nothing to bind
   if (!wanted.empty() && instance.suggestedBindings.count(wanted)) session->profile = wanted;
   for (const char* candidate : kProfilePreference)
     if (session->profile.empty() && instance.suggestedBindings.count(candidate)) session->profile = candidate;

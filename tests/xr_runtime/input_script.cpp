@@ -23,7 +23,9 @@ glm::quat fromYawPitchRoll(float yaw, float pitch, float roll) {
 
 }  // namespace
 
-bool InputScript::isPosePath(const std::string& path) { return path == "/user/head" || endsWith(path, "/pose"); }
+bool InputScript::isPosePath(const std::string& path) {
+  return path == "/user/head" || endsWith(path, "/pose") || path == "/user/hand/left/hand" || path == "/user/hand/right/hand";
+}
 
 InputScript InputScript::load(const std::string& path) {
   std::ifstream in(path);
@@ -76,9 +78,13 @@ InputScript InputScript::parse(const std::string& text, const std::string& name)
       if (numbers.empty()) fail("capture takes frame numbers");
       for (float value : numbers) script.captureFrames.insert(static_cast<long>(value));
     } else if (word == "offer") {
-      if (rest.size() != 2 || (rest[0] != "stage" && rest[0] != "depth") || (rest[1] != "yes" && rest[1] != "no"))
-        fail("offer takes stage or depth, then yes or no");
-      (rest[0] == "stage" ? script.offerStage : script.offerDepth) = rest[1] == "yes";
+      static const std::map<std::string, bool InputScript::*> offers = {{"stage", &InputScript::offerStage},
+                                                                       {"depth", &InputScript::offerDepth},
+                                                                       {"hands", &InputScript::offerHands},
+                                                                       {"controllers", &InputScript::offerControllers}};
+      if (rest.size() != 2 || !offers.count(rest[0]) || (rest[1] != "yes" && rest[1] != "no"))
+        fail("offer takes stage, depth, hands or controllers, then yes or no");
+      script.*offers.at(rest[0]) = rest[1] == "yes";
     } else if (word == "lose_session") {
       readNumbers();
       if (numbers.size() != 1 || numbers[0] < 0) fail("lose_session takes the frame after which the session is lost");

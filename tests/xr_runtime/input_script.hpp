@@ -8,7 +8,11 @@
 //   profile /interaction_profiles/oculus/touch_controller
 //   capture 10 299                       frames whose submitted eye images are written to PNG
 //   offer stage no                       a headset without STAGE space (or: offer depth no, no
-//                                        XR_KHR_composition_layer_depth)
+//                                        XR_KHR_composition_layer_depth; offer hands no, no
+//                                        XR_EXT_hand_tracking; offer controllers no, bare hands)
+//   /user/hand/right/hand 0.1 1.3 -0.3  0 0 0   a tracked hand's palm (pose as below), fingers ahead
+//   /user/hand/right/pinch 1             thumb and index tips together (0 apart .. 1 touching)
+//   /user/hand/right/grasp 1             the hand closed (0 open .. 1 a fist)
 //   lose_session 20                      the session is lost after frame 20 (a headset unplugged)
 //   at 0                                 the keyframes below are at frame 0
 //   /user/head 0 1.6 0  0 0 0            a pose: x y z in metres, yaw pitch roll in degrees
@@ -48,7 +52,7 @@ class InputScript {
   std::optional<std::pair<int, int>> viewSize;
   std::string profile;
   std::set<long> captureFrames;
-  bool offerStage = true, offerDepth = true;
+  bool offerStage = true, offerDepth = true, offerHands = true, offerControllers = true;
   std::optional<long> loseSessionAfter;
 
   // The track's value at a (fractional) frame, or nothing without such a track.
@@ -56,6 +60,7 @@ class InputScript {
   std::optional<std::vector<float>> values(const std::string& path, double frame) const;
 
   static bool isPosePath(const std::string& path);
+  bool hasTrack(const std::string& path) const { return tracks_.count(path) > 0; }
 
  private:
   struct Key {

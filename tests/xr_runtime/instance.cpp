@@ -20,7 +20,15 @@ struct ExtensionOffer {
 constexpr ExtensionOffer kExtensions[] = {
     {XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME, XR_KHR_vulkan_enable2_SPEC_VERSION},
     {XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME, XR_KHR_composition_layer_depth_SPEC_VERSION},
+    {XR_EXT_HAND_TRACKING_EXTENSION_NAME, XR_EXT_hand_tracking_SPEC_VERSION},
 };
+
+// Whether this headset, as its script has it, offers an extension.
+bool offeredBy(const InputScript& script, const std::string& name) {
+  if (name == XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME) return script.offerDepth;
+  if (name == XR_EXT_HAND_TRACKING_EXTENSION_NAME) return script.offerHands;
+  return true;
+}
 
 const FunctionTable& functionTable() {
   static const FunctionTable table = [] {
@@ -31,6 +39,7 @@ const FunctionTable& functionTable() {
     addSpaceFunctions(made);
     addActionFunctions(made);
     addVulkanFunctions(made);
+    addHandTrackingFunctions(made);
     return made;
   }();
   return table;
@@ -43,6 +52,9 @@ const std::map<std::string, std::string>& extensionOfFunction() {
       {"xrCreateVulkanInstanceKHR", XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME},
       {"xrCreateVulkanDeviceKHR", XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME},
       {"xrGetVulkanGraphicsDevice2KHR", XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME},
+      {"xrCreateHandTrackerEXT", XR_EXT_HAND_TRACKING_EXTENSION_NAME},
+      {"xrDestroyHandTrackerEXT", XR_EXT_HAND_TRACKING_EXTENSION_NAME},
+      {"xrLocateHandJointsEXT", XR_EXT_HAND_TRACKING_EXTENSION_NAME},
   };
   return owners;
 }
@@ -118,13 +130,13 @@ XRAPI_ATTR XrResult XRAPI_CALL enumerateInstanceExtensionProperties(const char* 
                                                                     XrExtensionProperties* properties) {
   if (layerName && *layerName) return XR_ERROR_API_LAYER_NOT_PRESENT;
   std::vector<XrExtensionProperties> offered;
-  bool depth = true;
+  InputScript script;
   try {
-    depth = loadSettings().script.offerDepth;  // before any instance: the script says what the headset has
+    script = loadSettings().script;  // before any instance: the script says what the headset has
   } catch (const std::exception&) {
   }
   for (const ExtensionOffer& offer : kExtensions) {
-    if (!depth && std::string(offer.name) == XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME) continue;
+    if (!offeredBy(script, offer.name)) continue;
     XrExtensionProperties item{XR_TYPE_EXTENSION_PROPERTIES};
     std::snprintf(item.extensionName, sizeof(item.extensionName), "%s", offer.name);
     item.extensionVersion = offer.version;
@@ -155,8 +167,8 @@ XRAPI_ATTR XrResult XRAPI_CALL createInstance(const XrInstanceCreateInfo* info, 
     std::fprintf(stderr, "calvaria simulated headset: %s\n", error.what());
     return XR_ERROR_INITIALIZATION_FAILED;
   }
-  if (!made->settings.script.offerDepth && made->extensions.count(XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME))
-    return XR_ERROR_EXTENSION_NOT_PRESENT;
+  for (const std::string& name : made->extensions)
+    if (!offeredBy(made->settings.script, name)) return XR_ERROR_EXTENSION_NOT_PRESENT;
   std::lock_guard lock(runtimeLock());
   *instance = reinterpret_cast<XrInstance>(track(made.release()));
   return XR_SUCCESS;
@@ -242,6 +254,10 @@ XRAPI_ATTR XrResult XRAPI_CALL getSystemProperties(XrInstance handle, XrSystemId
   std::snprintf(properties->systemName, sizeof(properties->systemName), "Calvaria simulated headset");
   properties->graphicsProperties = {4096, 4096, XR_MIN_COMPOSITION_LAYERS_SUPPORTED};
   properties->trackingProperties = {XR_TRUE, XR_TRUE};
+  for (auto* next = static_cast<XrBaseOutStructure*>(properties->next); next; next = next->next)
+    if (next->type == XR_TYPE_SYSTEM_HAND_TRACKING_PROPERTIES_EXT)
+      reinterpret_cast<XrSystemHandTrackingPropertiesEXT*>(next)->supportsHandTracking =
+          instance->extensions.count(XR_EXT_HAND_TRACKING_EXTENSION_NAME) ? XR_TRUE : XR_FALSE;
   return XR_SUCCESS;
 }
 

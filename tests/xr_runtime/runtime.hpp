@@ -121,6 +121,11 @@ struct Space {
   XrPosef offset;
 };
 
+struct HandTracker {
+  Session* session;
+  XrHandEXT hand;
+};
+
 struct ActionInput {
   bool active = false;
   float value[2] = {0.0f, 0.0f};  // boolean as 0/1, float, or a 2D vector
@@ -146,6 +151,7 @@ struct Session {
   SimulatedPose localOrigin;
   std::vector<Swapchain*> swapchains;
   std::vector<Space*> spaces;
+  std::vector<HandTracker*> handTrackers;
   std::vector<ActionSet*> attachedSets;
   std::string profile;  // the interaction profile the simulated controllers are, once attached
   bool profileAnnounced = false;
@@ -185,6 +191,7 @@ void addSwapchainFunctions(FunctionTable& table);
 void addSpaceFunctions(FunctionTable& table);
 void addActionFunctions(FunctionTable& table);
 void addVulkanFunctions(FunctionTable& table);
+void addHandTrackingFunctions(FunctionTable& table);
 
 template <class F>
 PFN_xrVoidFunction entry(F* function) {

@@ -297,6 +297,7 @@ void destroySessionObjects(Session* session) {
     session->swapchains.pop_back();
   }
   for (Space* space : session->spaces) forget(space);
+  for (HandTracker* tracker : session->handTrackers) forget(tracker);
   if (session->commandPool) vkDestroyCommandPool(session->device, session->commandPool, nullptr);
   std::erase(session->instance->sessions, session);
   // Events of a destroyed session are no longer delivered.

@@ -81,8 +81,10 @@ void Headset::createInstance() {
   if (!offered(XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME))
     throw XrError("the OpenXR runtime does not offer Vulkan (XR_KHR_vulkan_enable2), which Calvaria draws with", XR_ERROR_EXTENSION_NOT_PRESENT);
   depthOffered_ = offered(XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME);
+  const bool handsOffered = offered(XR_EXT_HAND_TRACKING_EXTENSION_NAME);
   std::vector<const char*> enabled{XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME};
   if (depthOffered_) enabled.push_back(XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME);
+  if (handsOffered) enabled.push_back(XR_EXT_HAND_TRACKING_EXTENSION_NAME);
 
   XrInstanceCreateInfo info{XR_TYPE_INSTANCE_CREATE_INFO};
   std::snprintf(info.applicationInfo.applicationName, sizeof(info.applicationInfo.applicationName), "Calvaria");
@@ -104,6 +106,13 @@ void Headset::createInstance() {
   if (system == XR_ERROR_FORM_FACTOR_UNAVAILABLE)
     throw XrError("the OpenXR runtime " + runtimeName_ + " sees no headset: connect one and try again", system);
   CALVARIA_XR(system);
+  if (handsOffered) {
+    XrSystemHandTrackingPropertiesEXT hands{XR_TYPE_SYSTEM_HAND_TRACKING_PROPERTIES_EXT};
+    XrSystemProperties properties{XR_TYPE_SYSTEM_PROPERTIES};
+    properties.next = &hands;
+    CALVARIA_XR(xrGetSystemProperties(instance_, system_, &properties));
+    handTracking_ = hands.supportsHandTracking == XR_TRUE;
+  }
 }
 
 void Headset::createGpu(const HeadsetOptions& options) {

@@ -77,6 +77,8 @@ class Headset {
   const render::GpuContext& gpu() const { return *gpu_; }
   VkExtent2D eyeExtent() const { return eyeExtent_; }
   bool submitsDepth() const { return depthSwapchain_ != XR_NULL_HANDLE; }
+  // XR_EXT_hand_tracking is on and the system tracks hands.
+  bool tracksHands() const { return handTracking_; }
   std::uint64_t framesSubmitted() const { return framesSubmitted_; }
 
  private:
@@ -88,7 +90,7 @@ class Headset {
 
   XrInstance instance_ = XR_NULL_HANDLE;
   XrSystemId system_ = XR_NULL_SYSTEM_ID;
-  bool depthOffered_ = false;
+  bool depthOffered_ = false, handTracking_ = false;
   std::string runtimeName_;
   std::unique_ptr<render::GpuContext> gpu_;
   XrSession session_ = XR_NULL_HANDLE;
