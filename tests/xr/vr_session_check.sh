@@ -11,6 +11,14 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failed=0
 fail() { echo "FAIL $*"; failed=1; }
+# golden PICTURE NAME: PICTURE must equal tests/xr/expected/NAME byte for byte (with ACCEPT_DIR given,
+# it is copied there instead, for a person to look at and commit).
+golden() {
+  local actual=$1 name=$2
+  [[ -f "$actual" ]] || { fail "$name: no picture"; return; }
+  if [[ -n "$accept" ]]; then cp "$actual" "$accept/$name"; return; fi
+  cmp -s "$actual" "$here/expected/$name" || { fail "$name differs from tests/xr/expected (kept in /tmp/$name)"; cp "$actual" "/tmp/$name"; }
+}
 
 mkdir -p "$work/frames"
 XR_RUNTIME_JSON="$manifest" CALVARIA_XR_SCRIPT="$here/scripts/look_around.txt" CALVARIA_XR_CAPTURE_DIR="$work/frames" \
@@ -26,13 +34,7 @@ grep -q '"frames_with_depth": 29' "$work/report.json" || fail "depth not submitt
 grep -q '"poses_at_other_times": 0' "$work/report.json" || fail "a pose was asked for at a time other than the predicted display time"
 tail -n 8 "$work/report.json" | grep -q '"exiting"' || fail "the session did not end in exiting"
 for frame in 00001 00020; do
-  for eye in 0 1; do
-    name="vr_look_around_${frame}_eye$eye.png"
-    actual="$work/frames/frame_${frame}_eye$eye.png"
-    [[ -f "$actual" ]] || { fail "frame $frame eye $eye not submitted"; continue; }
-    if [[ -n "$accept" ]]; then cp "$actual" "$accept/$name"; continue; fi
-    cmp -s "$actual" "$here/expected/$name" || { fail "$name differs from tests/xr/expected (kept in /tmp/$name)"; cp "$actual" "/tmp/$name"; }
-  done
+  for eye in 0 1; do golden "$work/frames/frame_${frame}_eye$eye.png" "vr_look_around_${frame}_eye$eye.png"; done
 done
 # The head moved and turned, the skull did not: the eyes' pictures change between the frames.
 cmp -s "$work/frames/frame_00001_eye0.png" "$work/frames/frame_00020_eye0.png" && fail "the picture did not follow the head"
@@ -59,13 +61,7 @@ snaps=$(grep -c '"amplitude": 0.349' "$work/report.json")
 [[ $snaps -eq 10 ]] || fail "$snaps haptic pulses on snap steps, expected 10 (10 mm in 1 mm steps)"
 grep -q '"amplitude": 0.150' "$work/report.json" || fail "no haptic pulse when the ray met the bone"
 for frame in 00028 00044 00064; do
-  for eye in 0 1; do
-    name="vr_plan_${frame}_eye$eye.png"
-    actual="$work/frames/frame_${frame}_eye$eye.png"
-    [[ -f "$actual" ]] || { fail "frame $frame eye $eye not submitted"; continue; }
-    if [[ -n "$accept" ]]; then cp "$actual" "$accept/$name"; continue; fi
-    cmp -s "$actual" "$here/expected/$name" || { fail "$name differs from tests/xr/expected (kept in /tmp/$name)"; cp "$actual" "/tmp/$name"; }
-  done
+  for eye in 0 1; do golden "$work/frames/frame_${frame}_eye$eye.png" "vr_plan_${frame}_eye$eye.png"; done
 done
 
 # The same session with bare hands (XR_EXT_hand_tracking, no controllers): the palms point, pinches
@@ -85,19 +81,13 @@ grep -q '"interaction_profile": ""' "$work/hands.json" || fail "bare hands: a co
 plan=$(tr -d ' \n' <"$work/hands.plan.json")
 [[ $(grep -o '"kind":"edge","side":"outside"' <<<"$plan" | wc -l) -eq 3 ]] || fail "bare hands: not 3 edge markers in the saved plan"
 grep -q '"translation":\[0.0,-10.0,0.0\]' <<<"$plan" || fail "bare hands: the frontal bone is not back after Undo"
-if [[ -n "$accept" ]]; then cp "$work/frames/frame_00044_eye0.png" "$accept/vr_bare_hands.png"
-else cmp -s "$work/frames/frame_00044_eye0.png" "$here/expected/vr_bare_hands.png" ||
-  { fail "vr_bare_hands.png differs (kept in /tmp)"; cp "$work/frames/frame_00044_eye0.png" /tmp/vr_bare_hands.png; }
-fi
+golden "$work/frames/frame_00044_eye0.png" vr_bare_hands.png
 
 # World in hand: both grips on nothing spread 20 -> 30 cm and turn: the skull grows 1.5 times and turns.
 rm -rf "$work/frames" && mkdir -p "$work/frames"
 XR_RUNTIME_JSON="$manifest" CALVARIA_XR_SCRIPT="$here/scripts/world_in_hand.txt" CALVARIA_XR_CAPTURE_DIR="$work/frames" \
   "$calvaria" vr "$work/case.plan.json" >"$work/out" 2>"$work/err" || { fail "world in hand: exit $?"; cat "$work/err"; }
-if [[ -n "$accept" ]]; then cp "$work/frames/frame_00020_eye0.png" "$accept/vr_world_in_hand.png"
-else cmp -s "$work/frames/frame_00020_eye0.png" "$here/expected/vr_world_in_hand.png" ||
-  { fail "vr_world_in_hand.png differs (kept in /tmp)"; cp "$work/frames/frame_00020_eye0.png" /tmp/vr_world_in_hand.png; }
-fi
+golden "$work/frames/frame_00020_eye0.png" vr_world_in_hand.png
 
 # The spectator window (under a virtual display): the left eye, and the surgeon seen from behind,
 # at the frame where the frontal bone is carried 10 mm.
@@ -108,9 +98,7 @@ if command -v xvfb-run >/dev/null; then
       xvfb-run -a -s "-screen 0 1280x1024x24" "$calvaria" vr "$work/spectated.plan.json" --spectator "$view" \
       --spectator-size 320x180 --screenshot "$work/spectator_$view.png" --vulkan-validation >"$work/out" 2>"$work/err" ||
       { fail "spectator $view: exit $?"; cat "$work/err"; continue; }
-    name="vr_spectator_$view.png"
-    if [[ -n "$accept" ]]; then cp "$work/spectator_$view.png" "$accept/$name"; continue; fi
-    cmp -s "$work/spectator_$view.png" "$here/expected/$name" || { fail "$name differs (kept in /tmp/$name)"; cp "$work/spectator_$view.png" "/tmp/$name"; }
+    golden "$work/spectator_$view.png" "vr_spectator_$view.png"
   done
 else
   fail "xvfb-run is missing (scripts/install-deps.sh installs xvfb)"

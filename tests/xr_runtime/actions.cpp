@@ -236,40 +236,34 @@ XrResult storedInput(const Session& session, const XrActionStateGetInfo* info, X
   return XR_SUCCESS;
 }
 
-XRAPI_ATTR XrResult XRAPI_CALL getActionStateBoolean(XrSession handle, const XrActionStateGetInfo* info, XrActionStateBoolean* state) {
+// The getters of buttons, triggers and sticks: the checks, then the value and when it changed.
+template <class State, class Fill>
+XrResult actionState(XrSession handle, const XrActionStateGetInfo* info, State* state, XrStructureType type, XrActionType actionType,
+                     const Fill& fill) {
   CALVARIA_SESSION(handle);
-  if (!state || state->type != XR_TYPE_ACTION_STATE_BOOLEAN) return XR_ERROR_VALIDATION_FAILURE;
+  if (!state || state->type != type) return XR_ERROR_VALIDATION_FAILURE;
   ActionInput input;
-  if (const XrResult result = storedInput(*session, info, XR_ACTION_TYPE_BOOLEAN_INPUT, input); result != XR_SUCCESS) return result;
-  state->currentState = input.value[0] >= 0.5f ? XR_TRUE : XR_FALSE;
+  if (const XrResult result = storedInput(*session, info, actionType, input); result != XR_SUCCESS) return result;
+  fill(input, *state);
   state->changedSinceLastSync = input.changed ? XR_TRUE : XR_FALSE;
   state->lastChangeTime = input.lastChange;
   state->isActive = input.active ? XR_TRUE : XR_FALSE;
   return XR_SUCCESS;
+}
+
+XRAPI_ATTR XrResult XRAPI_CALL getActionStateBoolean(XrSession handle, const XrActionStateGetInfo* info, XrActionStateBoolean* state) {
+  return actionState(handle, info, state, XR_TYPE_ACTION_STATE_BOOLEAN, XR_ACTION_TYPE_BOOLEAN_INPUT,
+                     [](const ActionInput& input, XrActionStateBoolean& out) { out.currentState = input.value[0] >= 0.5f ? XR_TRUE : XR_FALSE; });
 }
 
 XRAPI_ATTR XrResult XRAPI_CALL getActionStateFloat(XrSession handle, const XrActionStateGetInfo* info, XrActionStateFloat* state) {
-  CALVARIA_SESSION(handle);
-  if (!state || state->type != XR_TYPE_ACTION_STATE_FLOAT) return XR_ERROR_VALIDATION_FAILURE;
-  ActionInput input;
-  if (const XrResult result = storedInput(*session, info, XR_ACTION_TYPE_FLOAT_INPUT, input); result != XR_SUCCESS) return result;
-  state->currentState = input.value[0];
-  state->changedSinceLastSync = input.changed ? XR_TRUE : XR_FALSE;
-  state->lastChangeTime = input.lastChange;
-  state->isActive = input.active ? XR_TRUE : XR_FALSE;
-  return XR_SUCCESS;
+  return actionState(handle, info, state, XR_TYPE_ACTION_STATE_FLOAT, XR_ACTION_TYPE_FLOAT_INPUT,
+                     [](const ActionInput& input, XrActionStateFloat& out) { out.currentState = input.value[0]; });
 }
 
 XRAPI_ATTR XrResult XRAPI_CALL getActionStateVector2f(XrSession handle, const XrActionStateGetInfo* info, XrActionStateVector2f* state) {
-  CALVARIA_SESSION(handle);
-  if (!state || state->type != XR_TYPE_ACTION_STATE_VECTOR2F) return XR_ERROR_VALIDATION_FAILURE;
-  ActionInput input;
-  if (const XrResult result = storedInput(*session, info, XR_ACTION_TYPE_VECTOR2F_INPUT, input); result != XR_SUCCESS) return result;
-  state->currentState = {input.value[0], input.value[1]};
-  state->changedSinceLastSync = input.changed ? XR_TRUE : XR_FALSE;
-  state->lastChangeTime = input.lastChange;
-  state->isActive = input.active ? XR_TRUE : XR_FALSE;
-  return XR_SUCCESS;
+  return actionState(handle, info, state, XR_TYPE_ACTION_STATE_VECTOR2F, XR_ACTION_TYPE_VECTOR2F_INPUT,
+                     [](const ActionInput& input, XrActionStateVector2f& out) { out.currentState = {input.value[0], input.value[1]}; });
 }
 
 XRAPI_ATTR XrResult XRAPI_CALL getActionStatePose(XrSession handle, const XrActionStateGetInfo* info, XrActionStatePose* state) {

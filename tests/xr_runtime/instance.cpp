@@ -207,32 +207,33 @@ XRAPI_ATTR XrResult XRAPI_CALL pollEvent(XrInstance handle, XrEventDataBuffer* e
   return XR_SUCCESS;
 }
 
+// An enumerant's name from the reflection header's list, or `fallback` with its number.
+const char* resultName(XrResult value) {
+  switch (value) {
+#define CALVARIA_ENUM_NAME(name, number) \
+  case name: return #name;
+    XR_LIST_ENUM_XrResult(CALVARIA_ENUM_NAME)
+    default: return nullptr;
+  }
+}
+const char* structureTypeName(XrStructureType value) {
+  switch (value) {
+    XR_LIST_ENUM_XrStructureType(CALVARIA_ENUM_NAME)
+#undef CALVARIA_ENUM_NAME
+    default: return nullptr;
+  }
+}
+
 XRAPI_ATTR XrResult XRAPI_CALL resultToString(XrInstance handle, XrResult value, char buffer[XR_MAX_RESULT_STRING_SIZE]) {
   CALVARIA_INSTANCE(handle);
-  const char* name = nullptr;
-  switch (value) {
-#define CALVARIA_RESULT_NAME(result, number) \
-  case result: name = #result; break;
-    XR_LIST_ENUM_XrResult(CALVARIA_RESULT_NAME)
-#undef CALVARIA_RESULT_NAME
-    default: break;
-  }
-  if (name) std::snprintf(buffer, XR_MAX_RESULT_STRING_SIZE, "%s", name);
+  if (const char* name = resultName(value)) std::snprintf(buffer, XR_MAX_RESULT_STRING_SIZE, "%s", name);
   else std::snprintf(buffer, XR_MAX_RESULT_STRING_SIZE, "XR_%s_%d", value < 0 ? "UNKNOWN_FAILURE" : "UNKNOWN_SUCCESS", static_cast<int>(value));
   return XR_SUCCESS;
 }
 
 XRAPI_ATTR XrResult XRAPI_CALL structureTypeToString(XrInstance handle, XrStructureType value, char buffer[XR_MAX_STRUCTURE_NAME_SIZE]) {
   CALVARIA_INSTANCE(handle);
-  const char* name = nullptr;
-  switch (value) {
-#define CALVARIA_TYPE_NAME(type, number) \
-  case type: name = #type; break;
-    XR_LIST_ENUM_XrStructureType(CALVARIA_TYPE_NAME)
-#undef CALVARIA_TYPE_NAME
-    default: break;
-  }
-  if (name) std::snprintf(buffer, XR_MAX_STRUCTURE_NAME_SIZE, "%s", name);
+  if (const char* name = structureTypeName(value)) std::snprintf(buffer, XR_MAX_STRUCTURE_NAME_SIZE, "%s", name);
   else std::snprintf(buffer, XR_MAX_STRUCTURE_NAME_SIZE, "XR_UNKNOWN_STRUCTURE_TYPE_%d", static_cast<int>(value));
   return XR_SUCCESS;
 }
