@@ -20,15 +20,23 @@ golden() {
   cmp -s "$actual" "$here/expected/$name" || { fail "$name differs from tests/xr/expected (kept in /tmp/$name)"; cp "$actual" "/tmp/$name"; }
 }
 
-mkdir -p "$work/frames"
-XR_RUNTIME_JSON="$manifest" CALVARIA_XR_SCRIPT="$here/scripts/look_around.txt" CALVARIA_XR_CAPTURE_DIR="$work/frames" \
-  CALVARIA_XR_REPORT="$work/report.json" XR_ENABLE_API_LAYERS=XR_APILAYER_LUNARG_core_validation \
-  XR_CORE_VALIDATION_EXPORT_TYPE=text XR_CORE_VALIDATION_FILE_NAME="$work/validation.txt" \
-  "$calvaria" vr "$assets/plans/osteotomy.plan.json" --vulkan-validation >"$work/out" 2>"$work/err"
-status=$?
-[[ $status -eq 0 ]] || { fail "calvaria vr exited $status"; cat "$work/err"; }
+# session NAME SCRIPT REPORT PLAN...: `calvaria vr PLAN...` in the simulated headset as SCRIPT says,
+# both validation layers on, the eyes captured into $work/frames; fails on an exit other than 0 or
+# any OpenXR validation message (a Vulkan one makes calvaria exit 1).
+session() {
+  local name=$1 script=$2 report=$3
+  shift 3
+  rm -rf "$work/frames" && mkdir -p "$work/frames"
+  XR_RUNTIME_JSON="$manifest" CALVARIA_XR_SCRIPT="$script" CALVARIA_XR_CAPTURE_DIR="$work/frames" CALVARIA_XR_REPORT="$report" \
+    XR_ENABLE_API_LAYERS=XR_APILAYER_LUNARG_core_validation XR_CORE_VALIDATION_EXPORT_TYPE=text \
+    XR_CORE_VALIDATION_FILE_NAME="$work/validation_$name.txt" "$calvaria" vr "$@" --vulkan-validation >"$work/out" 2>"$work/err"
+  local status=$?
+  [[ $status -eq 0 ]] || { fail "$name: calvaria vr exited $status"; cat "$work/err"; }
+  if [[ -s "$work/validation_$name.txt" ]]; then fail "$name: OpenXR core validation reported:"; head -20 "$work/validation_$name.txt"; fi
+}
+
+session looking "$here/scripts/look_around.txt" "$work/report.json" "$assets/plans/osteotomy.plan.json"
 grep -q "29 frames on Calvaria simulated headset (stage space), eyes 320x240 with depth" "$work/out" || { fail "summary"; cat "$work/out"; }
-if [[ -s "$work/validation.txt" ]]; then fail "OpenXR core validation reported:"; head -20 "$work/validation.txt"; fi
 grep -q '"frames_submitted": 29' "$work/report.json" || fail "not 29 frames submitted (30 less the first, before the session is visible)"
 grep -q '"frames_with_depth": 29' "$work/report.json" || fail "depth not submitted with every frame"
 grep -q '"poses_at_other_times": 0' "$work/report.json" || fail "a pose was asked for at a time other than the predicted display time"
@@ -43,14 +51,7 @@ cmp -s "$work/frames/frame_00001_eye0.png" "$work/frames/frame_00020_eye0.png" &
 # the grip carries the frontal bone 10 mm, the menu's Undo takes the move back and Save writes the
 # plan. Checked in the saved plan, the haptic pulses (one per 1 mm snap step), and golden eye images.
 sed "s|@ASSETS@|$assets|" "$here/plan_in_vr.plan.json" >"$work/case.plan.json"
-rm -rf "$work/frames" && mkdir -p "$work/frames"
-XR_RUNTIME_JSON="$manifest" CALVARIA_XR_SCRIPT="$here/scripts/plan_in_vr.txt" CALVARIA_XR_CAPTURE_DIR="$work/frames" \
-  CALVARIA_XR_REPORT="$work/report.json" XR_ENABLE_API_LAYERS=XR_APILAYER_LUNARG_core_validation \
-  XR_CORE_VALIDATION_EXPORT_TYPE=text XR_CORE_VALIDATION_FILE_NAME="$work/validation_planning.txt" \
-  "$calvaria" vr "$work/case.plan.json" --vulkan-validation >"$work/out" 2>"$work/err"
-status=$?
-[[ $status -eq 0 ]] || { fail "planning in vr exited $status"; cat "$work/err"; }
-if [[ -s "$work/validation_planning.txt" ]]; then fail "OpenXR core validation reported:"; head -20 "$work/validation_planning.txt"; fi
+session planning "$here/scripts/plan_in_vr.txt" "$work/report.json" "$work/case.plan.json"
 plan=$(tr -d ' \n' <"$work/case.plan.json")
 markers=$(grep -o '"kind":"edge","side":"outside"' <<<"$plan" | wc -l)
 [[ $markers -eq 3 ]] || fail "the saved plan has $markers edge markers, expected 3"
@@ -71,12 +72,7 @@ sed "s|@ASSETS@|$assets|" "$here/plan_in_vr.plan.json" >"$work/hands.plan.json"
   sed -e 's|/user/hand/right/input/aim/pose|/user/hand/right/hand|; s|/user/hand/left/input/grip/pose|/user/hand/left/hand|' \
       -e 's|/user/hand/left/input/menu/click|/user/hand/left/pinch|; s|/user/hand/right/input/trigger/value|/user/hand/right/pinch|' \
       -e 's|/user/hand/right/input/squeeze/value|/user/hand/right/grasp|; s|^capture .*|capture 44|' "$here/scripts/plan_in_vr.txt"; } >"$work/hands.txt"
-rm -rf "$work/frames" && mkdir -p "$work/frames"
-XR_RUNTIME_JSON="$manifest" CALVARIA_XR_SCRIPT="$work/hands.txt" CALVARIA_XR_CAPTURE_DIR="$work/frames" CALVARIA_XR_REPORT="$work/hands.json" \
-  XR_ENABLE_API_LAYERS=XR_APILAYER_LUNARG_core_validation XR_CORE_VALIDATION_EXPORT_TYPE=text \
-  XR_CORE_VALIDATION_FILE_NAME="$work/validation_hands.txt" "$calvaria" vr "$work/hands.plan.json" >"$work/out" 2>"$work/err" ||
-  { fail "bare hands: exit $?"; cat "$work/err"; }
-if [[ -s "$work/validation_hands.txt" ]]; then fail "OpenXR core validation reported (bare hands):"; head -20 "$work/validation_hands.txt"; fi
+session bare_hands "$work/hands.txt" "$work/hands.json" "$work/hands.plan.json"
 grep -q '"interaction_profile": ""' "$work/hands.json" || fail "bare hands: a controller profile was bound"
 plan=$(tr -d ' \n' <"$work/hands.plan.json")
 [[ $(grep -o '"kind":"edge","side":"outside"' <<<"$plan" | wc -l) -eq 3 ]] || fail "bare hands: not 3 edge markers in the saved plan"
