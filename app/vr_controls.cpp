@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "calvaria/interaction/camera.hpp"
 #include "calvaria/interaction/render_interop.hpp"
 
 namespace calvaria::app {
@@ -16,6 +17,7 @@ namespace {
 constexpr float kRayLengthMetres = 1.0f;
 constexpr float kSnapPulse = 0.35f, kContactPulse = 0.15f;
 constexpr std::int64_t kPulseNanoseconds = 15'000'000;
+constexpr float kThumbstickDeadZone = 0.2f, kThumbstickDegreesPerSecond = 90.0f;
 
 int index(xr::Hand hand) { return static_cast<int>(hand); }
 
@@ -112,6 +114,15 @@ void VrControls::update(const std::array<xr::HandState, 2>& hands, glm::mat4& st
                       glm::scale(glm::mat4(1.0f), glm::vec3(scale)) * glm::translate(glm::mat4(1.0f), -0.5f * (a0 + b0)) *
                       worldGrab_->stageFromPlan;
     }
+  }
+  // A thumbstick pushed sideways turns the skull about the vertical through its middle.
+  const float stick = std::abs(left.thumbstick.x) > std::abs(right.thumbstick.x) ? left.thumbstick.x : right.thumbstick.x;
+  if (std::abs(stick) > kThumbstickDeadZone && !worldGrab_) {
+    if (!skullMiddle_) skullMiddle_ = render::sceneBounds(session_.scene()).centre();
+    const glm::vec3 middle(stageFromPlan * glm::vec4(*skullMiddle_, 1.0f));
+    const float turn = -stick * glm::radians(kThumbstickDegreesPerSecond) / 90.0f;  // one 90 Hz frame
+    stageFromPlan = glm::translate(glm::mat4(1.0f), middle) * glm::rotate(glm::mat4(1.0f), turn, glm::vec3(0, 1, 0)) *
+                    glm::translate(glm::mat4(1.0f), -middle) * stageFromPlan;
   }
   if (grab_.holding() && grabbingHand_) {
     const int hand = index(*grabbingHand_);

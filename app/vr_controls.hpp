@@ -3,7 +3,7 @@
 // the active tool through the same pointer events (cutting planes, cuts, markers, measurements,
 // templates). Either grip holds a bone segment in six degrees of freedom (one undo step a grab,
 // 1 mm and 1 degree snaps, the move read out beside it); both grips closed on nothing move, turn
-// and scale the whole skull (world in hand). The left hand's menu button opens the menu, an ImGui
+// and scale the whole skull (world in hand), a thumbstick pushed sideways turns it. The left hand's menu button opens the menu, an ImGui
 // panel on that hand worked with the ray (tools, undo, redo, save, reset view, snapping, what is shown); X
 // undoes and Y redoes. Haptic pulses on every snap step and when the ray first meets the bone.
 
@@ -65,6 +65,7 @@ class VrControls {
   std::array<xr::HandState, 2> was_{};
   bool menuOpen_ = false, resetView_ = false, rayOnBone_ = false, snap_ = true;
   std::optional<glm::vec2> menuPointer_;
+  std::optional<glm::vec3> skullMiddle_;  // plan mm, what the thumbstick turns the skull about
   glm::mat4 stageFromMenu_{1.0f};
   std::array<xr::HandState, 2> now_{};
   std::vector<HapticPulse> pulses_;

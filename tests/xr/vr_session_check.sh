@@ -79,11 +79,12 @@ plan=$(tr -d ' \n' <"$work/hands.plan.json")
 grep -q '"translation":\[0.0,-10.0,0.0\]' <<<"$plan" || fail "bare hands: the frontal bone is not back after Undo"
 golden "$work/frames/frame_00044_eye0.png" vr_bare_hands.png
 
-# World in hand: both grips on nothing spread 20 -> 30 cm and turn: the skull grows 1.5 times and turns.
+# World in hand: both grips on nothing spread 20 -> 30 cm and turn: the skull grows 1.5 times and turns;
+# then a thumbstick turns it 10 degrees more.
 rm -rf "$work/frames" && mkdir -p "$work/frames"
 XR_RUNTIME_JSON="$manifest" CALVARIA_XR_SCRIPT="$here/scripts/world_in_hand.txt" CALVARIA_XR_CAPTURE_DIR="$work/frames" \
   "$calvaria" vr "$work/case.plan.json" >"$work/out" 2>"$work/err" || { fail "world in hand: exit $?"; cat "$work/err"; }
-golden "$work/frames/frame_00020_eye0.png" vr_world_in_hand.png
+golden "$work/frames/frame_00030_eye0.png" vr_world_in_hand.png
 
 # The spectator window (under a virtual display): the left eye, and the surgeon seen from behind,
 # at the frame where the frontal bone is carried 10 mm.
