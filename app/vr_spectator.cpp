@@ -7,7 +7,9 @@
 namespace calvaria::app {
 namespace {
 
-constexpr float kVerticalFieldOfViewDegrees = 60.0f;
+// A 60 degree vertical field of view, as tan(30 degrees): written out, so that no build folds the
+// tangent at compile time differently from the library at run time (the pictures are compared exactly).
+constexpr float kTanHalfVerticalFieldOfView = 0.577350269f;
 constexpr float kHeadMarkerRadiusMm = 60.0f;  // the surgeon's head, seen from the third person's place
 
 }  // namespace
@@ -33,7 +35,8 @@ render::CameraView spectatorCamera(SpectatorView view, const xr::HeadsetFrame& f
   }
   render::CameraView camera;
   camera.view = glm::inverse(stageFromCamera) * stageFromPlan;
-  camera.projection = glm::perspectiveRH_ZO(glm::radians(kVerticalFieldOfViewDegrees), aspect, xr::kNearClipMetres, xr::kFarClipMetres);
+  const float n = xr::kNearClipMetres, top = n * kTanHalfVerticalFieldOfView;
+  camera.projection = glm::frustumRH_ZO(-top * aspect, top * aspect, -top, top, n, xr::kFarClipMetres);
   return camera;
 }
 
