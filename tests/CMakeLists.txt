@@ -92,3 +92,8 @@ set_tests_properties(xr_hello_xr PROPERTIES LABELS xr TIMEOUT 300)
 add_test(NAME xr_vr_session COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/xr/vr_session_check.sh" "$<TARGET_FILE:calvaria>"
          "${CALVARIA_SIMULATED_XR_MANIFEST}" "${CALVARIA_ASSETS}")
 set_tests_properties(xr_vr_session PROPERTIES LABELS xr TIMEOUT 300)
+
+# Where the skull goes in the room and each eye's camera onto it (no runtime needed).
+add_executable(xr_tests xr/world_placement_test.cpp)
+target_link_libraries(xr_tests PRIVATE calvaria::xr GTest::gtest_main calvaria_options)
+gtest_discover_tests(xr_tests PROPERTIES LABELS xr DISCOVERY_TIMEOUT 60)
