@@ -162,6 +162,14 @@ status=$?
 [[ $status -eq 0 ]] || { fail "after Ctrl+C: exit $status"; cat "$work/err"; }
 tail -n 8 "$work/interrupted.json" | grep -q '"exiting"' || fail "after Ctrl+C the session did not end in exiting"
 
+# Bad input before any headset: a plan that is not there, a screenshot without a spectator.
+XR_RUNTIME_JSON="$manifest" "$calvaria" vr "$work/no_such.plan.json" >"$work/out" 2>"$work/err"
+status=$?
+[[ $status -eq 2 && $(wc -l <"$work/err") -eq 1 ]] && grep -q "no_such.plan.json" "$work/err" || { fail "missing plan: exit $status"; cat "$work/err"; }
+XR_RUNTIME_JSON="$manifest" "$calvaria" vr --screenshot "$work/s.png" >"$work/out" 2>"$work/err"
+status=$?
+[[ $status -eq 2 ]] && grep -q "give --spectator too" "$work/err" || { fail "screenshot without spectator: exit $status"; cat "$work/err"; }
+
 # No runtime: one line naming the way out, exit 2.
 XR_RUNTIME_JSON="$work/no_such_runtime.json" "$calvaria" vr >"$work/out" 2>"$work/err"
 status=$?
