@@ -22,6 +22,7 @@ target_link_libraries(implant_accuracy PRIVATE calvaria::planning calvaria_optio
 set(spirv_files)
 calvaria_shader(lambert.vert lambert.vert)
 calvaria_shader(lambert.frag lambert.frag)
+calvaria_shader(lambert_multiview.vert lambert_multiview.vert)
 add_custom_target(calvaria_bench_shaders DEPENDS ${spirv_files})
 add_executable(render_bench render_bench.cpp lambert_baseline.cpp)
 add_dependencies(render_bench calvaria_bench_shaders)

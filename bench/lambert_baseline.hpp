@@ -1,6 +1,8 @@
 #pragma once
 // The yardstick for the renderer's speed: a plain single-pass Lambert renderer of one mesh (one
-// pipeline, one draw, no overlays, one sample per pixel) into an offscreen image, waited for.
+// pipeline, one draw, no overlays, one sample per pixel) into an offscreen image, waited for. Two
+// views are drawn either as one multiview pass into a two-layer image, as the renderer draws them,
+// or as two passes into two images.
 
 #include <glm/glm.hpp>
 #include <span>
@@ -14,14 +16,17 @@ namespace calvaria::bench {
 
 class LambertBaseline {
  public:
-  LambertBaseline(const render::GpuContext& context, const render::MeshData& mesh, VkExtent2D extent, std::uint32_t views);
+  enum class Stereo { TwoPasses, Multiview };
+  LambertBaseline(const render::GpuContext& context, const render::MeshData& mesh, VkExtent2D extent, std::uint32_t views,
+                  Stereo stereo = Stereo::TwoPasses);
   ~LambertBaseline();
-  // One pass per view (a headset's two eyes: two passes), then waits for the GPU. Milliseconds.
+  // Draws every view, then waits for the GPU. Milliseconds.
   double drawFrame(std::span<const glm::mat4> viewProjections);
 
  private:
   const render::GpuContext& context_;
   VkExtent2D extent_;
+  bool multiview_ = false;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   render::Pipeline pipeline_;
   render::GpuBuffer vertices_, indices_;

@@ -3,10 +3,11 @@
 // 1,000,000 triangles: at 1280x720, and for two eyes of 1832x1920 in one multiview pass. Each row is
 // compared, in the same run, with a plain single-pass Lambert renderer of the same mesh
 // (lambert_baseline.hpp), their frames alternating; the renderer with everything switched off should
-// stay within 1.2x of it.
+// stay within 1.2x of it. For the eyes the baseline is one multiview pass too; the ratio to two
+// plain passes, one per eye, follows in brackets.
 // The last column is the CPU part of a frame (scene walk, uploads, overlay layout, recording), also
 // for a 20-object scene.
-//   build/release/bench/render_bench [FRAMES [desktop]]
+//   build/release/bench/render_bench [FRAMES [desktop|headset]]
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -30,6 +31,7 @@ using namespace calvaria;
 
 int frames = 50;
 bool desktopOnly = false;  // second argument "desktop": skip the headset rows
+bool headsetOnly = false;  // second argument "headset": skip the desktop rows
 
 using bench::ctSkull;
 
@@ -40,29 +42,37 @@ double median(std::vector<double> values) {
 
 struct Measured {
   double frame = 0.0, cpu = 0.0;  // median milliseconds
-  double ratio = 1.0;             // median of the frame-by-frame ratios to the baseline
+  std::vector<double> ratios;     // per baseline: median of the frame-by-frame ratios to it
 };
 
-// With a baseline, the renderer's frames alternate with the baseline's, so that the machine's drift
-// (this VM's speed varies by tens of percent over minutes) falls on both alike; the ratio is taken
+// With baselines, the renderer's frames alternate with the baselines', so that the machine's drift
+// (this VM's speed varies by tens of percent over minutes) falls on all alike; each ratio is taken
 // frame by frame.
-Measured measure(const std::function<render::FrameTiming()>& frame, const std::function<double()>& baseline = {}) {
+Measured measure(const std::function<render::FrameTiming()>& frame, const std::vector<std::function<double()>>& baselines = {}) {
   for (int k = 0; k < 3; ++k) {  // the first frames compile shaders and upload
     frame();
-    if (baseline) baseline();
+    for (const auto& baseline : baselines) baseline();
   }
-  std::vector<double> total, cpu, ratio;
+  std::vector<double> total, cpu;
+  std::vector<std::vector<double>> ratios(baselines.size());
   for (int k = 0; k < frames; ++k) {
     const render::FrameTiming timing = frame();
     total.push_back(timing.cpuMilliseconds + timing.gpuWaitMilliseconds);
     cpu.push_back(timing.cpuMilliseconds);
-    if (baseline) ratio.push_back(total.back() / baseline());
+    for (std::size_t b = 0; b < baselines.size(); ++b) ratios[b].push_back(total.back() / baselines[b]());
   }
-  return {median(total), median(cpu), ratio.empty() ? 1.0 : median(ratio)};
+  Measured measured{median(total), median(cpu), {}};
+  for (const std::vector<double>& ratio : ratios) measured.ratios.push_back(median(ratio));
+  return measured;
 }
 
+// The first ratio is the row's own; a second (the headset's) is to the two-pass baseline.
 void row(const char* name, const Measured& measured) {
-  std::printf("  %-38s %9.1f ms  %5.2fx  cpu %6.3f ms\n", name, measured.frame, measured.ratio, measured.cpu);
+  std::printf("  %-42s %9.1f ms", name, measured.frame);
+  if (measured.ratios.empty()) std::printf("       ");
+  else std::printf("  %5.2fx", measured.ratios[0]);
+  if (measured.ratios.size() > 1) std::printf(" (%4.2fx two passes)", measured.ratios[1]);
+  std::printf("  cpu %6.3f ms\n", measured.cpu);
 }
 
 // The features one at a time on top of a plain opaque skull, then all together.
@@ -121,7 +131,7 @@ void benchmarkMesh(const render::GpuContext& gpu, const char* title, const TriMe
   std::printf("%s (%lld triangles)\n", title, static_cast<long long>(skull.F.rows()));
 
   // Desktop: 1280x720.
-  {
+  if (!headsetOnly) {
     const render::CameraView view = orbit.cameraView(1280.0f / 720.0f);
     bench::LambertBaseline baseline(gpu, *plain.meshes[0].mesh, {1280, 720}, 1);
     const glm::mat4 viewProjection = view.projection * view.view;
@@ -131,7 +141,7 @@ void benchmarkMesh(const render::GpuContext& gpu, const char* title, const TriMe
       render::Scene scene = plain;
       feature.apply(scene);
       render::OffscreenRenderer renderer(gpu, feature.multisample);
-      row(feature.name, measure([&] { return renderer.drawFrame(scene, std::span(&view, 1), 1280, 720); }, baseFrame));
+      row(feature.name, measure([&] { return renderer.drawFrame(scene, std::span(&view, 1), 1280, 720); }, {baseFrame}));
     }
   }
   // Headset: two eyes of 1832x1920, 64 mm apart.
@@ -141,15 +151,19 @@ void benchmarkMesh(const render::GpuContext& gpu, const char* title, const TriMe
     eyes[0].view = glm::translate(glm::mat4(1.0f), glm::vec3(32.0f, 0, 0)) * centreView.view;
     eyes[1].view = glm::translate(glm::mat4(1.0f), glm::vec3(-32.0f, 0, 0)) * centreView.view;
     const std::array<glm::mat4, 2> viewProjections{eyes[0].projection * eyes[0].view, eyes[1].projection * eyes[1].view};
-    bench::LambertBaseline baseline(gpu, *plain.meshes[0].mesh, {1832, 1920}, 2);
-    const auto baseFrame = [&] { return baseline.drawFrame(viewProjections); };
-    row("2x1832x1920 Lambert baseline (2 passes)", measure([&] { return render::FrameTiming{0.0, baseFrame()}; }));
+    // The yardstick is the same technique, one multiview pass; two passes, one per eye, are measured
+    // too, because on lavapipe multiview itself costs against them.
+    bench::LambertBaseline multiview(gpu, *plain.meshes[0].mesh, {1832, 1920}, 2, bench::LambertBaseline::Stereo::Multiview);
+    bench::LambertBaseline twoPasses(gpu, *plain.meshes[0].mesh, {1832, 1920}, 2, bench::LambertBaseline::Stereo::TwoPasses);
+    const auto multiviewFrame = [&] { return multiview.drawFrame(viewProjections); };
+    const auto twoPassFrame = [&] { return twoPasses.drawFrame(viewProjections); };
+    row("2x1832x1920 Lambert baseline (multiview)", measure([&] { return render::FrameTiming{0.0, multiviewFrame()}; }, {twoPassFrame}));
     for (const Feature* feature : {&features.front(), &features.back()}) {
       render::Scene scene = plain;
       feature->apply(scene);
       render::OffscreenRenderer renderer(gpu, feature->multisample);
       const std::string name = std::string("multiview: ") + feature->name;
-      row(name.c_str(), measure([&] { return renderer.drawFrame(scene, eyes, 1832, 1920); }, baseFrame));
+      row(name.c_str(), measure([&] { return renderer.drawFrame(scene, eyes, 1832, 1920); }, {multiviewFrame, twoPassFrame}));
     }
   }
 }
@@ -170,7 +184,8 @@ void benchmarkTwentyObjects(const render::GpuContext& gpu) {
   const render::CameraView view = orbit.cameraView(1280.0f / 720.0f);
   render::OffscreenRenderer renderer(gpu, false);
   const Measured measured = measure([&] { return renderer.drawFrame(scene, std::span(&view, 1), 1280, 720); });
-  std::printf("20 objects (10 see-through), 1280x720\n  %-38s %9.1f ms          cpu %6.3f ms\n", "renderer", measured.frame, measured.cpu);
+  std::printf("20 objects (10 see-through), 1280x720\n");
+  row("renderer", measured);
 }
 
 }  // namespace
@@ -178,6 +193,7 @@ void benchmarkTwentyObjects(const render::GpuContext& gpu) {
 int main(int argc, char** argv) {
   if (argc > 1) frames = std::max(1, std::atoi(argv[1]));
   if (argc > 2) desktopOnly = std::string(argv[2]) == "desktop";
+  if (argc > 2) headsetOnly = std::string(argv[2]) == "headset";
   const render::GpuContext gpu;
   std::printf("device: %s; median of %d frames\n", gpu.deviceName().c_str(), frames);
   {
@@ -193,5 +209,5 @@ int main(int argc, char** argv) {
   }
   benchmarkMesh(gpu, "CT skull as the demo meshes it", ctSkull(300000));
   benchmarkMesh(gpu, "CT skull, finer", ctSkull(1000000));
-  benchmarkTwentyObjects(gpu);
+  if (!headsetOnly) benchmarkTwentyObjects(gpu);
 }
