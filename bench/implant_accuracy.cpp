@@ -1,13 +1,15 @@
 // Implant accuracy on the bundled CT skull: cuts defects at four sites in two sizes, designs implants
 // with each template method, with and without smoothing, and compares each with the removed bone.
 //
-//   build/release/bench/implant_accuracy
+//   build/release/bench/implant_accuracy [SITE]     (SITE: only the sites whose name contains it)
 //
 // Columns: outer-surface deviation (mean, RMS, 95th-percentile Hausdorff, max; mm, both ways between
 // the implant's outside and the removed piece's outer surface), Dice of the solids voxelised at
 // 0.5 mm, and design time after loading (s). "found" rows let the implant find the defect itself;
 // the others are given the centre the defect was cut at. "sphere" is the sphere bent onto the ring
 // of bone around the defect (bent_sphere_template.hpp), "plain sphere" the fitted sphere alone.
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -47,7 +49,8 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  const std::string only = argc > 1 ? argv[1] : "";
   MeshFromVolumeOptions meshing;
   meshing.iso = 0.5;
   meshing.smoothingSigmaMm = 1.0;
@@ -64,6 +67,7 @@ int main() {
   std::printf("\n%-21s %3s %-13s %-6s %6s %6s %6s %6s %6s %6s  %s\n", "defect", "r", "template", "smooth", "mean", "rms", "hd95",
               "max", "dice", "time", "notes");
   for (const Site& site : sites) {
+    if (std::string(site.name).find(only) == std::string::npos) continue;
     for (double radius : {20.0, 45.0}) {
       DefectSpec spec;
       spec.centre = outerSurfaceToward(skullIndex, site.direction);
@@ -78,6 +82,7 @@ int main() {
         std::printf("%-21s %3.0f cannot cut: %s\n", site.name, radius, error.what());
         continue;
       }
+      std::printf("%-21s %3.0f cut at (%.0f, %.0f, %.0f)\n", site.name, radius, spec.centre.x(), spec.centre.y(), spec.centre.z());
       struct Variant {
         const char* label;
         TemplateMethod method;
@@ -102,8 +107,9 @@ int main() {
           const double dice = diceOfSolids(design.solid.mesh, defect.piece, 0.5);
           std::string notes = std::string("used ") + templateMethodName(design.templateMethod);
           if (design.found)
-            notes += ", found " + design.found->evidence + " " +
-                     std::to_string(static_cast<int>(std::lround((design.patch.centre - spec.centre).norm()))) + " mm off";
+            notes += fmt::format(", found {} {:.0f} mm off, at ({:.0f}, {:.0f}, {:.0f})", design.found->evidence,
+                                 (design.patch.centre - spec.centre).norm(), design.patch.centre.x(), design.patch.centre.y(),
+                                 design.patch.centre.z());
           std::printf("%-21s %3.0f %-13s %-6s %6.2f %6.2f %6.2f %6.2f %6.3f %6.2f  %s\n", site.name, radius, variant.label,
                       variant.smooth ? "yes" : "no", deviation.mean, deviation.rms, deviation.hd95, deviation.max, dice, seconds,
                       notes.c_str());

@@ -111,7 +111,27 @@ std::optional<FoundDefect> mirrorEvidence(const SurfaceIndex& skull, const Plane
   return best;
 }
 
-std::optional<FoundDefect> openingEvidence(const SurfaceIndex& skull, const DefectSearchOptions& options) {
+// Toward the skull base, whatever the pose: in the mid-sagittal plane, across the skull's longest
+// (front-to-back) extent, on the side where most of the openings are (the foramen magnum, the
+// orbits, the nose and what the scan left out of the base all open below the vault).
+Eigen::Vector3d towardSkullBase(const TriMesh& mesh, const Plane& symmetryPlane, const std::vector<Eigen::Vector3d>& openDirections) {
+  const Eigen::Vector3d lateral = symmetryPlane.normal.normalized();
+  const Eigen::RowVector3d mean = mesh.V.colwise().mean();
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) {
+    Eigen::Vector3d d = (mesh.V.row(v) - mean).transpose();
+    d -= d.dot(lateral) * lateral;  // in the mid-sagittal plane
+    scatter += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
+  const Eigen::Vector3d frontToBack = eigen.eigenvectors().col(2);
+  Eigen::Vector3d down = lateral.cross(frontToBack).normalized();
+  double side = 0.0;
+  for (const Eigen::Vector3d& d : openDirections) side += d.dot(down);
+  return side >= 0.0 ? down : Eigen::Vector3d(-down);
+}
+
+std::optional<FoundDefect> openingEvidence(const SurfaceIndex& skull, const Plane& symmetryPlane, const DefectSearchOptions& options) {
   const BoundingBox box = boundingBox(skull.mesh());
   const Eigen::Vector3d origin = 0.5 * (box.min + box.max);
   const int n = options.rayDirections;
@@ -132,16 +152,23 @@ std::optional<FoundDefect> openingEvidence(const SurfaceIndex& skull, const Defe
   const double spacing = std::sqrt(4.0 * std::numbers::pi / n);
   const auto groups = clusters(points, 1.8 * spacing);
   const double reach = detail::median(hitDistances);
-  // The largest opening is the head's own (the foramen magnum, or the skull base the scan left out):
-  // it points down, whatever the pose. The orbits, the nose and the ears open below the vault too, so
-  // a defect is looked for among the openings in the vault's half, away from the base.
-  const Eigen::Vector3d down = meanOf(points, groups.front()).normalized();
-  for (std::size_t g = 1; g < groups.size(); ++g) {
+  // The head's own openings (the foramen magnum, the orbits, the nose, the skull base the scan left
+  // out) lie toward the base; a defect is looked for among the openings of the vault, the largest
+  // first. The boundary lies 17 degrees below the skull's equator, so that an occipital or temporal
+  // defect low on the vault is still seen (the orbits and the nose lie 50 degrees and more below it).
+  const Eigen::Vector3d down = towardSkullBase(skull.mesh(), symmetryPlane, openDirections);
+  for (std::size_t g = 0; g < groups.size(); ++g) {
     const double solidAngle = static_cast<double>(groups[g].size()) * 4.0 * std::numbers::pi / n;
     if (solidAngle * reach * reach < options.minimumArea) break;
     const Eigen::Vector3d direction = meanOf(points, groups[g]).normalized();
-    if (direction.dot(down) > 0.0) continue;
-    return FoundDefect{origin + reach * direction, reach * std::sqrt(solidAngle / std::numbers::pi), "opening", solidAngle};
+    if (direction.dot(down) > options.vaultBelowEquator) continue;
+    // Only a defect that reaches the midline is left for this test to find: one to the side would
+    // have shown in the mirror image, so an opening there is thin bone that the scan lost on both
+    // sides (the temporal squama), or the ear.
+    const Eigen::Vector3d centre = origin + reach * direction;
+    const double radius = reach * std::sqrt(solidAngle / std::numbers::pi);
+    if (std::abs(symmetryPlane.signedDistance(centre)) > radius + options.midlineReach) continue;
+    return FoundDefect{centre, radius, "opening", solidAngle};
   }
   return std::nullopt;
 }
@@ -150,9 +177,9 @@ std::optional<FoundDefect> openingEvidence(const SurfaceIndex& skull, const Defe
 
 FoundDefect findDefect(const SurfaceIndex& skull, const Plane& symmetryPlane, const DefectSearchOptions& options) {
   if (auto found = mirrorEvidence(skull, symmetryPlane, options)) return *found;
-  if (auto found = openingEvidence(skull, options)) return *found;
-  throw Error(fmt::format("no defect found: the skull's mirror image has no bone it lacks (over {:.0f} mm²) and there is no "
-                          "opening in the vault besides the skull base; give the defect centre with --defect-center X,Y,Z",
+  if (auto found = openingEvidence(skull, symmetryPlane, options)) return *found;
+  throw Error(fmt::format("no defect found: the skull's mirror image has no bone it lacks (over {:.0f} mm²) and no opening "
+                          "of the vault reaches its midline; give the defect centre with --defect-center X,Y,Z",
                           options.minimumArea));
 }
 

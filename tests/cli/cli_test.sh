@@ -179,6 +179,31 @@ check "template point off the segment" 2 "$calvaria" run "$work/tpl/plans/bad.pl
   contains "template point off the segment" "$work/err" "strip template 'strip-template-9' on segment 'bone-segment-4': main point 1"
 [[ ! -e "$work/tpl/out/template_frontal_bone.pdf" ]] || { echo "FAIL a refused template still printed"; failed=$((failed + 1)); }
 within "demo implant Dice" "$(figure dice_voxel_0_5_mm)" ">=" 0.85
+# A 20 mm craniectomy on the midline of the occiput, close to the foramen magnum: mirroring has
+# nothing to copy and the defect is found as an opening of the vault, not taken for the skull base;
+# the implant is designed at it, without a centre, and measured against the removed bone: mean
+# within 1.0 mm, HD95 within 2.0 mm, Dice at least 0.85.
+mkdir -p "$work/occiput"
+cp "$work/demo1/skull_from_ct.stl" "$work/occiput/"
+cat >"$work/occiput/plan.json" <<JSON
+{"calvaria_plan": 1, "id": "occiput", "date": "2026-12-14",
+ "inputs": [{"id": "ct-skull", "kind": "mesh", "path": "skull_from_ct.stl"}],
+ "entities": [{"type": "implant_design", "id": "implant-design-1", "skull": "occipital-defect", "template": "auto"}],
+ "products": [{"type": "defect", "id": "occipital-defect", "input": "ct-skull", "file": "defective.stl", "piece_file": "piece.stl",
+               "center": [311.0, 58.0, 485.0], "radius_mm": 20, "shape": "cylinder", "depth_mm": 30},
+              {"type": "implant", "id": "implant", "design": "implant-design-1", "file": "implant.stl", "compare_with": "occipital-defect"}]}
+JSON
+check "occipital midline implant found" 0 "$calvaria" run "$work/occiput/plan.json" --out "$work/occiput/out" &&
+  contains "occipital defect found as an opening" "$work/occiput/out/report.json" '"found_by": "opening"'
+occiput() { sed -n '/"accuracy"/,$p' "$work/occiput/out/report.json" | grep -m1 "\"$1\"" | sed 's/.*: *\([0-9.]*\).*/\1/'; }
+within "occipital implant mean deviation" "$(occiput mean)" "<=" 1.0
+within "occipital implant HD95" "$(occiput hd95)" "<=" 2.0
+within "occipital implant Dice" "$(occiput dice_voxel_0_5_mm)" ">=" 0.85
+# The whole CT skull has no defect: its thin temporal bone, lost by the segmentation on both sides,
+# and its ears are openings off the midline, and are not taken for one.
+check "implant on the intact ct skull" 2 "$calvaria" implant "$work/occiput/skull_from_ct.stl" --out "$work/occiput/none.stl" &&
+  contains "implant on the intact ct skull" "$work/err" "no defect found"
+[[ ! -e "$work/occiput/none.stl" ]] || { echo "FAIL an implant was written for the intact skull"; failed=$((failed + 1)); }
 
 # render: the demo's skull with its defect and its implant, as a PNG of the size asked for, the same
 # bytes every time; a bad size, a missing product or another format is bad input.

@@ -24,6 +24,8 @@ struct DefectSearchOptions {
   double minimumInscribedRadius = 10.0;  // mm: the defect holds a ball this wide with no bone in it
   std::size_t samples = 40000;   // surface samples for the mirror test
   int rayDirections = 12000;     // directions for the opening test
+  double vaultBelowEquator = 0.3;  // cosine to the skull base's direction up to which an opening counts as the vault's
+  double midlineReach = 10.0;      // mm beyond its radius from the mid-sagittal plane that an opening may lie
 };
 
 struct FoundDefect {
