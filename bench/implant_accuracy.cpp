@@ -105,7 +105,8 @@ int main(int argc, char** argv) {
           const TriMesh truthOuter = outerFacesAlong(defect.piece, design.patch);
           const SurfaceDeviation deviation = surfaceDeviation(design.solid.outerSurface, truthOuter);
           const double dice = diceOfSolids(design.solid.mesh, defect.piece, 0.5);
-          std::string notes = std::string("used ") + templateMethodName(design.templateMethod);
+          std::string notes = std::string("used ") + templateMethodName(design.templateMethod) +
+                              fmt::format(", volume {:.2f} of the piece's", design.solid.volume / defect.removedVolume);
           if (design.found)
             notes += fmt::format(", found {} {:.0f} mm off, at ({:.0f}, {:.0f}, {:.0f})", design.found->evidence,
                                  (design.patch.centre - spec.centre).norm(), design.patch.centre.x(), design.patch.centre.y(),
