@@ -107,6 +107,13 @@ int main(int argc, char** argv) {
           const double dice = diceOfSolids(design.solid.mesh, defect.piece, 0.5);
           std::string notes = std::string("used ") + templateMethodName(design.templateMethod) +
                               fmt::format(", volume {:.2f} of the piece's", design.solid.volume / defect.removedVolume);
+          // The removed bone's thickness along the axis at the defect's middle, beside the bone's
+          // thickness at the border that the implant's inside follows.
+          const std::vector<SurfaceHit> through =
+              SurfaceIndex(defect.piece).allHits(design.patch.centre + 40.0 * design.patch.axis, -design.patch.axis, 80.0);
+          if (through.size() >= 2)
+            notes += fmt::format(", bone {:.1f} mm thick in the middle, {:.1f} at the border", through[1].distance - through[0].distance,
+                                 design.medianBoneThickness);
           if (design.found)
             notes += fmt::format(", found {} {:.0f} mm off, at ({:.0f}, {:.0f}, {:.0f})", design.found->evidence,
                                  (design.patch.centre - spec.centre).norm(), design.patch.centre.x(), design.patch.centre.y(),
