@@ -83,6 +83,72 @@ class CommandKeys {
 
 bool isPlanFile(const std::string& input) { return std::filesystem::path(input).extension() == ".json"; }
 
+// --minimise-after N: after frame N the window is minimised as a user would, left so for a few of the
+// viewer's own waits (which must draw nothing), then restored; the viewer then draws on. Checks
+// that minimising is handled where the framebuffer keeps its size (X11).
+class MinimiseCheck {
+ public:
+  explicit MinimiseCheck(int afterFrame) : afterFrame_(afterFrame) {}
+
+  // Whether this turn of the loop is the check's (so nothing is drawn in it).
+  bool step(render::DesktopWindow& window, int drawn) {
+    using namespace std::chrono;
+    switch (state_) {
+      case State::Off: return false;
+      case State::Waiting:
+        if (drawn < afterFrame_) return false;
+        window.minimise();
+        asked_ = steady_clock::now();
+        state_ = State::Asked;
+        return true;
+      case State::Asked:
+        if (window.minimised()) {
+          state_ = State::Minimised;
+          drawnWhenMinimised_ = drawn;
+          return false;  // the viewer's own minimised path takes it from here
+        }
+        waitOrGiveUp("minimised");
+        return true;
+      case State::Minimised:
+        if (drawn != drawnWhenMinimised_) throw Error("--minimise-after: a frame was drawn while the window was minimised");
+        if (++waits_ < 5) return false;
+        window.restore();
+        asked_ = steady_clock::now();
+        state_ = State::Restoring;
+        return true;
+      case State::Restoring:
+        if (!window.minimised()) {
+          state_ = State::Done;
+          return false;
+        }
+        waitOrGiveUp("restored");
+        return true;
+      case State::Done: return false;
+    }
+    return false;
+  }
+
+  void report() const {
+    if (state_ == State::Off) return;
+    if (state_ != State::Done) throw Error("--minimise-after: the viewer closed before the window was minimised and restored");
+    std::printf("minimised after frame %d: %d waits without drawing, then restored\n", afterFrame_, waits_);
+  }
+
+ private:
+  enum class State { Off, Waiting, Asked, Minimised, Restoring, Done };
+
+  void waitOrGiveUp(const char* what) const {
+    if (std::chrono::steady_clock::now() - asked_ > std::chrono::seconds(5))
+      throw Error(std::string("--minimise-after: the window was not ") + what + " within 5 s (is a window manager running?)");
+    render::waitWindowEvents(0.05);
+  }
+
+  int afterFrame_;
+  State state_ = afterFrame_ > 0 ? State::Waiting : State::Off;
+  std::chrono::steady_clock::time_point asked_;
+  int drawnWhenMinimised_ = 0, waits_ = 0;
+};
+
 }  // namespace
 
 void addViewCommand(CLI::App& app) {
@@ -112,7 +178,7 @@ void addViewCommand(CLI::App& app) {
       "  calvaria view case.plan.json --products out/ --view left");
   static std::vector<std::string> inputs;
   static std::string view = "anterior", size = "1280x960", products, screenshot, resizeTo, scriptFile;
-  static int frames = 0;
+  static int frames = 0, minimiseAfter = 0;
   static bool noVsync = false, hidePanel = false, recover = false;
   command->add_option("INPUT", inputs, "meshes (.stl, .obj, .ply) and plans (.json)")->required();
   command->add_option("--view", view, "the view to start from")
@@ -122,6 +188,8 @@ void addViewCommand(CLI::App& app) {
   command->add_option("--frames", frames, "close after this many frames")->check(CLI::PositiveNumber);
   command->add_option("--screenshot", screenshot, "write the last frame to this PNG file");
   command->add_option("--resize-to", resizeTo, "resize the window to WIDTHxHEIGHT after the first frame");
+  command->add_option("--minimise-after", minimiseAfter, "minimise the window after this frame, and restore it a moment later")
+      ->check(CLI::PositiveNumber);
   command->add_flag("--no-vsync", noVsync, "draw as fast as possible instead of at the display's rate");
   command->add_flag("--hide-panel", hidePanel, "start without the panel (h shows it)");
   command->add_option("--script", scriptFile, "replay mouse and keys from this JSON file (see the docs), then close");
@@ -191,9 +259,15 @@ void addViewCommand(CLI::App& app) {
     std::optional<glm::vec3> orbitAnchor;  // the bone under the mouse where the orbit began
     bool orbiting = false;
     int drawn = 0;
+    MinimiseCheck minimiseCheck{minimiseAfter};
     auto lastFrame = std::chrono::steady_clock::now();
     while (!window.shouldClose()) {
       render::pollWindowEvents();
+      if (minimiseCheck.step(window, drawn)) continue;
+      if (window.minimised()) {  // nothing to see: wait for the window to come back, without drawing
+        render::waitWindowEvents(0.1);
+        continue;
+      }
       render::WindowInput input = window.takeInput();
       EditCommands commands = commandKeys.take(window.handle());
       if (script) input = script->input(drawn + 1, commands);  // the script's input replaces the window's
@@ -251,6 +325,7 @@ void addViewCommand(CLI::App& app) {
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext(ui);
     gpu.checkValidation();
+    minimiseCheck.report();
     if (!screenshot.empty()) {
       writeFileAtomically(screenshot, render::encodePng(target.screenshot()));
       std::printf("%s: %ux%u, frame %d, %zu swapchain%s made, drawn on %s\n", screenshot.c_str(), target.extent().width,

@@ -99,9 +99,18 @@ VkExtent2D DesktopWindow::framebufferSize() const {
   return {static_cast<std::uint32_t>(std::max(width, 0)), static_cast<std::uint32_t>(std::max(height, 0))};
 }
 
+bool DesktopWindow::minimised() const {
+  const VkExtent2D size = framebufferSize();
+  return glfwGetWindowAttrib(window_, GLFW_ICONIFIED) == GLFW_TRUE || size.width == 0 || size.height == 0;
+}
+
+void DesktopWindow::minimise() { glfwIconifyWindow(window_); }
+void DesktopWindow::restore() { glfwRestoreWindow(window_); }
+
 bool DesktopWindow::shouldClose() const { return glfwWindowShouldClose(window_) == GLFW_TRUE; }
 void DesktopWindow::setSize(int width, int height) { glfwSetWindowSize(window_, width, height); }
 
 void pollWindowEvents() { glfwPollEvents(); }
+void waitWindowEvents(double seconds) { glfwWaitEventsTimeout(seconds); }
 
 }  // namespace calvaria::render

@@ -238,6 +238,18 @@ if command -v xvfb-run >/dev/null; then
       --view left --out "$work/offscreen2.png" &&
     { if cmp -s "$work/resized.png" "$work/offscreen2.png"; then passed=$((passed + 1)); else
         echo "FAIL the resized window shows another picture than render"; failed=$((failed + 1)); fi; }
+  # Minimised after frame 2 (under a window manager: on X11 minimising is the manager's work, and
+  # the window keeps its size), the viewer draws nothing until the window is restored, then goes
+  # on to show the same picture; without a manager the check says that it found none.
+  check "view minimised" 0 env CALVARIA_VULKAN_VALIDATION=1 xvfb-run -a -s "-screen 0 1280x1024x24" "$here/with_window_manager.sh" \
+    "$calvaria" view "$assets/meshes/skull_low_resolution.obj" --size 320x240 --view left --frames 6 --hide-panel \
+    --minimise-after 2 --screenshot "$work/minimised.png" &&
+    contains "view minimised" "$work/out" "minimised after frame 2: 5 waits without drawing, then restored" &&
+    contains "view minimised and restored" "$work/out" "320x240, frame 6, 1 swapchain made" &&
+    { if cmp -s "$work/minimised.png" "$work/offscreen.png"; then passed=$((passed + 1)); else
+        echo "FAIL the restored window shows another picture than render"; failed=$((failed + 1)); fi; }
+  check "view minimised without a window manager" 2 "${viewer[@]}" "$assets/meshes/skull_low_resolution.obj" --size 320x240 \
+    --hide-panel --frames 6 --minimise-after 2 && contains "view minimised without a window manager" "$work/err" "is a window manager running?"
   # With its panel the window shows more than the scene: the panel's pixels differ from render's.
   check "view with panel" 0 "${viewer[@]}" "$assets/meshes/skull_low_resolution.obj" --size 320x240 --view left --frames 3 \
     --screenshot "$work/panel.png" &&

@@ -38,7 +38,11 @@ class DesktopWindow {
   // A surface for `instance`; the caller (a WindowTarget) owns it.
   VkSurfaceKHR createSurface(VkInstance instance) const;
 
-  VkExtent2D framebufferSize() const;  // 0 x 0 while minimised
+  VkExtent2D framebufferSize() const;  // 0 x 0 while minimised (on most window systems)
+  // Minimised (iconified): on X11 the framebuffer keeps its size, so this asks the window manager.
+  bool minimised() const;
+  void minimise();  // as the user would; needs a window manager on X11
+  void restore();
   bool shouldClose() const;
   void setSize(int width, int height);
 
@@ -52,5 +56,8 @@ class DesktopWindow {
 
 // Handles the window system's events that arrived (input, resizes); returns at once.
 void pollWindowEvents();
+// Sleeps until an event arrives or `seconds` have passed, then handles the events (while minimised:
+// nothing to draw, so no reason to spin).
+void waitWindowEvents(double seconds);
 
 }  // namespace calvaria::render
