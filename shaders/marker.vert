@@ -16,7 +16,7 @@ layout(location = 2) flat out vec4 markerColour;
 
 void main() {
   worldPosition = inCentreRadius.xyz + inCentreRadius.w * inPosition;
-  normalAndScalar = vec4(inNormal, 0.0);
+  normalAndScalar = vec4(mat3(views.viewRotation[gl_ViewIndex]) * inNormal, 0.0);  // in view space, for the lights
   markerColour = inColour;
   gl_Position = views.viewProjection[gl_ViewIndex] * vec4(worldPosition, 1.0);
 }

@@ -11,19 +11,19 @@ namespace {
 // The uniform block of shaders/views.glsl.
 struct ViewsBlock {
   glm::mat4 viewProjection[2];
+  glm::mat4 viewRotation[2];
   glm::vec4 eye[2];
-  glm::vec4 keyLight[2];
-  glm::vec4 toViewer[2];
-  glm::vec4 halfway[2];
+  glm::vec4 sectionInView[2];
   glm::vec4 viewport;
   glm::vec4 section;
   glm::vec4 sectionCap;
 };
 
-// The key light comes from the viewer's upper left, a little in front: a fixed direction in view space.
-glm::vec3 keyLightDirection(const glm::mat4& view) {
-  const glm::vec3 inView = glm::normalize(glm::vec3(-0.45f, 0.65f, 0.6f));
-  return glm::normalize(glm::vec3(glm::inverse(view) * glm::vec4(inView, 0.0f)));
+// The view matrix's rotation alone: a view may scale the world (a skull held larger in a headset),
+// and the lighting wants unit normals.
+glm::mat3 rotationOf(const glm::mat4& view) {
+  const glm::mat3 linear(view);
+  return glm::mat3(glm::normalize(linear[0]), glm::normalize(linear[1]), glm::normalize(linear[2]));
 }
 
 }  // namespace
@@ -44,9 +44,7 @@ void SceneUniforms::write(std::span<const CameraView> views, VkExtent2D extent, 
     viewProjection_[k] = block.viewProjection[k] = view.projection * view.view;
     block.eye[k] = glm::inverse(view.view) * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
     eye_[k] = glm::vec3(block.eye[k]);
-    block.keyLight[k] = glm::vec4(keyLightDirection(view.view), 0.0f);
-    block.toViewer[k] = glm::vec4(glm::normalize(glm::vec3(glm::inverse(view.view) * glm::vec4(0.0f, 0.0f, 1.0f, 0.0f))), 0.0f);
-    block.halfway[k] = glm::vec4(glm::normalize(glm::vec3(block.toViewer[k]) + glm::vec3(block.keyLight[k])), 0.0f);
+    block.viewRotation[k] = glm::mat4(rotationOf(view.view));
   }
   extent_ = extent;
   block.viewport = glm::vec4(float(extent.width), float(extent.height), 0.0f, 0.0f);
@@ -54,6 +52,7 @@ void SceneUniforms::write(std::span<const CameraView> views, VkExtent2D extent, 
     const glm::vec3 normal = glm::normalize(section->normal);
     block.section = glm::vec4(normal, glm::dot(normal, section->point));
     block.sectionCap = glm::vec4(section->capColour, 1.0f);
+    for (std::size_t k = 0; k < 2; ++k) block.sectionInView[k] = glm::vec4(glm::mat3(block.viewRotation[k]) * normal, 0.0f);
   }
   std::memcpy(buffer_.mapped(), &block, sizeof block);
 }

@@ -28,9 +28,13 @@ contains() {  # contains NAME FILE PHRASE
   passed=$((passed + 1))
 }
 
+# With CALVARIA_GOLDEN_ACTUAL=DIR a picture that differs is also copied to DIR/NAME, so that a person
+# can look at it and copy it over the golden.
 golden() {  # golden ACTUAL NAME: the picture must equal tests/cli/expected/NAME byte for byte
   if cmp -s "$1" "$expected/$2"; then passed=$((passed + 1)); else
-    echo "FAIL $(basename "$1") differs from tests/cli/expected/$2 (see $1)"; failed=$((failed + 1)); return 1
+    echo "FAIL $(basename "$1") differs from tests/cli/expected/$2 (see $1)"; failed=$((failed + 1))
+    if [[ -n "${CALVARIA_GOLDEN_ACTUAL:-}" ]]; then mkdir -p "$CALVARIA_GOLDEN_ACTUAL" && cp "$1" "$CALVARIA_GOLDEN_ACTUAL/$2"; fi
+    return 1
   fi
 }
 
