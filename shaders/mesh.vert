@@ -11,9 +11,11 @@ layout(location = 1) in vec3 inNormal;
 layout(location = 2) in float inScalar;
 
 layout(location = 0) out vec3 worldPosition;
-layout(location = 1) out vec4 normalAndScalar;
+layout(location = 1) out vec4 normalAndScalar;  // packed: every interpolated output costs per pixel
+// The draw's colours handed on as flat inputs: lavapipe makes a fragment shader pay for each uniform
+// it loads at every pixel, and a flat input far less.
 layout(location = 2) flat out vec4 frontColour;
-layout(location = 3) flat out vec3 backColour;  // packed: every interpolated output costs per pixel
+layout(location = 3) flat out vec3 backColour;
 
 void main() {
   const vec4 world = draw.model * vec4(inPosition, 1.0);
