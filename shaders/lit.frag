@@ -5,7 +5,8 @@
 // brings out the relief of bone; back faces in their own tint, so that a cut-open shell reads as one;
 // colour maps for scalars; a highlight for the hovered and the selected object. Built twice: with
 // SECTION_VIEW it also cuts away what lies on the section plane's far side and caps closed solids;
-// with MARKER it takes each marker's colour from the vertex shader instead of the draw's.
+// with MARKER it takes each marker's colour (per instance) instead of the draw's front and back
+// colours, which mesh.vert hands on as flat inputs.
 #include "views.glsl"
 #include "draw.glsl"
 #include "colour_maps.glsl"
