@@ -6,7 +6,6 @@
 
 #include "calvaria/planning/bent_sphere_template.hpp"
 #include "calvaria/planning/error.hpp"
-#include "calvaria/planning/mesh_repair.hpp"
 #include "calvaria/planning/surface_sampling.hpp"
 #include "calvaria/planning/symmetry_plane.hpp"
 #include "calvaria/planning/template_surface.hpp"
@@ -41,15 +40,6 @@ LocatedDefect locateDefect(const SurfaceIndex& skull, Eigen::Vector3d centre, co
     if (border.centroid().norm() < 0.5) break;
   }
   return located;
-}
-
-// Removes the faces whose centroid is farther than `reach` from `centre`.
-void keepNear(TriMesh& mesh, const Eigen::Vector3d& centre, double reach) {
-  std::vector<int> far;
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-    if ((faceCentroid(mesh, f) - centre).norm() > reach) far.push_back(static_cast<int>(f));
-  removeFaces(mesh, far);
-  removeUnusedVertices(mesh);
 }
 
 }  // namespace
@@ -118,9 +108,6 @@ ImplantDesign designImplant(const SurfaceIndex& skullIndex, const ImplantDesignO
       const MirroredTemplate mirrored = mirroredTemplate(skull, *design.symmetryPlane, region);
       design.templateMesh = mirrored.mesh;
       design.templateFitRms = mirrored.rmsOnRing;
-      // Only the mirrored bone around the defect is template; the rest of the skull would only make
-      // every later ray slower.
-      keepNear(design.templateMesh, region.centre, region.radius + region.ringWidth + 20.0);
       break;
     }
     case TemplateMethod::Sphere: {

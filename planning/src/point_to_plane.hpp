@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <numeric>
 #include <utility>
 #include <vector>
@@ -54,10 +55,20 @@ inline TrimmedStep trimmedPointToPlaneStep(const Eigen::MatrixX3d& source, const
   const auto n = static_cast<std::size_t>(source.rows());
   std::vector<double> distances(n);
   std::vector<Eigen::Index> partner(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto [closest, squared] = index.closest(source.row(static_cast<Eigen::Index>(i)).transpose());
-    partner[i] = closest;
-    distances[i] = squared;
+  const auto pairUp = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const auto [closest, squared] = index.closest(source.row(static_cast<Eigen::Index>(i)).transpose());
+      partner[i] = closest;
+      distances[i] = squared;
+    }
+  };
+  // The searches are most of an ICP step: a large step shares them with a second thread.
+  if (n >= 1000) {
+    auto secondHalf = std::async(std::launch::async, pairUp, n / 2, n);
+    pairUp(0, n / 2);
+    secondHalf.get();
+  } else {
+    pairUp(0, n);
   }
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);

@@ -56,7 +56,7 @@ SymmetryPlaneResult runMirrorIcp(const Eigen::MatrixX3d& samples, const detail::
     const double turned = std::acos(std::clamp(next.normal.dot(plane.normal), -1.0, 1.0));
     const double moved = std::abs(plane.signedDistance(next.point));
     plane = next;
-    if (turned < 1e-6 && moved < 1e-5) break;
+    if (turned < 2e-5 && moved < 5e-3) break;  // 0.002 mm across the skull; trimming can make it cycle below that
   }
   result.plane = plane;
   return result;
@@ -78,7 +78,7 @@ SymmetryPlaneResult estimateSymmetryPlane(const TriMesh& skull, const SymmetryPl
   const Eigen::MatrixX3d samples = sampleSurface(skull, options.samples, &excluded);
   if (samples.rows() < 10) throw Error("symmetry plane: the excluded region leaves too little bone to compare");
   std::vector<int> targetFaces;
-  const Eigen::MatrixX3d targets = sampleSurface(skull, 8 * options.samples, nullptr, &targetFaces);
+  const Eigen::MatrixX3d targets = sampleSurface(skull, 4 * options.samples, nullptr, &targetFaces);
   const Eigen::MatrixX3d faceNormal = faceNormals(skull);
   Eigen::MatrixX3d targetNormals(targets.rows(), 3);
   for (Eigen::Index i = 0; i < targets.rows(); ++i) targetNormals.row(i) = faceNormal.row(targetFaces[static_cast<std::size_t>(i)]);
@@ -114,12 +114,15 @@ SymmetryPlaneResult estimateSymmetryPlane(const TriMesh& skull, const SymmetryPl
         directions.push_back(d.normalized());
       }
   const Eigen::MatrixX3d coarse = everyNth(samples, 20);
+  // Ranking the starts needs no fine targets: an eighth of them (about 3 mm apart) search faster.
+  const Eigen::MatrixX3d coarseTargets = everyNth(targets, 8), coarseNormals = everyNth(targetNormals, 8);
+  const detail::PointIndex coarseIndex(coarseTargets);
   SymmetryPlaneOptions brief = options;
   brief.maxIterations = 12;
   std::vector<std::future<SymmetryPlaneResult>> runs;
   for (const Eigen::Vector3d& normal : directions)
     runs.push_back(std::async(std::launch::async, [&, normal] {
-      return runMirrorIcp(coarse, index, targets, targetNormals, Plane{centre.transpose(), normal}, brief);
+      return runMirrorIcp(coarse, coarseIndex, coarseTargets, coarseNormals, Plane{centre.transpose(), normal}, brief);
     }));
   SymmetryPlaneResult best;
   best.rmsDistance = std::numeric_limits<double>::infinity();

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "calvaria/planning/error.hpp"
+#include "calvaria/planning/mesh_repair.hpp"
 #include "calvaria/planning/primitive_meshes.hpp"
 #include "calvaria/planning/surface_sampling.hpp"
 #include "bone_tables.hpp"
@@ -19,6 +20,18 @@ namespace calvaria {
 namespace {
 
 constexpr std::size_t kRingSamples = 6000;
+constexpr double kTemplateReach = 20.0;  // mm of mirrored bone kept beyond the ring
+
+// The faces whose centroid lies within `reach` of `centre`, in their order, with their vertices.
+TriMesh facesNear(const TriMesh& mesh, const Eigen::Vector3d& centre, double reach) {
+  std::vector<int> far;
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+    if ((faceCentroid(mesh, f) - centre).norm() > reach) far.push_back(static_cast<int>(f));
+  TriMesh near = mesh;
+  removeFaces(near, far);
+  removeUnusedVertices(near);
+  return near;
+}
 
 // Faces whose centroid lies outside the ring [inner, outer) around the centre are masked out.
 std::vector<bool> outsideRing(const TriMesh& mesh, const Eigen::Vector3d& centre, double inner, double outer) {
@@ -42,17 +55,20 @@ void requireSamples(const Eigen::MatrixX3d& samples, const DefectRegion& region,
 
 MirroredTemplate mirroredTemplate(const TriMesh& skull, const Plane& plane, const DefectRegion& region) {
   MirroredTemplate result;
-  result.mesh = skull;
+  // Only the bone whose mirror image lands near the defect is copied (the fit moves it by a few mm
+  // at most): the rest of the skull would only make the fit and every later ray slower.
+  result.mesh = facesNear(skull, plane.reflect(region.centre), region.radius + region.ringWidth + kTemplateReach + 10.0);
   transformMesh(result.mesh, plane.reflectionLinear(), plane.reflectionTranslation());
 
   // Target: the skull's bone on the ring, with normals. Source: the mirrored copy on a slightly
   // narrower ring, so that every source point has bone to land on after a small motion.
   const double inner = region.radius, outer = region.radius + region.ringWidth;
-  std::vector<bool> targetMask = outsideRing(skull, region.centre, inner - 2.0, outer + 2.0);
+  const TriMesh near = facesNear(skull, region.centre, outer + 2.0);
+  std::vector<bool> targetMask = outsideRing(near, region.centre, inner - 2.0, outer + 2.0);
   std::vector<int> targetFaces;
-  const Eigen::MatrixX3d targets = sampleSurface(skull, 8 * kRingSamples, &targetMask, &targetFaces);
+  const Eigen::MatrixX3d targets = sampleSurface(near, 8 * kRingSamples, &targetMask, &targetFaces);
   requireSamples(targets, region, "mirrored template");
-  const Eigen::MatrixX3d skullNormals = faceNormals(skull);
+  const Eigen::MatrixX3d skullNormals = faceNormals(near);
   Eigen::MatrixX3d targetNormals(targets.rows(), 3);
   for (Eigen::Index i = 0; i < targets.rows(); ++i) targetNormals.row(i) = skullNormals.row(targetFaces[static_cast<std::size_t>(i)]);
   const detail::PointIndex index(targets);
@@ -75,7 +91,8 @@ MirroredTemplate mirroredTemplate(const TriMesh& skull, const Plane& plane, cons
       step.linear() = R;
       step.translation() = t;
       result.fit = step * result.fit;
-      if (Eigen::AngleAxisd(R).angle() < 1e-7 && t.norm() < 1e-6) break;
+      // Steps this small (0.02 mm) no longer change the implant; trimming can make the fit cycle there.
+      if (Eigen::AngleAxisd(R).angle() < 1e-4 && t.norm() < 0.02) break;
     }
   };
   Eigen::MatrixX3d coarse(source.rows() / 4, 3);
@@ -84,6 +101,7 @@ MirroredTemplate mirroredTemplate(const TriMesh& skull, const Plane& plane, cons
   source = ((source * result.fit.linear().transpose()).rowwise() + result.fit.translation().transpose()).eval();
   align(source, 5);
   transformMesh(result.mesh, result.fit.linear(), result.fit.translation());
+  result.mesh = facesNear(result.mesh, region.centre, region.radius + region.ringWidth + kTemplateReach);
   return result;
 }
 
@@ -130,12 +148,12 @@ SphereTemplate fitRingSphere(const SurfaceIndex& skullIndex, const DefectRegion&
   std::vector<bool> mask = outsideRing(skull, region.centre, region.radius, region.radius + region.ringWidth);
   // Only the outer table: on the ring, faces whose normal points towards the skull's centre are the
   // inner table, and a sphere through both tables would lie inside the bone.
-  const Eigen::MatrixX3d normals = faceNormals(skull);
   const BoundingBox box = boundingBox(skull);
   const Eigen::Vector3d skullCentre = 0.5 * (box.min + box.max);
   for (Eigen::Index f = 0; f < skull.F.rows(); ++f) {
     if (mask[static_cast<std::size_t>(f)]) continue;
-    if (normals.row(f).dot(faceCentroid(skull, f) - skullCentre) <= 0.0) mask[static_cast<std::size_t>(f)] = true;
+    const Eigen::Vector3d a = skull.V.row(skull.F(f, 0)), b = skull.V.row(skull.F(f, 1)), c = skull.V.row(skull.F(f, 2));
+    if ((b - a).cross(c - a).dot(faceCentroid(skull, f) - skullCentre) <= 0.0) mask[static_cast<std::size_t>(f)] = true;
   }
   const Eigen::MatrixX3d samples = sampleSurface(skull, kRingSamples, &mask);
   requireSamples(samples, region, "sphere template");
@@ -159,7 +177,9 @@ SphereTemplate fitRingSphere(const SurfaceIndex& skullIndex, const DefectRegion&
 SphereTemplate sphereTemplate(const SurfaceIndex& skullIndex, const DefectRegion& region) {
   SphereTemplate result = fitRingSphere(skullIndex, region);
   const SphereFit& sphere = result.sphere;
-  const int segments = std::max(64, static_cast<int>(std::ceil(2.0 * std::numbers::pi * sphere.radius / 1.0)));
+  // 2 mm between vertices at the equator: the facets stay within 0.01 mm of a sphere of a head's size,
+  // and the index built over them (every design builds several) costs a quarter of 1 mm facets'.
+  const int segments = std::max(64, static_cast<int>(std::ceil(2.0 * std::numbers::pi * sphere.radius / 2.0)));
   result.mesh = sphereMesh(sphere.centre, sphere.radius, segments / 2, segments);
   if (result.boneThickness > 0.0 && result.boneThickness < sphere.radius) {
     TriMesh inner = sphereMesh(sphere.centre, sphere.radius - result.boneThickness, segments / 2, segments);

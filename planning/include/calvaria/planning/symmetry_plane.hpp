@@ -12,7 +12,7 @@ namespace calvaria {
 
 struct SymmetryPlaneOptions {
   int maxIterations = 50;
-  std::size_t samples = 20000;       // points spread evenly by area over the skull (8 times as many as targets)
+  std::size_t samples = 20000;       // points spread evenly by area over the skull (its surface, 4 times as dense, is the target)
   double inlierFraction = 0.8;       // the best-matching pairs that steer each step: ignores the defect
   std::optional<Eigen::Vector3d> excludeCentre;  // leave out bone near a known defect...
   double excludeRadius = 0.0;                    // ...within this radius, mm

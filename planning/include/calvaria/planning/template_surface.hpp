@@ -20,7 +20,7 @@ struct DefectRegion {
 };
 
 struct MirroredTemplate {
-  TriMesh mesh;                    // the mirrored skull after the fit, outward facing
+  TriMesh mesh;                    // the mirrored skull after the fit, outward facing, within 20 mm of the ring
   Eigen::Isometry3d fit = Eigen::Isometry3d::Identity();  // applied after the mirroring
   double rmsOnRing = 0.0;          // mm, point-to-plane, template vs. bone on the surrounding ring
   int iterations = 0;
