@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -18,6 +19,7 @@ constexpr double kRadialStep = 1.0;  // mm between probes when walking out to th
 constexpr int kBisections = 7;       // refine the border to kRadialStep / 2^7 < 0.01 mm
 constexpr double kRimStep = 0.5;     // mm beyond the border where the edge markers take their height
 constexpr double kSolidRun = 2.0;    // mm of bone that must follow the border (ignores loose specks in the hole)
+constexpr double kSlopeReach = 3.0;  // mm either side of a point over which the template's tilt is taken
 
 using Polygon = std::vector<Eigen::Vector2d>;
 
@@ -56,8 +58,23 @@ class RayProbe {
   Eigen::Vector3d origin(const Eigen::Vector2d& q) const { return patch_.lift(q, kRayStart); }
 
   // How much shorter the bone's true thickness is than its length along the axis under q: the cosine
-  // of the guide's tilt there (the guide is smooth where a stair-stepped skull is not).
+  // of the template's tilt there, from its slope over kSlopeReach either side (a mirrored template's
+  // facets are stair-stepped, and the guide sphere can be tilted more than a flat bone such as the
+  // occipital squama: measured in bench/implant_accuracy). The guide's tilt where the template ends.
   double tiltCosine(const Eigen::Vector2d& q) const {
+    std::array<double, 4> heights{};
+    const std::array<Eigen::Vector2d, 4> offsets = {Eigen::Vector2d(kSlopeReach, 0.0), Eigen::Vector2d(-kSlopeReach, 0.0),
+                                                   Eigen::Vector2d(0.0, kSlopeReach), Eigen::Vector2d(0.0, -kSlopeReach)};
+    bool covered = true;
+    for (std::size_t i = 0; i < offsets.size() && covered; ++i) {
+      const auto tables = surfaceAt(template_, q + offsets[i]);
+      covered = tables.has_value();
+      if (covered) heights[i] = -tables->outer->distance;
+    }
+    if (covered) {
+      const Eigen::Vector2d slope((heights[0] - heights[1]) / (2.0 * kSlopeReach), (heights[2] - heights[3]) / (2.0 * kSlopeReach));
+      return std::max(0.2, 1.0 / std::sqrt(1.0 + slope.squaredNorm()));
+    }
     const auto guide = surfaceAt(guide_, q);
     return guide ? std::max(0.2, std::abs(guide->outer->normal.dot(patch_.axis))) : 1.0;
   }
