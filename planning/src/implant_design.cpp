@@ -6,6 +6,8 @@
 
 #include "calvaria/planning/bent_sphere_template.hpp"
 #include "calvaria/planning/error.hpp"
+#include "calvaria/planning/mesh_repair.hpp"
+#include "calvaria/planning/primitive_meshes.hpp"
 #include "calvaria/planning/surface_sampling.hpp"
 #include "calvaria/planning/symmetry_plane.hpp"
 #include "calvaria/planning/template_surface.hpp"
@@ -20,23 +22,38 @@ DefectPatch patchFromSphere(const SphereFit& sphere, const Eigen::Vector3d& near
   return DefectPatch::from(sphere.centre + sphere.radius * axis, axis);
 }
 
+// The near half of the sphere's outer surface, all that the border's rays along the axis can meet:
+// a quarter of the sphere template's faces, so that each pass below indexes it quickly.
+TriMesh guideSphere(const SphereFit& sphere, const Eigen::Vector3d& axis) {
+  const int segments = sphereTemplateSegments(sphere.radius);
+  TriMesh mesh = sphereMesh(sphere.centre, sphere.radius, segments / 2, segments);
+  std::vector<int> farSide;
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+    if ((faceCentroid(mesh, f) - sphere.centre).dot(axis) < 0.0) farSide.push_back(static_cast<int>(f));
+  removeFaces(mesh, farSide);
+  removeUnusedVertices(mesh);
+  return mesh;
+}
+
 // Centres the patch on the defect: traces the border near the sphere through the bone around it and
-// moves the centre to the border's centroid, up to three times.
+// moves the centre to the border's centroid, up to six times. Each pass moves it by about 60 % of
+// the offset left (the border is traced from the old centre): a 45 mm defect found 8 mm off its
+// middle needs five passes to come within 0.5 mm.
 LocatedDefect locateDefect(const SurfaceIndex& skull, Eigen::Vector3d centre, const ImplantDesignOptions& options) {
   LocatedDefect located;
   double& radius = located.radius;
   DefectPatch& patch = located.patch;
-  for (int pass = 0; pass < 3; ++pass) {
+  for (int pass = 0; pass < 6; ++pass) {
     // First pass: the defect's size is unknown, so all the bone within 60 mm steers the axis.
     const DefectRegion region = pass == 0 ? DefectRegion{centre, 2.0, 60.0} : DefectRegion{centre, radius + 2.0, options.templateRingWidth};
-    const SphereTemplate sphere = sphereTemplate(skull, region);
-    patch = patchFromSphere(sphere.sphere, centre);
+    const SphereFit sphere = fitRingSphere(skull, region).sphere;
+    patch = patchFromSphere(sphere, centre);
+    located.guide = guideSphere(sphere, patch.axis);
     MarkerProposalOptions probe = options.proposal;
     probe.spacing = std::max(probe.spacing, 6.0);  // to find the centre and the size, coarse is enough
-    const DefectBorder border = traceDefectBorder(skull, SurfaceIndex(sphere.mesh), patch, probe);
+    const DefectBorder border = traceDefectBorder(skull, SurfaceIndex(located.guide), patch, probe);
     radius = border.radiusMax();
     centre = patch.lift(border.centroid(), 0.0);
-    located.guide = sphere.mesh;
     if (border.centroid().norm() < 0.5) break;
   }
   return located;

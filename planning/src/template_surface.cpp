@@ -174,12 +174,16 @@ SphereTemplate fitRingSphere(const SurfaceIndex& skullIndex, const DefectRegion&
   return result;
 }
 
+int sphereTemplateSegments(double radius) {
+  // 2 mm between vertices at the equator: the facets stay within 0.01 mm of a sphere of a head's size,
+  // and the index built over them (every design builds several) costs a quarter of 1 mm facets'.
+  return std::max(64, static_cast<int>(std::ceil(2.0 * std::numbers::pi * radius / 2.0)));
+}
+
 SphereTemplate sphereTemplate(const SurfaceIndex& skullIndex, const DefectRegion& region) {
   SphereTemplate result = fitRingSphere(skullIndex, region);
   const SphereFit& sphere = result.sphere;
-  // 2 mm between vertices at the equator: the facets stay within 0.01 mm of a sphere of a head's size,
-  // and the index built over them (every design builds several) costs a quarter of 1 mm facets'.
-  const int segments = std::max(64, static_cast<int>(std::ceil(2.0 * std::numbers::pi * sphere.radius / 2.0)));
+  const int segments = sphereTemplateSegments(sphere.radius);
   result.mesh = sphereMesh(sphere.centre, sphere.radius, segments / 2, segments);
   if (result.boneThickness > 0.0 && result.boneThickness < sphere.radius) {
     TriMesh inner = sphereMesh(sphere.centre, sphere.radius - result.boneThickness, segments / 2, segments);

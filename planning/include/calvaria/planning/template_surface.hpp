@@ -43,7 +43,7 @@ SphereFit fitSphere(const Eigen::MatrixX3d& points);
 
 // The sphere fitted to the outer table on the ring around the defect, as a shell of the bone's
 // thickness there: the fitted sphere outward, a concentric one `boneThickness` further in facing
-// inward (about 1 mm edges). Without a measurable inner table (a skull given as one surface) the
+// inward (about 2 mm edges). Without a measurable inner table (a skull given as one surface) the
 // shell is the sphere alone and boneThickness is 0.
 struct SphereTemplate {
   TriMesh mesh;
@@ -54,5 +54,7 @@ SphereTemplate sphereTemplate(const SurfaceIndex& skull, const DefectRegion& reg
 SphereTemplate sphereTemplate(const TriMesh& skull, const DefectRegion& region);
 // The fit alone (sphere and bone thickness, no mesh), for templates that mesh it their own way.
 SphereTemplate fitRingSphere(const SurfaceIndex& skull, const DefectRegion& region);
+// Segments around the equator of the sphere template's mesh (sphereMesh takes half as many rings).
+int sphereTemplateSegments(double radius);
 
 }  // namespace calvaria
