@@ -1,13 +1,15 @@
-// Implant design end to end on skull-like shells whose missing bone is known exactly, and each step
-// (markers, smoothing, triangulation, solid) on its own. Tolerances are in mm.
+// Implant design end to end on skull-like shells whose missing bone is known exactly and on the CT
+// skull, and each step (markers, smoothing, triangulation, solid) on its own. Tolerances are in mm.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <numbers>
 
 #include "calvaria/planning/defect.hpp"
 #include "calvaria/planning/error.hpp"
 #include "calvaria/planning/implant_design.hpp"
 #include "calvaria/planning/marker_smoothing.hpp"
+#include "calvaria/planning/mesh_io.hpp"
 #include "calvaria/planning/marker_triangulation.hpp"
 #include "calvaria/planning/mesh_topology.hpp"
 #include "calvaria/planning/primitive_meshes.hpp"
@@ -106,6 +108,32 @@ TEST(ImplantDesign, SphereImplantRestoresAMidlineDefectOfASphericalSkull) {
   EXPECT_GT(diceOfSolids(design.solid.mesh, defect.piece, 0.5), 0.9);
   options.smoothing.iterations = 0;  // the template itself is exact here
   EXPECT_LT(surfaceDeviation(designImplant(defect.defective, options).solid.outerSurface, truth).mean, 0.1);
+}
+
+TEST(ImplantDesign, LargeOccipitalDefectOfTheCtSkullMeetsTheMidlineTargets) {
+  // The CT skull (stair-stepped, partial base) with a 45 mm craniectomy over the occipital midline,
+  // cut where a ray from the skull's middle toward the back and a little up leaves the bone.
+  const TriMesh skull = readMesh(std::filesystem::path(CALVARIA_TEST_DATA) / "ct_skull_40k.stl");
+  const BoundingBox box = boundingBox(skull);
+  const std::vector<SurfaceHit> hits =
+      SurfaceIndex(skull).allHits(0.5 * (box.min + box.max), Eigen::Vector3d(0.0, 1.0, 0.15).normalized());
+  ASSERT_FALSE(hits.empty());
+  DefectSpec spec;
+  spec.centre = hits.back().point;
+  spec.radius = 45.0;
+  spec.cylinderHalfLength = 12.0 + 45.0 * 45.0 / 180.0 + 10.0;  // through the bone at the rim, as bench/implant_accuracy
+  const DefectResult defect = makeDefect(skull, spec);
+  ImplantDesignOptions options;
+  options.defectCentre = spec.centre;
+  const ImplantDesign design = designImplant(defect.defective, options);
+  EXPECT_EQ(design.templateMethod, TemplateMethod::Sphere);
+  const SurfaceDeviation deviation = surfaceDeviation(design.solid.outerSurface, outerFacesAlong(defect.piece, design.patch));
+  // The targets for a midline defect with the sphere template: mean within 1.5 mm, Dice over
+  // 0.85 (measured: 0.62 mm, HD95 1.58 mm, Dice 0.864; the sphere bent onto the whole 20 mm ring of
+  // bone instead of the 6 mm next to the hole gave Dice 0.849).
+  EXPECT_LT(deviation.mean, 1.5);
+  EXPECT_LT(deviation.hd95, 2.0);
+  EXPECT_GT(diceOfSolids(design.solid.mesh, defect.piece, 0.5), 0.85);
 }
 
 TEST(ImplantDesign, GivenThicknessAndClearanceShapeTheSolid) {
