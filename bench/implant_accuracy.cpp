@@ -83,6 +83,7 @@ int main(int argc, char** argv) {
         continue;
       }
       std::printf("%-21s %3.0f cut at (%.0f, %.0f, %.0f)\n", site.name, radius, spec.centre.x(), spec.centre.y(), spec.centre.z());
+      const SurfaceIndex pieceIndex(defect.piece);  // for the removed bone's thickness in each row
       struct Variant {
         const char* label;
         TemplateMethod method;
@@ -110,7 +111,7 @@ int main(int argc, char** argv) {
           // The removed bone's thickness along the axis at the defect's middle, beside the bone's
           // thickness at the border that the implant's inside follows.
           const std::vector<SurfaceHit> through =
-              SurfaceIndex(defect.piece).allHits(design.patch.centre + 40.0 * design.patch.axis, -design.patch.axis, 80.0);
+              pieceIndex.allHits(design.patch.centre + 40.0 * design.patch.axis, -design.patch.axis, 80.0);
           if (through.size() >= 2)
             notes += fmt::format(", bone {:.1f} mm thick in the middle, {:.1f} at the border", through[1].distance - through[0].distance,
                                  design.medianBoneThickness);

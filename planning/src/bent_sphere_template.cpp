@@ -34,7 +34,8 @@ SphereTemplate bentSphereTemplate(const SurfaceIndex& skull, const DefectPatch& 
   // The outer table's height on the ring's inner part, less the sphere's, on a polar grid of about 2 mm.
   std::vector<Eigen::Vector2d> points;
   std::vector<double> misfit;
-  for (double rho = region.radius; rho <= region.radius + std::min(options.bendRingWidth, region.ringWidth) + 1e-9; rho += 2.0) {
+  const double bendReach = region.radius + std::min(options.bendRingWidth, region.ringWidth);
+  for (double rho = region.radius; rho <= bendReach + 1e-9; rho += 2.0) {
     const int count = static_cast<int>(std::ceil(2.0 * std::numbers::pi * rho / 2.0));
     for (int k = 0; k < count; ++k) {
       const double angle = 2.0 * std::numbers::pi * k / count;
@@ -53,9 +54,7 @@ SphereTemplate bentSphereTemplate(const SurfaceIndex& skull, const DefectPatch& 
   if (points.size() < 50)
     throw Error(fmt::format("sphere template: only {} points of outer table found on the ring {:.0f}-{:.0f} mm around "
                             "({:.1f}, {:.1f}, {:.1f}); the defect is open to the edge of the skull",
-                            points.size(), region.radius, region.radius + std::min(options.bendRingWidth, region.ringWidth),
-                            patch.centre.x(), patch.centre.y(),
-                            patch.centre.z()));
+                            points.size(), region.radius, bendReach, patch.centre.x(), patch.centre.y(), patch.centre.z()));
   const ThinPlateSpline bend(points, misfit, options.smoothing);
 
   // The height field over the disk out to the ring's edge: outer surface, and the inner one the bone's

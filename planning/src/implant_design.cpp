@@ -26,13 +26,11 @@ DefectPatch patchFromSphere(const SphereFit& sphere, const Eigen::Vector3d& near
 // a quarter of the sphere template's faces, so that each pass below indexes it quickly.
 TriMesh guideSphere(const SphereFit& sphere, const Eigen::Vector3d& axis) {
   const int segments = sphereTemplateSegments(sphere.radius);
-  TriMesh mesh = sphereMesh(sphere.centre, sphere.radius, segments / 2, segments);
-  std::vector<int> farSide;
+  const TriMesh mesh = sphereMesh(sphere.centre, sphere.radius, segments / 2, segments);
+  std::vector<bool> nearSide(static_cast<std::size_t>(mesh.F.rows()));
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-    if ((faceCentroid(mesh, f) - sphere.centre).dot(axis) < 0.0) farSide.push_back(static_cast<int>(f));
-  removeFaces(mesh, farSide);
-  removeUnusedVertices(mesh);
-  return mesh;
+    nearSide[static_cast<std::size_t>(f)] = (faceCentroid(mesh, f) - sphere.centre).dot(axis) >= 0.0;
+  return keptFaces(mesh, nearSide);
 }
 
 // Centres the patch on the defect: traces the border near the sphere through the bone around it and

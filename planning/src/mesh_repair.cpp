@@ -159,6 +159,16 @@ std::size_t removeUnusedVertices(TriMesh& mesh) {
   return removed;
 }
 
+TriMesh keptFaces(const TriMesh& mesh, const std::vector<bool>& keep) {
+  std::vector<int> dropped;
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+    if (!keep[static_cast<std::size_t>(f)]) dropped.push_back(static_cast<int>(f));
+  TriMesh kept = mesh;
+  removeFaces(kept, dropped);
+  removeUnusedVertices(kept);
+  return kept;
+}
+
 OrientResult orientConsistently(TriMesh& mesh) {
   const auto faceCount = static_cast<std::size_t>(mesh.F.rows());
   struct Neighbour {

@@ -84,13 +84,7 @@ TriMesh outerFacesAlong(const TriMesh& solid, const DefectPatch& patch, double s
       if (const auto hit = index.firstHit(patch.lift({x, y}, top + 1.0), -patch.axis))
         // A cut wall grazed at its top edge is not outer surface, however many rays touch it.
         if (hit->normal.dot(patch.axis) > 0.25) seen[static_cast<std::size_t>(hit->face)] = true;
-  std::vector<int> unseen;
-  for (std::size_t f = 0; f < seen.size(); ++f)
-    if (!seen[f]) unseen.push_back(static_cast<int>(f));
-  TriMesh outer = solid;
-  removeFaces(outer, unseen);
-  removeUnusedVertices(outer);
-  return outer;
+  return keptFaces(solid, seen);
 }
 
 }  // namespace calvaria

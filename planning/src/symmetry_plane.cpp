@@ -56,7 +56,7 @@ SymmetryPlaneResult runMirrorIcp(const Eigen::MatrixX3d& samples, const detail::
     const double turned = std::acos(std::clamp(next.normal.dot(plane.normal), -1.0, 1.0));
     const double moved = std::abs(plane.signedDistance(next.point));
     plane = next;
-    if (turned < 2e-5 && moved < 5e-3) break;  // 0.002 mm across the skull; trimming can make it cycle below that
+    if (turned < 2e-5 && moved < 5e-3) break;  // a few µm anywhere on the skull; trimming can make it cycle below that
   }
   result.plane = plane;
   return result;

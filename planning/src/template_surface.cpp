@@ -24,13 +24,9 @@ constexpr double kTemplateReach = 20.0;  // mm of mirrored bone kept beyond the 
 
 // The faces whose centroid lies within `reach` of `centre`, in their order, with their vertices.
 TriMesh facesNear(const TriMesh& mesh, const Eigen::Vector3d& centre, double reach) {
-  std::vector<int> far;
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-    if ((faceCentroid(mesh, f) - centre).norm() > reach) far.push_back(static_cast<int>(f));
-  TriMesh near = mesh;
-  removeFaces(near, far);
-  removeUnusedVertices(near);
-  return near;
+  std::vector<bool> near(static_cast<std::size_t>(mesh.F.rows()));
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) near[static_cast<std::size_t>(f)] = (faceCentroid(mesh, f) - centre).norm() <= reach;
+  return keptFaces(mesh, near);
 }
 
 // Faces whose centroid lies outside the ring [inner, outer) around the centre are masked out.

@@ -32,6 +32,9 @@ void removeFaces(TriMesh& mesh, const std::vector<int>& faces);
 // Removes vertices no face uses and renumbers faces. Returns how many were removed.
 std::size_t removeUnusedVertices(TriMesh& mesh);
 
+// The faces with keep[f] set, in their order, with only the vertices they use.
+TriMesh keptFaces(const TriMesh& mesh, const std::vector<bool>& keep);
+
 struct OrientResult {
   std::size_t flippedFaces = 0;
   bool orientable = true;  // false when some component cannot be oriented (Möbius-like)
