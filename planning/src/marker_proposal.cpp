@@ -18,6 +18,7 @@ constexpr double kRayStart = 60.0;   // mm above the patch centre where the mark
 constexpr double kRadialStep = 1.0;  // mm between probes when walking out to the border
 constexpr int kBisections = 7;       // refine the border to kRadialStep / 2^7 < 0.01 mm
 constexpr double kRimStep = 0.5;     // mm beyond the border where the edge markers take their height
+constexpr double kTableJump = 2.0;   // mm of height between the two rim probes that is no longer one table
 constexpr double kSolidRun = 2.0;    // mm of bone that must follow the border (ignores loose specks in the hole)
 constexpr double kSlopeReach = 3.0;  // mm either side of a point over which the template's tilt is taken
 
@@ -168,6 +169,21 @@ DefectBorder outerBorder(const RayProbe& probe, int count, const MarkerProposalO
   return border;
 }
 
+// The skull's table at a border point, from two probes just beyond it extrapolated back to it, so
+// that the bone's slope adds no bias; nullopt when either finds no table. Two inner-table probes
+// more than kTableJump apart in height see two structures, not one table: the one that reads it
+// higher stopped at a diploic cavity or the rounded edge of the cut (6.2 mm apart at one of 60
+// inside edge markers of the demo's defect, extrapolated 6 mm off the bone), so the lower one alone.
+std::optional<Eigen::Vector3d> tableAtRim(const RayProbe& probe, const DefectPatch& patch, const Eigen::Vector2d& at, MarkerSide side) {
+  const Eigen::Vector2d outward = at.normalized();
+  const auto near = probe.skullTable(at + kRimStep * outward, side);
+  const auto far = probe.skullTable(at + 2.0 * kRimStep * outward, side);
+  if (!near || !far) return std::nullopt;
+  const double nearHeight = patch.height(near->point), farHeight = patch.height(far->point);
+  if (side == MarkerSide::Inside && std::abs(nearHeight - farHeight) > kTableJump) return patch.lift(at, std::min(nearHeight, farHeight));
+  return patch.lift(at, 2.0 * nearHeight - farHeight);
+}
+
 double perimeter(const Polygon& polygon) {
   double length = 0.0;
   for (std::size_t i = 0; i < polygon.size(); ++i) length += (polygon[(i + 1) % polygon.size()] - polygon[i]).norm();
@@ -305,12 +321,8 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& tem
       outsideEdge.push_back(hit->point);
       continue;
     }
-    // Two probes beyond the border, extrapolated back to it, so that the bone's slope adds no bias.
-    const Eigen::Vector2d outward = border[k].normalized();
-    const auto near = probe.skullTable(border[k] + kRimStep * outward, MarkerSide::Outside);
-    const auto far = probe.skullTable(border[k] + 2.0 * kRimStep * outward, MarkerSide::Outside);
-    if (near && far) {
-      outsideEdge.push_back(patch.lift(border[k], 2.0 * patch.height(near->point) - patch.height(far->point)));
+    if (const auto rim = tableAtRim(probe, patch, border[k], MarkerSide::Outside)) {
+      outsideEdge.push_back(*rim);
       continue;
     }
     const auto hit = probe.skullTable(border[k], MarkerSide::Outside);
@@ -327,23 +339,35 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& tem
     for (std::size_t k = 0; k < border.size(); ++k) {
       const double angle = 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(border.size());
       const double rho = borderDistance(probe, angle, MarkerSide::Inside, border[k].norm());
+      const bool onBone = options.clearance <= 0.0 && !outer.open[k];
+      const bool tableInside = onBone && rho >= 0.0;  // the inner table begins within the outer border
       Eigen::Vector2d q = (rho >= 0.0 ? rho : border[k].norm()) * direction(angle);
-      std::optional<SurfaceHit> hit;
-      if (rho >= 0.0 && options.clearance <= 0.0 && !outer.open[k]) {
-        hit = probe.skullTable(q, MarkerSide::Inside);
+      // An inner table at or above the outer rim is a flake of the cut edge, not the inner table.
+      auto belowRim = [&](const std::optional<Eigen::Vector3d>& p) {
+        return p && patch.height(*p) <= patch.height(outsideEdge[k]) - options.minimumThickness ? p : std::nullopt;
+      };
+      auto onTemplate = [&](const Eigen::Vector2d& at) -> std::optional<Eigen::Vector3d> {
+        if (const auto hit = probe.templateTable(at, MarkerSide::Inside)) return belowRim(hit->point);
+        return std::nullopt;
+      };
+      std::optional<Eigen::Vector3d> point;
+      if (tableInside) {
+        if (const auto hit = probe.skullTable(q, MarkerSide::Inside)) point = belowRim(hit->point);
+      } else if (onBone) {
+        // A cut wall as steep as the rays (a trephine cut along the axis) has its inner table just
+        // beyond the outer border: taken there as the outside edge is. The template's inner table
+        // only where the rim has none: off the bone by a few mm at a large defect's border, it made
+        // the 45 mm bifrontal implant 3 mm too thin (bench/implant_accuracy).
+        point = belowRim(tableAtRim(probe, patch, border[k], MarkerSide::Inside));
       } else {
         q -= options.clearance * direction(angle);
-        hit = probe.templateTable(q, MarkerSide::Inside);
+        point = onTemplate(q);
       }
+      if (!point && onBone && !tableInside) point = onTemplate(q);
+      if (!point && proposal.medianBoneThickness > 0.0) point = outsideEdge[k] - proposal.medianBoneThickness * patch.axis;
+      if (!point) throw noSurface(MarkerSide::Inside, q);
       insideBorder.push_back(q);
-      // An inner table at or above the outer rim is a flake of the cut edge, not the inner table.
-      if (hit && patch.height(hit->point) > patch.height(outsideEdge[k]) - options.minimumThickness) hit.reset();
-      if (hit)
-        insideEdge.push_back(hit->point);
-      else if (proposal.medianBoneThickness > 0.0)
-        insideEdge.push_back(outsideEdge[k] - proposal.medianBoneThickness * patch.axis);
-      else
-        throw noSurface(MarkerSide::Inside, q);
+      insideEdge.push_back(*point);
     }
   }
 

@@ -110,6 +110,29 @@ TEST(ImplantDesign, SphereImplantRestoresAMidlineDefectOfASphericalSkull) {
   EXPECT_LT(surfaceDeviation(designImplant(defect.defective, options).solid.outerSurface, truth).mean, 0.1);
 }
 
+// A trephine cut along the axis has its inner table right under the outer border, not inside it:
+// the inside follows the bone there, not the template's own inner table (here a template 3 mm thick
+// on bone 7 mm thick).
+TEST(ImplantDesign, TheInsideMeetsTheInnerTableUnderASteepCutWall) {
+  const TriMesh shell = testing::sphericalShell(80.0, 73.0);
+  DefectSpec spec;
+  spec.centre = Eigen::Vector3d(0.0, 0.0, 80.0);
+  spec.radius = 30.0;
+  const DefectResult defect = makeDefect(shell, spec);
+  ImplantDesignOptions options;
+  options.defectCentre = spec.centre;
+  options.symmetryPlane = Plane{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()};
+  options.templateMethod = TemplateMethod::Mesh;
+  options.templateMesh = testing::sphericalShell(80.0, 77.0);
+  const ImplantDesign design = designImplant(defect.defective, options);
+  // 7 mm of bone everywhere (with the template's inner table at the border the implant was 3.3 mm
+  // thick at its thinnest and 16 % short of the removed volume).
+  EXPECT_GT(design.solid.thicknessMin, 6.5);
+  EXPECT_LT(design.solid.thicknessMax, 7.5);
+  EXPECT_NEAR(design.solid.volume, defect.removedVolume, 0.05 * defect.removedVolume);
+  EXPECT_GT(diceOfSolids(design.solid.mesh, defect.piece, 0.5), 0.9);
+}
+
 TEST(ImplantDesign, LargeOccipitalDefectOfTheCtSkullMeetsTheMidlineTargets) {
   // The CT skull (stair-stepped, partial base) with a 45 mm craniectomy over the occipital midline,
   // cut where a ray from the skull's middle toward the back and a little up leaves the bone.
