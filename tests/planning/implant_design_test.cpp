@@ -152,8 +152,8 @@ TEST(ImplantDesign, LargeOccipitalDefectOfTheCtSkullMeetsTheMidlineTargets) {
   EXPECT_EQ(design.templateMethod, TemplateMethod::Sphere);
   const SurfaceDeviation deviation = surfaceDeviation(design.solid.outerSurface, outerFacesAlong(defect.piece, design.patch));
   // The targets for a midline defect with the sphere template: mean within 1.5 mm, Dice over
-  // 0.85 (measured: 0.62 mm, HD95 1.58 mm, Dice 0.864; the sphere bent onto the whole 20 mm ring of
-  // bone instead of the 6 mm next to the hole gave Dice 0.849).
+  // 0.85 (measured: 0.62 mm, HD95 1.58 mm, Dice 0.900; 0.864 with the inside edge on the template's
+  // inner table under the steep cut wall).
   EXPECT_LT(deviation.mean, 1.5);
   EXPECT_LT(deviation.hd95, 2.0);
   EXPECT_GT(diceOfSolids(design.solid.mesh, defect.piece, 0.5), 0.85);
