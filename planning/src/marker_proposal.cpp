@@ -359,11 +359,11 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& tem
         // only where the rim has none: off the bone by a few mm at a large defect's border, it made
         // the 45 mm bifrontal implant 3 mm too thin (bench/implant_accuracy).
         point = belowRim(tableAtRim(probe, patch, border[k], MarkerSide::Inside));
+        if (!point) point = onTemplate(q);
       } else {
         q -= options.clearance * direction(angle);
         point = onTemplate(q);
       }
-      if (!point && onBone && !tableInside) point = onTemplate(q);
       if (!point && proposal.medianBoneThickness > 0.0) point = outsideEdge[k] - proposal.medianBoneThickness * patch.axis;
       if (!point) throw noSurface(MarkerSide::Inside, q);
       insideBorder.push_back(q);
