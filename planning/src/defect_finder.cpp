@@ -113,8 +113,15 @@ std::optional<FoundDefect> mirrorEvidence(const SurfaceIndex& skull, const Plane
 
 // Toward the skull base, whatever the pose: in the mid-sagittal plane, across the skull's longest
 // (front-to-back) extent, on the side where most of the openings are (the foramen magnum, the
-// orbits, the nose and what the scan left out of the base all open below the vault).
-Eigen::Vector3d towardSkullBase(const TriMesh& mesh, const Plane& symmetryPlane, const std::vector<Eigen::Vector3d>& openDirections) {
+// orbits, the nose and what the scan left out of the base all open below the vault). Each opening
+// has one vote, whatever its size: a 90 mm craniectomy lets more rays out than all the openings of
+// the base together, and weighed by its rays it turned "down" up (the 45 mm bifrontal defect of
+// bench/implant_accuracy, found as the foramen magnum). A tie goes to the side with more rays.
+struct Opening {
+  Eigen::Vector3d direction;  // unit, the mean of its rays from the skull's middle
+  double solidAngle;          // sr
+};
+Eigen::Vector3d towardSkullBase(const TriMesh& mesh, const Plane& symmetryPlane, const std::vector<Opening>& openings) {
   const Eigen::Vector3d lateral = symmetryPlane.normal.normalized();
   const Eigen::RowVector3d mean = mesh.V.colwise().mean();
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
@@ -126,9 +133,13 @@ Eigen::Vector3d towardSkullBase(const TriMesh& mesh, const Plane& symmetryPlane,
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
   const Eigen::Vector3d frontToBack = eigen.eigenvectors().col(2);
   Eigen::Vector3d down = lateral.cross(frontToBack).normalized();
-  double side = 0.0;
-  for (const Eigen::Vector3d& d : openDirections) side += d.dot(down);
-  return side >= 0.0 ? down : Eigen::Vector3d(-down);
+  int votes = 0;
+  double rays = 0.0;
+  for (const Opening& opening : openings) {
+    votes += opening.direction.dot(down) >= 0.0 ? 1 : -1;
+    rays += opening.solidAngle * opening.direction.dot(down);
+  }
+  return votes > 0 || (votes == 0 && rays >= 0.0) ? down : Eigen::Vector3d(-down);
 }
 
 std::optional<FoundDefect> openingEvidence(const SurfaceIndex& skull, const Plane& symmetryPlane, const DefectSearchOptions& options) {
@@ -156,11 +167,14 @@ std::optional<FoundDefect> openingEvidence(const SurfaceIndex& skull, const Plan
   // out) lie toward the base; a defect is looked for among the openings of the vault, the largest
   // first. The boundary lies 17 degrees below the skull's equator, so that an occipital or temporal
   // defect low on the vault is still seen (the orbits and the nose lie 50 degrees and more below it).
-  const Eigen::Vector3d down = towardSkullBase(skull.mesh(), symmetryPlane, openDirections);
-  for (std::size_t g = 0; g < groups.size(); ++g) {
-    const double solidAngle = static_cast<double>(groups[g].size()) * 4.0 * std::numbers::pi / n;
-    if (solidAngle * reach * reach < options.minimumArea) break;
-    const Eigen::Vector3d direction = meanOf(points, groups[g]).normalized();
+  std::vector<Opening> openings;  // those big enough to be a defect, the largest first
+  for (const auto& group : groups) {
+    const Opening opening{meanOf(points, group).normalized(), static_cast<double>(group.size()) * 4.0 * std::numbers::pi / n};
+    if (opening.solidAngle * reach * reach < options.minimumArea) break;
+    openings.push_back(opening);
+  }
+  const Eigen::Vector3d down = towardSkullBase(skull.mesh(), symmetryPlane, openings);
+  for (const auto& [direction, solidAngle] : openings) {
     if (direction.dot(down) > options.vaultBelowEquator) continue;
     // Only a defect that reaches the midline is left for this test to find: one to the side would
     // have shown in the mirror image, so an opening there is thin bone that the scan lost on both

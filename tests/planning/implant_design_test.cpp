@@ -159,6 +159,30 @@ TEST(ImplantDesign, LargeOccipitalDefectOfTheCtSkullMeetsTheMidlineTargets) {
   EXPECT_GT(diceOfSolids(design.solid.mesh, defect.piece, 0.5), 0.85);
 }
 
+TEST(ImplantDesign, FindsALargeBifrontalDefectOfTheCtSkullWithoutBeingTold) {
+  // A 45 mm craniectomy across the forehead lets more rays out of the skull than the foramen magnum,
+  // the orbits, the nose and the missing base together: the search must still tell which way the
+  // base lies, and find the defect, not the foramen magnum.
+  const TriMesh skull = readMesh(std::filesystem::path(CALVARIA_TEST_DATA) / "ct_skull_40k.stl");
+  const BoundingBox box = boundingBox(skull);
+  const std::vector<SurfaceHit> hits =
+      SurfaceIndex(skull).allHits(0.5 * (box.min + box.max), Eigen::Vector3d(0.0, -0.8, 0.6).normalized());
+  ASSERT_FALSE(hits.empty());
+  DefectSpec spec;
+  spec.centre = hits.back().point;
+  spec.radius = 45.0;
+  spec.cylinderHalfLength = 12.0 + 45.0 * 45.0 / 180.0 + 10.0;  // as bench/implant_accuracy
+  const DefectResult defect = makeDefect(skull, spec);
+  const ImplantDesign design = designImplant(defect.defective);
+  ASSERT_TRUE(design.found.has_value());
+  EXPECT_EQ(design.found->evidence, "opening");
+  // Found within 10 mm of where it was cut, and centred on its border from there (measured: 7.0 and
+  // 1.9 mm; with each opening weighed by its rays the search took the foramen magnum for the defect).
+  EXPECT_LT((design.found->centre - spec.centre).norm(), 10.0);
+  EXPECT_LT((design.patch.centre - spec.centre).norm(), 10.0);
+  EXPECT_EQ(design.templateMethod, TemplateMethod::Sphere);
+}
+
 TEST(ImplantDesign, GivenThicknessAndClearanceShapeTheSolid) {
   const Case& c = leftDefect();
   ImplantDesignOptions options;
