@@ -133,21 +133,27 @@ TEST(ImplantDesign, TheInsideMeetsTheInnerTableUnderASteepCutWall) {
   EXPECT_GT(diceOfSolids(design.solid.mesh, defect.piece, 0.5), 0.9);
 }
 
-TEST(ImplantDesign, LargeOccipitalDefectOfTheCtSkullMeetsTheMidlineTargets) {
-  // The CT skull (stair-stepped, partial base) with a 45 mm craniectomy over the occipital midline,
-  // cut where a ray from the skull's middle toward the back and a little up leaves the bone.
+// The CT skull (stair-stepped, partial base) with a 45 mm craniectomy cut where a ray from the
+// skull's middle along `direction` leaves the bone, as bench/implant_accuracy cuts its defects.
+Case largeCtCraniectomy(const Eigen::Vector3d& direction) {
   const TriMesh skull = readMesh(std::filesystem::path(CALVARIA_TEST_DATA) / "ct_skull_40k.stl");
   const BoundingBox box = boundingBox(skull);
-  const std::vector<SurfaceHit> hits =
-      SurfaceIndex(skull).allHits(0.5 * (box.min + box.max), Eigen::Vector3d(0.0, 1.0, 0.15).normalized());
-  ASSERT_FALSE(hits.empty());
-  DefectSpec spec;
-  spec.centre = hits.back().point;
-  spec.radius = 45.0;
-  spec.cylinderHalfLength = 12.0 + 45.0 * 45.0 / 180.0 + 10.0;  // through the bone at the rim, as bench/implant_accuracy
-  const DefectResult defect = makeDefect(skull, spec);
+  const std::vector<SurfaceHit> hits = SurfaceIndex(skull).allHits(0.5 * (box.min + box.max), direction.normalized());
+  if (hits.empty()) throw Error("test: no bone along the direction of the craniectomy");
+  Case made;
+  made.spec.centre = hits.back().point;
+  made.spec.radius = 45.0;
+  made.spec.cylinderHalfLength = 12.0 + 45.0 * 45.0 / 180.0 + 10.0;  // through the bone at the rim
+  made.defect = makeDefect(skull, made.spec);
+  return made;
+}
+
+TEST(ImplantDesign, LargeOccipitalDefectOfTheCtSkullMeetsTheMidlineTargets) {
+  // Over the occipital midline: toward the back and a little up.
+  const Case c = largeCtCraniectomy(Eigen::Vector3d(0.0, 1.0, 0.15));
+  const DefectResult& defect = c.defect;
   ImplantDesignOptions options;
-  options.defectCentre = spec.centre;
+  options.defectCentre = c.spec.centre;
   const ImplantDesign design = designImplant(defect.defective, options);
   EXPECT_EQ(design.templateMethod, TemplateMethod::Sphere);
   const SurfaceDeviation deviation = surfaceDeviation(design.solid.outerSurface, outerFacesAlong(defect.piece, design.patch));
@@ -163,17 +169,9 @@ TEST(ImplantDesign, FindsALargeBifrontalDefectOfTheCtSkullWithoutBeingTold) {
   // A 45 mm craniectomy across the forehead lets more rays out of the skull than the foramen magnum,
   // the orbits, the nose and the missing base together: the search must still tell which way the
   // base lies, and find the defect, not the foramen magnum.
-  const TriMesh skull = readMesh(std::filesystem::path(CALVARIA_TEST_DATA) / "ct_skull_40k.stl");
-  const BoundingBox box = boundingBox(skull);
-  const std::vector<SurfaceHit> hits =
-      SurfaceIndex(skull).allHits(0.5 * (box.min + box.max), Eigen::Vector3d(0.0, -0.8, 0.6).normalized());
-  ASSERT_FALSE(hits.empty());
-  DefectSpec spec;
-  spec.centre = hits.back().point;
-  spec.radius = 45.0;
-  spec.cylinderHalfLength = 12.0 + 45.0 * 45.0 / 180.0 + 10.0;  // as bench/implant_accuracy
-  const DefectResult defect = makeDefect(skull, spec);
-  const ImplantDesign design = designImplant(defect.defective);
+  const Case c = largeCtCraniectomy(Eigen::Vector3d(0.0, -0.8, 0.6));
+  const DefectSpec& spec = c.spec;
+  const ImplantDesign design = designImplant(c.defect.defective);
   ASSERT_TRUE(design.found.has_value());
   EXPECT_EQ(design.found->evidence, "opening");
   // Found within 10 mm of where it was cut, and centred on its border from there (measured: 7.0 and
