@@ -15,7 +15,7 @@ namespace {
 
 struct ImplantArguments {
   std::string skull, output, report, templateChoice = "auto", centre, plan, designId;
-  bool record = false;
+  bool record = false, plainSphere = false;
   double spacing = MarkerProposalOptions{}.spacing;
   double clearance = 0.0;
   double thickness = 0.0;
@@ -62,6 +62,11 @@ void runImplant(const ImplantArguments& arguments, const CLI::App& command) {
       options.templateMesh = readMesh(arguments.templateChoice);
     }
   }
+  if (arguments.plainSphere) {
+    if (options.templateMethod != TemplateMethod::Sphere && options.templateMethod != TemplateMethod::Automatic)
+      throw Error(std::string("--plain-sphere is for the sphere template, but the template is ") + templateMethodName(options.templateMethod));
+    options.bendSphereToRing = false;
+  }
   if (given("--defect-center")) options.defectCentre = parsePoint(arguments.centre, "--defect-center");
   if (given("--spacing")) options.proposal.spacing = arguments.spacing;
   if (given("--clearance")) options.proposal.clearance = arguments.clearance;
@@ -70,7 +75,8 @@ void runImplant(const ImplantArguments& arguments, const CLI::App& command) {
   if (given("--border-weight")) options.smoothing.borderWeight = arguments.borderWeight;
   if (given("--iterations")) options.smoothing.iterations = arguments.iterations;
   // Markers recorded in the plan belong to the plan's defect; new proposal choices make new markers.
-  if (given("--spacing") || given("--clearance") || given("--thickness") || given("--defect-center") || given("--template"))
+  if (given("--spacing") || given("--clearance") || given("--thickness") || given("--defect-center") || given("--template") ||
+      arguments.plainSphere)
     options.markers.reset();
 
   const TriMesh skull = readMesh(arguments.skull);
@@ -80,6 +86,8 @@ void runImplant(const ImplantArguments& arguments, const CLI::App& command) {
   writeMesh(arguments.output, design.solid.mesh);
   if (!arguments.report.empty()) writeImplantReport(arguments.report, design, arguments.output);
   if (arguments.record) {
+    // The sphere the markers were placed on, so that the plan checks them against it when run again.
+    if (arguments.plainSphere) entity->plainSphere = true;
     recordDesign(*entity, design, plan);
     savePlan(plan, arguments.plan);
     std::printf("recorded         the defect centre and %zu markers in %s (design %s)\n", entity->markers.size(), arguments.plan.c_str(),
@@ -94,6 +102,9 @@ void runImplant(const ImplantArguments& arguments, const CLI::App& command) {
               design.patch.axis.x(), design.patch.axis.y(), design.patch.axis.z(), design.defectRadius);
   std::printf("template         %s: %s (fit rms %.2f mm)\n", templateMethodName(design.templateMethod), design.templateReason.c_str(),
               design.templateFitRms);
+  if (design.templateBendAtCentre)
+    std::printf("template bend    %+.1f mm at the defect centre, onto the bone next to the defect (--plain-sphere: the fitted sphere alone)\n",
+                *design.templateBendAtCentre);
   std::printf("markers          %zu (smoothing: radius %.1f mm, border weight %.1f, %d iterations)\n", design.markers.size(),
               options.smoothing.radius, options.smoothing.borderWeight, options.smoothing.iterations);
   std::printf("implant          %s: %lld triangles, %.0f mm³, outer area %.0f mm², thickness %.2f-%.2f mm\n", arguments.output.c_str(),
@@ -120,6 +131,9 @@ void addImplantCommand(CLI::App& app) {
   command->add_option("--out", arguments.output, "the implant (.stl, .obj, .ply)")->required();
   command->add_option("--report", arguments.report, "also write the design figures as JSON");
   command->add_option("--template", arguments.templateChoice, "auto (default), mirror, sphere, or a template mesh file");
+  command->add_flag("--plain-sphere", arguments.plainSphere,
+                    "with the sphere template: the sphere fitted to the bone around the defect alone, not bent onto the bone\n"
+                    "next to it (for a large defect whose middle bulges more than its border says)");
   command->add_option("--defect-center", arguments.centre, "defect centre X,Y,Z in mm (LPS); found automatically without it");
   command->add_option("--spacing", arguments.spacing, "mm between proposed markers (default 3)")->check(CLI::PositiveNumber);
   command->add_option("--clearance", arguments.clearance, "mm gap between implant and defect border (default 0)")

@@ -7,7 +7,8 @@
 // the implant's outside and the removed piece's outer surface), Dice of the solids voxelised at
 // 0.5 mm, and design time after loading (s). "found" rows let the implant find the defect itself;
 // the others are given the centre the defect was cut at. "sphere" is the sphere bent onto the ring
-// of bone around the defect (bent_sphere_template.hpp), "plain sphere" the fitted sphere alone.
+// of bone around the defect (bent_sphere_template.hpp), "plain sphere" the fitted sphere alone
+// (`calvaria implant --plain-sphere`).
 #include <fmt/format.h>
 
 #include <chrono>
@@ -115,6 +116,7 @@ int main(int argc, char** argv) {
           if (through.size() >= 2)
             notes += fmt::format(", bone {:.1f} mm thick in the middle, {:.1f} at the border", through[1].distance - through[0].distance,
                                  design.medianBoneThickness);
+          if (design.templateBendAtCentre) notes += fmt::format(", bent {:+.1f} mm at the centre", *design.templateBendAtCentre);
           if (design.found)
             notes += fmt::format(", found {} {:.0f} mm off, at ({:.0f}, {:.0f}, {:.0f})", design.found->evidence,
                                  (design.patch.centre - spec.centre).norm(), design.patch.centre.x(), design.patch.centre.y(),

@@ -302,7 +302,8 @@ void EditingSession::askForPreview() {
       previewStatus_ = fmt::format("no implant preview: {}'s skull '{}' is not a mesh input of the plan", design->id, design->skull);
       return;
     }
-    std::string key = fmt::format("{}|{}|{}|", design->skull, templateMethodName(design->templateMethod), design->templateMesh);
+    std::string key = fmt::format("{}|{}{}|{}|", design->skull, templateMethodName(design->templateMethod), design->plainSphere ? " plain" : "",
+                                  design->templateMesh);
     if (design->defectCentre) key += fmt::format("{},{},{}", design->defectCentre->x(), design->defectCentre->y(), design->defectCentre->z());
     if (const auto& plane = design->symmetryPlane)
       key += fmt::format("|{},{},{},{},{},{}", plane->point.x(), plane->point.y(), plane->point.z(), plane->normal.x(), plane->normal.y(),

@@ -56,6 +56,7 @@ SphereTemplate bentSphereTemplate(const SurfaceIndex& skull, const DefectPatch& 
                             "({:.1f}, {:.1f}, {:.1f}); the defect is open to the edge of the skull",
                             points.size(), region.radius, bendReach, patch.centre.x(), patch.centre.y(), patch.centre.z()));
   const ThinPlateSpline bend(points, misfit, options.smoothing);
+  result.bendAtCentre = bend(Eigen::Vector2d::Zero());
 
   // The height field over the disk out to the ring's edge: outer surface, and the inner one the bone's
   // thickness further in along the sphere's radius.

@@ -130,6 +130,7 @@ ImplantDesign designImplant(const SurfaceIndex& skullIndex, const ImplantDesignO
           options.bendSphereToRing ? bentSphereTemplate(skullIndex, design.patch, region) : sphereTemplate(skullIndex, region);
       design.templateMesh = sphere.mesh;
       design.templateFitRms = sphere.sphere.rmsResidual;
+      if (options.bendSphereToRing) design.templateBendAtCentre = sphere.bendAtCentre;
       break;
     }
     case TemplateMethod::Mesh:

@@ -15,6 +15,7 @@ ImplantDesignOptions implantDesignOptions(const ImplantDesignEntity& entity, con
     if (!input) throw Error(fmt::format("implant design {}: its template mesh '{}' is no input of the plan", entity.id, entity.templateMesh));
     options.templateMesh = readMesh(resolveInputPath(planFile, *input));
   }
+  options.bendSphereToRing = !entity.plainSphere;
   options.defectCentre = entity.defectCentre;
   options.symmetryPlane = entity.symmetryPlane;
   if (!entity.markers.empty()) options.markers = entity.markers;

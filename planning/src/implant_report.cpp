@@ -33,6 +33,7 @@ nlohmann::ordered_json implantReportObject(const ImplantDesign& design, const st
   nlohmann::ordered_json templateEntry = {{"method", templateMethodName(design.templateMethod)},
                                           {"reason", design.templateReason},
                                           {"fit_rms_mm", rounded(design.templateFitRms)}};
+  if (design.templateBendAtCentre) templateEntry["bend_at_centre_mm"] = rounded(*design.templateBendAtCentre);
   if (design.symmetryPlane)
     templateEntry["symmetry_plane"] = {{"point", point(design.symmetryPlane->point)},
                                        {"normal",

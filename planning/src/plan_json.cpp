@@ -190,6 +190,9 @@ ImplantDesignEntity readImplantDesign(ObjectReader& r, const std::filesystem::pa
     p.finish();
     design.symmetryPlane = plane;
   }
+  design.plainSphere = r.boolean("plain_sphere", false);
+  if (design.plainSphere && design.templateMethod != TemplateMethod::Sphere && design.templateMethod != TemplateMethod::Automatic)
+    r.fail(r.at("plain_sphere"), "is only read with \"template\": \"sphere\" or \"auto\"");
   design.markerSpacingMm = r.optionalPositive("marker_spacing_mm");
   design.clearanceMm = r.optionalNonNegative("clearance_mm");
   design.thicknessMm = r.optionalPositive("thickness_mm");
@@ -733,6 +736,7 @@ Json entityJson(const Entity& entity) {
   j["template"] = templateMethodName(design.templateMethod);
   if (design.templateMethod == TemplateMethod::Mesh) j["template_mesh"] = design.templateMesh;
   if (design.symmetryPlane) j["symmetry_plane"] = {{"point", pointJson(design.symmetryPlane->point)}, {"normal", pointJson(design.symmetryPlane->normal)}};
+  if (design.plainSphere) j["plain_sphere"] = true;
   if (design.markerSpacingMm) j["marker_spacing_mm"] = *design.markerSpacingMm;
   if (design.clearanceMm) j["clearance_mm"] = *design.clearanceMm;
   if (design.thicknessMm) j["thickness_mm"] = *design.thicknessMm;

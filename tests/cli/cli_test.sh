@@ -353,6 +353,20 @@ defective="$work/demo1/skull_with_defect.stl"
 check "implant" 0 "$calvaria" implant "$defective" --defect-center 350.1,-3.7,525.8 --out "$work/implant.stl" \
   --report "$work/implant.json" && contains "implant report" "$work/implant.json" '"outside_edge"' &&
   check "implant solid" 0 "$calvaria" info "$work/implant.stl" && contains "implant watertight" "$work/out" "watertight       yes"
+# The sphere template on the same defect: bent onto the bone next to it (the report and the output say
+# by how much at the centre), or with --plain-sphere the fitted sphere alone, another implant;
+# --plain-sphere with the mirror template is refused.
+check "implant sphere" 0 "$calvaria" implant "$defective" --defect-center 350.1,-3.7,525.8 --template sphere \
+  --out "$work/bent.stl" --report "$work/bent.json" &&
+  contains "implant sphere bend printed" "$work/out" "template bend" &&
+  contains "implant sphere bend reported" "$work/bent.json" '"bend_at_centre_mm"'
+check "implant plain sphere" 0 "$calvaria" implant "$defective" --defect-center 350.1,-3.7,525.8 --template sphere --plain-sphere \
+  --out "$work/plain.stl" --report "$work/plain.json" &&
+  { if grep -q bend_at_centre_mm "$work/plain.json" || cmp -s "$work/bent.stl" "$work/plain.stl"; then
+      echo "FAIL the plain sphere was bent"; failed=$((failed + 1)); else passed=$((passed + 1)); fi; }
+check "implant plain sphere with the mirror" 2 "$calvaria" implant "$defective" --defect-center 350.1,-3.7,525.8 --template mirror \
+  --plain-sphere --out "$work/x.stl" && contains "implant plain sphere with the mirror" "$work/err" "--plain-sphere is for the sphere"
+[[ ! -e "$work/x.stl" ]] || { echo "FAIL a refused implant wrote output"; failed=$((failed + 1)); }
 mkdir -p "$work/case"
 cat >"$work/case/plan.json" <<JSON
 {"calvaria_plan": 1, "id": "case", "date": "2026-12-13", "next_entity_number": 2,

@@ -98,6 +98,8 @@ TEST(ImplantDesign, SphereImplantRestoresAMidlineDefectOfASphericalSkull) {
   options.symmetryPlane = Plane{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()};
   const ImplantDesign design = designImplant(defect.defective, options);
   EXPECT_EQ(design.templateMethod, TemplateMethod::Sphere);  // the defect straddles the plane
+  ASSERT_TRUE(design.templateBendAtCentre.has_value());
+  EXPECT_LT(std::abs(*design.templateBendAtCentre), 0.2);  // the ring's sphere is the skull: nothing to bend
   EXPECT_NEAR(design.medianBoneThickness, 7.0, 0.3);
   const TriMesh truth = outerFacesAlong(defect.piece, design.patch);
   const SurfaceDeviation deviation = surfaceDeviation(design.solid.outerSurface, truth);
@@ -108,6 +110,42 @@ TEST(ImplantDesign, SphereImplantRestoresAMidlineDefectOfASphericalSkull) {
   EXPECT_GT(diceOfSolids(design.solid.mesh, defect.piece, 0.5), 0.9);
   options.smoothing.iterations = 0;  // the template itself is exact here
   EXPECT_LT(surfaceDeviation(designImplant(defect.defective, options).solid.outerSurface, truth).mean, 0.1);
+}
+
+// The sphere template bent onto the bone next to the defect, and the fitted sphere alone: on the top
+// of the egg, flatter across (70 mm) than along (95/85 mm), the ring's sphere lies off the bone next
+// to the defect, and the bend that carries it there is what the design reports.
+TEST(ImplantDesign, TheSphereTemplateIsBentOntoTheBoneNextToTheDefectOrLeftPlain) {
+  DefectSpec spec;
+  spec.centre = Eigen::Vector3d(0.0, 0.0, 75.0);  // the top of the egg, on its plane of symmetry
+  spec.radius = 25.0;
+  const DefectResult defect = makeDefect(egg(), spec);
+  ImplantDesignOptions options;
+  options.defectCentre = spec.centre;
+  options.templateMethod = TemplateMethod::Sphere;
+  const ImplantDesign bent = designImplant(defect.defective, options);
+  options.bendSphereToRing = false;
+  const ImplantDesign plain = designImplant(defect.defective, options);
+  ASSERT_TRUE(bent.templateBendAtCentre.has_value());
+  EXPECT_FALSE(plain.templateBendAtCentre.has_value());
+  // The reported bend is the step between the two templates at the defect's centre, along the axis.
+  auto templateHeight = [](const ImplantDesign& design) {
+    const SurfaceIndex index(design.templateMesh);
+    const auto hit = index.firstHit(design.patch.centre + 50.0 * design.patch.axis, -design.patch.axis);
+    EXPECT_TRUE(hit.has_value());
+    return hit ? design.patch.height(hit->point) : 0.0;
+  };
+  ASSERT_LT((bent.patch.centre - plain.patch.centre).norm(), 1e-9);
+  EXPECT_GT(std::abs(*bent.templateBendAtCentre), 0.2);  // measured -0.44: there is a bend to report
+  EXPECT_NEAR(templateHeight(bent) - templateHeight(plain), *bent.templateBendAtCentre, 0.05);
+  // Both restore the missing bone (measured: mean 0.24 mm bent, 0.16 plain; HD95 0.39 and 0.35).
+  const TriMesh truth = outerFacesAlong(defect.piece, bent.patch);
+  for (const ImplantDesign* design : {&bent, &plain}) {
+    const SurfaceDeviation deviation = surfaceDeviation(design->solid.outerSurface, truth);
+    EXPECT_LT(deviation.mean, 0.4);
+    EXPECT_LT(deviation.hd95, 0.6);
+    EXPECT_TRUE(isWatertight(design->solid.mesh));
+  }
 }
 
 // A trephine cut along the axis has its inner table right under the outer border, not inside it:

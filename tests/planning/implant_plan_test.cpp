@@ -51,6 +51,7 @@ TEST(ImplantPlan, DesignAndProductsReadBackToTheSameBytes) {
   Plan plan = eggPlan();
   auto& design = std::get<ImplantDesignEntity>(plan.entities[0]);
   design.templateMethod = TemplateMethod::Sphere;
+  design.plainSphere = true;
   design.symmetryPlane = Plane{Eigen::Vector3d(0.5, 0, 0), Eigen::Vector3d::UnitX()};
   design.markerSpacingMm = 2.5;
   design.thicknessMm = 4.0;
@@ -62,6 +63,7 @@ TEST(ImplantPlan, DesignAndProductsReadBackToTheSameBytes) {
   EXPECT_EQ(formatPlan(back), text);
   const auto& read = std::get<ImplantDesignEntity>(back.entities[0]);
   EXPECT_EQ(read.templateMethod, TemplateMethod::Sphere);
+  EXPECT_TRUE(read.plainSphere);
   EXPECT_EQ(read.markerSpacingMm, 2.5);
   EXPECT_EQ(read.smoothingIterations, 0);
   EXPECT_FALSE(read.clearanceMm.has_value());  // not set: the core's default applies
@@ -73,6 +75,7 @@ TEST(ImplantPlan, DesignAndProductsReadBackToTheSameBytes) {
 
   const ImplantDesignOptions options = implantDesignOptions(read, back, "plan.json");
   EXPECT_EQ(options.templateMethod, TemplateMethod::Sphere);
+  EXPECT_FALSE(options.bendSphereToRing);
   EXPECT_EQ(options.proposal.spacing, 2.5);
   EXPECT_EQ(options.proposal.clearance, MarkerProposalOptions{}.clearance);
   EXPECT_EQ(options.solid.thickness, 4.0);
@@ -102,6 +105,12 @@ TEST(ImplantPlan, ReferencesAndValuesAreChecked) {
             std::string::npos);
   EXPECT_NE(planErrorOf(plan(R"({"type": "implant_design", "id": "d", "skull": "cut", "template": "ellipse"})", defect))
                 .find("entities[0].template: expected \"auto\""),
+            std::string::npos);
+  EXPECT_NE(planErrorOf(plan(R"({"type": "implant_design", "id": "d", "skull": "cut", "template": "mirror", "plain_sphere": true})", defect))
+                .find("entities[0].plain_sphere: is only read with \"template\": \"sphere\" or \"auto\""),
+            std::string::npos);
+  EXPECT_NE(planErrorOf(plan(R"({"type": "implant_design", "id": "d", "skull": "cut", "plain_sphere": 1})", defect))
+                .find("entities[0].plain_sphere: expected true or false"),
             std::string::npos);
   EXPECT_NE(planErrorOf(plan(R"({"type": "implant_design", "id": "d", "skull": "cut", "smoothing": {"radius_mm": 0}})", defect))
                 .find("entities[0].smoothing.radius_mm: must be positive"),

@@ -57,6 +57,9 @@ struct ImplantDesign {
   std::string templateReason;                // why that one
   TriMesh templateMesh;                      // as fitted, for display
   double templateFitRms = 0.0;               // mm, template vs. bone around the defect
+  // mm the sphere template was bent along the axis at the defect's centre (out of the head: +), when
+  // it was bent: how far the bone next to the defect carried it from the fitted sphere.
+  std::optional<double> templateBendAtCentre;
   double medianBoneThickness = 0.0;          // mm, around the defect
   std::vector<ImplantMarker> markers;        // as placed
   std::vector<ImplantMarker> smoothedMarkers;

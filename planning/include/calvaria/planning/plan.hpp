@@ -51,6 +51,7 @@ struct ImplantDesignEntity {
   std::optional<Plane> symmetryPlane;
   std::optional<double> markerSpacingMm, clearanceMm, thicknessMm, smoothingRadiusMm, borderWeight;
   std::optional<int> smoothingIterations;
+  bool plainSphere = false;  // a sphere template is the fitted sphere alone, not bent onto the bone next to the defect
   std::vector<ImplantMarker> markers;  // empty: proposed
 };
 

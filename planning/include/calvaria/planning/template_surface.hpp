@@ -49,6 +49,7 @@ struct SphereTemplate {
   TriMesh mesh;
   SphereFit sphere;
   double boneThickness = 0.0;  // mm, median over the ring, outer to inner table along the radius
+  double bendAtCentre = 0.0;   // mm a bent sphere template was moved along the patch axis at the patch centre (out: +)
 };
 SphereTemplate sphereTemplate(const SurfaceIndex& skull, const DefectRegion& region);
 SphereTemplate sphereTemplate(const TriMesh& skull, const DefectRegion& region);
