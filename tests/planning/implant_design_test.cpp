@@ -171,24 +171,24 @@ TEST(ImplantDesign, TheInsideMeetsTheInnerTableUnderASteepCutWall) {
   EXPECT_GT(diceOfSolids(design.solid.mesh, defect.piece, 0.5), 0.9);
 }
 
-// The CT skull (stair-stepped, partial base) with a 45 mm craniectomy cut where a ray from the
-// skull's middle along `direction` leaves the bone, as bench/implant_accuracy cuts its defects.
-Case largeCtCraniectomy(const Eigen::Vector3d& direction) {
+// The CT skull (stair-stepped, partial base) with a craniectomy cut where a ray from the skull's
+// middle along `direction` leaves the bone, as bench/implant_accuracy cuts its defects.
+Case ctCraniectomy(const Eigen::Vector3d& direction, double radius) {
   const TriMesh skull = readMesh(std::filesystem::path(CALVARIA_TEST_DATA) / "ct_skull_40k.stl");
   const BoundingBox box = boundingBox(skull);
   const std::vector<SurfaceHit> hits = SurfaceIndex(skull).allHits(0.5 * (box.min + box.max), direction.normalized());
   if (hits.empty()) throw Error("test: no bone along the direction of the craniectomy");
   Case made;
   made.spec.centre = hits.back().point;
-  made.spec.radius = 45.0;
-  made.spec.cylinderHalfLength = 12.0 + 45.0 * 45.0 / 180.0 + 10.0;  // through the bone at the rim
+  made.spec.radius = radius;
+  made.spec.cylinderHalfLength = 12.0 + radius * radius / 180.0 + 10.0;  // through the bone at the rim
   made.defect = makeDefect(skull, made.spec);
   return made;
 }
 
 TEST(ImplantDesign, LargeOccipitalDefectOfTheCtSkullMeetsTheMidlineTargets) {
   // Over the occipital midline: toward the back and a little up.
-  const Case c = largeCtCraniectomy(Eigen::Vector3d(0.0, 1.0, 0.15));
+  const Case c = ctCraniectomy(Eigen::Vector3d(0.0, 1.0, 0.15), 45.0);
   const DefectResult& defect = c.defect;
   ImplantDesignOptions options;
   options.defectCentre = c.spec.centre;
@@ -207,7 +207,7 @@ TEST(ImplantDesign, FindsALargeBifrontalDefectOfTheCtSkullWithoutBeingTold) {
   // A 45 mm craniectomy across the forehead lets more rays out of the skull than the foramen magnum,
   // the orbits, the nose and the missing base together: the search must still tell which way the
   // base lies, and find the defect, not the foramen magnum.
-  const Case c = largeCtCraniectomy(Eigen::Vector3d(0.0, -0.8, 0.6));
+  const Case c = ctCraniectomy(Eigen::Vector3d(0.0, -0.8, 0.6), 45.0);
   const DefectSpec& spec = c.spec;
   const ImplantDesign design = designImplant(c.defect.defective);
   ASSERT_TRUE(design.found.has_value());
@@ -217,6 +217,35 @@ TEST(ImplantDesign, FindsALargeBifrontalDefectOfTheCtSkullWithoutBeingTold) {
   EXPECT_LT((design.found->centre - spec.centre).norm(), 10.0);
   EXPECT_LT((design.patch.centre - spec.centre).norm(), 10.0);
   EXPECT_EQ(design.templateMethod, TemplateMethod::Sphere);
+}
+
+// A skull may come in any pose (a scanner's frame, a mesh from elsewhere): the CT skull with a 20 mm
+// left parietal craniectomy, turned 70° about a skewed axis and moved, gets the same implant, found
+// without its centre, as in the scanner's frame.
+TEST(ImplantDesign, ASkullInAnyPoseGetsTheSameImplant) {
+  const Case c = ctCraniectomy(Eigen::Vector3d(0.55, 0.35, 0.75), 20.0);
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(70.0 * std::numbers::pi / 180.0, Eigen::Vector3d(0.3, -0.8, 0.5).normalized()).toRotationMatrix();
+  const Eigen::Vector3d move(-150.0, 40.0, 220.0);
+  TriMesh posedSkull = c.defect.defective, posedPiece = c.defect.piece;
+  transformMesh(posedSkull, turn, move);
+  transformMesh(posedPiece, turn, move);
+  const ImplantDesign scanner = designImplant(c.defect.defective);
+  const ImplantDesign posed = designImplant(posedSkull);
+  ASSERT_TRUE(posed.found.has_value());
+  EXPECT_EQ(posed.templateMethod, scanner.templateMethod);
+  // The same defect centre and axis, carried by the motion (measured: 0.04 mm and 0.03°).
+  EXPECT_LT((posed.patch.centre - (turn * scanner.patch.centre + move)).norm(), 0.5);
+  EXPECT_LT((posed.patch.axis - turn * scanner.patch.axis).norm(), 0.01);
+  // The targets for a one-sided defect, against the removed bone in its new pose (measured:
+  // mean 0.25 mm, HD95 0.70 mm, Dice 0.948).
+  const SurfaceDeviation deviation = surfaceDeviation(posed.solid.outerSurface, outerFacesAlong(posedPiece, posed.patch));
+  EXPECT_LT(deviation.mean, 1.0);
+  EXPECT_LT(deviation.hd95, 2.0);
+  EXPECT_GT(diceOfSolids(posed.solid.mesh, posedPiece, 0.5), 0.85);
+  // Moved back, it is the scanner frame's implant (measured: Dice 0.987 between the two).
+  TriMesh back = posed.solid.mesh;
+  transformMesh(back, turn.transpose(), -(turn.transpose() * move));
+  EXPECT_GT(diceOfSolids(back, scanner.solid.mesh, 0.5), 0.95);
 }
 
 TEST(ImplantDesign, GivenThicknessAndClearanceShapeTheSolid) {
