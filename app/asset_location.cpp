@@ -4,7 +4,7 @@
 
 #include <cstdlib>
 
-#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/common/error.hpp"
 
 namespace calvaria::app {
 

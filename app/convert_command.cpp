@@ -1,10 +1,10 @@
 #include <cstdio>
 #include <sstream>
 
-#include "calvaria/planning/error.hpp"
-#include "calvaria/planning/mesh_io.hpp"
-#include "calvaria/planning/mesh_repair.hpp"
-#include "calvaria/planning/mesh_simplify.hpp"
+#include "calvaria/planning/common/error.hpp"
+#include "calvaria/planning/io/mesh_io.hpp"
+#include "calvaria/planning/mesh/mesh_repair.hpp"
+#include "calvaria/planning/mesh/mesh_simplify.hpp"
 #include "commands.hpp"
 #include "mesh_summary.hpp"
 

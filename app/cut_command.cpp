@@ -5,12 +5,12 @@
 #include <regex>
 #include <sstream>
 
-#include "calvaria/planning/cut_report.hpp"
-#include "calvaria/planning/error.hpp"
-#include "calvaria/planning/file_io.hpp"
-#include "calvaria/planning/mesh_io.hpp"
-#include "calvaria/planning/mesh_topology.hpp"
-#include "calvaria/planning/bone_cut.hpp"
+#include "calvaria/planning/common/error.hpp"
+#include "calvaria/planning/cutting/bone_cut.hpp"
+#include "calvaria/planning/cutting/cut_report.hpp"
+#include "calvaria/planning/io/file_io.hpp"
+#include "calvaria/planning/io/mesh_io.hpp"
+#include "calvaria/planning/mesh/mesh_topology.hpp"
 #include "commands.hpp"
 
 namespace calvaria::app {

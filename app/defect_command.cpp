@@ -1,9 +1,9 @@
 #include <cstdio>
 
-#include "calvaria/planning/defect.hpp"
-#include "calvaria/planning/error.hpp"
-#include "calvaria/planning/mesh_io.hpp"
-#include "calvaria/planning/mesh_topology.hpp"
+#include "calvaria/planning/common/error.hpp"
+#include "calvaria/planning/implant/defect.hpp"
+#include "calvaria/planning/io/mesh_io.hpp"
+#include "calvaria/planning/mesh/mesh_topology.hpp"
 #include "commands.hpp"
 #include "point_option.hpp"
 

@@ -1,12 +1,12 @@
 #include <chrono>
 #include <cstdio>
 
-#include "calvaria/planning/error.hpp"
-#include "calvaria/planning/implant_design.hpp"
-#include "calvaria/planning/implant_plan.hpp"
-#include "calvaria/planning/implant_report.hpp"
-#include "calvaria/planning/mesh_io.hpp"
-#include "calvaria/planning/plan.hpp"
+#include "calvaria/planning/common/error.hpp"
+#include "calvaria/planning/implant/implant_design.hpp"
+#include "calvaria/planning/implant/implant_report.hpp"
+#include "calvaria/planning/io/mesh_io.hpp"
+#include "calvaria/planning/plan/implant_plan.hpp"
+#include "calvaria/planning/plan/plan_file.hpp"
 #include "commands.hpp"
 #include "point_option.hpp"
 
@@ -54,17 +54,17 @@ void runImplant(const ImplantArguments& arguments, const CLI::App& command) {
   }
   if (given("--template")) {
     // A method by name, or else the file of a template mesh.
-    const std::optional<TemplateMethod> named = templateMethodNamed(arguments.templateChoice);
-    if (named && *named != TemplateMethod::Mesh) {
-      options.templateMethod = *named;
+    const std::optional<ReferenceMethod> named = referenceMethodNamed(arguments.templateChoice);
+    if (named && *named != ReferenceMethod::Mesh) {
+      options.referenceMethod = *named;
     } else {
-      options.templateMethod = TemplateMethod::Mesh;
-      options.templateMesh = readMesh(arguments.templateChoice);
+      options.referenceMethod = ReferenceMethod::Mesh;
+      options.referenceMesh = readMesh(arguments.templateChoice);
     }
   }
   if (arguments.plainSphere) {
-    if (options.templateMethod != TemplateMethod::Sphere && options.templateMethod != TemplateMethod::Automatic)
-      throw Error(std::string("--plain-sphere is for the sphere template, but the template is ") + templateMethodName(options.templateMethod));
+    if (options.referenceMethod != ReferenceMethod::Sphere && options.referenceMethod != ReferenceMethod::Automatic)
+      throw Error(std::string("--plain-sphere is for the sphere template, but the template is ") + referenceMethodName(options.referenceMethod));
     options.bendSphereToRing = false;
   }
   if (given("--defect-center")) options.defectCentre = parsePoint(arguments.centre, "--defect-center");
@@ -100,11 +100,11 @@ void runImplant(const ImplantArguments& arguments, const CLI::App& command) {
                 design.found->centre.x(), design.found->centre.y(), design.found->centre.z());
   std::printf("defect centre    (%.1f, %.1f, %.1f), axis (%.3f, %.3f, %.3f), border radius up to %.1f mm\n", c.x(), c.y(), c.z(),
               design.patch.axis.x(), design.patch.axis.y(), design.patch.axis.z(), design.defectRadius);
-  std::printf("template         %s: %s (fit rms %.2f mm)\n", templateMethodName(design.templateMethod), design.templateReason.c_str(),
-              design.templateFitRms);
-  if (design.templateBendAtCentre)
+  std::printf("template         %s: %s (fit rms %.2f mm)\n", referenceMethodName(design.referenceMethod), design.referenceReason.c_str(),
+              design.referenceFitRms);
+  if (design.referenceBendAtCentre)
     std::printf("template bend    %+.1f mm at the defect centre, onto the bone next to the defect (--plain-sphere: the fitted sphere alone)\n",
-                *design.templateBendAtCentre);
+                *design.referenceBendAtCentre);
   std::printf("markers          %zu (smoothing: radius %.1f mm, border weight %.1f, %d iterations)\n", design.markers.size(),
               options.smoothing.radius, options.smoothing.borderWeight, options.smoothing.iterations);
   std::printf("implant          %s: %lld triangles, %.0f mm³, outer area %.0f mm², thickness %.2f-%.2f mm\n", arguments.output.c_str(),

@@ -1,7 +1,7 @@
 #include <cstdio>
 
-#include "calvaria/planning/mesh_io.hpp"
-#include "calvaria/planning/volume_io.hpp"
+#include "calvaria/planning/io/mesh_io.hpp"
+#include "calvaria/planning/io/volume_io.hpp"
 #include "commands.hpp"
 #include "mesh_summary.hpp"
 

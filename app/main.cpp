@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <exception>
 
-#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/common/error.hpp"
 #include "commands.hpp"
 
 int main(int argc, char** argv) {

@@ -1,9 +1,9 @@
 #include <chrono>
 #include <cstdio>
 
-#include "calvaria/planning/mesh_from_volume.hpp"
-#include "calvaria/planning/mesh_io.hpp"
-#include "calvaria/planning/volume_io.hpp"
+#include "calvaria/planning/io/mesh_io.hpp"
+#include "calvaria/planning/io/volume_io.hpp"
+#include "calvaria/planning/volume/mesh_from_volume.hpp"
 #include "commands.hpp"
 #include "mesh_summary.hpp"
 #include "terminal_progress.hpp"

@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "calvaria/planning/mesh_topology.hpp"
-#include "calvaria/planning/volume.hpp"
+#include "calvaria/planning/mesh/mesh_topology.hpp"
+#include "calvaria/planning/volume/volume.hpp"
 
 namespace calvaria::app {
 

@@ -1,6 +1,6 @@
 #include "picture.hpp"
 
-#include "calvaria/planning/file_io.hpp"
+#include "calvaria/planning/io/file_io.hpp"
 
 namespace calvaria::app {
 

@@ -4,7 +4,8 @@
 #include <filesystem>
 
 #include "calvaria/interaction/plan_scene.hpp"
-#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/common/error.hpp"
+#include "calvaria/planning/plan/plan_file.hpp"
 
 namespace calvaria::app {
 

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <string>
 
-#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/common/error.hpp"
 
 namespace calvaria::app {
 

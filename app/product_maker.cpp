@@ -5,7 +5,7 @@
 #include <cmath>
 #include <exception>
 
-#include "calvaria/planning/plan_run.hpp"
+#include "calvaria/planning/plan/plan_run.hpp"
 
 namespace calvaria::app {
 

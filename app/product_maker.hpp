@@ -8,7 +8,7 @@
 #include <string>
 #include <thread>
 
-#include "calvaria/planning/plan.hpp"
+#include "calvaria/planning/plan/plan.hpp"
 
 namespace calvaria::app {
 

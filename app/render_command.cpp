@@ -1,7 +1,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/common/error.hpp"
 #include "commands.hpp"
 #include "picture.hpp"
 #include "picture_inputs.hpp"

@@ -5,8 +5,8 @@
 
 #include "asset_location.hpp"
 #include "calvaria/interaction/plan_scene.hpp"
-#include "calvaria/planning/plan.hpp"
-#include "calvaria/planning/plan_run.hpp"
+#include "calvaria/planning/plan/plan_file.hpp"
+#include "calvaria/planning/plan/plan_run.hpp"
 #include "commands.hpp"
 #include "picture.hpp"
 #include "terminal_progress.hpp"

@@ -2,8 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "calvaria/planning/error.hpp"
-#include "calvaria/planning/file_io.hpp"
+#include "calvaria/planning/common/error.hpp"
+#include "calvaria/planning/io/file_io.hpp"
 
 namespace calvaria::app {
 

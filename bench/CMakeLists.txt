@@ -9,9 +9,9 @@ add_executable(mesh_from_volume_bench mesh_from_volume_bench.cpp)
 target_compile_definitions(mesh_from_volume_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(mesh_from_volume_bench PRIVATE calvaria::planning benchmark::benchmark calvaria_options)
 
-add_executable(implant_template_bench implant_template_bench.cpp)
-target_compile_definitions(implant_template_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
-target_link_libraries(implant_template_bench PRIVATE calvaria::planning benchmark::benchmark calvaria_options)
+add_executable(implant_reference_bench implant_reference_bench.cpp)
+target_compile_definitions(implant_reference_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+target_link_libraries(implant_reference_bench PRIVATE calvaria::planning benchmark::benchmark calvaria_options)
 
 # Not a Google Benchmark: prints the implant accuracy table (see the comment at its top).
 add_executable(implant_accuracy implant_accuracy.cpp)

@@ -15,10 +15,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "calvaria/planning/error.hpp"
-#include "calvaria/planning/file_io.hpp"
-#include "calvaria/planning/mesh_io.hpp"
-#include "calvaria/planning/bone_cut.hpp"
+#include "calvaria/planning/common/error.hpp"
+#include "calvaria/planning/cutting/bone_cut.hpp"
+#include "calvaria/planning/io/file_io.hpp"
+#include "calvaria/planning/io/mesh_io.hpp"
 #include "ct_skull.hpp"
 
 namespace {

@@ -7,7 +7,7 @@
 // the implant's outside and the removed piece's outer surface), Dice of the solids voxelised at
 // 0.5 mm, and design time after loading (s). "found" rows let the implant find the defect itself;
 // the others are given the centre the defect was cut at. "sphere" is the sphere bent onto the ring
-// of bone around the defect (bent_sphere_template.hpp), "plain sphere" the fitted sphere alone
+// of bone around the defect (bent_sphere_reference.hpp), "plain sphere" the fitted sphere alone
 // (`calvaria implant --plain-sphere`).
 #include <fmt/format.h>
 
@@ -17,14 +17,14 @@
 #include <string>
 #include <vector>
 
-#include "calvaria/planning/defect.hpp"
-#include "calvaria/planning/error.hpp"
-#include "calvaria/planning/implant_design.hpp"
-#include "calvaria/planning/mesh_from_volume.hpp"
-#include "calvaria/planning/solid_comparison.hpp"
-#include "calvaria/planning/surface_index.hpp"
-#include "calvaria/planning/symmetry_plane.hpp"
-#include "calvaria/planning/volume_io.hpp"
+#include "calvaria/planning/common/error.hpp"
+#include "calvaria/planning/implant/defect.hpp"
+#include "calvaria/planning/implant/implant_design.hpp"
+#include "calvaria/planning/implant/solid_comparison.hpp"
+#include "calvaria/planning/implant/symmetry_plane.hpp"
+#include "calvaria/planning/io/volume_io.hpp"
+#include "calvaria/planning/spatial/surface_index.hpp"
+#include "calvaria/planning/volume/mesh_from_volume.hpp"
 
 namespace {
 
@@ -87,16 +87,16 @@ int main(int argc, char** argv) {
       const SurfaceIndex pieceIndex(defect.piece);  // for the removed bone's thickness in each row
       struct Variant {
         const char* label;
-        TemplateMethod method;
+        ReferenceMethod method;
         bool smooth, hint, bend = true;
       };
-      for (const Variant& variant : {Variant{"auto(found)", TemplateMethod::Automatic, true, false},
-                                     Variant{"auto", TemplateMethod::Automatic, true, true},
-                                     Variant{"mirror", TemplateMethod::Mirror, false, true}, Variant{"mirror", TemplateMethod::Mirror, true, true},
-                                     Variant{"sphere", TemplateMethod::Sphere, false, true}, Variant{"sphere", TemplateMethod::Sphere, true, true},
-                                     Variant{"plain sphere", TemplateMethod::Sphere, true, true, false}}) {
+      for (const Variant& variant : {Variant{"auto(found)", ReferenceMethod::Automatic, true, false},
+                                     Variant{"auto", ReferenceMethod::Automatic, true, true},
+                                     Variant{"mirror", ReferenceMethod::Mirror, false, true}, Variant{"mirror", ReferenceMethod::Mirror, true, true},
+                                     Variant{"sphere", ReferenceMethod::Sphere, false, true}, Variant{"sphere", ReferenceMethod::Sphere, true, true},
+                                     Variant{"plain sphere", ReferenceMethod::Sphere, true, true, false}}) {
         ImplantDesignOptions options;
-        options.templateMethod = variant.method;
+        options.referenceMethod = variant.method;
         options.bendSphereToRing = variant.bend;
         if (variant.hint) options.defectCentre = spec.centre;
         if (!variant.smooth) options.smoothing.iterations = 0;
@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
           const TriMesh truthOuter = outerFacesAlong(defect.piece, design.patch);
           const SurfaceDeviation deviation = surfaceDeviation(design.solid.outerSurface, truthOuter);
           const double dice = diceOfSolids(design.solid.mesh, defect.piece, 0.5);
-          std::string notes = std::string("used ") + templateMethodName(design.templateMethod) +
+          std::string notes = std::string("used ") + referenceMethodName(design.referenceMethod) +
                               fmt::format(", volume {:.2f} of the piece's", design.solid.volume / defect.removedVolume);
           // The removed bone's thickness along the axis at the defect's middle, beside the bone's
           // thickness at the border that the implant's inside follows.
@@ -116,7 +116,7 @@ int main(int argc, char** argv) {
           if (through.size() >= 2)
             notes += fmt::format(", bone {:.1f} mm thick in the middle, {:.1f} at the border", through[1].distance - through[0].distance,
                                  design.medianBoneThickness);
-          if (design.templateBendAtCentre) notes += fmt::format(", bent {:+.1f} mm at the centre", *design.templateBendAtCentre);
+          if (design.referenceBendAtCentre) notes += fmt::format(", bent {:+.1f} mm at the centre", *design.referenceBendAtCentre);
           if (design.found)
             notes += fmt::format(", found {} {:.0f} mm off, at ({:.0f}, {:.0f}, {:.0f})", design.found->evidence,
                                  (design.patch.centre - spec.centre).norm(), design.patch.centre.x(), design.patch.centre.y(),

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "calvaria/interaction/implant_preview.hpp"
-#include "calvaria/planning/defect.hpp"
-#include "calvaria/planning/surface_index.hpp"
+#include "calvaria/planning/implant/defect.hpp"
+#include "calvaria/planning/spatial/surface_index.hpp"
 #include "ct_skull.hpp"
 
 namespace {
@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
   interaction::ImplantPreview preview;
   ImplantDesignOptions options;
   options.defectCentre = spec.centre;
-  const interaction::PreviewResult first = preview.waitFor(preview.request(skull, options, "ct"));
+  const interaction::PreviewResult first = preview.waitFor(preview.request(skull, options, {"ct"}));
   if (!first.design) {
     std::printf("the first design failed: %s\n", first.problem.c_str());
     return 1;
@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
   std::vector<ImplantMarker> markers = first.design->markers;
   std::size_t surface = 0;
   while (surface < markers.size() && markers[surface].kind != MarkerKind::Surface) ++surface;
-  const SurfaceIndex onTemplate(first.design->templateMesh);
+  const SurfaceIndex onTemplate(first.design->referenceMesh);
   const Eigen::Vector3d u = first.design->patch.u, v = first.design->patch.v;
   const auto slide = [&](double mm, const Eigen::Vector3d& along) {
     markers[surface].position = onTemplate.closestPoint(markers[surface].position + mm * along)->point;
@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
   for (int k = 0; k < 20; ++k) {
     slide(k % 2 ? -1.0 : 1.0, k % 4 < 2 ? u : v);
     const auto asked = Clock::now();
-    const std::uint64_t number = preview.request(skull, options, "ct");
+    const std::uint64_t number = preview.request(skull, options, {"ct"});
     requestMicros.push_back(std::chrono::duration<double, std::micro>(Clock::now() - asked).count());
     const interaction::PreviewResult result = preview.waitFor(number);
     if (!result.design) ++failed;
@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
     std::uint64_t number = 0;
     for (int frame = 0; frame < 30; ++frame) {
       slide(0.2, drag % 2 ? u : -u);
-      number = preview.request(skull, options, "ct");
+      number = preview.request(skull, options, {"ct"});
       if (preview.take()) ++designed;
       std::this_thread::sleep_for(std::chrono::milliseconds(16));
     }

@@ -3,8 +3,8 @@
 
 #include <filesystem>
 
-#include "calvaria/planning/mesh_from_volume.hpp"
-#include "calvaria/planning/volume_io.hpp"
+#include "calvaria/planning/io/volume_io.hpp"
+#include "calvaria/planning/volume/mesh_from_volume.hpp"
 
 namespace {
 

@@ -5,8 +5,8 @@
 
 #include <filesystem>
 
-#include "calvaria/planning/mesh_io.hpp"
-#include "calvaria/planning/mesh_topology.hpp"
+#include "calvaria/planning/io/mesh_io.hpp"
+#include "calvaria/planning/mesh/mesh_topology.hpp"
 #include "synthetic_meshes.hpp"
 
 namespace {

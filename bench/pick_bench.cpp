@@ -17,7 +17,7 @@
 
 #include "calvaria/interaction/cutting_plane_tool.hpp"
 #include "calvaria/interaction/move_segment_tool.hpp"
-#include "calvaria/planning/scene_index.hpp"
+#include "calvaria/planning/spatial/scene_index.hpp"
 #include "ct_skull.hpp"
 
 namespace {

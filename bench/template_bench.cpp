@@ -10,15 +10,15 @@
 #include <filesystem>
 #include <vector>
 
-#include "calvaria/planning/bone_cut.hpp"
-#include "calvaria/planning/mesh_io.hpp"
-#include "calvaria/planning/osteotomy_cuts.hpp"
-#include "calvaria/planning/outer_surface.hpp"
-#include "calvaria/planning/plan.hpp"
-#include "calvaria/planning/strip_template.hpp"
-#include "calvaria/planning/surface_index.hpp"
-#include "calvaria/planning/template_mesh.hpp"
-#include "calvaria/planning/template_printout.hpp"
+#include "calvaria/planning/cutting/bone_cut.hpp"
+#include "calvaria/planning/io/mesh_io.hpp"
+#include "calvaria/planning/plan/osteotomy_cuts.hpp"
+#include "calvaria/planning/plan/plan_file.hpp"
+#include "calvaria/planning/spatial/surface_index.hpp"
+#include "calvaria/planning/strip_template/outer_surface.hpp"
+#include "calvaria/planning/strip_template/strip_template.hpp"
+#include "calvaria/planning/strip_template/template_mesh.hpp"
+#include "calvaria/planning/strip_template/template_printout.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-# Tests mirror the source tree: planning/src/X.cpp is tested by tests/planning/X_test.cpp.
+# Tests mirror the source tree: planning/ROOM/src/X.cpp is tested by tests/planning/ROOM/X_test.cpp.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -12,34 +12,33 @@ set(CALVARIA_ASSETS "${PROJECT_SOURCE_DIR}/assets")
 add_subdirectory(xr_runtime)
 
 add_executable(planning_tests
-  planning/tri_mesh_test.cpp
-  planning/mesh_topology_test.cpp
-  planning/mesh_repair_test.cpp
-  planning/mesh_io_test.cpp
-  planning/bad_input_test.cpp
-  planning/volume_io_test.cpp
-  planning/mesh_from_volume_test.cpp
-  planning/plan_test.cpp
-  planning/plan_run_test.cpp
-  planning/mesh_boolean_test.cpp
-  planning/mesh_simplify_test.cpp
-  planning/defect_test.cpp
-  planning/symmetry_plane_test.cpp
-  planning/template_surface_test.cpp
-  planning/implant_design_test.cpp
-  planning/implant_plan_test.cpp
-  planning/plane_section_test.cpp
-  planning/outer_surface_test.cpp
-  planning/scene_index_test.cpp
-  planning/plane_cut_test.cpp
-  planning/cut_path_test.cpp
-  planning/plane_fit_test.cpp
-  planning/strip_template_test.cpp
-  planning/template_printout_test.cpp
-  planning/template_plan_test.cpp
+  planning/cutting/cut_path_test.cpp
+  planning/cutting/plane_cut_test.cpp
+  planning/cutting/plane_section_test.cpp
+  planning/geometry/plane_fit_test.cpp
+  planning/implant/defect_test.cpp
+  planning/implant/implant_design_test.cpp
+  planning/implant/reference_surface_test.cpp
+  planning/implant/symmetry_plane_test.cpp
+  planning/io/bad_input_test.cpp
+  planning/io/mesh_io_test.cpp
+  planning/io/volume_io_test.cpp
+  planning/mesh/mesh_boolean_test.cpp
+  planning/mesh/mesh_repair_test.cpp
+  planning/mesh/mesh_simplify_test.cpp
+  planning/mesh/mesh_topology_test.cpp
+  planning/mesh/tri_mesh_test.cpp
+  planning/plan/implant_plan_test.cpp
+  planning/plan/plan_evaluation_test.cpp
+  planning/plan/plan_run_test.cpp
+  planning/plan/plan_test.cpp
+  planning/plan/template_plan_test.cpp
+  planning/spatial/scene_index_test.cpp
+  planning/strip_template/outer_surface_test.cpp
+  planning/strip_template/strip_template_test.cpp
+  planning/strip_template/template_printout_test.cpp
+  planning/volume/mesh_from_volume_test.cpp
 )
-# Tests of internal helpers (the point index) see the core's private headers.
-target_include_directories(planning_tests PRIVATE "${PROJECT_SOURCE_DIR}/planning/src")
 target_compile_definitions(planning_tests PRIVATE CALVARIA_TEST_DATA="${CALVARIA_TEST_DATA}"
                            CALVARIA_ASSETS="${CALVARIA_ASSETS}")
 target_link_libraries(planning_tests PRIVATE calvaria_test_support calvaria::planning GTest::gtest_main

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "calvaria/planning/plane_fit.hpp"
+#include "calvaria/planning/geometry/plane_fit.hpp"
 
 namespace calvaria::interaction {
 

@@ -10,12 +10,12 @@
 #include "calvaria/interaction/measure_tool.hpp"
 #include "calvaria/interaction/plan_scene.hpp"
 #include "calvaria/interaction/render_interop.hpp"
-#include "calvaria/planning/error.hpp"
-#include "calvaria/planning/implant_plan.hpp"
-#include "calvaria/planning/mesh_io.hpp"
-#include "calvaria/planning/osteotomy_cuts.hpp"
-#include "calvaria/planning/plane_section.hpp"
-#include "calvaria/planning/segment_template.hpp"
+#include "calvaria/planning/common/error.hpp"
+#include "calvaria/planning/cutting/plane_section.hpp"
+#include "calvaria/planning/io/mesh_io.hpp"
+#include "calvaria/planning/plan/implant_plan.hpp"
+#include "calvaria/planning/plan/osteotomy_cuts.hpp"
+#include "calvaria/planning/plan/plan_file.hpp"
 
 namespace calvaria::interaction {
 namespace {
@@ -36,33 +36,25 @@ std::optional<Eigen::Vector3d> pointInside(const TriMesh& segment, const Surface
 }  // namespace
 
 EditingSession::EditingSession(const std::filesystem::path& planFile, Plan plan)
-    : planFile_(planFile), history_(std::move(plan), autosavePath(planFile)), context_{history_, index_, {}, {}, {}, {}} {
+    : planFile_(planFile), history_(std::move(plan), autosavePath(planFile)), evaluation_(planFile), context_{history_, index_, {}, {}, {}, {}} {
   for (const PlanInput& input : history_.plan().inputs)
-    if (input.kind == InputKind::Mesh) inputMeshes_.emplace(input.id, std::make_shared<const TriMesh>(readMesh(resolveInputPath(planFile, input))));
+    if (input.kind == InputKind::Mesh) inputMeshes_.emplace(input.id, evaluation_.mesh(history_.plan(), input.id));
   rebuild();
 }
 
-std::string EditingSession::cutSignature() const {
+std::vector<EditingSession::CutOf> EditingSession::cutsOfPlan() const {
   const Plan& plan = history_.plan();
-  std::string signature;
+  std::vector<CutOf> cuts;
   for (const Product& product : plan.products)
-    if (const auto* osteotomy = std::get_if<OsteotomyProduct>(&product)) {
-      signature += fmt::format("{}<{}|{}", osteotomy->id, osteotomy->input, osteotomy->kerfMm);
-      const OsteotomyCuts cuts = osteotomyCuts(*osteotomy, plan);
-      for (const Plane& plane : cuts.planes)
-        signature += fmt::format("|{},{},{},{},{},{}", plane.point.x(), plane.point.y(), plane.point.z(), plane.normal.x(),
-                                 plane.normal.y(), plane.normal.z());
-      for (const CutPath& path : cuts.paths) {
-        signature += path.closed ? "|closed" : "|open";
-        for (const Eigen::Vector3d& p : path.points) signature += fmt::format(";{},{},{}", p.x(), p.y(), p.z());
-      }
-      signature += ">";
-    }
-  return signature;
+    if (const auto* osteotomy = std::get_if<OsteotomyProduct>(&product)) cuts.push_back({osteotomy->id, osteotomy->input, osteotomyCuts(*osteotomy, plan)});
+  return cuts;
 }
 
 void EditingSession::rebuild() {
   const Plan& plan = history_.plan();
+  std::map<std::string, OsteotomyCuts> held;
+  for (CutOf& cut : cutsOfPlan()) held.emplace(cut.osteotomy, std::move(cut.cuts));
+  evaluation_.holdCuts(std::move(held));
   for (const ShownBone& shown : shown_) index_.remove(shown.object);
   scene_.meshes.clear();
   shown_.clear();
@@ -77,24 +69,22 @@ void EditingSession::rebuild() {
     const auto input = inputMeshes_.find(osteotomy->input);
     if (input == inputMeshes_.end())
       throw Error(fmt::format("osteotomy '{}': editing needs its input '{}' to be a mesh input of the plan", osteotomy->id, osteotomy->input));
-    const OsteotomyCuts cuts = osteotomyCuts(*osteotomy, plan);
-    const BoneCut result = cutBone(*input->second, cuts.planes, cuts.paths, cuts.options);
+    const EvaluatedOsteotomy& evaluated = evaluation_.osteotomy(plan, *osteotomy);
     cut.insert(input->first);
-    for (const TriMesh& segment : result.segments) {
-      auto index = std::make_shared<const SurfaceIndex>(segment);
+    for (const EvaluatedSegment& segment : evaluated.segments) {
+      const std::shared_ptr<const SurfaceIndex>& index = segment.index;
       const ObjectId object = nextObject++;
       std::optional<std::string> named;
-      for (const Entity& entity : plan.entities)
-        if (const auto* e = std::get_if<BoneSegmentEntity>(&entity); e && e->osteotomy == osteotomy->id && index->contains(e->seed)) named = e->id;
+      if (segment.entity) named = segment.entity->id;
       if (named) {
         context_.entityOfObject[object] = *named;
-      } else if (const std::optional<Eigen::Vector3d> seed = pointInside(segment, *index)) {
+      } else if (const std::optional<Eigen::Vector3d> seed = pointInside(*segment.mesh, *index)) {
         context_.unnamedSegments[object] = UnnamedSegment{osteotomy->id, *seed};
       }
       index_.addMesh(object, index, layer::kBone);
       render::SceneMesh shown;
       shown.name = named ? *named : fmt::format("{} piece {}", osteotomy->id, shown_.size() + 1);
-      shown.mesh = render::meshData(segment);
+      shown.mesh = render::meshData(*segment.mesh);
       shown.colour = render::kSegmentColours[shown_.size() % render::kSegmentColours.size()];
       shown.closed = true;
       shown_.push_back({object, scene_.meshes.size(), index});
@@ -126,7 +116,7 @@ void EditingSession::rebuild() {
     previewSceneMesh_ = scene_.meshes.size();
     scene_.meshes.push_back(*previewMesh_);
   }
-  builtSignature_ = cutSignature();
+  builtCuts_ = cutsOfPlan();
   syncWithPlan();
 }
 
@@ -232,39 +222,22 @@ void EditingSession::showTemplates() {
     if (!strips) continue;
     present.insert(strips->id);
     ShownTemplate& kept = templates_[strips->id];
-    const ShownBone* bone = nullptr;
-    for (const ShownBone& shown : shown_)
-      if (const auto named = context_.entityOfObject.find(shown.object); named != context_.entityOfObject.end() && named->second == strips->segment)
-        bone = &shown;
-    const BoneSegmentEntity* segment = entityNamed<BoneSegmentEntity>(plan, strips->segment);
-    const Product* osteotomy = segment ? plan.findProduct(segment->osteotomy) : nullptr;
-    if (!bone || !segment || !osteotomy || !std::holds_alternative<OsteotomyProduct>(*osteotomy)) {
-      kept = {"", {std::nullopt, std::nullopt, fmt::format("its segment '{}' is not cut out", strips->segment)}};
-      continue;
-    }
-    // Made again only when what it is made from changes; a move of the segment only moves it.
-    std::string signature = builtSignature_ + "|" + strips->segment;
-    for (const auto* points : {&strips->mainPoints, &strips->crossPoints}) {
-      signature += "|";
-      for (const Eigen::Vector3d& p : *points) signature += fmt::format("{},{},{};", p.x(), p.y(), p.z());
-    }
-    for (const std::optional<double>& value : {strips->stripWidthMm, strips->growingThresholdDegrees})
-      signature += value ? fmt::format("|{}", *value) : "|-";
-    if (strips->outerSeed) signature += fmt::format("|{},{},{}", strips->outerSeed->x(), strips->outerSeed->y(), strips->outerSeed->z());
-    if (kept.signature != signature) {
-      const auto& cut = std::get<OsteotomyProduct>(*osteotomy);
-      kept = {signature, {}};
-      try {
-        const SegmentTemplate made =
-            templateOnSegment(*strips, bone->surface->mesh(), boundingBoxCentre(*inputMeshes_.at(cut.input)), osteotomyCuts(cut, plan));
-        kept.view.pattern = unfoldTemplate(made.strips);
-        kept.view.strips = made.strips;
-      } catch (const Error& error) {
-        kept.view.problem = error.what();
-      }
+    // Laid out again only when what it is made from changes; a move of the segment only moves it.
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    try {
+      const EvaluatedTemplate laidOut = evaluation_.stripTemplate(plan, *strips);
+      if (kept.made != laidOut.made) kept = {laidOut.made, {laidOut.made->strips, unfoldTemplate(laidOut.made->strips), ""}};
+      pose = laidOut.pose;
+    } catch (const Error& error) {
+      kept = {nullptr, {std::nullopt, std::nullopt, error.what()}};
+      // The points it is laid out by are still shown on a segment that is cut out.
+      const BoneSegmentEntity* segment = entityNamed<BoneSegmentEntity>(plan, strips->segment);
+      const bool shown = std::any_of(context_.entityOfObject.begin(), context_.entityOfObject.end(),
+                                     [&](const auto& named) { return named.second == strips->segment; });
+      if (!segment || !shown) continue;
+      pose = segment->pose();
     }
     // Drawn where the plan moves the segment, with the points it was laid out by.
-    const Eigen::Isometry3d pose = segment->pose();
     if (kept.view.strips)
       for (const TemplateStrip& strip : kept.view.strips->strips)
         for (const Polyline& line : strip.lines) {
@@ -302,21 +275,10 @@ void EditingSession::askForPreview() {
       previewStatus_ = fmt::format("no implant preview: {}'s skull '{}' is not a mesh input of the plan", design->id, design->skull);
       return;
     }
-    std::string key = fmt::format("{}|{}{}|{}|", design->skull, templateMethodName(design->templateMethod), design->plainSphere ? " plain" : "",
-                                  design->templateMesh);
-    if (design->defectCentre) key += fmt::format("{},{},{}", design->defectCentre->x(), design->defectCentre->y(), design->defectCentre->z());
-    if (const auto& plane = design->symmetryPlane)
-      key += fmt::format("|{},{},{},{},{},{}", plane->point.x(), plane->point.y(), plane->point.z(), plane->normal.x(), plane->normal.y(),
-                         plane->normal.z());
-    std::string asked = key;
-    for (const std::optional<double>& value : {design->markerSpacingMm, design->clearanceMm, design->thicknessMm, design->smoothingRadiusMm,
-                                              design->borderWeight})
-      asked += value ? fmt::format("|{}", *value) : "|-";
-    asked += design->smoothingIterations ? fmt::format("|{}", *design->smoothingIterations) : "|-";
-    for (const ImplantMarker& marker : design->markers)
-      asked += fmt::format(";{}:{}{}:{},{},{}", marker.id, int(marker.kind), int(marker.side), marker.position.x(), marker.position.y(),
-                           marker.position.z());
-    if (asked == previewAsked_) return;
+    // The entity's value decides the design; the part of it that decides the reference is its key.
+    const ReferenceKey key{design->skull, design->referenceMethod, design->plainSphere, design->referenceMesh, design->defectCentre,
+                           design->symmetryPlane};
+    if (previewAsked_ && *previewAsked_ == *design) return;
     ImplantDesignOptions options;
     try {
       options = implantDesignOptions(*design, plan, planFile_);
@@ -325,7 +287,7 @@ void EditingSession::askForPreview() {
       return;
     }
     if (!preview_) preview_ = std::make_unique<ImplantPreview>();
-    previewAsked_ = std::move(asked);
+    previewAsked_ = *design;
     previewRequest_ = preview_->request(skull->second, options, key);
     previewRequestOf_ = design->id;
     previewStatus_ = fmt::format("designing the implant of {}", design->id);
@@ -362,7 +324,7 @@ void EditingSession::showPreview(std::optional<PreviewResult> result) {
   previewDesign_ = design;
   previewDesignOf_ = previewRequestOf_;
   // The template in the index, so that surface markers go onto it inside the defect.
-  index_.addMesh(kTemplateObject, std::make_shared<const SurfaceIndex>(design.templateMesh), layer::kTemplate);
+  index_.addMesh(kTemplateObject, std::make_shared<const SurfaceIndex>(design.referenceMesh), layer::kTemplate);
 }
 
 bool EditingSession::takeProposedMarkers() {
@@ -536,7 +498,7 @@ render::Scene& EditingSession::scene() {
   // A drag moves the index itself; undo, redo and other edits are caught up with here, and a change
   // of the cuts cuts the bone again once no drag is running (a plane dragged would cut every frame).
   if (history_.revision() != shownRevision_) {
-    if (!history_.dragging() && cutSignature() != builtSignature_) {
+    if (!history_.dragging() && cutsOfPlan() != builtCuts_) {
       try {
         rebuild();
       } catch (const Error& error) {

@@ -18,12 +18,12 @@ ImplantPreview::~ImplantPreview() {
   worker_.join();
 }
 
-std::uint64_t ImplantPreview::request(std::shared_ptr<const TriMesh> skull, const ImplantDesignOptions& options, const std::string& templateKey) {
+std::uint64_t ImplantPreview::request(std::shared_ptr<const TriMesh> skull, const ImplantDesignOptions& options, const ReferenceKey& referenceKey) {
   std::uint64_t number = 0;
   {
     const std::lock_guard lock(mutex_);
     number = ++requested_;
-    pending_ = Request{number, std::move(skull), options, templateKey, std::chrono::steady_clock::now()};
+    pending_ = Request{number, std::move(skull), options, referenceKey, std::chrono::steady_clock::now()};
   }
   changed_.notify_all();
   return number;
@@ -71,11 +71,11 @@ PreviewResult ImplantPreview::design(const Request& request) {
   result.request = request.number;
   try {
     ImplantDesignOptions options = request.options;
-    const bool reuse = fitted_ && fitted_->key == request.templateKey;
+    const bool reuse = fitted_ && fitted_->key == request.referenceKey;
     if (reuse) {
-      // The template as fitted before, given as a mesh: no symmetry search, no fit.
-      options.templateMethod = TemplateMethod::Mesh;
-      options.templateMesh = fitted_->mesh;
+      // The reference as fitted before, given as a mesh: no symmetry search, no fit.
+      options.referenceMethod = ReferenceMethod::Mesh;
+      options.referenceMesh = fitted_->mesh;
       options.defectCentre = fitted_->defectCentre;
       options.symmetryPlane = fitted_->symmetryPlane;
       options.located = fitted_->located;
@@ -86,11 +86,11 @@ PreviewResult ImplantPreview::design(const Request& request) {
     }
     ImplantDesign made = designImplant(*skullIndex_, options);
     if (reuse) {
-      made.templateMethod = fitted_->method;
-      made.templateReason = fitted_->reason;
+      made.referenceMethod = fitted_->method;
+      made.referenceReason = fitted_->reason;
       if (!made.symmetryPlane) made.symmetryPlane = fitted_->symmetryPlane;
     } else {
-      fitted_ = FittedTemplate{request.templateKey, made.templateMesh, made.patch.centre, made.symmetryPlane, made.templateMethod, made.templateReason,
+      fitted_ = FittedReference{request.referenceKey, made.referenceMesh, made.patch.centre, made.symmetryPlane, made.referenceMethod, made.referenceReason,
                                LocatedDefect{made.patch, made.defectRadius, made.borderGuide}};
     }
     result.templateReused = reuse;

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "calvaria/interaction/render_interop.hpp"
-#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/common/error.hpp"
 
 namespace calvaria::interaction {
 namespace {

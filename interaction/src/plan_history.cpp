@@ -1,7 +1,8 @@
 #include "calvaria/interaction/plan_history.hpp"
 
-#include "calvaria/planning/error.hpp"
-#include "calvaria/planning/file_io.hpp"
+#include "calvaria/planning/common/error.hpp"
+#include "calvaria/planning/io/file_io.hpp"
+#include "calvaria/planning/plan/plan_file.hpp"
 
 namespace calvaria::interaction {
 

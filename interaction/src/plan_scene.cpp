@@ -3,9 +3,10 @@
 #include <variant>
 
 #include "calvaria/interaction/render_interop.hpp"
-#include "calvaria/planning/error.hpp"
-#include "calvaria/planning/mesh_io.hpp"
-#include "calvaria/planning/surface_index.hpp"
+#include "calvaria/planning/common/error.hpp"
+#include "calvaria/planning/io/mesh_io.hpp"
+#include "calvaria/planning/plan/plan_evaluation.hpp"
+#include "calvaria/planning/spatial/surface_index.hpp"
 
 namespace calvaria::render {
 
@@ -24,15 +25,6 @@ std::filesystem::path madeFile(const std::filesystem::path& path, const std::fil
   if (!std::filesystem::exists(path))
     throw FileError(path, "not made yet; run `calvaria run " + planFile.string() + " --out " + productsFolder.string() + "` first");
   return path;
-}
-
-// The bone_segment entity whose seed, moved as the plan moves it, lies inside the segment.
-const BoneSegmentEntity* namedSegment(const Plan& plan, const OsteotomyProduct& osteotomy, const TriMesh& moved) {
-  const SurfaceIndex index(moved);
-  for (const Entity& entity : plan.entities)
-    if (const auto* segment = std::get_if<BoneSegmentEntity>(&entity); segment && segment->osteotomy == osteotomy.id)
-      if (index.contains(segment->pose() * segment->seed)) return segment;
-  return nullptr;
 }
 
 // A strip template's mesh, lifted by the foil's thickness off the bone.
@@ -58,17 +50,30 @@ Scene planScene(const Plan& plan, const std::filesystem::path& planFile, const s
   }
   for (const Product& product : plan.products) {
     if (const auto* osteotomy = std::get_if<OsteotomyProduct>(&product)) {
-      // Each segment in its own tint, so that the pieces of the skull read apart.
+      // The segments as the run wrote them, each where the plan moves it.
+      std::vector<std::filesystem::path> files;
+      std::vector<TriMesh> meshes;
       for (std::size_t n = 1;; ++n) {
         const std::filesystem::path path = productsFolder / segmentFileName(*osteotomy, n);
         if (!std::filesystem::exists(path)) {
           if (n == 1) throw FileError(path, "not made yet; run `calvaria run " + planFile.string() + " --out " + productsFolder.string() + "` first");
           break;
         }
-        const TriMesh mesh = readMesh(path);
-        SceneMesh object = meshObject(mesh, path, kSegmentColours[(n - 1) % kSegmentColours.size()]);
-        if (placement == SegmentPlacement::AsCut)
-          if (const BoneSegmentEntity* segment = namedSegment(plan, *osteotomy, mesh)) object.transform = toGlm(segment->pose().inverse());
+        files.push_back(path);
+        meshes.push_back(readMesh(path));
+      }
+      std::vector<const BoneSegmentEntity*> named(meshes.size(), nullptr);
+      if (placement == SegmentPlacement::AsCut) {
+        // Put back where the cut left them: each by the entity the plan's evaluation names it by.
+        std::vector<SurfaceIndex> indexes(meshes.begin(), meshes.end());
+        std::vector<const SurfaceIndex*> segments;
+        for (const SurfaceIndex& index : indexes) segments.push_back(&index);
+        named = segmentEntities(plan, *osteotomy, segments, true);
+      }
+      // Each segment in its own tint, so that the pieces of the skull read apart.
+      for (std::size_t k = 0; k < meshes.size(); ++k) {
+        SceneMesh object = meshObject(meshes[k], files[k], kSegmentColours[k % kSegmentColours.size()]);
+        if (named[k]) object.transform = toGlm(named[k]->pose().inverse());
         scene.meshes.push_back(std::move(object));
       }
       continue;

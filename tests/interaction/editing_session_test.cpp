@@ -4,10 +4,11 @@
 // the autosave. Tolerances in mm.
 #include <gtest/gtest.h>
 
-#include "calvaria/interaction/editing_session.hpp"
 #include "calvaria/interaction/adjust_plane_tool.hpp"
+#include "calvaria/interaction/editing_session.hpp"
 #include "calvaria/interaction/move_segment_tool.hpp"
-#include "calvaria/planning/file_io.hpp"
+#include "calvaria/planning/io/file_io.hpp"
+#include "calvaria/planning/plan/plan_file.hpp"
 
 namespace calvaria::interaction {
 namespace {

@@ -10,8 +10,8 @@
 #include "calvaria/interaction/adjust_plane_tool.hpp"
 #include "calvaria/interaction/move_segment_tool.hpp"
 #include "calvaria/interaction/select_tool.hpp"
-#include "calvaria/planning/file_io.hpp"
-#include "calvaria/planning/primitive_meshes.hpp"
+#include "calvaria/planning/io/file_io.hpp"
+#include "calvaria/planning/mesh/primitive_meshes.hpp"
 #include "pointer_events.hpp"
 
 namespace calvaria::interaction {

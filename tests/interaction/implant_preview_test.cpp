@@ -7,11 +7,12 @@
 #include "calvaria/interaction/editing_session.hpp"
 #include "calvaria/interaction/implant_preview.hpp"
 #include "calvaria/interaction/marker_tool.hpp"
-#include "calvaria/planning/defect.hpp"
-#include "calvaria/planning/file_io.hpp"
-#include "calvaria/planning/mesh_io.hpp"
-#include "calvaria/planning/mesh_topology.hpp"
-#include "calvaria/planning/surface_index.hpp"
+#include "calvaria/planning/implant/defect.hpp"
+#include "calvaria/planning/io/file_io.hpp"
+#include "calvaria/planning/io/mesh_io.hpp"
+#include "calvaria/planning/mesh/mesh_topology.hpp"
+#include "calvaria/planning/plan/plan_file.hpp"
+#include "calvaria/planning/spatial/surface_index.hpp"
 #include "synthetic_meshes.hpp"
 
 namespace calvaria::interaction {
@@ -35,32 +36,32 @@ TEST(ImplantPreview, AMovedMarkerGivesANewDesignOnTheTemplateAlreadyFitted) {
   ImplantPreview preview;
   ImplantDesignOptions options;
   options.defectCentre = kDefectCentre;
-  const std::uint64_t first = preview.request(defectiveEgg(), options, "egg");
+  const std::uint64_t first = preview.request(defectiveEgg(), options, {"egg"});
   const PreviewResult proposed = preview.waitFor(first);
   ASSERT_TRUE(proposed.design) << proposed.problem;
   EXPECT_EQ(proposed.request, first);
   EXPECT_FALSE(proposed.templateReused);
   EXPECT_TRUE(isWatertight(proposed.design->solid.mesh));
-  EXPECT_EQ(proposed.design->templateMethod, TemplateMethod::Mirror);
+  EXPECT_EQ(proposed.design->referenceMethod, ReferenceMethod::Mirror);
   EXPECT_FALSE(preview.take());  // taken by waitFor
 
   // A surface marker slid 2 mm across the defect, along the template.
   std::vector<ImplantMarker> markers = proposed.design->markers;
   const auto surface = std::find_if(markers.begin(), markers.end(), [](const ImplantMarker& m) { return m.kind == MarkerKind::Surface; });
   ASSERT_NE(surface, markers.end());
-  const SurfaceIndex onTemplate(proposed.design->templateMesh);
+  const SurfaceIndex onTemplate(proposed.design->referenceMesh);
   surface->position = onTemplate.closestPoint(surface->position + 2.0 * proposed.design->patch.u)->point;
   options.markers = markers;
   // Two requests in a row: the newer one is the one answered.
-  preview.request(defectiveEgg(), options, "egg");
+  preview.request(defectiveEgg(), options, {"egg"});
   surface->position = onTemplate.closestPoint(surface->position + 1.0 * proposed.design->patch.v)->point;
   options.markers = markers;
-  const std::uint64_t newest = preview.request(defectiveEgg(), options, "egg");
+  const std::uint64_t newest = preview.request(defectiveEgg(), options, {"egg"});
   const PreviewResult moved = preview.waitFor(newest);
   ASSERT_TRUE(moved.design) << moved.problem;
   EXPECT_EQ(moved.request, newest);
   EXPECT_TRUE(moved.templateReused);
-  EXPECT_EQ(moved.design->templateMethod, TemplateMethod::Mirror);  // as first fitted
+  EXPECT_EQ(moved.design->referenceMethod, ReferenceMethod::Mirror);  // as first fitted
   EXPECT_TRUE(isWatertight(moved.design->solid.mesh));
   const auto placed = std::find_if(moved.design->markers.begin(), moved.design->markers.end(),
                                    [&](const ImplantMarker& m) { return m.id == surface->id; });
@@ -76,7 +77,7 @@ TEST(ImplantPreview, AMarkerOffEverySurfaceIsAProblemNotACrash) {
   ImplantDesignOptions options;
   options.defectCentre = kDefectCentre;
   options.markers = std::vector<ImplantMarker>{{"marker-1", MarkerKind::Edge, MarkerSide::Outside, Eigen::Vector3d(500.0, 0.0, 0.0)}};
-  const PreviewResult result = preview.waitFor(preview.request(defectiveEgg(), options, "egg"));
+  const PreviewResult result = preview.waitFor(preview.request(defectiveEgg(), options, {"egg"}));
   EXPECT_FALSE(result.design);
   EXPECT_FALSE(result.problem.empty());
 }

@@ -10,8 +10,9 @@
 #include "calvaria/interaction/editing_session.hpp"
 #include "calvaria/interaction/plan_scene.hpp"
 #include "calvaria/interaction/template_tool.hpp"
-#include "calvaria/planning/file_io.hpp"
-#include "calvaria/planning/plan_run.hpp"
+#include "calvaria/planning/io/file_io.hpp"
+#include "calvaria/planning/plan/plan_file.hpp"
+#include "calvaria/planning/plan/plan_run.hpp"
 #include "pointer_events.hpp"
 #include "test_folder.hpp"
 

@@ -11,9 +11,10 @@
 #include "calvaria/interaction/measure_tool.hpp"
 #include "calvaria/interaction/move_segment_tool.hpp"
 #include "calvaria/interaction/plan_history.hpp"
-#include "calvaria/planning/error.hpp"
-#include "calvaria/planning/file_io.hpp"
-#include "calvaria/planning/primitive_meshes.hpp"
+#include "calvaria/planning/common/error.hpp"
+#include "calvaria/planning/io/file_io.hpp"
+#include "calvaria/planning/mesh/primitive_meshes.hpp"
+#include "calvaria/planning/plan/plan_file.hpp"
 #include "pointer_events.hpp"
 
 namespace calvaria::interaction {

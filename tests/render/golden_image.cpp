@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "calvaria/planning/file_io.hpp"
+#include "calvaria/planning/io/file_io.hpp"
 
 namespace calvaria::testing {
 namespace {

@@ -9,7 +9,7 @@
 
 #include "calvaria/interaction/camera.hpp"
 #include "calvaria/interaction/render_interop.hpp"
-#include "calvaria/planning/primitive_meshes.hpp"
+#include "calvaria/planning/mesh/primitive_meshes.hpp"
 #include "calvaria/renderer/gpu_context.hpp"
 #include "calvaria/renderer/offscreen_renderer.hpp"
 #include "calvaria/renderer/render_error.hpp"

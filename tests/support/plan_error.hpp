@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "calvaria/planning/error.hpp"
-#include "calvaria/planning/plan.hpp"
+#include "calvaria/planning/common/error.hpp"
+#include "calvaria/planning/plan/plan_file.hpp"
 
 namespace calvaria::testing {
 

@@ -1,6 +1,6 @@
 #include "synthetic_meshes.hpp"
 
-#include "calvaria/planning/primitive_meshes.hpp"
+#include "calvaria/planning/mesh/primitive_meshes.hpp"
 
 #include <cmath>
 #include <cstring>

@@ -1,8 +1,8 @@
 #pragma once
 // Small meshes made by code, shared by every test and benchmark: each has known, exact properties.
 
-#include "calvaria/planning/tri_mesh.hpp"
-#include "calvaria/planning/volume.hpp"
+#include "calvaria/planning/mesh/tri_mesh.hpp"
+#include "calvaria/planning/volume/volume.hpp"
 
 namespace calvaria::testing {
 

@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "calvaria/planning/error.hpp"
+#include "calvaria/planning/common/error.hpp"
 #include "calvaria/xr/world_placement.hpp"
 #include "calvaria/xr/xr_error.hpp"
 

@@ -14,10 +14,11 @@
 #include <vector>
 
 #include "calvaria/interaction/implant_preview.hpp"
-#include "calvaria/planning/strip_template.hpp"
-#include "calvaria/planning/template_unfolding.hpp"
 #include "calvaria/interaction/scene.hpp"
 #include "calvaria/interaction/tool.hpp"
+#include "calvaria/planning/plan/plan_evaluation.hpp"
+#include "calvaria/planning/strip_template/strip_template.hpp"
+#include "calvaria/planning/strip_template/template_unfolding.hpp"
 
 namespace calvaria::interaction {
 
@@ -112,11 +113,18 @@ class EditingSession {
   void showSelection();
   void askForPreview();
   void showPreview(std::optional<PreviewResult> result);
-  void rebuild();                     // the bone and its segments, from the plan's osteotomies
-  std::string cutSignature() const;  // what the segments depend on: the osteotomies and their planes
+  void rebuild();  // the bone and its segments, from the plan's osteotomies
+  // What the segments depend on: each osteotomy's input and its planes, paths and kerf.
+  struct CutOf {
+    std::string osteotomy, input;
+    OsteotomyCuts cuts;
+    bool operator==(const CutOf&) const = default;
+  };
+  std::vector<CutOf> cutsOfPlan() const;
 
   std::filesystem::path planFile_;
   PlanHistory history_;
+  PlanEvaluation evaluation_;  // the segments and templates, as the products make them
   SceneIndex index_;
   ToolContext context_;
   render::Scene scene_;
@@ -125,17 +133,18 @@ class EditingSession {
   std::vector<std::string> shownPaths_;   // the cut path entity of each of the first scene polylines
   std::map<std::string, PlaneCurves> planeCurves_;
   struct ShownTemplate {
-    std::string signature;  // what it was made from: its points and options, and the cut
+    std::shared_ptr<const SegmentTemplate> made;  // as the evaluation laid it out
     TemplateView view;
   };
   std::map<std::string, ShownTemplate> templates_;
   std::string notice_;
   std::uint64_t shownRevision_ = 0;
-  std::string builtSignature_;
+  std::vector<CutOf> builtCuts_;  // what the segments shown were cut by
   std::string cutProblem_;
   std::map<std::string, std::shared_ptr<const TriMesh>> inputMeshes_;  // read once
   std::unique_ptr<ImplantPreview> preview_;  // made for the first design
-  std::string previewAsked_, previewStatus_;
+  std::optional<ImplantDesignEntity> previewAsked_;  // the design last asked for, as the plan had it
+  std::string previewStatus_;
   std::uint64_t previewRequest_ = 0, previewShown_ = 0;  // the last asked for, the last shown
   std::optional<render::SceneMesh> previewMesh_;
   std::optional<ImplantDesign> previewDesign_;  // the design shown

@@ -2,8 +2,8 @@
 // The implant of a design made again whenever its markers or parameters change, in a background
 // thread, so that dragging a marker never waits for it: requests that come faster than designs
 // are made are dropped but for the newest, and the session shows the newest design finished. The
-// template surface (mirrored skull, fitted sphere) does not depend on the markers, so it is fitted
-// once per template key and reused with the defect as located then, and the skull's index is built
+// reference surface (mirrored skull, fitted sphere) does not depend on the markers, so it is fitted
+// once per reference key and reused with the defect as located then, and the skull's index is built
 // once per skull: a marker drag costs the markers' smoothing, triangulation and the solid, not a new
 // fit or search.
 
@@ -16,16 +16,28 @@
 #include <string>
 #include <thread>
 
-#include "calvaria/planning/implant_design.hpp"
+#include "calvaria/planning/implant/implant_design.hpp"
 
 namespace calvaria::interaction {
+
+// What decides a design's reference surface: the skull, the method and the hints of where the
+// defect and the symmetry plane are. Requests with equal keys share one fitted reference.
+struct ReferenceKey {
+  std::string skull;
+  ReferenceMethod method = ReferenceMethod::Automatic;
+  bool plainSphere = false;
+  std::string referenceMesh;
+  std::optional<Eigen::Vector3d> defectCentre;
+  std::optional<Plane> symmetryPlane;
+  bool operator==(const ReferenceKey&) const = default;
+};
 
 struct PreviewResult {
   std::uint64_t request = 0;
   std::optional<ImplantDesign> design;  // nullopt when it could not be made
   std::string problem;                  // why not
   double seconds = 0.0;                 // from the request to the design
-  bool templateReused = false;          // the template of an earlier request served
+  bool templateReused = false;          // the reference of an earlier request served
 };
 
 class ImplantPreview {
@@ -35,10 +47,9 @@ class ImplantPreview {
   ImplantPreview(const ImplantPreview&) = delete;
   ImplantPreview& operator=(const ImplantPreview&) = delete;
 
-  // Asks for the design of `skull` with `options`. Requests with the same `templateKey` (whatever
-  // decides the template: the skull, the method, the defect and symmetry hints) share one fitted
-  // template. Returns the request's number.
-  std::uint64_t request(std::shared_ptr<const TriMesh> skull, const ImplantDesignOptions& options, const std::string& templateKey);
+  // Asks for the design of `skull` with `options`. Requests with the same `referenceKey` share one
+  // fitted reference. Returns the request's number.
+  std::uint64_t request(std::shared_ptr<const TriMesh> skull, const ImplantDesignOptions& options, const ReferenceKey& referenceKey);
   // The newest result finished since the last take(); nullopt when none.
   std::optional<PreviewResult> take();
   // Blocks until request `number` (or a later one) is finished, and takes its result.
@@ -50,15 +61,15 @@ class ImplantPreview {
     std::uint64_t number = 0;
     std::shared_ptr<const TriMesh> skull;
     ImplantDesignOptions options;
-    std::string templateKey;
+    ReferenceKey referenceKey;
     std::chrono::steady_clock::time_point asked;
   };
-  struct FittedTemplate {
-    std::string key;
+  struct FittedReference {
+    ReferenceKey key;
     TriMesh mesh;
     Eigen::Vector3d defectCentre = Eigen::Vector3d::Zero();
     std::optional<Plane> symmetryPlane;
-    TemplateMethod method = TemplateMethod::Mirror;
+    ReferenceMethod method = ReferenceMethod::Mirror;
     std::string reason;
     LocatedDefect located;  // the defect as located with it: not searched for again either
   };
@@ -71,7 +82,7 @@ class ImplantPreview {
   std::optional<PreviewResult> finished_;
   std::uint64_t requested_ = 0;
   bool working_ = false, stopping_ = false;
-  std::optional<FittedTemplate> fitted_;  // the worker's own, as is the skull's index
+  std::optional<FittedReference> fitted_;  // the worker's own, as is the skull's index
   std::shared_ptr<const TriMesh> indexedSkull_;
   std::unique_ptr<SurfaceIndex> skullIndex_;
   std::thread worker_;

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "calvaria/interaction/tool.hpp"
-#include "calvaria/planning/implant_marker.hpp"
+#include "calvaria/planning/implant/implant_marker.hpp"
 
 namespace calvaria::interaction {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "calvaria/planning/plan.hpp"
+#include "calvaria/planning/plan/plan.hpp"
 
 namespace calvaria::interaction {
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "calvaria/interaction/scene.hpp"
-#include "calvaria/planning/plan.hpp"
+#include "calvaria/planning/plan/plan.hpp"
 
 namespace calvaria::render {
 

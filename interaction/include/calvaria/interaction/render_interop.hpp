@@ -6,8 +6,8 @@
 #include <memory>
 
 #include "calvaria/interaction/scene.hpp"
-#include "calvaria/planning/plane_section.hpp"
-#include "calvaria/planning/tri_mesh.hpp"
+#include "calvaria/planning/cutting/plane_section.hpp"
+#include "calvaria/planning/mesh/tri_mesh.hpp"
 
 namespace calvaria::render {
 

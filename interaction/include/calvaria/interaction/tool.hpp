@@ -12,7 +12,7 @@
 
 #include "calvaria/interaction/plan_history.hpp"
 #include "calvaria/interaction/pointer_event.hpp"
-#include "calvaria/planning/scene_index.hpp"
+#include "calvaria/planning/spatial/scene_index.hpp"
 
 namespace calvaria::interaction {
 

@@ -1,0 +1,93 @@
+#pragma once
+// Internal: one linearised point-to-plane ICP step, shared by the symmetry plane and reference fits.
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <future>
+#include <numeric>
+#include <utility>
+#include <vector>
+
+#include "calvaria/planning/spatial/point_index.hpp"
+
+namespace calvaria::detail {
+
+// The rigid motion (R, t) that best moves `from` onto the tangent planes of its partners, to first
+// order in the rotation (point-to-plane ICP): it slides along symmetric surfaces instead of sticking.
+inline std::pair<Eigen::Matrix3d, Eigen::Vector3d> pointToPlaneStep(const Eigen::MatrixX3d& from, const Eigen::MatrixX3d& to,
+                                                             const Eigen::MatrixX3d& normals) {
+  const Eigen::RowVector3d centre = from.colwise().mean();  // solve about the centroid for conditioning
+  Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
+  for (Eigen::Index i = 0; i < from.rows(); ++i) {
+    const Eigen::Vector3d p = (from.row(i) - centre).transpose(), q = (to.row(i) - centre).transpose();
+    const Eigen::Vector3d n = normals.row(i).transpose();
+    Eigen::Matrix<double, 6, 1> J;
+    J << p.cross(n), n;
+    H += J * J.transpose();
+    g += J * n.dot(q - p);
+  }
+  const Eigen::Matrix<double, 6, 1> x = H.ldlt().solve(g);
+  const Eigen::Vector3d omega = x.head<3>();
+  const Eigen::Matrix3d R = omega.norm() > 0 ? Eigen::AngleAxisd(omega.norm(), omega.normalized()).toRotationMatrix()
+                                             : Eigen::Matrix3d::Identity();
+  // x' = R (x - c) + c + t
+  const Eigen::Vector3d t = x.tail<3>() + centre.transpose() - R * centre.transpose();
+  return {R, t};
+}
+
+struct TrimmedStep {
+  Eigen::Matrix3d rotation;
+  Eigen::Vector3d translation;
+  double rms;  // mm, point-to-plane over the pairs that were kept
+};
+
+// One ICP step from `source` onto the surface sampled by `targets` (with `targetNormals`): each source
+// point is paired with its closest target, the worst pairs by distance are left out so that only the
+// best `inlierFraction` steer (a defect or an asymmetric fragment does not), and the motion is solved
+// point-to-plane.
+inline TrimmedStep trimmedPointToPlaneStep(const Eigen::MatrixX3d& source, const PointIndex& index,
+                                           const Eigen::MatrixX3d& targets, const Eigen::MatrixX3d& targetNormals,
+                                           double inlierFraction) {
+  const auto n = static_cast<std::size_t>(source.rows());
+  std::vector<double> distances(n);
+  std::vector<Eigen::Index> partner(n);
+  const auto pairUp = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const auto [closest, squared] = index.closest(source.row(static_cast<Eigen::Index>(i)).transpose());
+      partner[i] = closest;
+      distances[i] = squared;
+    }
+  };
+  // The searches are most of an ICP step: a large step shares them with a second thread.
+  if (n >= 1000) {
+    auto secondHalf = std::async(std::launch::async, pairUp, n / 2, n);
+    pairUp(0, n / 2);
+    secondHalf.get();
+  } else {
+    pairUp(0, n);
+  }
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  const std::size_t inliers = std::clamp<std::size_t>(static_cast<std::size_t>(inlierFraction * double(n)), 3, n);
+  std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(inliers - 1), order.end(),
+                   [&](std::size_t a, std::size_t b) { return distances[a] < distances[b]; });
+  Eigen::MatrixX3d from(static_cast<Eigen::Index>(inliers), 3), to(static_cast<Eigen::Index>(inliers), 3),
+      normals(static_cast<Eigen::Index>(inliers), 3);
+  double sum = 0.0;
+  for (std::size_t k = 0; k < inliers; ++k) {
+    const auto row = static_cast<Eigen::Index>(k);
+    from.row(row) = source.row(static_cast<Eigen::Index>(order[k]));
+    to.row(row) = targets.row(partner[order[k]]);
+    normals.row(row) = targetNormals.row(partner[order[k]]);
+    const double along = (from.row(row) - to.row(row)).dot(normals.row(row));
+    sum += along * along;
+  }
+  const auto [R, t] = pointToPlaneStep(from, to, normals);
+  return {R, t, std::sqrt(sum / double(inliers))};
+}
+
+}  // namespace calvaria::detail

@@ -1,0 +1,19 @@
+#pragma once
+// Reading volumes: NRRD (.nrrd, .nhdr; raw or gzip, through teem) and MetaImage (.mhd + data file,
+// or .mha; raw or zlib-compressed). Spaces given as RAS are turned into LPS. Bad input throws FileError.
+
+#include <filesystem>
+
+#include "calvaria/planning/volume/volume.hpp"
+
+namespace calvaria {
+
+Volume readVolume(const std::filesystem::path& path);
+
+// Whether the file name's extension is one of the volume formats above (case-insensitive).
+bool isVolumePath(const std::filesystem::path& path);
+
+Volume readNrrd(const std::filesystem::path& path);
+Volume readMetaImage(const std::filesystem::path& path);
+
+}  // namespace calvaria

@@ -1,0 +1,37 @@
+// The products' names and the files they write.
+
+#include <filesystem>
+
+#include "calvaria/planning/plan/plan_products.hpp"
+
+namespace calvaria {
+
+std::string segmentFileName(const OsteotomyProduct& product, std::size_t n) {
+  const std::filesystem::path file(product.file);
+  return file.stem().string() + "_" + std::to_string(n) + file.extension().string();
+}
+
+std::vector<std::pair<std::string, std::string>> productOutputFiles(const Product& product) {
+  if (const auto* defect = std::get_if<DefectProduct>(&product)) return {{"file", defect->file}, {"piece_file", defect->pieceFile}};
+  if (const auto* strips = std::get_if<StripTemplateProduct>(&product)) {
+    const TemplateFiles files = templateFiles(*strips);
+    return {{"file", files.pdf}, {"file (its SVG)", files.svg}, {"file (its STL)", files.stl}};
+  }
+  return {{"file", std::visit([](const auto& p) { return p.file; }, product)}};
+}
+
+TemplateFiles templateFiles(const StripTemplateProduct& product) {
+  const std::string stem = std::filesystem::path(product.file).stem().string();
+  return {product.file, stem + ".svg", stem + ".stl"};
+}
+
+const std::string& productId(const Product& product) {
+  return std::visit([](const auto& p) -> const std::string& { return p.id; }, product);
+}
+std::string productType(const Product& product) {
+  static const char* const names[] = {"clean_mesh", "mesh_from_volume", "defect", "implant", "osteotomy", "strip_template"};
+  static_assert(std::variant_size_v<Product> == 6, "name every product type");
+  return names[product.index()];
+}
+
+}  // namespace calvaria

@@ -1,0 +1,163 @@
+// The Plan document: validation with exact error locations, canonical saving, atomic replacement.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "calvaria/planning/common/error.hpp"
+#include "calvaria/planning/io/file_io.hpp"
+#include "calvaria/planning/plan/plan_file.hpp"
+#include "plan_error.hpp"
+
+namespace calvaria {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kDemoPlan = fs::path(CALVARIA_ASSETS) / "plans" / "demo.plan.json";
+
+std::string minimalPlan(const std::string& extra = "", const std::string& products = "") {
+  return R"({"calvaria_plan": 1, "id": "p", "date": "2026-12-13",
+             "inputs": [{"id": "m", "kind": "mesh", "path": "m.stl"}, {"id": "v", "kind": "volume", "path": "v.nrrd"}],
+             "products": [)" + products + "]" + extra + "}";
+}
+
+using testing::planErrorOf;
+
+TEST(Plan, DemoPlanLoads) {
+  const Plan plan = loadPlan(kDemoPlan);
+  EXPECT_EQ(plan.id, "demo-skull");
+  EXPECT_EQ(plan.inputs.size(), 3u);
+  EXPECT_EQ(plan.products.size(), 5u);
+  ASSERT_TRUE(plan.inputs[0].sha256.has_value());
+  EXPECT_TRUE(std::holds_alternative<MeshFromVolumeProduct>(plan.products[2]));
+  EXPECT_EQ(std::get<MeshFromVolumeProduct>(plan.products[2]).iso, 0.5);
+  // The craniectomy cut into the CT skull, and the implant designed for it.
+  ASSERT_TRUE(std::holds_alternative<DefectProduct>(plan.products[3]));
+  EXPECT_EQ(std::get<DefectProduct>(plan.products[3]).input, "skull-from-ct");
+  ASSERT_TRUE(std::holds_alternative<ImplantProduct>(plan.products[4]));
+  const Entity* design = plan.findEntity(std::get<ImplantProduct>(plan.products[4]).design);
+  ASSERT_NE(design, nullptr);
+  EXPECT_EQ(std::get<ImplantDesignEntity>(*design).skull, "skull-with-defect");
+}
+
+TEST(Plan, ErrorsNameTheFieldAtFault) {
+  EXPECT_EQ(planErrorOf(minimalPlan(R"(, "colour": 1)")), "plan.json: colour: unknown field (not part of plan format version 1)");
+  EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "mesh_from_volume", "id": "s", "input": "v", "iso": "high"})")),
+            "plan.json: products[0].iso: expected a number, found a string");
+  EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "clean_mesh", "id": "c", "input": "v"})")),
+            "plan.json: products[0].input: \"v\" is a volume, this needs a mesh");
+  EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "clean_mesh", "id": "m", "input": "m"})")),
+            "plan.json: products[0].id: the id \"m\" is used twice");
+  EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "clean_mesh", "id": "c", "input": "m", "file": "../escape.stl"})")),
+            "plan.json: products[0].file: must be a plain file name inside the output folder, not '../escape.stl'");
+  EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "drill_guide", "id": "c"})")),
+            "plan.json: products[0].type: unknown product type \"drill_guide\"");
+  EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "reference_point", "id": "n", "name": "Nasion", "position": [1, 2]}])")),
+            "plan.json: entities[0].position: expected a list of 3 numbers [x, y, z] in mm");
+  // Osteotomies cut along cutting_plane entities only, and bone segments belong to an osteotomy.
+  const std::string point = R"({"type": "reference_point", "id": "p", "name": "Nasion", "position": [1, 2, 3]})";
+  EXPECT_EQ(planErrorOf(minimalPlan(", \"entities\": [" + point + "]", R"({"type": "osteotomy", "id": "o", "input": "m", "planes": ["p"]})")),
+            "plan.json: products[0].planes[0]: names no cutting_plane entity of this plan: \"p\"");
+  EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "osteotomy", "id": "o", "input": "m", "planes": []})")),
+            "plan.json: products[0].planes: an osteotomy must name at least one cutting_plane or cut_path entity (in planes or paths)");
+  EXPECT_EQ(planErrorOf(minimalPlan(", \"entities\": [" + point + "]", R"({"type": "osteotomy", "id": "o", "input": "m", "paths": ["p"]})")),
+            "plan.json: products[0].paths[0]: names no cut_path entity of this plan: \"p\"");
+  EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "cut_path", "id": "c", "points": [[0, 0, 0], [1, 0, 0]], "closed": true}])")),
+            "plan.json: entities[0].points: a closed path must hold at least three points");
+  EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "cut_path", "id": "c", "points": [[0, 0, 0], [1, 0]]}])")),
+            "plan.json: entities[0].points[1]: expected a list of 3 numbers [x, y, z] in mm");
+  EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "measurement", "id": "m1", "kind": "angle", "points": [[0, 0, 0], [1, 0, 0]]}])")),
+            "plan.json: entities[0].points: an angle measurement holds 3 points");
+  EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "measurement", "id": "m1", "kind": "to_reference", "points": [[0, 0, 0]], "reference": "x"}])")),
+            "plan.json: entities[0].reference: names no reference_point entity of this plan: \"x\"");
+  EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "measurement", "id": "m1", "kind": "volume", "points": []}])")),
+            "plan.json: entities[0].kind: expected \"distance\", \"to_reference\" or \"angle\", found \"volume\"");
+  EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "cutting_plane", "id": "c", "point": [0, 0, 0], "normal": [0, 0, 0]}])")),
+            "plan.json: entities[0].normal: must not be the zero vector");
+  EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "bone_segment", "id": "b", "osteotomy": "x", "seed": [0, 0, 0]}])")),
+            "plan.json: entities[0].osteotomy: names no osteotomy product of this plan: \"x\"");
+  EXPECT_EQ(planErrorOf(minimalPlan(R"(, "entities": [{"type": "bone_segment", "id": "b", "osteotomy": "x", "seed": [0, 0, 0], "rotation": [2, 0, 0, 0]}])")),
+            "plan.json: entities[0].rotation: expected a unit quaternion [w, x, y, z] (its length must be 1)");
+  // Strip templates: on a bone segment cut out before them, measured from reference points, printed as a PDF.
+  const std::string plane = R"({"type": "cutting_plane", "id": "c", "point": [0, 0, 0], "normal": [1, 0, 0]})";
+  const std::string segment = R"({"type": "bone_segment", "id": "b", "osteotomy": "o", "seed": [1, 0, 0]})";
+  const auto templateEntity = [](const std::string& extra) {
+    return R"({"type": "strip_template", "id": "t", "segment": "b", "main_points": [[0, 0, 0], [1, 0, 0]])" + extra + "}";
+  };
+  const std::string osteotomy = R"({"type": "osteotomy", "id": "o", "input": "m", "planes": ["c"]})";
+  const std::string printout = R"({"type": "strip_template", "id": "s", "template": "t"})";
+  const auto entities = [&](const std::string& strips) { return ", \"entities\": [" + plane + ", " + segment + ", " + point + ", " + strips + "]"; };
+  EXPECT_EQ(planErrorOf(minimalPlan(entities(templateEntity("")), printout + ", " + osteotomy)),
+            "plan.json: products[0].template: its segment \"b\" is cut out by osteotomy \"o\", which must be listed before this product");
+  EXPECT_EQ(planErrorOf(minimalPlan(entities(templateEntity(R"(, "references": ["c"])")), osteotomy + ", " + printout)),
+            "plan.json: entity t.references[0]: names no reference_point or other strip_template entity of this plan: \"c\"");
+  EXPECT_EQ(planErrorOf(minimalPlan(entities(templateEntity(R"(, "references": ["t"])")), osteotomy + ", " + printout)),
+            "plan.json: entity t.references[0]: names no reference_point or other strip_template entity of this plan: \"t\"");
+  EXPECT_EQ(planErrorOf(minimalPlan(entities(templateEntity(R"(, "strip_width_mm": 0)")), osteotomy + ", " + printout)),
+            "plan.json: entities[3].strip_width_mm: must be positive");
+  EXPECT_EQ(planErrorOf(minimalPlan(entities(R"({"type": "strip_template", "id": "t", "segment": "b", "main_points": [[0, 0, 0]]})"), osteotomy + ", " + printout)),
+            "plan.json: entities[3].main_points: must hold at least two points");
+  EXPECT_EQ(planErrorOf(minimalPlan(entities(templateEntity("")), osteotomy + R"(, {"type": "strip_template", "id": "s", "template": "t", "file": "t.svg"})")),
+            "plan.json: products[1].file: the printed template is a PDF: its name ends in .pdf");
+  EXPECT_EQ(planErrorOf(minimalPlan(entities(templateEntity("")), osteotomy + R"(, {"type": "strip_template", "id": "s", "template": "t", "paper": "a3"})")),
+            "plan.json: products[1].paper: expected \"a4\" or \"letter\", found \"a3\"");
+  EXPECT_EQ(planErrorOf(minimalPlan(entities(templateEntity("")), osteotomy + R"(, {"type": "strip_template", "id": "s", "template": "b"})")),
+            "plan.json: products[1].template: names no strip_template entity of this plan: \"b\"");
+  EXPECT_EQ(planErrorOf(minimalPlan(entities(R"({"type": "strip_template", "id": "t", "segment": "c", "main_points": [[0, 0, 0], [1, 0, 0]]})"), osteotomy + ", " + printout)),
+            "plan.json: entity t.segment: names no bone_segment entity of this plan: \"c\"");
+}
+
+TEST(Plan, NewerVersionIsRefusedWithAClearMessage) {
+  std::string json = minimalPlan();
+  json.replace(json.find("\"calvaria_plan\": 1"), 18, "\"calvaria_plan\": 7");
+  EXPECT_EQ(planErrorOf(json),
+            "plan.json: calvaria_plan: this plan has format version 7, newer than the version 1 this Calvaria reads; "
+            "update Calvaria to open it");
+}
+
+TEST(Plan, SavedPlanReadsBackToTheSameBytes) {
+  Plan plan = loadPlan(kDemoPlan);
+  plan.entities.push_back(ReferencePoint{plan.newEntityId("reference-point"), "Nasion", Eigen::Vector3d(0.5, -90.25, 120)});
+  plan.entities.push_back(CutPathEntity{plan.newEntityId("cut-path"), "Flap", {Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(4, 5, 6.5), Eigen::Vector3d(7, 8, 9)}, true});
+  const std::string text = formatPlan(plan);
+  const Plan back = parsePlan(text, "saved.json");
+  EXPECT_EQ(formatPlan(back), text);
+  EXPECT_EQ(std::get<ReferencePoint>(back.entities[back.entities.size() - 2]).position, Eigen::Vector3d(0.5, -90.25, 120));
+  const auto& path = std::get<CutPathEntity>(back.entities.back());
+  EXPECT_TRUE(path.closed);
+  ASSERT_EQ(path.points.size(), 3u);
+  EXPECT_EQ(path.points[1], Eigen::Vector3d(4, 5, 6.5));
+}
+
+TEST(Plan, EntityIdsAreNeverReused) {
+  Plan plan = parsePlan(minimalPlan(), "plan.json");
+  const std::string first = plan.newEntityId("marker");
+  plan.entities.push_back(ReferencePoint{first, "a", Eigen::Vector3d::Zero()});
+  plan.entities.clear();  // deleted
+  const Plan reloaded = parsePlan(formatPlan(plan), "plan.json");
+  Plan copy = reloaded;
+  EXPECT_NE(copy.newEntityId("marker"), first);
+}
+
+TEST(Plan, SaveIsAtomic) {
+  const fs::path folder = fs::temp_directory_path() / ("calvaria_plan_" + std::to_string(::getpid()));
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  const fs::path file = folder / "plan.json";
+  Plan plan = loadPlan(kDemoPlan);
+  savePlan(plan, file);
+  const std::string before = readFileBytes(file);
+
+  // A save that cannot complete (its target is now a folder) leaves neither a changed plan nor a
+  // temporary file behind.
+  const fs::path blocked = folder / "blocked.json";
+  fs::create_directories(blocked);
+  EXPECT_THROW(savePlan(plan, blocked), FileError);
+  EXPECT_EQ(readFileBytes(file), before);
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(folder)) ++entries;
+  EXPECT_EQ(entries, 2u);  // plan.json and the blocking folder, no leftovers
+  fs::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace calvaria
