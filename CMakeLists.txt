@@ -48,6 +48,7 @@ find_package(embree 3.13 REQUIRED)
 find_package(OpenXR REQUIRED)
 
 add_subdirectory(planning)
+add_subdirectory(scene)
 add_subdirectory(interaction)
 add_subdirectory(shaders)
 add_subdirectory(renderer)

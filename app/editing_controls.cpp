@@ -144,7 +144,7 @@ void EditingControls::apply(const EditCommands& commands) {
 void EditingControls::sizeGizmoFor(const render::CameraView& camera) {
   // The gizmo keeps its size on the screen whatever the zoom.
   if (const std::optional<render::Gizmo> gizmo = toolGizmo()) {
-    const double size = interaction::gizmoSizeFor(camera, render::toEigen(gizmo->origin));
+    const double size = interaction::gizmoSizeFor(camera, interaction::toEigen(gizmo->origin));
     if (auto* move = dynamic_cast<interaction::MoveSegmentTool*>(tool_.get())) move->setGizmoSize(size);
     if (auto* plane = dynamic_cast<interaction::AdjustPlaneTool*>(tool_.get())) plane->setGizmoSize(size);
   }
@@ -196,8 +196,8 @@ void EditingControls::addToolOverlays(render::Scene& scene) const {
   line.colour = dots.colour;
   line.onTop = true;
   for (const Eigen::Vector3d& p : points) {
-    dots.points.push_back(render::toGlm(p));
-    line.points.push_back(render::toGlm(p));
+    dots.points.push_back(interaction::toGlm(p));
+    line.points.push_back(interaction::toGlm(p));
   }
   scene.points.push_back(std::move(dots));
   if (joined && line.points.size() > 1) scene.polylines.push_back(std::move(line));

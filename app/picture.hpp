@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <string>
 
-#include "calvaria/interaction/camera.hpp"
-#include "calvaria/interaction/scene.hpp"
+#include "calvaria/scene/camera.hpp"
+#include "calvaria/scene/scene.hpp"
 #include "calvaria/renderer/gpu_context.hpp"
 #include "calvaria/renderer/offscreen_renderer.hpp"
 

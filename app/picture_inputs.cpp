@@ -19,18 +19,18 @@ std::pair<int, int> parsePictureSize(const std::string& text, const char* option
 }
 
 render::Scene sceneOfInputs(const std::vector<std::string>& inputs, const std::string& productsFolder, float boneOpacity,
-                            render::SegmentPlacement placement) {
+                            interaction::SegmentPlacement placement) {
   render::Scene scene;
   for (const std::string& input : inputs) {
     if (std::filesystem::path(input).extension() == ".json") {
-      const render::Scene planned = render::planScene(loadPlan(input), input, productsFolder, placement);
+      const render::Scene planned = interaction::planScene(loadPlan(input), input, productsFolder, placement);
       scene.meshes.insert(scene.meshes.end(), planned.meshes.begin(), planned.meshes.end());
     } else {
-      scene.meshes.push_back(render::meshFileObject(input, scene.meshes.empty() ? render::kBoneColour : render::kImplantColour));
+      scene.meshes.push_back(interaction::meshFileObject(input, scene.meshes.empty() ? interaction::kBoneColour : interaction::kImplantColour));
     }
   }
   for (render::SceneMesh& object : scene.meshes)
-    if (object.colour == render::kBoneColour) object.opacity = boneOpacity;
+    if (object.colour == interaction::kBoneColour) object.opacity = boneOpacity;
   return scene;
 }
 

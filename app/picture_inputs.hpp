@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "calvaria/interaction/plan_scene.hpp"
-#include "calvaria/interaction/scene.hpp"
+#include "calvaria/scene/scene.hpp"
 
 namespace calvaria::app {
 
@@ -17,6 +17,6 @@ std::pair<int, int> parsePictureSize(const std::string& text, const char* option
 // `productsFolder` what `calvaria run` made there; of loose meshes the first is bone and the others
 // implants. Bone is drawn at `boneOpacity`; an osteotomy's segments where `placement` says.
 render::Scene sceneOfInputs(const std::vector<std::string>& inputs, const std::string& productsFolder, float boneOpacity,
-                            render::SegmentPlacement placement = render::SegmentPlacement::Planned);
+                            interaction::SegmentPlacement placement = interaction::SegmentPlacement::Planned);
 
 }  // namespace calvaria::app

@@ -35,7 +35,7 @@ void addRenderCommand(CLI::App& app) {
     if (std::filesystem::path(output).extension() != ".png") throw Error("--out: " + output + ": the picture must be a .png file");
     const auto [width, height] = parsePictureSize(size, "--size");
     const render::Scene scene =
-        sceneOfInputs(inputs, products, opacity, asCut ? render::SegmentPlacement::AsCut : render::SegmentPlacement::Planned);
+        sceneOfInputs(inputs, products, opacity, asCut ? interaction::SegmentPlacement::AsCut : interaction::SegmentPlacement::Planned);
     PictureOptions options;
     options.view = *render::anatomicalViewNamed(view);
     options.width = width, options.height = height;

@@ -63,7 +63,7 @@ void addDemoCommand(CLI::App& app) {
   command->callback([] {
     const std::filesystem::path planFile = assetFolder() / "plans" / "demo.plan.json";
     runAndReport(planFile, output, false);
-    const render::Scene scene = render::planScene(loadPlan(planFile), planFile, output);
+    const render::Scene scene = interaction::planScene(loadPlan(planFile), planFile, output);
     PictureWriter pictures;
     for (const auto view : {render::AnatomicalView::Left, render::AnatomicalView::Superior, render::AnatomicalView::Anterior}) {
       const std::filesystem::path picture =
@@ -79,19 +79,19 @@ void addDemoCommand(CLI::App& app) {
     PictureOptions left;
     left.view = render::AnatomicalView::Left;
     const std::filesystem::path picture = std::filesystem::path(output) / "pictures" / "osteotomy_left.png";
-    pictures.write(render::planScene(loadPlan(osteotomyPlan), osteotomyPlan, osteotomyFolder), left, picture);
+    pictures.write(interaction::planScene(loadPlan(osteotomyPlan), osteotomyPlan, osteotomyFolder), left, picture);
     std::printf("  %s\n", picture.string().c_str());
     const std::filesystem::path templatePlan = assetFolder() / "plans" / "templates.plan.json";
     const std::filesystem::path templateFolder = std::filesystem::path(output) / "templates";
     runAndReport(templatePlan, templateFolder.string(), false);
     const Plan templates = loadPlan(templatePlan);
-    for (const auto& [placement, name] : {std::pair{render::SegmentPlacement::AsCut, "as_cut"}, std::pair{render::SegmentPlacement::Planned, "planned"}})
+    for (const auto& [placement, name] : {std::pair{interaction::SegmentPlacement::AsCut, "as_cut"}, std::pair{interaction::SegmentPlacement::Planned, "planned"}})
       for (const auto view : {render::AnatomicalView::Anterior, render::AnatomicalView::Left}) {
         PictureOptions options;
         options.view = view;
         const std::filesystem::path drawn =
             std::filesystem::path(output) / "pictures" / ("templates_" + std::string(name) + "_" + std::string(render::anatomicalViewName(view)) + ".png");
-        pictures.write(render::planScene(templates, templatePlan, templateFolder, placement), options, drawn);
+        pictures.write(interaction::planScene(templates, templatePlan, templateFolder, placement), options, drawn);
         std::printf("  %s\n", drawn.string().c_str());
       }
     std::printf("demo products are in %s (see report.json there)\n", std::filesystem::absolute(output).string().c_str());

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "calvaria/interaction/camera.hpp"
+#include "calvaria/scene/camera.hpp"
 #include "calvaria/interaction/editing_session.hpp"
 #include "calvaria/interaction/plan_scene.hpp"
 #include "calvaria/interaction/pointer_ray.hpp"
@@ -297,7 +297,7 @@ void addViewCommand(CLI::App& app) {
                                                                   input.cursorY + 0.5, int(pixelsWide), int(pixelsHigh));
         const std::optional<PickResult> hit = session->index().pick(ray.origin, ray.direction, layer::kBone);
         if (!hit) return std::nullopt;
-        return render::toGlm(hit->position);
+        return interaction::toGlm(hit->position);
       };
       if (input.left && !orbiting) orbitAnchor = boneUnderMouse();
       orbiting = input.left;

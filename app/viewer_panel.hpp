@@ -2,8 +2,8 @@
 // The desktop viewer's panel (Dear ImGui): the six views, orthographic, fit; each object's visibility
 // and opacity; the section plane. It edits the scene and the camera in place.
 
-#include "calvaria/interaction/camera.hpp"
-#include "calvaria/interaction/scene.hpp"
+#include "calvaria/scene/camera.hpp"
+#include "calvaria/scene/scene.hpp"
 
 namespace calvaria::app {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "asset_location.hpp"
-#include "calvaria/interaction/camera.hpp"
+#include "calvaria/scene/camera.hpp"
 #include "calvaria/interaction/editing_session.hpp"
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/plan/plan_file.hpp"

@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "calvaria/interaction/camera.hpp"
+#include "calvaria/scene/camera.hpp"
 #include "calvaria/interaction/render_interop.hpp"
 
 namespace calvaria::app {
@@ -27,9 +27,9 @@ Eigen::Isometry3d poseInPlan(const glm::mat4& planFromStage, const glm::mat4& st
   Eigen::Isometry3d result = Eigen::Isometry3d::Identity();
   for (int column = 0; column < 3; ++column) {
     const glm::vec3 axis = glm::normalize(glm::vec3(pose[column]));
-    result.linear().col(column) = render::toEigen(axis);
+    result.linear().col(column) = interaction::toEigen(axis);
   }
-  result.translation() = render::toEigen(glm::vec3(pose[3]));
+  result.translation() = interaction::toEigen(glm::vec3(pose[3]));
   return result;
 }
 
@@ -39,7 +39,7 @@ struct PlanRay {
 PlanRay rayInPlan(const glm::mat4& planFromStage, const glm::mat4& stageFromAim) {
   const glm::vec3 origin(planFromStage * stageFromAim[3]);
   const glm::vec3 direction(planFromStage * -stageFromAim[2]);
-  return {render::toEigen(origin), render::toEigen(glm::normalize(direction))};
+  return {interaction::toEigen(origin), interaction::toEigen(glm::normalize(direction))};
 }
 
 }  // namespace
@@ -220,7 +220,7 @@ void VrControls::addOverlays(render::Scene& scene, const glm::mat4& stageFromPla
     const glm::vec3 start(state.stageFromAim[3]), direction(-state.stageFromAim[2]);
     glm::vec3 end = inPlan(start + kRayLengthMetres * direction);
     if (menuPointer_) end = inPlan(glm::vec3(stageFromMenu_ * glm::vec4(menuPointer_->x, menuPointer_->y, 0.0f, 1.0f)));
-    else if (controls_.pointerOnBone()) end = render::toGlm(*controls_.pointerOnBone());
+    else if (controls_.pointerOnBone()) end = interaction::toGlm(*controls_.pointerOnBone());
     render::Polyline ray;
     ray.points = {inPlan(start), end};
     ray.colour = menuPointer_ ? glm::vec3(0.4f, 0.8f, 1.0f) : glm::vec3(1.0f, 1.0f, 1.0f);
@@ -229,7 +229,7 @@ void VrControls::addOverlays(render::Scene& scene, const glm::mat4& stageFromPla
   }
   if (const std::optional<Eigen::Vector3d> held = grab_.heldPoint()) {
     const interaction::SegmentDisplacement shown = *grab_.displacement();
-    scene.labels.push_back({render::toGlm(*held), fmt::format("{:.1f} mm, {:.1f}°", shown.millimetres, shown.degrees), glm::vec3(1.0f)});
+    scene.labels.push_back({interaction::toGlm(*held), fmt::format("{:.1f} mm, {:.1f}°", shown.millimetres, shown.degrees), glm::vec3(1.0f)});
   }
   if (menuOpen_) scene.panelInWorld = planFromStage * stageFromMenu_;
 }

@@ -2,7 +2,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "calvaria/interaction/camera.hpp"
+#include "calvaria/scene/camera.hpp"
 
 namespace calvaria::app {
 namespace {

@@ -9,7 +9,7 @@
 
 #include <glm/mat4x4.hpp>
 
-#include "calvaria/interaction/scene.hpp"
+#include "calvaria/scene/scene.hpp"
 #include "calvaria/renderer/desktop_window.hpp"
 #include "calvaria/renderer/gpu_context.hpp"
 #include "calvaria/renderer/window_target.hpp"

@@ -16,7 +16,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <vector>
 
-#include "calvaria/interaction/camera.hpp"
+#include "calvaria/scene/camera.hpp"
 #include "calvaria/interaction/render_interop.hpp"
 #include "calvaria/planning/cutting/plane_section.hpp"
 #include "calvaria/planning/mesh/primitive_meshes.hpp"
@@ -85,18 +85,18 @@ struct Feature {
 void addOverlays(render::Scene& scene, const TriMesh& skull) {
   const Eigen::Vector3d centre = skull.V.colwise().mean().transpose();
   for (int k = 0; k < 100; ++k)
-    scene.markers.push_back({render::toGlm(centre) + glm::vec3(float(k % 10) * 6.0f - 30.0f, -90.0f, float(k / 10) * 6.0f), {1, 0.2f, 0.2f}, 1.5f});
+    scene.markers.push_back({interaction::toGlm(centre) + glm::vec3(float(k % 10) * 6.0f - 30.0f, -90.0f, float(k / 10) * 6.0f), {1, 0.2f, 0.2f}, 1.5f});
   const Plane plane{centre, Eigen::Vector3d::UnitX()};
-  scene.planes.push_back({render::toGlm(centre), glm::vec3(1, 0, 0), 200.0f});
-  for (render::Polyline& curve : render::sectionPolylines(planeSection(skull, plane), {0.3f, 1.0f, 1.0f})) scene.polylines.push_back(curve);
-  scene.labels.push_back({render::toGlm(centre), "30.0 mm"});
-  scene.gizmo = render::Gizmo{render::toGlm(centre), glm::mat3(1.0f), 40.0f, true, 0, 0b111u};
+  scene.planes.push_back({interaction::toGlm(centre), glm::vec3(1, 0, 0), 200.0f});
+  for (render::Polyline& curve : interaction::sectionPolylines(planeSection(skull, plane), {0.3f, 1.0f, 1.0f})) scene.polylines.push_back(curve);
+  scene.labels.push_back({interaction::toGlm(centre), "30.0 mm"});
+  scene.gizmo = render::Gizmo{interaction::toGlm(centre), glm::mat3(1.0f), 40.0f, true, 0, 0b111u};
 }
 
 void benchmarkMesh(const render::GpuContext& gpu, const char* title, const TriMesh& skull) {
   render::Scene plain;
   plain.meshes.resize(1);
-  const std::shared_ptr<render::MeshData> data = render::meshData(skull);
+  const std::shared_ptr<render::MeshData> data = interaction::meshData(skull);
   for (const glm::vec3& p : data->positions) data->scalars.push_back(p.z);  // height, for the colour map
   plain.meshes[0].mesh = data;
   plain.meshes[0].closed = true;
@@ -108,7 +108,7 @@ void benchmarkMesh(const render::GpuContext& gpu, const char* title, const TriMe
       {"+ 4 samples per pixel", true, [](render::Scene&) {}},
       {"+ see-through bone (35 %)", false, [](render::Scene& s) { s.meshes[0].opacity = 0.35f; }},
       {"+ section view, capped", false,
-       [&](render::Scene& s) { s.section = render::SectionPlane{render::toGlm(centre), glm::vec3(1, 0, 0)}; }},
+       [&](render::Scene& s) { s.section = render::SectionPlane{interaction::toGlm(centre), glm::vec3(1, 0, 0)}; }},
       {"+ colour map with legend", false,
        [&](render::Scene& s) {
          s.meshes[0].colouring = render::ScalarColouring{render::ColourMap::Viridis, low, high};
@@ -118,7 +118,7 @@ void benchmarkMesh(const render::GpuContext& gpu, const char* title, const TriMe
       {"all of the above", true,
        [&](render::Scene& s) {
          s.meshes[0].opacity = 0.35f;
-         s.section = render::SectionPlane{render::toGlm(centre), glm::vec3(1, 0, 0)};
+         s.section = render::SectionPlane{interaction::toGlm(centre), glm::vec3(1, 0, 0)};
          s.meshes[0].colouring = render::ScalarColouring{render::ColourMap::Viridis, low, high};
          s.legend = render::Legend{*s.meshes[0].colouring, "height (mm)"};
          addOverlays(s, skull);
@@ -172,9 +172,9 @@ void benchmarkMesh(const render::GpuContext& gpu, const char* title, const TriMe
 void benchmarkTwentyObjects(const render::GpuContext& gpu) {
   render::Scene scene;
   scene.meshes.resize(20);
-  scene.meshes[0].mesh = render::meshData(ctSkull(10000));
+  scene.meshes[0].mesh = interaction::meshData(ctSkull(10000));
   for (int k = 1; k < 20; ++k) {
-    scene.meshes[k].mesh = render::meshData(sphereMesh(Eigen::Vector3d(30.0 * k, 0.0, 500.0), 12.0, 24, 48));
+    scene.meshes[k].mesh = interaction::meshData(sphereMesh(Eigen::Vector3d(30.0 * k, 0.0, 500.0), 12.0, 24, 48));
     scene.meshes[k].transform = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.0f, float(k)));
     scene.meshes[k].opacity = k % 2 ? 1.0f : 0.5f;
   }
@@ -200,7 +200,7 @@ int main(int argc, char** argv) {
     // The device's first second is slower (its threads start, code is compiled): spend it here.
     render::Scene scene;
     scene.meshes.resize(1);
-    scene.meshes[0].mesh = render::meshData(sphereMesh(Eigen::Vector3d::Zero(), 50.0, 256, 512));
+    scene.meshes[0].mesh = interaction::meshData(sphereMesh(Eigen::Vector3d::Zero(), 50.0, 256, 512));
     render::OrbitCamera orbit;
     orbit.fitTo(render::sceneBounds(scene));
     const render::CameraView view = orbit.cameraView(1280.0f / 720.0f);

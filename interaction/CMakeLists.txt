@@ -2,7 +2,6 @@
 # issue) the tools. No Vulkan, GLFW or OpenXR here.
 find_package(glm REQUIRED)
 add_library(interaction
-  src/camera.cpp
   src/hand_grab.cpp
   src/plan_scene.cpp
   src/render_interop.cpp
@@ -19,10 +18,11 @@ add_library(interaction
   src/measure_tool.cpp
   src/move_segment_tool.cpp
   src/implant_preview.cpp
+  src/segment_drag.cpp
   src/editing_session.cpp
 )
 add_library(calvaria::interaction ALIAS interaction)
 target_include_directories(interaction PUBLIC include)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
-target_link_libraries(interaction PUBLIC calvaria::planning glm::glm Threads::Threads PRIVATE fmt::fmt calvaria_options)
+target_link_libraries(interaction PUBLIC calvaria::planning calvaria::scene Threads::Threads PRIVATE fmt::fmt calvaria_options)

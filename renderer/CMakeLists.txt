@@ -26,7 +26,7 @@ add_library(renderer
 )
 add_library(calvaria::renderer ALIAS renderer)
 target_include_directories(renderer PUBLIC include PRIVATE src "${CALVARIA_SHADER_DIR}")
-target_link_libraries(renderer PUBLIC calvaria::interaction Vulkan::Vulkan PkgConfig::imgui PRIVATE PkgConfig::stb glfw calvaria_options)
+target_link_libraries(renderer PUBLIC calvaria::scene Vulkan::Vulkan PkgConfig::imgui PRIVATE PkgConfig::stb glfw calvaria_options)
 add_dependencies(renderer calvaria_shaders)
 set_source_files_properties(src/shader_code.cpp PROPERTIES OBJECT_DEPENDS "${CALVARIA_SHADER_OUTPUTS}")
 # Vulkan structs are begun as `VkFooInfo info{VK_STRUCTURE_TYPE_FOO_INFO};`, the rest zero: that idiom

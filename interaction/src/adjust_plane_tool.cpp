@@ -53,8 +53,8 @@ std::optional<render::Gizmo> AdjustPlaneTool::gizmo(const ToolContext& context) 
   if (!entity) return std::nullopt;
   const Eigen::Matrix3d axes = drag_ ? drag_->axes : planeGizmoAxes(entity->plane);
   render::Gizmo shown;
-  shown.origin = render::toGlm(entity->plane.point);
-  for (int k = 0; k < 3; ++k) shown.axes[k] = render::toGlm(Eigen::Vector3d(axes.col(k)));
+  shown.origin = interaction::toGlm(entity->plane.point);
+  for (int k = 0; k < 3; ++k) shown.axes[k] = interaction::toGlm(Eigen::Vector3d(axes.col(k)));
   shown.size = float(gizmoSize_);
   shown.rotate = true;
   shown.ringMask = 0b011u;  // a turn about the normal leaves the plane as it is

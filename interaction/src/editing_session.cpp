@@ -6,7 +6,7 @@
 #include <cmath>
 #include <set>
 
-#include "calvaria/interaction/camera.hpp"
+#include "calvaria/scene/camera.hpp"
 #include "calvaria/interaction/measure_tool.hpp"
 #include "calvaria/interaction/plan_scene.hpp"
 #include "calvaria/interaction/render_interop.hpp"
@@ -84,8 +84,8 @@ void EditingSession::rebuild() {
       index_.addMesh(object, index, layer::kBone);
       render::SceneMesh shown;
       shown.name = named ? *named : fmt::format("{} piece {}", osteotomy->id, shown_.size() + 1);
-      shown.mesh = render::meshData(*segment.mesh);
-      shown.colour = render::kSegmentColours[shown_.size() % render::kSegmentColours.size()];
+      shown.mesh = interaction::meshData(*segment.mesh);
+      shown.colour = interaction::kSegmentColours[shown_.size() % interaction::kSegmentColours.size()];
       shown.closed = true;
       shown_.push_back({object, scene_.meshes.size(), index});
       scene_.meshes.push_back(std::move(shown));
@@ -98,8 +98,8 @@ void EditingSession::rebuild() {
     index_.addMesh(object, index, layer::kBone);
     render::SceneMesh shown;
     shown.name = id;
-    shown.mesh = render::meshData(*mesh);
-    shown.colour = render::kBoneColour;
+    shown.mesh = interaction::meshData(*mesh);
+    shown.colour = interaction::kBoneColour;
     shown.closed = true;
     shown_.push_back({object, scene_.meshes.size(), index});
     scene_.meshes.push_back(std::move(shown));
@@ -180,7 +180,7 @@ void EditingSession::syncWithPlan() {
     mesh.name = segment->id;
     if (const auto colour = segment->colour) mesh.colour = glm::vec3(float(colour->x()), float(colour->y()), float(colour->z()));
     const Eigen::Isometry3d pose = segment->pose();
-    mesh.transform = render::toGlm(pose);
+    mesh.transform = interaction::toGlm(pose);
     index_.setPose(shown.object, pose);
   }
   scene_.planes.clear();
@@ -197,8 +197,8 @@ void EditingSession::syncWithPlan() {
   for (const Entity& entity : plan.entities)
     if (const auto* cutting = std::get_if<CuttingPlaneEntity>(&entity)) {
       render::PlaneOverlay overlay;
-      overlay.centre = render::toGlm(cutting->plane.point);
-      overlay.normal = render::toGlm(cutting->plane.normal);
+      overlay.centre = interaction::toGlm(cutting->plane.point);
+      overlay.normal = interaction::toGlm(cutting->plane.normal);
       overlay.size = 1.2f * bounds.radius();  // about the skull's size, centred where the plane was drawn
       scene_.planes.push_back(overlay);
       shownPlanes_.push_back(cutting->id);
@@ -242,17 +242,17 @@ void EditingSession::showTemplates() {
       for (const TemplateStrip& strip : kept.view.strips->strips)
         for (const Polyline& line : strip.lines) {
           render::Polyline drawn;
-          drawn.colour = render::kTemplateColour;
+          drawn.colour = interaction::kTemplateColour;
           drawn.width = 2.5f;
-          for (const Eigen::Vector3d& p : line) drawn.points.push_back(render::toGlm(pose * p));
+          for (const Eigen::Vector3d& p : line) drawn.points.push_back(interaction::toGlm(pose * p));
           scene_.polylines.push_back(std::move(drawn));
         }
     render::PointSet points;
-    points.colour = render::kTemplateColour;
+    points.colour = interaction::kTemplateColour;
     points.size = 7.0f;
     points.onTop = true;
     for (const auto* indicated : {&strips->mainPoints, &strips->crossPoints})
-      for (const Eigen::Vector3d& p : *indicated) points.points.push_back(render::toGlm(pose * p));
+      for (const Eigen::Vector3d& p : *indicated) points.points.push_back(interaction::toGlm(pose * p));
     scene_.points.push_back(std::move(points));
   }
   std::erase_if(templates_, [&](const auto& kept) { return !present.contains(kept.first); });
@@ -307,8 +307,8 @@ void EditingSession::showPreview(std::optional<PreviewResult> result) {
                                preview_ && preview_->busy() ? " (designing again)" : "");
   render::SceneMesh shown;
   shown.name = "implant (preview)";
-  shown.mesh = render::meshData(design.solid.mesh);
-  shown.colour = render::kImplantColour;
+  shown.mesh = interaction::meshData(design.solid.mesh);
+  shown.colour = interaction::kImplantColour;
   shown.opacity = previewMesh_ ? previewMesh_->opacity : 0.6f;
   shown.visible = previewMesh_ ? previewMesh_->visible : true;
   shown.closed = true;
@@ -352,7 +352,7 @@ void EditingSession::showMarkers() {
   for (const Entity& entity : history_.plan().entities)
     if (const auto* design = std::get_if<ImplantDesignEntity>(&entity))
       for (const ImplantMarker& marker : design->markers) {
-        scene_.markers.push_back({render::toGlm(marker.position), markerColour(marker.kind, marker.side), kMarkerRadiusMm});
+        scene_.markers.push_back({interaction::toGlm(marker.position), markerColour(marker.kind, marker.side), kMarkerRadiusMm});
         spheres.push_back({marker.position, kMarkerRadiusMm});
         refs.push_back({design->id, marker.id});
       }
@@ -376,10 +376,10 @@ void EditingSession::showMeasurements() {
     render::Polyline line;
     line.colour = glm::vec3(0.95f, 0.95f, 0.6f);
     line.onTop = true;
-    for (const Eigen::Vector3d& p : measurement->points) line.points.push_back(render::toGlm(p));
+    for (const Eigen::Vector3d& p : measurement->points) line.points.push_back(interaction::toGlm(p));
     if (measurement->kind == MeasurementKind::ToReference)
       if (const Entity* reference = plan.findEntity(measurement->reference); reference && std::holds_alternative<ReferencePoint>(*reference))
-        line.points.push_back(render::toGlm(std::get<ReferencePoint>(*reference).position));
+        line.points.push_back(interaction::toGlm(std::get<ReferencePoint>(*reference).position));
     const glm::vec3 anchor = line.points.size() == 3 ? line.points[1] : 0.5f * (line.points.front() + line.points.back());
     scene_.labels.push_back({anchor, measurementText(*measurement, plan), line.colour});
     scene_.polylines.push_back(std::move(line));
@@ -407,10 +407,10 @@ render::Polyline EditingSession::pathOnBone(const CutPathEntity& path) const {
     for (int i = 0; i < steps; ++i) {
       const Eigen::Vector3d p = from + (to - from) * (double(i) / steps);
       const std::optional<ClosestSurfacePoint> onBone = index_.closestPoint(p, layer::kBone, 5.0);
-      line.points.push_back(render::toGlm(onBone ? onBone->position : p));
+      line.points.push_back(interaction::toGlm(onBone ? onBone->position : p));
     }
   }
-  if (!path.closed) line.points.push_back(render::toGlm(path.points.back()));
+  if (!path.closed) line.points.push_back(interaction::toGlm(path.points.back()));
   return line;
 }
 
@@ -438,7 +438,7 @@ const std::vector<render::Polyline>& EditingSession::curvesOnBone(const CuttingP
     PlaneSection section = planeSection(shown.surface->mesh(), local);
     for (SectionCurve& curve : section.curves)
       for (Eigen::Vector3d& p : curve.points) p = pose * p;
-    for (render::Polyline& line : render::sectionPolylines(section, glm::vec3(1.0f, 0.9f, 0.25f), 3.0f)) kept.lines.push_back(std::move(line));
+    for (render::Polyline& line : interaction::sectionPolylines(section, glm::vec3(1.0f, 0.9f, 0.25f), 3.0f)) kept.lines.push_back(std::move(line));
   }
   return kept.lines;
 }

@@ -29,7 +29,7 @@ Passing passSegment(const Eigen::Vector3d& origin, const Eigen::Vector3d& d, con
 }  // namespace
 
 std::optional<GizmoHandle> gizmoHandleUnderRay(const render::Gizmo& gizmo, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) {
-  const Eigen::Vector3d d = direction.normalized(), centre = render::toEigen(gizmo.origin);
+  const Eigen::Vector3d d = direction.normalized(), centre = interaction::toEigen(gizmo.origin);
   const double size = gizmo.size, tolerance = kGizmoHandleTolerance * size;
   // The arrows are small targets inside the rings: one within reach wins over any ring. An arrow
   // seen end-on, or a ring seen edge-on, cannot be dragged by a ray, so neither is offered.
@@ -39,7 +39,7 @@ std::optional<GizmoHandle> gizmoHandleUnderRay(const render::Gizmo& gizmo, const
     if (passing.distance <= within && passing.along < bestAlong) bestAlong = passing.along, best = handle;
   };
   for (int k = 0; k < 3; ++k) {
-    const Eigen::Vector3d axis = render::toEigen(gizmo.axes[k]).normalized();
+    const Eigen::Vector3d axis = interaction::toEigen(gizmo.axes[k]).normalized();
     const double facing = std::abs(axis.dot(d));
     if (facing < 0.97) {
       // From a little off the centre (where all three meet) to the tip, whose ball is larger.
@@ -87,7 +87,7 @@ double snapped(double value, double step, bool free) { return free || step <= 0.
 double gizmoSizeFor(const render::CameraView& camera, const Eigen::Vector3d& point, double shareOfHeight) {
   // Perspective: projection[1][1] = 1 / tan(half the field of view), and w is the depth;
   // orthographic: projection[1][1] = 2 / height, and w is 1.
-  const glm::vec4 eye = camera.view * glm::vec4(render::toGlm(point), 1.0f);
+  const glm::vec4 eye = camera.view * glm::vec4(interaction::toGlm(point), 1.0f);
   const bool perspective = camera.projection[3][3] == 0.0f;
   const double depth = perspective ? std::max(1.0, double(-eye.z)) : 1.0;
   const double heightMm = 2.0 * depth / std::abs(double(camera.projection[1][1]));

@@ -25,27 +25,13 @@ bool HandGrab::close(const Eigen::Isometry3d& hand, const Eigen::Vector3d& aimOr
     status_ = "no bone in reach or under the ray";
     return false;
   }
-  bool unnamed = false;
-  const std::optional<BoneSegmentEntity> segment = segmentShownBy(*object, context, unnamed);
-  if (!segment) {
+  std::optional<SegmentDrag> drag = SegmentDrag::begin(*object, point, context);
+  if (!drag) {
     status_ = "that is not a bone segment: cut the bone first";
     return false;
   }
-  pendingName_.reset();
-  if (unnamed) pendingName_ = segment;
-  Held held;
-  held.object = *object;
-  held.segment = segment->id;
-  held.handAtClose = hand;
-  held.point = point;
-  held.startPose = held.pose = segment->pose();
-  held_ = held;
-  context.selection.object = *object;
-  context.selection.entity = unnamed ? std::string() : segment->id;
-  context.selection.marker.clear();
-  context.selection.pointOnObject = held.startPose.inverse() * point;
-  context.history.begin("move " + (segment->name.empty() ? segment->id : segment->name));
-  status_ = "holding " + segment->id;
+  status_ = "holding " + drag->segment();
+  held_ = Held{std::move(*drag), hand, point};
   return true;
 }
 
@@ -67,52 +53,39 @@ bool HandGrab::follow(const Eigen::Isometry3d& hand, ToolContext& context, bool 
   held.snappedShift = snappedShift;
   held.snappedDegrees = degrees;
   if (!stepped) return false;
-  held.pose = move * held.startPose;
-  held.moved = true;
-  const std::string id = held.segment;
-  const Eigen::Isometry3d pose = held.pose;
-  context.history.update([&](Plan& plan) { placeSegment(plan, id, pose, pendingName_); });
-  context.index.setPose(held.object, pose);
+  held.drag.moveBy(move, context);
   const SegmentDisplacement shown = *displacement();
-  status_ = fmt::format("{}: {:.1f} mm, {:.1f}°", id, shown.millimetres, shown.degrees);
+  status_ = fmt::format("{}: {:.1f} mm, {:.1f}°", held.drag.segment(), shown.millimetres, shown.degrees);
   return stepped;
 }
 
 void HandGrab::open(ToolContext& context) {
   if (!held_) return;
-  if (pendingName_ && context.history.plan().findEntity(pendingName_->id)) {
-    context.entityOfObject[held_->object] = pendingName_->id;
-    context.selection.entity = pendingName_->id;
-  }
-  pendingName_.reset();
-  if (held_->moved) {
-    context.history.commit();
+  held_->drag.finish(context);
+  if (held_->drag.moved()) {
     const SegmentDisplacement shown = *displacement();
-    status_ = fmt::format("moved {} {:.1f} mm, {:.1f}°", held_->segment, shown.millimetres, shown.degrees);
+    status_ = fmt::format("moved {} {:.1f} mm, {:.1f}°", held_->drag.segment(), shown.millimetres, shown.degrees);
   } else {
-    context.history.cancel();
-    status_ = "let go of " + held_->segment;
+    status_ = "let go of " + held_->drag.segment();
   }
   held_.reset();
 }
 
 void HandGrab::cancel(ToolContext& context) {
   if (!held_) return;
-  context.history.cancel();
-  context.index.setPose(held_->object, held_->startPose);
-  pendingName_.reset();
+  held_->drag.cancel(context);
   status_ = "move undone";
   held_.reset();
 }
 
 std::optional<SegmentDisplacement> HandGrab::displacement() const {
   if (!held_) return std::nullopt;
-  return displacementOf(held_->pose * held_->startPose.inverse(), held_->point);
+  return displacementOf(held_->drag.pose() * held_->drag.startPose().inverse(), held_->point);
 }
 
 std::optional<Eigen::Vector3d> HandGrab::heldPoint() const {
   if (!held_) return std::nullopt;
-  return held_->pose * held_->startPose.inverse() * held_->point;
+  return held_->drag.pose() * held_->drag.startPose().inverse() * held_->point;
 }
 
 }  // namespace calvaria::interaction

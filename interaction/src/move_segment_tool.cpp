@@ -122,7 +122,7 @@ std::optional<render::Gizmo> MoveSegmentTool::gizmo(const ToolContext& context) 
   const Selection& selected = context.selection;
   if (!selected.pointOnObject || !isSegment(selected.object, context)) return std::nullopt;
   render::Gizmo shown;
-  shown.origin = render::toGlm(poseOfObject(selected.object, context) * *selected.pointOnObject);
+  shown.origin = interaction::toGlm(poseOfObject(selected.object, context) * *selected.pointOnObject);
   shown.size = float(gizmoSize_);
   shown.rotate = true;
   shown.activeAxis = activeAxis();
@@ -130,16 +130,10 @@ std::optional<render::Gizmo> MoveSegmentTool::gizmo(const ToolContext& context) 
 }
 
 void MoveSegmentTool::startGrab(const PointerEvent& event, ToolContext& context, ObjectId object, const Eigen::Vector3d& pivot) {
-  bool unnamed = false;
-  const std::optional<BoneSegmentEntity> segment = segmentShownBy(object, context, unnamed);
-  pendingName_.reset();
-  if (unnamed) pendingName_ = segment;
-  Grab grab;
-  grab.object = object;
-  grab.segment = segment->id;
-  grab.pivot = pivot;
-  grab.startPose = grab.pose = segment->pose();
-  grab.pivotUnmoved = grab.startPose.inverse() * grab.pivot;
+  std::optional<SegmentDrag> drag = SegmentDrag::begin(object, pivot, context);
+  if (!drag) return;
+  const Eigen::Vector3d pivotUnmoved = drag->startPose().inverse() * pivot;
+  Grab grab{std::move(*drag), pivot, pivotUnmoved, 0.0};
   referenceDirection_ = axis_.unitOrthogonal();
   if (mode_ == MoveMode::Rotate) {
     // Angle 0 toward where the pointer is: the first drag step starts from there.
@@ -147,13 +141,8 @@ void MoveSegmentTool::startGrab(const PointerEvent& event, ToolContext& context,
     if (toPointer.norm() > 1e-9) referenceDirection_ = toPointer.normalized();
   }
   grab.startParameter = parameterOf(event, grab).value_or(0.0);
-  grab_ = grab;
-  context.selection.object = object;
-  context.selection.entity = unnamed ? std::string() : segment->id;
-  context.selection.marker.clear();
-  context.selection.pointOnObject = grab.pivotUnmoved;
-  context.history.begin("move " + (segment->name.empty() ? segment->id : segment->name));
-  status_ = "moving " + segment->id;
+  status_ = "moving " + grab.drag.segment();
+  grab_ = std::move(grab);
 }
 
 void MoveSegmentTool::handle(const PointerEvent& event, ToolContext& context) {
@@ -168,7 +157,7 @@ void MoveSegmentTool::handle(const PointerEvent& event, ToolContext& context) {
       if (const std::optional<GizmoHandle> handle = gizmoHandleUnderRay(*shown, event.origin, event.direction)) {
         mode_ = handle->mode;
         axis_ = Eigen::Vector3d::Unit(handle->axis);
-        startGrab(event, context, context.selection.object, render::toEigen(shown->origin));
+        startGrab(event, context, context.selection.object, interaction::toEigen(shown->origin));
         return;
       }
     const std::optional<PickResult> hit = context.index.pick(event.origin, event.direction, layer::kBone);
@@ -195,41 +184,28 @@ void MoveSegmentTool::handle(const PointerEvent& event, ToolContext& context) {
       move.rotate(Eigen::AngleAxisd(degrees * EIGEN_PI / 180.0, axis_));
       move.translate(-grab_->pivot);
     }
-    grab_->pose = move * grab_->startPose;
-    grab_->moved = true;
-    const std::string id = grab_->segment;
-    const Eigen::Isometry3d pose = grab_->pose;
-    context.history.update([&](Plan& plan) { placeSegment(plan, id, pose, pendingName_); });
-    context.index.setPose(grab_->object, pose);
+    grab_->drag.moveBy(move, context);
     const SegmentDisplacement shown = *displacement();
-    status_ = fmt::format("{}: {:.1f} mm, {:.1f}°", id, shown.millimetres, shown.degrees);
+    status_ = fmt::format("{}: {:.1f} mm, {:.1f}°", grab_->drag.segment(), shown.millimetres, shown.degrees);
     return;
   }
   if (event.action == PointerAction::Release) {
-    if (pendingName_ && context.history.plan().findEntity(pendingName_->id)) {
-      context.entityOfObject[grab_->object] = pendingName_->id;
-      context.selection.entity = pendingName_->id;
-    }
-    pendingName_.reset();
-    if (grab_->moved) context.history.commit();
-    else context.history.cancel();
-    status_ = fmt::format("moved {}", grab_->segment);
+    grab_->drag.finish(context);
+    status_ = fmt::format("moved {}", grab_->drag.segment());
     grab_.reset();
   }
 }
 
 void MoveSegmentTool::cancel(ToolContext& context) {
   if (!grab_) return;
-  context.history.cancel();
-  context.index.setPose(grab_->object, grab_->startPose);
-  pendingName_.reset();
+  grab_->drag.cancel(context);
   status_ = "move undone";
   grab_.reset();
 }
 
 std::optional<SegmentDisplacement> MoveSegmentTool::displacement() const {
   if (!grab_) return std::nullopt;
-  return displacementOf(grab_->pose, grab_->pivotUnmoved);
+  return displacementOf(grab_->drag.pose(), grab_->pivotUnmoved);
 }
 
 }  // namespace calvaria::interaction

@@ -8,12 +8,12 @@
 #include "calvaria/planning/plan/plan_evaluation.hpp"
 #include "calvaria/planning/spatial/surface_index.hpp"
 
-namespace calvaria::render {
+namespace calvaria::interaction {
 
 namespace {
 
-SceneMesh meshObject(const TriMesh& mesh, const std::filesystem::path& file, const glm::vec3& colour) {
-  SceneMesh object;
+render::SceneMesh meshObject(const TriMesh& mesh, const std::filesystem::path& file, const glm::vec3& colour) {
+  render::SceneMesh object;
   object.name = file.filename().string();
   object.mesh = meshData(mesh);
   object.colour = colour;
@@ -28,10 +28,10 @@ std::filesystem::path madeFile(const std::filesystem::path& path, const std::fil
 }
 
 // A strip template's mesh, lifted by the foil's thickness off the bone.
-SceneMesh templateObject(const std::filesystem::path& file) {
+render::SceneMesh templateObject(const std::filesystem::path& file) {
   TriMesh mesh = readMesh(file);
   mesh.V += kTemplateFoilMm * vertexNormals(mesh);
-  SceneMesh object = meshObject(mesh, file, kTemplateColour);
+  render::SceneMesh object = meshObject(mesh, file, kTemplateColour);
   object.closed = false;  // a sheet, not a solid
   object.backColour = kTemplateColour * 0.6f;
   return object;
@@ -39,10 +39,10 @@ SceneMesh templateObject(const std::filesystem::path& file) {
 
 }  // namespace
 
-SceneMesh meshFileObject(const std::filesystem::path& file, const glm::vec3& colour) { return meshObject(readMesh(file), file, colour); }
+render::SceneMesh meshFileObject(const std::filesystem::path& file, const glm::vec3& colour) { return meshObject(readMesh(file), file, colour); }
 
-Scene planScene(const Plan& plan, const std::filesystem::path& planFile, const std::filesystem::path& productsFolder, SegmentPlacement placement) {
-  Scene scene;
+render::Scene planScene(const Plan& plan, const std::filesystem::path& planFile, const std::filesystem::path& productsFolder, SegmentPlacement placement) {
+  render::Scene scene;
   if (productsFolder.empty()) {
     for (const PlanInput& input : plan.inputs)
       if (input.kind == InputKind::Mesh) scene.meshes.push_back(meshFileObject(resolveInputPath(planFile, input), kBoneColour));
@@ -72,7 +72,7 @@ Scene planScene(const Plan& plan, const std::filesystem::path& planFile, const s
       }
       // Each segment in its own tint, so that the pieces of the skull read apart.
       for (std::size_t k = 0; k < meshes.size(); ++k) {
-        SceneMesh object = meshObject(meshes[k], files[k], kSegmentColours[k % kSegmentColours.size()]);
+        render::SceneMesh object = meshObject(meshes[k], files[k], kSegmentColours[k % kSegmentColours.size()]);
         if (named[k]) object.transform = toGlm(named[k]->pose().inverse());
         scene.meshes.push_back(std::move(object));
       }
@@ -80,7 +80,7 @@ Scene planScene(const Plan& plan, const std::filesystem::path& planFile, const s
     }
     if (const auto* strips = std::get_if<StripTemplateProduct>(&product)) {
       // Made where the segment was cut out; it moves with the segment.
-      SceneMesh object = templateObject(madeFile(productsFolder / templateFiles(*strips).stl, planFile, productsFolder));
+      render::SceneMesh object = templateObject(madeFile(productsFolder / templateFiles(*strips).stl, planFile, productsFolder));
       const auto& entity = std::get<StripTemplateEntity>(*plan.findEntity(strips->design));
       if (placement == SegmentPlacement::Planned) object.transform = toGlm(std::get<BoneSegmentEntity>(*plan.findEntity(entity.segment)).pose());
       scene.meshes.push_back(std::move(object));
@@ -94,4 +94,4 @@ Scene planScene(const Plan& plan, const std::filesystem::path& planFile, const s
   return scene;
 }
 
-}  // namespace calvaria::render
+}  // namespace calvaria::interaction

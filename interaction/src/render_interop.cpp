@@ -4,9 +4,9 @@
 #include <cmath>
 #include <numbers>
 
-namespace calvaria::render {
+namespace calvaria::interaction {
 
-std::shared_ptr<MeshData> meshData(const TriMesh& mesh, double creaseDegrees) {
+std::shared_ptr<render::MeshData> meshData(const TriMesh& mesh, double creaseDegrees) {
   const double cosCrease = std::cos(creaseDegrees * std::numbers::pi / 180.0);
   const auto faceCount = static_cast<std::size_t>(mesh.F.rows()), vertexCount = static_cast<std::size_t>(mesh.V.rows());
   // Area-weighted face normals (the cross product) and unit ones, and the faces round each vertex.
@@ -26,7 +26,7 @@ std::shared_ptr<MeshData> meshData(const TriMesh& mesh, double creaseDegrees) {
   for (std::size_t f = 0; f < faceCount; ++f)
     for (int k = 0; k < 3; ++k) facesRound[filled[static_cast<std::size_t>(mesh.F(static_cast<Eigen::Index>(f), k))]++] = f;
 
-  auto data = std::make_shared<MeshData>();
+  auto data = std::make_shared<render::MeshData>();
   data->positions.reserve(vertexCount);
   data->normals.reserve(vertexCount);
   data->indices.assign(3 * faceCount, 0);
@@ -61,10 +61,10 @@ std::shared_ptr<MeshData> meshData(const TriMesh& mesh, double creaseDegrees) {
   return data;
 }
 
-std::vector<Polyline> sectionPolylines(const PlaneSection& section, const glm::vec3& colour, float width) {
-  std::vector<Polyline> lines;
+std::vector<render::Polyline> sectionPolylines(const PlaneSection& section, const glm::vec3& colour, float width) {
+  std::vector<render::Polyline> lines;
   for (const SectionCurve& curve : section.curves) {
-    Polyline line;
+    render::Polyline line;
     for (const Eigen::Vector3d& p : curve.points) line.points.push_back(toGlm(p));
     line.closed = curve.closed;
     line.colour = colour;
@@ -74,4 +74,4 @@ std::vector<Polyline> sectionPolylines(const PlaneSection& section, const glm::v
   return lines;
 }
 
-}  // namespace calvaria::render
+}  // namespace calvaria::interaction

@@ -5,7 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 
-#include "calvaria/interaction/camera.hpp"
+#include "calvaria/scene/camera.hpp"
 #include "calvaria/interaction/pointer_ray.hpp"
 
 namespace calvaria::render {

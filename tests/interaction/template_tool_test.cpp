@@ -85,7 +85,7 @@ TEST_F(TemplateToolTest, ClicksOnTheMovedSegmentLayOutTheTemplateThePlanPrints) 
   ASSERT_TRUE(view->pattern) << view->problem;
   ASSERT_EQ(view->pattern->strips.size(), 4u);
   std::size_t drawn = 0;
-  for (const render::Polyline& line : session.scene().polylines) drawn += line.colour == render::kTemplateColour;
+  for (const render::Polyline& line : session.scene().polylines) drawn += line.colour == interaction::kTemplateColour;
   EXPECT_EQ(drawn, 12u);  // three lines a strip
 
   // The plan as saved prints what the session shows.

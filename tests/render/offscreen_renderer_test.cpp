@@ -7,7 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <imgui.h>
 
-#include "calvaria/interaction/camera.hpp"
+#include "calvaria/scene/camera.hpp"
 #include "calvaria/interaction/render_interop.hpp"
 #include "calvaria/planning/mesh/primitive_meshes.hpp"
 #include "calvaria/renderer/gpu_context.hpp"
@@ -64,7 +64,7 @@ OffscreenRenderer* OffscreenRendererTest::renderer_ = nullptr;
 
 SceneMesh sceneMesh(const TriMesh& mesh, const glm::vec3& colour, float opacity = 1.0f) {
   SceneMesh object;
-  object.mesh = meshData(mesh);
+  object.mesh = interaction::meshData(mesh);
   object.colour = colour;
   object.opacity = opacity;
   return object;
@@ -182,9 +182,9 @@ TEST_F(OffscreenRendererTest, StereoDrawsBothEyesInOnePassAsTwoMonoRendersWould)
 
 TEST_F(OffscreenRendererTest, ChangedMeshesAreUploadedAgainAndRemovedOnesDropped) {
   Scene scene;
-  auto ball = meshData(sphereMesh(Eigen::Vector3d::Zero(), 30.0, 16, 32));
+  auto ball = interaction::meshData(sphereMesh(Eigen::Vector3d::Zero(), 30.0, 16, 32));
   scene.meshes.push_back({"ball", ball});
-  scene.meshes.push_back({"box", meshData(testing::cube(40.0))});
+  scene.meshes.push_back({"box", interaction::meshData(testing::cube(40.0))});
   scene.meshes[1].transform = glm::translate(glm::mat4(1.0f), glm::vec3(60.0f, 0.0f, 0.0f));
   const CameraView view = fitted(scene, AnatomicalView::Anterior);
   const RgbaImage before = renderer_->render(scene, view, kWidth, kHeight);
@@ -197,7 +197,7 @@ TEST_F(OffscreenRendererTest, ChangedMeshesAreUploadedAgainAndRemovedOnesDropped
   EXPECT_NE(before.pixels, after.pixels);
   EXPECT_EQ(renderer_->monoPass().meshesOnGpu(), 2u);
   // A different MeshData in its place: the old one leaves the GPU.
-  scene.meshes[0].mesh = meshData(sphereMesh(Eigen::Vector3d::Zero(), 30.0, 16, 32));
+  scene.meshes[0].mesh = interaction::meshData(sphereMesh(Eigen::Vector3d::Zero(), 30.0, 16, 32));
   EXPECT_EQ(renderer_->render(scene, view, kWidth, kHeight).pixels, before.pixels);
   EXPECT_EQ(renderer_->monoPass().meshesOnGpu(), 2u);
 
@@ -212,7 +212,7 @@ TEST_F(OffscreenRendererTest, ChangedMeshesAreUploadedAgainAndRemovedOnesDropped
 
 TEST_F(OffscreenRendererTest, ColourMapsShowScalarsWithTheirLegend) {
   // A ball whose scalar is its height: -10 at the bottom to +10 at the top, in the diverging map.
-  auto ball = meshData(sphereMesh(Eigen::Vector3d::Zero(), 40.0, 32, 64));
+  auto ball = interaction::meshData(sphereMesh(Eigen::Vector3d::Zero(), 40.0, 32, 64));
   for (const glm::vec3& p : ball->positions) ball->scalars.push_back(p.z / 4.0f);
   Scene scene;
   scene.meshes.push_back({"ball", ball});
@@ -241,7 +241,7 @@ TEST_F(OffscreenRendererTest, OverlaysDrawMarkersPlanesWithTheirCurvesLinesPoint
   for (int k = 0; k < 4; ++k) scene.markers.push_back({glm::vec3(-36.0f + 24.0f * k, -84.0f, 15.0f), kinds[k], 7.0f});
   // The mid-sagittal cutting plane and where it cuts the bone (both surfaces of the shell).
   scene.planes.push_back({glm::vec3(0.0f), glm::vec3(1.0f, 0.0f, 0.0f), 170.0f});
-  for (Polyline& curve : sectionPolylines(planeSection(testing::eggSkull(), Plane{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()}),
+  for (Polyline& curve : interaction::sectionPolylines(planeSection(testing::eggSkull(), Plane{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()}),
                                           {0.3f, 1.0f, 1.0f}))
     scene.polylines.push_back(std::move(curve));
   scene.polylines.push_back({{{-60.0f, -70.0f, -30.0f}, {0.0f, -85.0f, -30.0f}, {60.0f, -70.0f, -30.0f}}, false, {1.0f, 0.85f, 0.2f}, 3.0f});

@@ -8,7 +8,7 @@
 
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/cutting/plane_cut.hpp"
-#include "calvaria/planning/cutting/solid_parts.hpp"
+#include "solid_parts.hpp"
 #include "calvaria/planning/mesh/mesh_topology.hpp"
 
 namespace calvaria {

@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "calvaria/planning/common/error.hpp"
-#include "calvaria/planning/cutting/solid_parts.hpp"
+#include "solid_parts.hpp"
 #include "calvaria/planning/mesh/mesh_boolean.hpp"
 #include "calvaria/planning/mesh/mesh_topology.hpp"
 #include "calvaria/planning/mesh/self_intersection.hpp"

@@ -10,7 +10,7 @@
 #include <unordered_map>
 
 #include "calvaria/planning/common/error.hpp"
-#include "calvaria/planning/cutting/solid_parts.hpp"
+#include "solid_parts.hpp"
 #include "calvaria/planning/geometry/nested_cdt.hpp"
 #include "calvaria/planning/mesh/mesh_topology.hpp"
 

@@ -1,4 +1,4 @@
-#include "calvaria/planning/cutting/solid_parts.hpp"
+#include "solid_parts.hpp"
 
 #include <memory>
 

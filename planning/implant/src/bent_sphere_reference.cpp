@@ -1,4 +1,4 @@
-#include "calvaria/planning/implant/bent_sphere_reference.hpp"
+#include "bent_sphere_reference.hpp"
 
 #include <fmt/format.h>
 

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "calvaria/planning/common/error.hpp"
-#include "calvaria/planning/implant/bent_sphere_reference.hpp"
+#include "bent_sphere_reference.hpp"
 #include "calvaria/planning/implant/reference_surface.hpp"
 #include "calvaria/planning/implant/symmetry_plane.hpp"
 #include "calvaria/planning/mesh/mesh_repair.hpp"

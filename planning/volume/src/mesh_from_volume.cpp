@@ -10,7 +10,7 @@
 #include "calvaria/planning/mesh/mesh_repair.hpp"
 #include "calvaria/planning/mesh/mesh_simplify.hpp"
 #include "calvaria/planning/mesh/mesh_topology.hpp"
-#include "calvaria/planning/volume/volume_filter.hpp"
+#include "volume_filter.hpp"
 
 namespace calvaria {
 namespace {

@@ -1,4 +1,4 @@
-#include "calvaria/planning/volume/volume_filter.hpp"
+#include "volume_filter.hpp"
 
 #include <cmath>
 #include <cstring>

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "calvaria/interaction/implant_preview.hpp"
-#include "calvaria/interaction/scene.hpp"
+#include "calvaria/scene/scene.hpp"
 #include "calvaria/interaction/tool.hpp"
 #include "calvaria/planning/plan/plan_evaluation.hpp"
 #include "calvaria/planning/strip_template/strip_template.hpp"

@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <optional>
 
-#include "calvaria/interaction/scene.hpp"
+#include "calvaria/scene/scene.hpp"
 
 namespace calvaria::interaction {
 

@@ -40,18 +40,14 @@ class HandGrab {
 
  private:
   struct Held {
-    ObjectId object = 0;
-    std::string segment;
+    SegmentDrag drag;
     Eigen::Isometry3d handAtClose;
     Eigen::Vector3d point;  // world, where the hand took it
-    Eigen::Isometry3d startPose, pose;
     Eigen::Vector3d snappedShift = Eigen::Vector3d::Zero();
     double snappedDegrees = 0.0;
-    bool moved = false;
   };
   MoveSnap snap_;
   std::optional<Held> held_;
-  std::optional<BoneSegmentEntity> pendingName_;
   std::string status_;
 };
 

@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "calvaria/interaction/gizmo_handle.hpp"
+#include "calvaria/interaction/segment_drag.hpp"
 #include "calvaria/interaction/tool.hpp"
 
 namespace calvaria::interaction {
@@ -75,14 +76,10 @@ class MoveSegmentTool : public Tool {
 
  private:
   struct Grab {
-    ObjectId object = 0;
-    std::string segment;                  // bone_segment entity id
+    SegmentDrag drag;
     Eigen::Vector3d pivot;                // world, where the segment was grabbed
     Eigen::Vector3d pivotUnmoved;         // the same point of the segment before any move
-    Eigen::Isometry3d startPose;          // the segment's pose when grabbed
-    Eigen::Isometry3d pose;               // its pose now
     double startParameter = 0.0;          // along the axis (translate) or angle (rotate) at the press
-    bool moved = false;                   // a press and release without a drag changes nothing
   };
   void startGrab(const PointerEvent& event, ToolContext& context, ObjectId object, const Eigen::Vector3d& pivot);
   std::optional<double> parameterOf(const PointerEvent& event, const Grab& grab) const;
@@ -95,7 +92,6 @@ class MoveSegmentTool : public Tool {
   double gizmoSize_ = 30.0;
   std::optional<GizmoHandle> hovered_;
   std::optional<Grab> grab_;
-  std::optional<BoneSegmentEntity> pendingName_;  // the entity a move of an unnamed piece adds
 };
 
 }  // namespace calvaria::interaction

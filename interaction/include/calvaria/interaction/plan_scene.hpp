@@ -5,10 +5,10 @@
 #include <array>
 #include <filesystem>
 
-#include "calvaria/interaction/scene.hpp"
+#include "calvaria/scene/scene.hpp"
 #include "calvaria/planning/plan/plan.hpp"
 
-namespace calvaria::render {
+namespace calvaria::interaction {
 
 // Colours the scenes give bone and implants (linear RGB).
 inline constexpr glm::vec3 kBoneColour{0.89f, 0.85f, 0.76f};
@@ -34,10 +34,10 @@ enum class SegmentPlacement { Planned, AsCut };
 // (the skull with its defect as bone, each implant in the implant colour, each segment of an
 // osteotomy in its own tint, each strip template on its segment). Throws FileError for a
 // product that is not made yet, naming it and how to make it.
-Scene planScene(const Plan& plan, const std::filesystem::path& planFile, const std::filesystem::path& productsFolder = {},
+render::Scene planScene(const Plan& plan, const std::filesystem::path& planFile, const std::filesystem::path& productsFolder = {},
                 SegmentPlacement placement = SegmentPlacement::Planned);
 
 // A mesh file as a scene mesh of the given colour.
-SceneMesh meshFileObject(const std::filesystem::path& file, const glm::vec3& colour);
+render::SceneMesh meshFileObject(const std::filesystem::path& file, const glm::vec3& colour);
 
-}  // namespace calvaria::render
+}  // namespace calvaria::interaction

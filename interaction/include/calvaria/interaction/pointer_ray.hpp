@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "calvaria/interaction/scene.hpp"
+#include "calvaria/scene/scene.hpp"
 
 namespace calvaria::interaction {
 

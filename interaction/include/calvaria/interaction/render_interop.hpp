@@ -5,11 +5,11 @@
 #include <glm/glm.hpp>
 #include <memory>
 
-#include "calvaria/interaction/scene.hpp"
+#include "calvaria/scene/scene.hpp"
 #include "calvaria/planning/cutting/plane_section.hpp"
 #include "calvaria/planning/mesh/tri_mesh.hpp"
 
-namespace calvaria::render {
+namespace calvaria::interaction {
 
 inline glm::vec3 toGlm(const Eigen::Vector3d& v) { return {float(v.x()), float(v.y()), float(v.z())}; }
 inline Eigen::Vector3d toEigen(const glm::vec3& v) { return {v.x, v.y, v.z}; }
@@ -28,9 +28,9 @@ inline constexpr double kCreaseAngleDegrees = 50.0;
 // area-weighted mean of the faces round its vertex that meet this face at less than the crease
 // angle; corners of a vertex whose normals agree share one drawn vertex, so a smooth mesh keeps its
 // vertex count and a cut face gets vertices of its own.
-std::shared_ptr<MeshData> meshData(const TriMesh& mesh, double creaseDegrees = kCreaseAngleDegrees);
+std::shared_ptr<render::MeshData> meshData(const TriMesh& mesh, double creaseDegrees = kCreaseAngleDegrees);
 
 // The curves of a plane section as polylines of `colour`, `width` pixels wide.
-std::vector<Polyline> sectionPolylines(const PlaneSection& section, const glm::vec3& colour, float width = 2.5f);
+std::vector<render::Polyline> sectionPolylines(const PlaneSection& section, const glm::vec3& colour, float width = 2.5f);
 
-}  // namespace calvaria::render
+}  // namespace calvaria::interaction

@@ -3,7 +3,7 @@
 
 #include <glm/glm.hpp>
 
-#include "calvaria/interaction/scene.hpp"
+#include "calvaria/scene/scene.hpp"
 
 namespace calvaria::render {
 

@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "calvaria/interaction/scene.hpp"
+#include "calvaria/scene/scene.hpp"
 #include "calvaria/renderer/gpu_context.hpp"
 #include "calvaria/renderer/gpu_resources.hpp"
 #include "calvaria/renderer/offscreen_renderer.hpp"

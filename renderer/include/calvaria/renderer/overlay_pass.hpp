@@ -5,7 +5,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "calvaria/interaction/scene.hpp"
+#include "calvaria/scene/scene.hpp"
 #include "calvaria/renderer/gpu_context.hpp"
 #include "calvaria/renderer/gpu_resources.hpp"
 #include "calvaria/renderer/overlay_geometry.hpp"

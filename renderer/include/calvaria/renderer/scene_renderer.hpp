@@ -10,7 +10,7 @@
 #include <optional>
 #include <span>
 
-#include "calvaria/interaction/scene.hpp"
+#include "calvaria/scene/scene.hpp"
 #include "calvaria/renderer/imgui_pass.hpp"
 #include "calvaria/renderer/mesh_pass.hpp"
 #include "calvaria/renderer/overlay_pass.hpp"

@@ -8,7 +8,7 @@
 #include <glm/glm.hpp>
 #include <span>
 
-#include "calvaria/interaction/scene.hpp"
+#include "calvaria/scene/scene.hpp"
 #include "calvaria/renderer/gpu_context.hpp"
 #include "calvaria/renderer/gpu_resources.hpp"
 #include "calvaria/renderer/pass_layout.hpp"

@@ -11,7 +11,7 @@
 #include <optional>
 #include <vector>
 
-#include "calvaria/interaction/scene.hpp"
+#include "calvaria/scene/scene.hpp"
 #include "calvaria/renderer/gpu_context.hpp"
 #include "calvaria/renderer/rgba_image.hpp"
 #include "calvaria/renderer/scene_images.hpp"

@@ -19,7 +19,7 @@
 
 #include <glm/mat4x4.hpp>
 
-#include "calvaria/interaction/scene.hpp"
+#include "calvaria/scene/scene.hpp"
 #include "calvaria/renderer/gpu_context.hpp"
 #include "calvaria/renderer/headset_target.hpp"
 

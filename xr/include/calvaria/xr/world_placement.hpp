@@ -7,8 +7,8 @@
 
 #include <glm/mat4x4.hpp>
 
-#include "calvaria/interaction/camera.hpp"
-#include "calvaria/interaction/scene.hpp"
+#include "calvaria/scene/camera.hpp"
+#include "calvaria/scene/scene.hpp"
 
 namespace calvaria::xr {
 

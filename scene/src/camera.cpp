@@ -1,4 +1,4 @@
-#include "calvaria/interaction/camera.hpp"
+#include "calvaria/scene/camera.hpp"
 
 #include <algorithm>
 #include <array>

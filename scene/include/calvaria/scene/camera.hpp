@@ -7,7 +7,7 @@
 #include <optional>
 #include <string_view>
 
-#include "calvaria/interaction/scene.hpp"
+#include "calvaria/scene/scene.hpp"
 
 namespace calvaria::render {
 
