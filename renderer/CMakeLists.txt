@@ -22,6 +22,7 @@ add_library(renderer
   src/scene_renderer.cpp
   src/scene_uniforms.cpp
   src/shader_code.cpp
+  src/vulkan_handle.cpp
   src/window_target.cpp
 )
 add_library(calvaria::renderer ALIAS renderer)

@@ -75,111 +75,91 @@ GpuContext::GpuContext(const GpuContextOptions& options) {
   if (options.createInstance) {
     instance_ = options.createInstance(instanceInfo);
   } else {
-    const VkResult created = vkCreateInstance(&instanceInfo, nullptr, &instance_);
+    const VkResult created = vkCreateInstance(&instanceInfo, nullptr, instance_.create());
     if (created == VK_ERROR_INCOMPATIBLE_DRIVER)
       throw RenderError("no Vulkan 1.3 driver found (on a machine without a GPU install Mesa's lavapipe: mesa-vulkan-drivers)");
     checkVulkan(created, "vkCreateInstance");
   }
 
-  try {
-    if (validation) {
-      const auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
-      CALVARIA_VK(create(instance_, &messengerInfo, nullptr, &messenger_));
-    }
-
-    // The device: Vulkan 1.3, a graphics queue, and the requested name if any.
-    std::string wanted = options.deviceNameContains;
-    if (const char* fromEnvironment = std::getenv("CALVARIA_GPU"); fromEnvironment && *fromEnvironment) wanted = fromEnvironment;
-    std::vector<VkPhysicalDevice> devices;
-    if (options.choosePhysicalDevice) {
-      devices = {options.choosePhysicalDevice(instance_)};
-      wanted.clear();  // the headset's GPU, whatever its name
-    } else {
-      std::uint32_t count = 0;
-      CALVARIA_VK(vkEnumeratePhysicalDevices(instance_, &count, nullptr));
-      devices.resize(count);
-      CALVARIA_VK(vkEnumeratePhysicalDevices(instance_, &count, devices.data()));
-    }
-    int bestRank = 1 << 30;
-    std::string seen;
-    for (VkPhysicalDevice candidate : devices) {
-      VkPhysicalDeviceProperties properties;
-      vkGetPhysicalDeviceProperties(candidate, &properties);
-      seen += (seen.empty() ? "" : ", ") + std::string(properties.deviceName);
-      if (properties.apiVersion < VK_API_VERSION_1_3) continue;
-      if (!wanted.empty() && std::string(properties.deviceName).find(wanted) == std::string::npos) continue;
-      std::uint32_t familyCount = 0;
-      vkGetPhysicalDeviceQueueFamilyProperties(candidate, &familyCount, nullptr);
-      std::vector<VkQueueFamilyProperties> families(familyCount);
-      vkGetPhysicalDeviceQueueFamilyProperties(candidate, &familyCount, families.data());
-      for (std::uint32_t family = 0; family < familyCount; ++family) {
-        if (!(families[family].queueFlags & VK_QUEUE_GRAPHICS_BIT)) continue;
-        if (options.canPresent && !options.canPresent(instance_, candidate, family)) continue;
-        if (deviceRank(properties.deviceType) < bestRank) {
-          bestRank = deviceRank(properties.deviceType);
-          physicalDevice_ = candidate;
-          queueFamily_ = family;
-          deviceName_ = properties.deviceName;
-        }
-        break;
-      }
-    }
-    if (physicalDevice_ == VK_NULL_HANDLE)
-      throw RenderError("no Vulkan 1.3 device with graphics" + (wanted.empty() ? std::string() : " named like '" + wanted + "'") +
-                        " (devices: " + (seen.empty() ? "none" : seen) + ")");
-
-    const float priority = 1.0f;
-    VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
-    queueInfo.queueFamilyIndex = queueFamily_;
-    queueInfo.queueCount = 1;
-    queueInfo.pQueuePriorities = &priority;
-    VkPhysicalDeviceVulkan11Features features11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
-    features11.multiview = VK_TRUE;
-    VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-    features13.dynamicRendering = VK_TRUE;
-    features13.synchronization2 = VK_TRUE;
-    features11.pNext = &features13;
-    VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
-    features.pNext = &features11;
-    const std::vector<const char*> deviceExtensionNames = cStrings(options.deviceExtensions);
-    VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
-    deviceInfo.pNext = &features;
-    deviceInfo.queueCreateInfoCount = 1;
-    deviceInfo.pQueueCreateInfos = &queueInfo;
-    deviceInfo.enabledExtensionCount = static_cast<std::uint32_t>(deviceExtensionNames.size());
-    deviceInfo.ppEnabledExtensionNames = deviceExtensionNames.data();
-    if (options.createDevice) device_ = options.createDevice(physicalDevice_, deviceInfo);
-    else CALVARIA_VK(vkCreateDevice(physicalDevice_, &deviceInfo, nullptr, &device_));
-    vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
-
-    VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    poolInfo.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
-    poolInfo.queueFamilyIndex = queueFamily_;
-    CALVARIA_VK(vkCreateCommandPool(device_, &poolInfo, nullptr, &commandPool_));
-  } catch (...) {
-    release();
-    throw;
+  if (validation) {
+    const auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(instance_.get(), "vkCreateDebugUtilsMessengerEXT"));
+    CALVARIA_VK(create(instance_.get(), &messengerInfo, nullptr, messenger_.create(instance_.get())));
   }
+
+  // The device: Vulkan 1.3, a graphics queue, and the requested name if any.
+  std::string wanted = options.deviceNameContains;
+  if (const char* fromEnvironment = std::getenv("CALVARIA_GPU"); fromEnvironment && *fromEnvironment) wanted = fromEnvironment;
+  std::vector<VkPhysicalDevice> devices;
+  if (options.choosePhysicalDevice) {
+    devices = {options.choosePhysicalDevice(instance_.get())};
+    wanted.clear();  // the headset's GPU, whatever its name
+  } else {
+    std::uint32_t count = 0;
+    CALVARIA_VK(vkEnumeratePhysicalDevices(instance_.get(), &count, nullptr));
+    devices.resize(count);
+    CALVARIA_VK(vkEnumeratePhysicalDevices(instance_.get(), &count, devices.data()));
+  }
+  int bestRank = 1 << 30;
+  std::string seen;
+  for (VkPhysicalDevice candidate : devices) {
+    VkPhysicalDeviceProperties properties;
+    vkGetPhysicalDeviceProperties(candidate, &properties);
+    seen += (seen.empty() ? "" : ", ") + std::string(properties.deviceName);
+    if (properties.apiVersion < VK_API_VERSION_1_3) continue;
+    if (!wanted.empty() && std::string(properties.deviceName).find(wanted) == std::string::npos) continue;
+    std::uint32_t familyCount = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(candidate, &familyCount, nullptr);
+    std::vector<VkQueueFamilyProperties> families(familyCount);
+    vkGetPhysicalDeviceQueueFamilyProperties(candidate, &familyCount, families.data());
+    for (std::uint32_t family = 0; family < familyCount; ++family) {
+      if (!(families[family].queueFlags & VK_QUEUE_GRAPHICS_BIT)) continue;
+      if (options.canPresent && !options.canPresent(instance_.get(), candidate, family)) continue;
+      if (deviceRank(properties.deviceType) < bestRank) {
+        bestRank = deviceRank(properties.deviceType);
+        physicalDevice_ = candidate;
+        queueFamily_ = family;
+        deviceName_ = properties.deviceName;
+      }
+      break;
+    }
+  }
+  if (physicalDevice_ == VK_NULL_HANDLE)
+    throw RenderError("no Vulkan 1.3 device with graphics" + (wanted.empty() ? std::string() : " named like '" + wanted + "'") +
+                      " (devices: " + (seen.empty() ? "none" : seen) + ")");
+
+  const float priority = 1.0f;
+  VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  queueInfo.queueFamilyIndex = queueFamily_;
+  queueInfo.queueCount = 1;
+  queueInfo.pQueuePriorities = &priority;
+  VkPhysicalDeviceVulkan11Features features11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
+  features11.multiview = VK_TRUE;
+  VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  features13.dynamicRendering = VK_TRUE;
+  features13.synchronization2 = VK_TRUE;
+  features11.pNext = &features13;
+  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+  features.pNext = &features11;
+  const std::vector<const char*> deviceExtensionNames = cStrings(options.deviceExtensions);
+  VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+  deviceInfo.pNext = &features;
+  deviceInfo.queueCreateInfoCount = 1;
+  deviceInfo.pQueueCreateInfos = &queueInfo;
+  deviceInfo.enabledExtensionCount = static_cast<std::uint32_t>(deviceExtensionNames.size());
+  deviceInfo.ppEnabledExtensionNames = deviceExtensionNames.data();
+  if (options.createDevice) device_ = options.createDevice(physicalDevice_, deviceInfo);
+  else CALVARIA_VK(vkCreateDevice(physicalDevice_, &deviceInfo, nullptr, device_.create()));
+  vkGetDeviceQueue(device_.get(), queueFamily_, 0, &queue_);
+
+  VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  poolInfo.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
+  poolInfo.queueFamilyIndex = queueFamily_;
+  CALVARIA_VK(vkCreateCommandPool(device_.get(), &poolInfo, nullptr, commandPool_.create(device_.get())));
 }
 
-GpuContext::~GpuContext() { release(); }
-
-void GpuContext::release() {
-  if (device_) {
-    vkDeviceWaitIdle(device_);
-    if (commandPool_) vkDestroyCommandPool(device_, commandPool_, nullptr);
-    vkDestroyDevice(device_, nullptr);
-    device_ = VK_NULL_HANDLE;
-  }
-  if (messenger_) {
-    const auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
-    destroy(instance_, messenger_, nullptr);
-    messenger_ = VK_NULL_HANDLE;
-  }
-  if (instance_) {
-    vkDestroyInstance(instance_, nullptr);
-    instance_ = VK_NULL_HANDLE;
-  }
+GpuContext::~GpuContext() {
+  // The command pool, the device, the messenger and the instance go after this, in that order.
+  if (device_.get()) vkDeviceWaitIdle(device_.get());
 }
 
 VKAPI_ATTR VkBool32 VKAPI_CALL GpuContext::onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
@@ -213,36 +193,23 @@ std::uint32_t GpuContext::memoryType(std::uint32_t typeBits, VkMemoryPropertyFla
 }
 
 void GpuContext::submitAndWait(const std::function<void(VkCommandBuffer)>& record, const std::function<void()>& submitted) const {
-  VkCommandBufferAllocateInfo allocateInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  allocateInfo.commandPool = commandPool_;
-  allocateInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  allocateInfo.commandBufferCount = 1;
-  VkCommandBuffer commands = VK_NULL_HANDLE;
-  CALVARIA_VK(vkAllocateCommandBuffers(device_, &allocateInfo, &commands));
-  VkFence fence = VK_NULL_HANDLE;
-  try {
-    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    CALVARIA_VK(vkBeginCommandBuffer(commands, &begin));
-    record(commands);
-    CALVARIA_VK(vkEndCommandBuffer(commands));
-    VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    CALVARIA_VK(vkCreateFence(device_, &fenceInfo, nullptr, &fence));
-    VkCommandBufferSubmitInfo commandInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-    commandInfo.commandBuffer = commands;
-    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-    submit.commandBufferInfoCount = 1;
-    submit.pCommandBufferInfos = &commandInfo;
-    CALVARIA_VK(vkQueueSubmit2(queue_, 1, &submit, fence));
-    if (submitted) submitted();
-    CALVARIA_VK(vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX));
-  } catch (...) {
-    if (fence) vkDestroyFence(device_, fence, nullptr);
-    vkFreeCommandBuffers(device_, commandPool_, 1, &commands);
-    throw;
-  }
-  vkDestroyFence(device_, fence, nullptr);
-  vkFreeCommandBuffers(device_, commandPool_, 1, &commands);
+  const OwnedCommandBuffer commands(device_.get(), commandPool_.get());
+  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  CALVARIA_VK(vkBeginCommandBuffer(commands.get(), &begin));
+  record(commands.get());
+  CALVARIA_VK(vkEndCommandBuffer(commands.get()));
+  OwnedFence fence;
+  VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  CALVARIA_VK(vkCreateFence(device_.get(), &fenceInfo, nullptr, fence.create(device_.get())));
+  VkCommandBufferSubmitInfo commandInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+  commandInfo.commandBuffer = commands.get();
+  VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+  submit.commandBufferInfoCount = 1;
+  submit.pCommandBufferInfos = &commandInfo;
+  CALVARIA_VK(vkQueueSubmit2(queue_, 1, &submit, fence.get()));
+  if (submitted) submitted();
+  CALVARIA_VK(vkWaitForFences(device_.get(), 1, fence.address(), VK_TRUE, UINT64_MAX));
 }
 
 std::string vulkanResultName(VkResult result) {

@@ -14,47 +14,34 @@ ImGuiPass::ImGuiPass(const GpuContext& context, const TargetFormat& format)
       layout_(context.device(), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT, VK_SHADER_STAGE_VERTEX_BIT,
               2 * sizeof(glm::mat4)) {  // the screen's scale and offset, or the world panel's two matrices
   const VkDevice device = context_.device();
-  try {
-    unsigned char* pixels = nullptr;
-    int width = 0, height = 0;
-    ImGui::GetIO().Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);
-    atlas_ = uploadImage(context_, pixels, static_cast<std::uint32_t>(width), static_cast<std::uint32_t>(height));
+  unsigned char* pixels = nullptr;
+  int width = 0, height = 0;
+  ImGui::GetIO().Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);
+  atlas_ = uploadImage(context_, pixels, static_cast<std::uint32_t>(width), static_cast<std::uint32_t>(height));
 
-    VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    samplerInfo.magFilter = VK_FILTER_LINEAR;
-    samplerInfo.minFilter = VK_FILTER_LINEAR;
-    samplerInfo.addressModeU = samplerInfo.addressModeV = samplerInfo.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    samplerInfo.maxLod = 1.0f;
-    CALVARIA_VK(vkCreateSampler(device, &samplerInfo, nullptr, &sampler_));
+  VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  samplerInfo.magFilter = VK_FILTER_LINEAR;
+  samplerInfo.minFilter = VK_FILTER_LINEAR;
+  samplerInfo.addressModeU = samplerInfo.addressModeV = samplerInfo.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  samplerInfo.maxLod = 1.0f;
+  CALVARIA_VK(vkCreateSampler(device, &samplerInfo, nullptr, sampler_.create(device)));
 
-    layout_.writeImage(sampler_, atlas_.view());
+  layout_.writeImage(sampler_.get(), atlas_.view());
 
-    PipelineSpec spec{shader_code::imguiVertex(), shader_code::imguiFragment(),
-                      {{0, sizeof(ImDrawVert), VK_VERTEX_INPUT_RATE_VERTEX}},
-                      {{0, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(ImDrawVert, pos)},
-                       {1, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(ImDrawVert, uv)},
-                       {2, 0, VK_FORMAT_R8G8B8A8_UNORM, offsetof(ImDrawVert, col)}}};
-    spec.depthTest = false;
-    spec.depthWrite = false;
-    spec.blend = true;
-    pipeline_ = buildPipeline(context_, layout_.pipelineLayout(), format, spec);
-    spec.vertexShader = shader_code::imguiWorldVertex();
-    worldPipeline_ = buildPipeline(context_, layout_.pipelineLayout(), format, spec);
-  } catch (...) {
-    release();
-    throw;
-  }
+  PipelineSpec spec{shader_code::imguiVertex(), shader_code::imguiFragment(),
+                    {{0, sizeof(ImDrawVert), VK_VERTEX_INPUT_RATE_VERTEX}},
+                    {{0, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(ImDrawVert, pos)},
+                     {1, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(ImDrawVert, uv)},
+                     {2, 0, VK_FORMAT_R8G8B8A8_UNORM, offsetof(ImDrawVert, col)}}};
+  spec.depthTest = false;
+  spec.depthWrite = false;
+  spec.blend = true;
+  pipeline_ = buildPipeline(context_, layout_.pipelineLayout(), format, spec);
+  spec.vertexShader = shader_code::imguiWorldVertex();
+  worldPipeline_ = buildPipeline(context_, layout_.pipelineLayout(), format, spec);
 }
 
-ImGuiPass::~ImGuiPass() { release(); }
-
-void ImGuiPass::release() {
-  const VkDevice device = context_.device();
-  pipeline_ = Pipeline();
-  worldPipeline_ = Pipeline();
-  if (sampler_) vkDestroySampler(device, sampler_, nullptr);
-  sampler_ = VK_NULL_HANDLE;
-}
+ImGuiPass::~ImGuiPass() = default;
 
 void ImGuiPass::prepare(const ImDrawData& data) {
   const auto vertexBytes = VkDeviceSize(std::max(data.TotalVtxCount, 1)) * sizeof(ImDrawVert);

@@ -7,49 +7,35 @@ namespace calvaria::render {
 PassLayout::PassLayout(VkDevice device, VkDescriptorType resource, VkShaderStageFlags resourceStages, VkShaderStageFlags pushStages,
                        std::uint32_t pushBytes)
     : device_(device), resource_(resource) {
-  try {
-    VkDescriptorSetLayoutBinding binding{};
-    binding.binding = 0;
-    binding.descriptorType = resource;
-    binding.descriptorCount = 1;
-    binding.stageFlags = resourceStages;
-    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.bindingCount = 1;
-    setInfo.pBindings = &binding;
-    CALVARIA_VK(vkCreateDescriptorSetLayout(device_, &setInfo, nullptr, &setLayout_));
+  VkDescriptorSetLayoutBinding binding{};
+  binding.binding = 0;
+  binding.descriptorType = resource;
+  binding.descriptorCount = 1;
+  binding.stageFlags = resourceStages;
+  VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  setInfo.bindingCount = 1;
+  setInfo.pBindings = &binding;
+  CALVARIA_VK(vkCreateDescriptorSetLayout(device_, &setInfo, nullptr, setLayout_.create(device_)));
 
-    const VkPushConstantRange range{pushStages, 0, pushBytes};
-    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layoutInfo.setLayoutCount = 1;
-    layoutInfo.pSetLayouts = &setLayout_;
-    layoutInfo.pushConstantRangeCount = 1;
-    layoutInfo.pPushConstantRanges = &range;
-    CALVARIA_VK(vkCreatePipelineLayout(device_, &layoutInfo, nullptr, &pipelineLayout_));
+  const VkPushConstantRange range{pushStages, 0, pushBytes};
+  VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  layoutInfo.setLayoutCount = 1;
+  layoutInfo.pSetLayouts = setLayout_.address();
+  layoutInfo.pushConstantRangeCount = 1;
+  layoutInfo.pPushConstantRanges = &range;
+  CALVARIA_VK(vkCreatePipelineLayout(device_, &layoutInfo, nullptr, pipelineLayout_.create(device_)));
 
-    const VkDescriptorPoolSize poolSize{resource, 1};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = 1;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &poolSize;
-    CALVARIA_VK(vkCreateDescriptorPool(device_, &poolInfo, nullptr, &pool_));
-    VkDescriptorSetAllocateInfo allocateInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    allocateInfo.descriptorPool = pool_;
-    allocateInfo.descriptorSetCount = 1;
-    allocateInfo.pSetLayouts = &setLayout_;
-    CALVARIA_VK(vkAllocateDescriptorSets(device_, &allocateInfo, &set_));
-  } catch (...) {
-    release();
-    throw;
-  }
-}
-
-PassLayout::~PassLayout() { release(); }
-
-void PassLayout::release() {
-  if (pool_) vkDestroyDescriptorPool(device_, pool_, nullptr);  // frees the set too
-  if (pipelineLayout_) vkDestroyPipelineLayout(device_, pipelineLayout_, nullptr);
-  if (setLayout_) vkDestroyDescriptorSetLayout(device_, setLayout_, nullptr);
-  pool_ = VK_NULL_HANDLE, pipelineLayout_ = VK_NULL_HANDLE, setLayout_ = VK_NULL_HANDLE;
+  const VkDescriptorPoolSize poolSize{resource, 1};
+  VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  poolInfo.maxSets = 1;
+  poolInfo.poolSizeCount = 1;
+  poolInfo.pPoolSizes = &poolSize;
+  CALVARIA_VK(vkCreateDescriptorPool(device_, &poolInfo, nullptr, pool_.create(device_)));
+  VkDescriptorSetAllocateInfo allocateInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  allocateInfo.descriptorPool = pool_.get();
+  allocateInfo.descriptorSetCount = 1;
+  allocateInfo.pSetLayouts = setLayout_.address();
+  CALVARIA_VK(vkAllocateDescriptorSets(device_, &allocateInfo, &set_));
 }
 
 void PassLayout::writeBuffer(VkBuffer buffer, VkDeviceSize bytes) const {
@@ -73,7 +59,7 @@ void PassLayout::writeImage(VkSampler sampler, VkImageView view) const {
 }
 
 void PassLayout::bind(VkCommandBuffer commands) const {
-  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &set_, 0, nullptr);
+  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 1, &set_, 0, nullptr);
 }
 
 }  // namespace calvaria::render

@@ -10,20 +10,16 @@ namespace {
 // A shader module that lives only while the pipeline is made.
 class ShaderModule {
  public:
-  ShaderModule(VkDevice device, std::span<const std::uint32_t> code) : device_(device) {
+  ShaderModule(VkDevice device, std::span<const std::uint32_t> code) {
     VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
     info.codeSize = code.size_bytes();
     info.pCode = code.data();
-    CALVARIA_VK(vkCreateShaderModule(device, &info, nullptr, &module_));
+    CALVARIA_VK(vkCreateShaderModule(device, &info, nullptr, module_.create(device)));
   }
-  ~ShaderModule() { vkDestroyShaderModule(device_, module_, nullptr); }
-  ShaderModule(const ShaderModule&) = delete;
-  ShaderModule& operator=(const ShaderModule&) = delete;
-  VkShaderModule handle() const { return module_; }
+  VkShaderModule handle() const { return module_.get(); }
 
  private:
-  VkDevice device_;
-  VkShaderModule module_ = VK_NULL_HANDLE;
+  OwnedShaderModule module_;
 };
 
 }  // namespace

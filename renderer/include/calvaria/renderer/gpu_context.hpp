@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "calvaria/renderer/vulkan_handle.hpp"
+
 namespace calvaria::render {
 
 struct GpuContextOptions {
@@ -37,13 +39,13 @@ class GpuContext {
   GpuContext(const GpuContext&) = delete;
   GpuContext& operator=(const GpuContext&) = delete;
 
-  VkInstance instance() const { return instance_; }
+  VkInstance instance() const { return instance_.get(); }
   VkPhysicalDevice physicalDevice() const { return physicalDevice_; }
-  VkDevice device() const { return device_; }
+  VkDevice device() const { return device_.get(); }
   VkQueue queue() const { return queue_; }
   std::uint32_t queueFamily() const { return queueFamily_; }
   const std::string& deviceName() const { return deviceName_; }
-  bool validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
+  bool validationEnabled() const { return static_cast<bool>(messenger_); }
 
   // Messages of severity error that the validation layer reported so far.
   std::vector<std::string> validationErrors() const;
@@ -58,18 +60,18 @@ class GpuContext {
   void submitAndWait(const std::function<void(VkCommandBuffer)>& record, const std::function<void()>& submitted = {}) const;
 
  private:
-  void release();  // what the destructor does; also when the constructor fails half-way
   static VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                             VkDebugUtilsMessageTypeFlagsEXT types,
                                                             const VkDebugUtilsMessengerCallbackDataEXT* data, void* self);
 
-  VkInstance instance_ = VK_NULL_HANDLE;
-  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  // Destroyed in reverse: the pool, the device, the messenger, the instance.
+  OwnedInstance instance_;
+  OwnedMessenger messenger_;
   VkPhysicalDevice physicalDevice_ = VK_NULL_HANDLE;
-  VkDevice device_ = VK_NULL_HANDLE;
+  OwnedDevice device_;
   VkQueue queue_ = VK_NULL_HANDLE;
   std::uint32_t queueFamily_ = 0;
-  VkCommandPool commandPool_ = VK_NULL_HANDLE;
+  OwnedCommandPool commandPool_;
   std::string deviceName_;
   mutable std::mutex messagesMutex_;
   std::vector<std::string> validationErrors_;

@@ -1,5 +1,6 @@
 #pragma once
-// Move-only owners of Vulkan buffers and images with their memory: no vkDestroy* outside this file.
+// Move-only owners of Vulkan buffers and images with their memory; every other Vulkan object is held
+// by a handle of vulkan_handle.hpp. No vkDestroy* or vkFree* is called outside these two.
 
 #include <vulkan/vulkan.h>
 

@@ -37,10 +37,9 @@ class ImGuiPass {
               const std::array<glm::mat4, 2>* clipFromPanel = nullptr) const;
 
  private:
-  void release();
   const GpuContext& context_;
   PassLayout layout_;
-  VkSampler sampler_ = VK_NULL_HANDLE;
+  OwnedSampler sampler_;
   GpuImage atlas_;
   Pipeline pipeline_, worldPipeline_;
   GpuBuffer vertices_, indices_;

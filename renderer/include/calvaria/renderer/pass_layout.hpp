@@ -6,13 +6,14 @@
 
 #include <cstdint>
 
+#include "calvaria/renderer/vulkan_handle.hpp"
+
 namespace calvaria::render {
 
 class PassLayout {
  public:
   PassLayout(VkDevice device, VkDescriptorType resource, VkShaderStageFlags resourceStages, VkShaderStageFlags pushStages,
              std::uint32_t pushBytes);
-  ~PassLayout();
   PassLayout(const PassLayout&) = delete;
   PassLayout& operator=(const PassLayout&) = delete;
 
@@ -20,16 +21,15 @@ class PassLayout {
   void writeImage(VkSampler sampler, VkImageView view) const;  // sampled in SHADER_READ_ONLY_OPTIMAL
   void bind(VkCommandBuffer commands) const;
 
-  VkPipelineLayout pipelineLayout() const { return pipelineLayout_; }
+  VkPipelineLayout pipelineLayout() const { return pipelineLayout_.get(); }
 
  private:
-  void release();
   VkDevice device_;
   VkDescriptorType resource_;
-  VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
-  VkPipelineLayout pipelineLayout_ = VK_NULL_HANDLE;
+  OwnedDescriptorSetLayout setLayout_;
+  OwnedDescriptorPool pool_;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;  // the pool's: freed with it
+  OwnedPipelineLayout pipelineLayout_;
 };
 
 }  // namespace calvaria::render

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "calvaria/renderer/vulkan_handle.hpp"
 #include "calvaria/renderer/gpu_context.hpp"
 
 namespace calvaria::render {
@@ -30,25 +31,15 @@ struct PipelineSpec {
   std::vector<std::int32_t> fragmentConstants;  // values of the fragment shader's constant_id 0, 1, …
 };
 
-// An owned pipeline handle.
+// A graphics pipeline, owned.
 class Pipeline {
  public:
   Pipeline() = default;
-  Pipeline(VkDevice device, VkPipeline pipeline) : device_(device), pipeline_(pipeline) {}
-  ~Pipeline() {
-    if (pipeline_) vkDestroyPipeline(device_, pipeline_, nullptr);
-  }
-  Pipeline(Pipeline&& other) noexcept { *this = std::move(other); }
-  Pipeline& operator=(Pipeline&& other) noexcept {
-    std::swap(device_, other.device_);
-    std::swap(pipeline_, other.pipeline_);
-    return *this;
-  }
-  VkPipeline handle() const { return pipeline_; }
+  Pipeline(VkDevice device, VkPipeline pipeline) : pipeline_(device, pipeline) {}
+  VkPipeline handle() const { return pipeline_.get(); }
 
  private:
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkPipeline pipeline_ = VK_NULL_HANDLE;
+  OwnedPipeline pipeline_;
 };
 
 // Counter-clockwise faces are front: with the renderer's flipped viewport, as in OpenGL.

@@ -16,6 +16,7 @@
 #include "calvaria/renderer/rgba_image.hpp"
 #include "calvaria/renderer/scene_images.hpp"
 #include "calvaria/renderer/scene_renderer.hpp"
+#include "calvaria/renderer/vulkan_handle.hpp"
 
 namespace calvaria::render {
 
@@ -40,17 +41,18 @@ class WindowTarget {
   void makeSwapchain(VkExtent2D size);
   void releaseSwapchain();
 
+  // Destroyed in reverse: the frame's objects, the swapchain, then the surface it was made on.
   const GpuContext& context_;
-  VkSurfaceKHR surface_;
+  OwnedSurface surface_;
   bool vsync_;
-  VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
+  OwnedSwapchain swapchain_;
   VkExtent2D extent_{0, 0};
-  std::vector<VkImage> swapchainImages_;
-  std::vector<VkSemaphore> renderFinished_;  // one per swapchain image: presentation may still hold one
-  VkSemaphore imageAcquired_ = VK_NULL_HANDLE;
-  VkFence frameDone_ = VK_NULL_HANDLE;
-  VkCommandPool pool_ = VK_NULL_HANDLE;
-  VkCommandBuffer commands_ = VK_NULL_HANDLE;
+  std::vector<VkImage> swapchainImages_;         // the swapchain's own
+  std::vector<OwnedSemaphore> renderFinished_;  // one per swapchain image: presentation may still hold one
+  OwnedSemaphore imageAcquired_;
+  OwnedFence frameDone_;
+  OwnedCommandPool pool_;
+  OwnedCommandBuffer commands_;
   bool outOfDate_ = false;
   std::size_t swapchainsMade_ = 0;
   std::unique_ptr<SceneRenderer> renderer_;
