@@ -1,28 +1,33 @@
 # The calvaria executable: command-line wiring over the layers below. No geometry here.
+# cli/ the subcommands, editing/ the plan's tools as the desktop and the headset both drive them,
+# desktop/ the viewer's window and panels, vr/ the headset's session, hands and spectator.
 add_executable(calvaria
   main.cpp
-  asset_location.cpp
-  mesh_summary.cpp
-  info_command.cpp
-  convert_command.cpp
-  mesh_from_volume_command.cpp
-  defect_command.cpp
-  cut_command.cpp
-  implant_command.cpp
-  run_command.cpp
-  render_command.cpp
-  picture.cpp
-  picture_inputs.cpp
-  view_command.cpp
-  viewer_panel.cpp
-  editing_controls.cpp
-  planning_panel.cpp
-  product_maker.cpp
-  view_script.cpp
-  vr_command.cpp
-  vr_controls.cpp
-  vr_spectator.cpp
+  cli/asset_location.cpp
+  cli/mesh_summary.cpp
+  cli/info_command.cpp
+  cli/convert_command.cpp
+  cli/mesh_from_volume_command.cpp
+  cli/defect_command.cpp
+  cli/cut_command.cpp
+  cli/implant_command.cpp
+  cli/run_command.cpp
+  cli/render_command.cpp
+  cli/picture.cpp
+  cli/picture_inputs.cpp
+  cli/view_command.cpp
+  cli/vr_command.cpp
+  editing/editing_controls.cpp
+  desktop/desktop_viewer.cpp
+  desktop/viewer_panel.cpp
+  desktop/planning_panel.cpp
+  desktop/product_maker.cpp
+  desktop/view_script.cpp
+  vr/vr_session.cpp
+  vr/vr_controls.cpp
+  vr/vr_spectator.cpp
 )
+target_include_directories(calvaria PRIVATE cli editing desktop vr)
 target_compile_definitions(calvaria PRIVATE CALVARIA_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(calvaria PRIVATE calvaria::planning calvaria::interaction calvaria::renderer calvaria::xr
                       CLI11::CLI11 spdlog::spdlog fmt::fmt nlohmann_json::nlohmann_json glfw calvaria_options)

@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
   interaction::ImplantPreview preview;
   ImplantDesignOptions options;
   options.defectCentre = spec.centre;
-  const interaction::PreviewResult first = preview.waitFor(preview.request(skull, options, {"ct"}));
+  const interaction::PreviewResult first = preview.waitFor(preview.request(skull, options, {"ct", {}, {}, {}, {}, {}}));
   if (!first.design) {
     std::printf("the first design failed: %s\n", first.problem.c_str());
     return 1;
@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
   for (int k = 0; k < 20; ++k) {
     slide(k % 2 ? -1.0 : 1.0, k % 4 < 2 ? u : v);
     const auto asked = Clock::now();
-    const std::uint64_t number = preview.request(skull, options, {"ct"});
+    const std::uint64_t number = preview.request(skull, options, {"ct", {}, {}, {}, {}, {}});
     requestMicros.push_back(std::chrono::duration<double, std::micro>(Clock::now() - asked).count());
     const interaction::PreviewResult result = preview.waitFor(number);
     if (!result.design) ++failed;
@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
     std::uint64_t number = 0;
     for (int frame = 0; frame < 30; ++frame) {
       slide(0.2, drag % 2 ? u : -u);
-      number = preview.request(skull, options, {"ct"});
+      number = preview.request(skull, options, {"ct", {}, {}, {}, {}, {}});
       if (preview.take()) ++designed;
       std::this_thread::sleep_for(std::chrono::milliseconds(16));
     }

@@ -31,7 +31,7 @@ bool HandGrab::close(const Eigen::Isometry3d& hand, const Eigen::Vector3d& aimOr
     return false;
   }
   status_ = "holding " + drag->segment();
-  held_ = Held{std::move(*drag), hand, point};
+  held_ = Held{std::move(*drag), hand, point, Eigen::Vector3d::Zero(), 0.0};
   return true;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "calvaria/interaction/render_interop.hpp"
+#include "calvaria/interaction/select_tool.hpp"
 #include "calvaria/planning/common/error.hpp"
 
 namespace calvaria::interaction {
@@ -201,6 +202,12 @@ void MoveSegmentTool::cancel(ToolContext& context) {
   grab_->drag.cancel(context);
   status_ = "move undone";
   grab_.reset();
+}
+
+std::string MoveSegmentTool::statusLine(const ToolContext& context) const {
+  if (grab_ || !context.selection.pointOnObject || !isSegment(context.selection.object, context)) return status_;
+  const SegmentDisplacement shown = displacementOf(poseOfObject(context.selection.object, context), *context.selection.pointOnObject);
+  return fmt::format("{}: {:.1f} mm, {:.1f}° from where the cut left it", selectionText(context.selection), shown.millimetres, shown.degrees);
 }
 
 std::optional<SegmentDisplacement> MoveSegmentTool::displacement() const {

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <utility>
+
 #include <cctype>
 #include <set>
 
@@ -96,25 +98,31 @@ void TemplateTool::addPoint(const Eigen::Vector3d& point, ToolContext& context) 
                  : fmt::format("{}: {} vertical strip{}; click on the main curve for more, Enter to finish", template_, count, count == 1 ? "" : "s");
 }
 
-void TemplateTool::finish(ToolContext&) {
+std::optional<std::string> TemplateTool::finish(ToolContext&) {
   switch (stage_) {
     case TemplateStage::Segment:
       status_ = "click a bone segment, then points along it, first";
-      return;
+      return std::nullopt;
     case TemplateStage::MainPoints:
       if (template_.empty()) {
         status_ = "click at least two points along the segment first";
-        return;
+        return std::nullopt;
       }
       stage_ = TemplateStage::CrossPoints;
       status_ = fmt::format("{}: click points on the main curve, one per vertical strip; Enter to finish", template_);
-      return;
+      return std::nullopt;
     case TemplateStage::CrossPoints:
       status_ = fmt::format("{} laid out; make products prints it", template_);
       stage_ = TemplateStage::Segment;
-      template_.clear();
-      return;
+      return std::exchange(template_, {});
   }
+  return std::nullopt;
+}
+
+Tool::CollectedPoints TemplateTool::collectedPoints(const ToolContext& context) const {
+  CollectedPoints collected;
+  if (const std::optional<Eigen::Vector3d> first = firstPoint(context)) collected.points = {*first};
+  return collected;
 }
 
 void TemplateTool::cancel(ToolContext&) {

@@ -36,7 +36,7 @@ TEST(ImplantPreview, AMovedMarkerGivesANewDesignOnTheTemplateAlreadyFitted) {
   ImplantPreview preview;
   ImplantDesignOptions options;
   options.defectCentre = kDefectCentre;
-  const std::uint64_t first = preview.request(defectiveEgg(), options, {"egg"});
+  const std::uint64_t first = preview.request(defectiveEgg(), options, {"egg", {}, {}, {}, {}, {}});
   const PreviewResult proposed = preview.waitFor(first);
   ASSERT_TRUE(proposed.design) << proposed.problem;
   EXPECT_EQ(proposed.request, first);
@@ -53,10 +53,10 @@ TEST(ImplantPreview, AMovedMarkerGivesANewDesignOnTheTemplateAlreadyFitted) {
   surface->position = onTemplate.closestPoint(surface->position + 2.0 * proposed.design->patch.u)->point;
   options.markers = markers;
   // Two requests in a row: the newer one is the one answered.
-  preview.request(defectiveEgg(), options, {"egg"});
+  preview.request(defectiveEgg(), options, {"egg", {}, {}, {}, {}, {}});
   surface->position = onTemplate.closestPoint(surface->position + 1.0 * proposed.design->patch.v)->point;
   options.markers = markers;
-  const std::uint64_t newest = preview.request(defectiveEgg(), options, {"egg"});
+  const std::uint64_t newest = preview.request(defectiveEgg(), options, {"egg", {}, {}, {}, {}, {}});
   const PreviewResult moved = preview.waitFor(newest);
   ASSERT_TRUE(moved.design) << moved.problem;
   EXPECT_EQ(moved.request, newest);
@@ -77,7 +77,7 @@ TEST(ImplantPreview, AMarkerOffEverySurfaceIsAProblemNotACrash) {
   ImplantDesignOptions options;
   options.defectCentre = kDefectCentre;
   options.markers = std::vector<ImplantMarker>{{"marker-1", MarkerKind::Edge, MarkerSide::Outside, Eigen::Vector3d(500.0, 0.0, 0.0)}};
-  const PreviewResult result = preview.waitFor(preview.request(defectiveEgg(), options, {"egg"}));
+  const PreviewResult result = preview.waitFor(preview.request(defectiveEgg(), options, {"egg", {}, {}, {}, {}, {}}));
   EXPECT_FALSE(result.design);
   EXPECT_FALSE(result.problem.empty());
 }

@@ -217,13 +217,4 @@ void ControllerActions::pulse(Hand hand, float amplitude, XrDuration duration) {
   CALVARIA_XR(xrApplyHapticFeedback(session_, &info, reinterpret_cast<const XrHapticBaseHeader*>(&vibration)));
 }
 
-std::string ControllerActions::currentProfile() const {
-  XrInteractionProfileState state{XR_TYPE_INTERACTION_PROFILE_STATE};
-  if (XR_FAILED(xrGetCurrentInteractionProfile(session_, handPaths_[1], &state)) || state.interactionProfile == XR_NULL_PATH) return "";
-  char text[XR_MAX_PATH_LENGTH];
-  std::uint32_t length = 0;
-  CALVARIA_XR(xrPathToString(instance_, state.interactionProfile, sizeof(text), &length, text));
-  return text;
-}
-
 }  // namespace calvaria::xr

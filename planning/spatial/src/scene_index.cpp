@@ -191,11 +191,6 @@ bool SceneIndex::contains(ObjectId id) const {
   return impl_->objects.contains(id);
 }
 
-std::size_t SceneIndex::objectCount() const {
-  const std::shared_lock lock(impl_->mutex);
-  return impl_->objects.size();
-}
-
 std::optional<PickResult> SceneIndex::pick(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, LayerMask layers,
                                            double maxDistance) const {
   if (!origin.allFinite() || !direction.allFinite() || direction.squaredNorm() == 0.0) return std::nullopt;

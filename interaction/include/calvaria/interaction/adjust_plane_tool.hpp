@@ -37,10 +37,10 @@ class AdjustPlaneTool : public Tool {
   void cancel(ToolContext& context) override;
 
   void setSnap(double millimetres, double degrees) { snapMm_ = millimetres, snapDegrees_ = degrees; }
-  void setGizmoSize(double millimetres) { gizmoSize_ = millimetres; }
+  void setGizmoSize(double millimetres) override { gizmoSize_ = millimetres; }
   bool dragging() const { return drag_.has_value(); }
   // The plane's gizmo; nullopt when the plan has no cutting plane.
-  std::optional<render::Gizmo> gizmo(const ToolContext& context) const;
+  std::optional<render::Gizmo> gizmo(const ToolContext& context) const override;
 
  private:
   struct Drag {

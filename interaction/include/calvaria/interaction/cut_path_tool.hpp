@@ -21,7 +21,8 @@ class CutPathTool : public Tool {
   void cancel(ToolContext& context) override;
   // Adds the open path drawn so far (at least two points). Returns the new entity's id, or nullopt
   // (the status says why).
-  std::optional<std::string> finish(ToolContext& context);
+  std::optional<std::string> finish(ToolContext& context) override;
+  CollectedPoints collectedPoints(const ToolContext&) const override { return {points_, true}; }
   const std::vector<Eigen::Vector3d>& points() const { return points_; }
 
  private:

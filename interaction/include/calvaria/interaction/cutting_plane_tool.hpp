@@ -22,7 +22,8 @@ class CuttingPlaneTool : public Tool {
   void cancel(ToolContext& context) override;
   // Fits and adds the plane from the points so far (PerpendicularToBone; at least two points).
   // Returns the new entity's id, or nullopt (the status says why).
-  std::optional<std::string> finish(ToolContext& context);
+  std::optional<std::string> finish(ToolContext& context) override;
+  CollectedPoints collectedPoints(const ToolContext&) const override { return {points_, false}; }
 
   const std::vector<Eigen::Vector3d>& points() const { return points_; }
   CuttingPlaneMethod method() const { return method_; }

@@ -18,6 +18,7 @@ class MeasureTool : public Tool {
   void cancel(ToolContext& context) override;
   MeasurementKind kind() const { return kind_; }
   const std::vector<Eigen::Vector3d>& points() const { return points_; }
+  CollectedPoints collectedPoints(const ToolContext&) const override { return {points_, true}; }
 
  private:
   MeasurementKind kind_;

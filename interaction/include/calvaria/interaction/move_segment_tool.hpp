@@ -65,14 +65,17 @@ class MoveSegmentTool : public Tool {
   void setConstraint(MoveMode mode, const Eigen::Vector3d& axis);
   void setSnap(const MoveSnap& snap) { snap_ = snap; }
   // The gizmo's arrow length in mm (the viewer keeps it a fixed share of the view).
-  void setGizmoSize(double millimetres) { gizmoSize_ = millimetres; }
+  void setGizmoSize(double millimetres) override { gizmoSize_ = millimetres; }
 
   bool grabbing() const { return grab_.has_value(); }
   // While grabbing: the segment's displacement from its original position.
   std::optional<SegmentDisplacement> displacement() const;
   // The gizmo at the selected segment's pivot; nullopt when no segment is selected. Its bright axis
   // is the handle dragged, or else the one under the pointer.
-  std::optional<render::Gizmo> gizmo(const ToolContext& context) const;
+  std::optional<render::Gizmo> gizmo(const ToolContext& context) const override;
+  bool takesObjects() const override { return true; }
+  // While it waits: where the selected segment is against where the cut left it.
+  std::string statusLine(const ToolContext& context) const override;
 
  private:
   struct Grab {

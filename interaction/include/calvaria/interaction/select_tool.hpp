@@ -20,6 +20,7 @@ class SelectTool : public Tool {
   std::string_view name() const override { return "select"; }
   void handle(const PointerEvent& event, ToolContext& context) override;
   void cancel(ToolContext& context) override;  // clears the selection
+  bool takesObjects() const override { return true; }
 };
 
 }  // namespace calvaria::interaction

@@ -23,11 +23,12 @@ class TemplateTool : public Tool {
   void handle(const PointerEvent& event, ToolContext& context) override;
   void cancel(ToolContext& context) override;
   // Enter: from the main points on to the vertical strips, then done.
-  void finish(ToolContext& context);
+  std::optional<std::string> finish(ToolContext& context) override;
   TemplateStage stage() const { return stage_; }
   const std::string& templateId() const { return template_; }
   // The first main point in the world, until the second one makes the template.
   std::optional<Eigen::Vector3d> firstPoint(const ToolContext& context) const;
+  CollectedPoints collectedPoints(const ToolContext& context) const override;
 
  private:
   void start(const PickResult& hit, ToolContext& context);

@@ -13,6 +13,7 @@
 #include "calvaria/interaction/plan_history.hpp"
 #include "calvaria/interaction/pointer_event.hpp"
 #include "calvaria/planning/spatial/scene_index.hpp"
+#include "calvaria/scene/scene.hpp"
 
 namespace calvaria::interaction {
 
@@ -78,6 +79,25 @@ class Tool {
   virtual void cancel(ToolContext& context) = 0;
   // One line for the status bar: what the tool wants next, or what it just did.
   const std::string& status() const { return status_; }
+
+  // What the desktop and the headset ask of every tool; a tool that has none of it keeps these.
+  // Enter: completes what the tool collects (a plane from its points, an open cut path, a strip).
+  // The id of the entity it made, when it made one.
+  virtual std::optional<std::string> finish(ToolContext&) { return std::nullopt; }
+  // The points it has collected so far, drawn over the bone; joined: as a line too, in order.
+  struct CollectedPoints {
+    std::vector<Eigen::Vector3d> points;
+    bool joined = false;
+  };
+  virtual CollectedPoints collectedPoints(const ToolContext&) const { return {}; }
+  // Its gizmo (nullopt: none), and the gizmo's arrow length in mm (the viewer keeps it a fixed
+  // share of the view).
+  virtual std::optional<render::Gizmo> gizmo(const ToolContext&) const { return std::nullopt; }
+  virtual void setGizmoSize(double) {}
+  // Whether the object under the pointer lights up: the tool takes whole objects, not points.
+  virtual bool takesObjects() const { return false; }
+  // The status bar's line while it is active: status(), or more where the tool has more to say.
+  virtual std::string statusLine(const ToolContext&) const { return status_; }
 
  protected:
   // Where a primary-button press meets the objects on `layers`; nullopt for any other event, and

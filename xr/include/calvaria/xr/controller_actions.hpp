@@ -48,8 +48,6 @@ class ControllerActions {
   const HandState& hand(Hand hand) const { return hands_[static_cast<int>(hand)]; }
   // A haptic pulse on that hand's controller.
   void pulse(Hand hand, float amplitude, XrDuration duration);
-  // The interaction profile the runtime bound the hands to, after the first sync ("" while none).
-  std::string currentProfile() const;
 
  private:
   XrAction action(const std::string& name) const { return actions_.at(name); }

@@ -74,7 +74,6 @@ class SceneIndex {
   void remove(ObjectId id);
 
   bool contains(ObjectId id) const;
-  std::size_t objectCount() const;
 
   // The nearest hit of the ray origin + t·direction, 0 <= t <= maxDistance, among the objects on
   // `layers`. `direction` need not be unit length; distances are in mm.

@@ -94,9 +94,7 @@ void EditingControls::choose(char key) {
       break;
     case '\r':
     case '\n':
-      if (auto* plane = dynamic_cast<interaction::CuttingPlaneTool*>(tool_.get())) plane->finish(context);
-      if (auto* path = dynamic_cast<interaction::CutPathTool*>(tool_.get())) path->finish(context);
-      if (auto* strips = dynamic_cast<interaction::TemplateTool*>(tool_.get())) strips->finish(context);
+      if (tool_) tool_->finish(context);
       break;
     default:
       break;
@@ -145,8 +143,7 @@ void EditingControls::sizeGizmoFor(const render::CameraView& camera) {
   // The gizmo keeps its size on the screen whatever the zoom.
   if (const std::optional<render::Gizmo> gizmo = toolGizmo()) {
     const double size = interaction::gizmoSizeFor(camera, interaction::toEigen(gizmo->origin));
-    if (auto* move = dynamic_cast<interaction::MoveSegmentTool*>(tool_.get())) move->setGizmoSize(size);
-    if (auto* plane = dynamic_cast<interaction::AdjustPlaneTool*>(tool_.get())) plane->setGizmoSize(size);
+    tool_->setGizmoSize(size);
   }
 }
 
@@ -165,28 +162,20 @@ bool EditingControls::pointer(const interaction::PointerEvent& event) {
 }
 
 std::optional<render::Gizmo> EditingControls::toolGizmo() const {
-  const interaction::ToolContext& context = session_.toolContext();
-  if (const auto* move = dynamic_cast<const interaction::MoveSegmentTool*>(tool_.get())) return move->gizmo(context);
-  if (const auto* plane = dynamic_cast<const interaction::AdjustPlaneTool*>(tool_.get())) return plane->gizmo(context);
-  return std::nullopt;
+  if (!tool_) return std::nullopt;
+  return tool_->gizmo(session_.toolContext());
 }
 
 void EditingControls::addToolOverlays(render::Scene& scene) const {
   // The object under the pointer lights up where a click would take it: selecting and moving.
-  const bool picksObjects = dynamic_cast<const interaction::SelectTool*>(tool_.get()) || dynamic_cast<const interaction::MoveSegmentTool*>(tool_.get());
-  if (hovered_ && picksObjects)
+  if (hovered_ && tool_ && tool_->takesObjects())
     if (const std::optional<std::size_t> mesh = session_.sceneMeshOf(*hovered_);
         mesh && *mesh < scene.meshes.size() && scene.meshes[*mesh].highlight == render::Highlight::None)
       scene.meshes[*mesh].highlight = render::Highlight::Hovered;
   scene.gizmo = toolGizmo();
   // The points a tool has collected so far, over the bone so that none hides behind it.
-  std::vector<Eigen::Vector3d> points;
-  bool joined = false;
-  if (const auto* plane = dynamic_cast<const interaction::CuttingPlaneTool*>(tool_.get())) points = plane->points();
-  if (const auto* path = dynamic_cast<const interaction::CutPathTool*>(tool_.get())) points = path->points(), joined = true;
-  if (const auto* measure = dynamic_cast<const interaction::MeasureTool*>(tool_.get())) points = measure->points(), joined = true;
-  if (const auto* strips = dynamic_cast<const interaction::TemplateTool*>(tool_.get()))
-    if (const std::optional<Eigen::Vector3d> first = strips->firstPoint(session_.toolContext())) points = {*first};
+  if (!tool_) return;
+  const auto [points, joined] = tool_->collectedPoints(session_.toolContext());
   if (points.empty()) return;
   render::PointSet dots;
   dots.colour = glm::vec3(1.0f, 0.55f, 0.1f);
@@ -204,16 +193,8 @@ void EditingControls::addToolOverlays(render::Scene& scene) const {
 }
 
 std::string EditingControls::statusLine() const {
-  std::string toolStatus = tool_ ? tool_->status() : "n navigate, v select, m move segment, c/p cutting plane, t adjust it, l cut path, k cut, w strip template, e/s markers, d/a/g measure";
-  // Where the selected segment is, against where the cut left it, while the move tool waits.
-  const auto* move = dynamic_cast<const interaction::MoveSegmentTool*>(tool_.get());
-  const interaction::ToolContext& context = session_.toolContext();
-  if (move && !move->grabbing() && context.selection.pointOnObject && interaction::isSegment(context.selection.object, context)) {
-    const interaction::SegmentDisplacement shown =
-        interaction::displacementOf(interaction::poseOfObject(context.selection.object, context), *context.selection.pointOnObject);
-    toolStatus = fmt::format("{}: {:.1f} mm, {:.1f}° from where the cut left it", interaction::selectionText(context.selection),
-                             shown.millimetres, shown.degrees);
-  }
+  const std::string toolStatus = tool_ ? tool_->statusLine(session_.toolContext())
+                                        : "n navigate, v select, m move segment, c/p cutting plane, t adjust it, l cut path, k cut, w strip template, e/s markers, d/a/g measure";
   const std::string& notSaved = session_.history().autosaveProblem();
   return fmt::format("[{}] {}  |  {}  |  {}{}", activeTool(), toolStatus, underPointer_.empty() ? "-" : underPointer_, message_,
                      notSaved.empty() ? "" : "  |  NOT AUTOSAVED: " + notSaved);

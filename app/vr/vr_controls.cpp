@@ -10,6 +10,7 @@
 
 #include "calvaria/scene/camera.hpp"
 #include "calvaria/interaction/render_interop.hpp"
+#include "tool_keys.hpp"
 
 namespace calvaria::app {
 namespace {
@@ -159,20 +160,10 @@ void VrControls::drawMenu() {
   ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
   ImGui::SetNextWindowSize(ImVec2(kMenuWidthPixels, kMenuHeightPixels));
   ImGui::Begin("Calvaria", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
-  struct ToolButton {
-    const char* label;
-    char key;
-  };
-  constexpr ToolButton kTools[] = {{"Navigate", 'n'},        {"Select", 'v'},         {"Move", 'm'},
-                                   {"Plane: 3 points", 'c'}, {"Plane: along cut", 'p'}, {"Adjust plane", 't'},
-                                   {"Cut path", 'l'},        {"Cut", 'k'},              {"Template", 'w'},
-                                   {"Edge markers", 'e'},    {"Surface markers", 's'},  {"Inside/outside", 'i'},
-                                   {"Distance", 'd'},        {"Angle", 'a'},            {"To landmark", 'g'},
-                                   {"Take proposed", 'u'},   {"Finish", '\r'}};
   int column = 0;
-  for (const ToolButton& tool : kTools) {
+  for (const ToolKey& tool : kToolKeys) {
     if (column++ % 3 != 0) ImGui::SameLine();
-    if (ImGui::Button(tool.label, ImVec2(130.0f, 28.0f))) controls_.choose(tool.key);
+    if (ImGui::Button(tool.menuLabel, ImVec2(130.0f, 28.0f))) controls_.choose(tool.key);
   }
   ImGui::Separator();
   interaction::PlanHistory& history = session_.history();

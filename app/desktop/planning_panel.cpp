@@ -8,44 +8,21 @@
 
 #include "calvaria/interaction/measure_tool.hpp"
 #include "calvaria/interaction/render_interop.hpp"
+#include "tool_keys.hpp"
 
 namespace calvaria::app {
 namespace {
 
-struct PaletteEntry {
-  char key;
-  const char* label;
-  std::string_view tool;  // the name the active tool reports, to show it pressed
-};
-
-constexpr std::array<PaletteEntry, 16> kPalette{{
-    {'n', "navigate (n)", "navigate"},
-    {'v', "select (v)", "select"},
-    {'m', "move segment (m)", "move segment"},
-    {'c', "plane, 3 points (c)", "cutting plane"},
-    {'p', "plane along cut (p)", "cutting plane"},
-    {'t', "adjust plane (t)", "adjust plane"},
-    {'l', "cut path (l)", "cut path"},
-    {'k', "cut (k)", ""},
-    {'w', "strip template (w)", "strip template"},
-    {'e', "edge markers (e)", "markers"},
-    {'s', "surface markers (s)", "markers"},
-    {'i', "outside/inside (i)", ""},
-    {'d', "distance (d)", "measure"},
-    {'a', "angle (a)", "measure"},
-    {'g', "to reference (g)", "measure"},
-    {'\n', "finish (Enter)", ""},
-}};
-
 void drawPalette(EditingControls& controls) {
   const float spacing = ImGui::GetStyle().ItemSpacing.x;
   const float buttonWidth = (ImGui::GetContentRegionAvail().x - 2.0f * spacing) / 3.0f;
-  for (std::size_t k = 0; k < kPalette.size(); ++k) {
-    const PaletteEntry& entry = kPalette[k];
-    if (k % 3) ImGui::SameLine();
+  int column = 0;
+  for (const ToolKey& entry : kToolKeys) {
+    if (!entry.paletteLabel) continue;
+    if (column++ % 3) ImGui::SameLine();
     const bool active = !entry.tool.empty() && controls.activeTool() == entry.tool;
     if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
-    if (ImGui::Button(entry.label, ImVec2(buttonWidth, 0))) controls.choose(entry.key);
+    if (ImGui::Button(entry.paletteLabel, ImVec2(buttonWidth, 0))) controls.choose(entry.key);
     if (active) ImGui::PopStyleColor();
   }
 }

@@ -1,0 +1,80 @@
+#pragma once
+// `calvaria view`: a window on meshes, a plan's products, or a plan open for editing, and its frame
+// loop. Each frame takes the window's mouse and keys (or a script's), lets the panels and the tools
+// act on them, moves the camera, and draws the scene with the tools' overlays and the panels.
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "calvaria/interaction/editing_session.hpp"
+#include "calvaria/renderer/desktop_window.hpp"
+#include "calvaria/renderer/gpu_context.hpp"
+#include "calvaria/renderer/window_target.hpp"
+#include "calvaria/scene/camera.hpp"
+#include "command_keys.hpp"
+#include "editing_controls.hpp"
+#include "minimise_check.hpp"
+#include "planning_panel.hpp"
+#include "view_script.hpp"
+#include "viewer_panel.hpp"
+
+struct ImGuiContext;
+
+namespace calvaria::app {
+
+// What `calvaria view` was asked for on the command line.
+struct ViewOptions {
+  std::vector<std::string> inputs;  // meshes, or one plan
+  std::string view = "anterior", size = "1280x960", products, screenshot, resizeTo, scriptFile;
+  int frames = 0, minimiseAfter = 0;
+  bool noVsync = false, hidePanel = false, recover = false;
+};
+
+class DesktopViewer {
+ public:
+  // Opens what the options name (a plan alone for editing), then the window. Throws Error for bad
+  // input or no display, before any window opens where it can.
+  explicit DesktopViewer(ViewOptions options);
+  ~DesktopViewer();
+  DesktopViewer(const DesktopViewer&) = delete;
+  DesktopViewer& operator=(const DesktopViewer&) = delete;
+
+  // Frames until the window closes, the user quits, or --frames or the script ends; then the checks
+  // (validation, --minimise-after) and --screenshot.
+  void run();
+
+ private:
+  enum class Turn { Drawn, Skipped, Close };
+  Turn frame();  // one turn of the loop
+  render::Scene& currentScene() { return session_ ? session_->scene() : looked_; }
+  std::optional<glm::vec3> boneUnderMouse(const render::WindowInput& input, float pixelsWide, float pixelsHigh) const;
+
+  ViewOptions options_;
+  std::optional<std::pair<int, int>> resized_;
+  std::optional<ViewScript> script_;
+  // A plan alone opens for editing; meshes, or a plan's products, are for looking at.
+  std::optional<interaction::EditingSession> session_;
+  std::optional<EditingControls> controls_;
+  render::Scene looked_;
+  // Destroyed in reverse: the window's target, the GPU, then the window.
+  std::optional<render::DesktopWindow> window_;
+  std::unique_ptr<render::GpuContext> gpu_;
+  std::unique_ptr<render::WindowTarget> target_;
+  render::Bounds bounds_;
+  render::OrbitCamera camera_;
+  ImGuiContext* ui_ = nullptr;
+  ViewerPanelState panel_;
+  PlanningPanelState planning_;
+  CommandKeys commandKeys_;
+  std::optional<glm::vec3> orbitAnchor_;  // the bone under the mouse where the orbit began
+  bool orbiting_ = false;
+  int drawn_ = 0;
+  MinimiseCheck minimiseCheck_{0};
+  std::chrono::steady_clock::time_point lastFrame_;
+};
+
+}  // namespace calvaria::app
