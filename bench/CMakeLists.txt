@@ -50,3 +50,8 @@ target_link_libraries(implant_preview_bench PRIVATE calvaria::interaction calvar
 add_executable(template_bench template_bench.cpp)
 target_compile_definitions(template_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(template_bench PRIVATE calvaria::planning calvaria_options)
+
+# What an edit costs the editing session on the template plan (see editing_session_bench.cpp).
+add_executable(editing_session_bench editing_session_bench.cpp)
+target_compile_definitions(editing_session_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+target_link_libraries(editing_session_bench PRIVATE calvaria::interaction calvaria::planning calvaria_options)
