@@ -18,6 +18,13 @@ StripTemplateEntity layoutOf(const StripTemplateEntity& entity) {
   return layout;
 }
 
+// An implant design's fields that shape it; its id and name do not.
+ImplantDesignEntity designOf(const ImplantDesignEntity& entity) {
+  ImplantDesignEntity design = entity;
+  design.id.clear(), design.name.clear();
+  return design;
+}
+
 }  // namespace
 
 std::vector<const BoneSegmentEntity*> segmentEntities(const Plan& plan, const OsteotomyProduct& osteotomy,
@@ -129,11 +136,12 @@ EvaluatedTemplate PlanEvaluation::stripTemplate(const Plan& plan, const StripTem
 std::shared_ptr<const ImplantDesign> PlanEvaluation::implant(const Plan& plan, const ImplantDesignEntity& entity) {
   std::shared_ptr<const TriMesh> skull = mesh(plan, entity.skull);
   ImplantEntry& entry = implants_[entity.id];
-  if (!entry.design || entry.skull != skull || !(entry.entity == entity)) {
+  const ImplantDesignEntity design = designOf(entity);
+  if (!entry.design || entry.skull != skull || !(entry.entity == design)) {
     entry = {};
     const ImplantDesignOptions options = implantDesignOptions(entity, plan, planFile_);
     entry.design = std::make_shared<const ImplantDesign>(designImplant(*skull, options));
-    entry.skull = skull, entry.entity = entity;
+    entry.skull = skull, entry.entity = design;
   }
   return entry.design;
 }

@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include "calvaria/planning/common/error.hpp"
+#include "calvaria/planning/implant/defect.hpp"
 #include "calvaria/planning/plan/plan_evaluation.hpp"
 #include "calvaria/planning/plan/plan_file.hpp"
+#include "synthetic_meshes.hpp"
 
 namespace calvaria {
 namespace {
@@ -162,6 +164,45 @@ TEST_F(PlanEvaluationTest, NamesMovedSegmentsByTheirMovedSeeds) {
   const std::vector<const BoneSegmentEntity*> named = segmentEntities(*plan_, osteotomyOf(*plan_), segments, true);
   ASSERT_EQ(named.size(), osteotomy.segments.size());
   for (std::size_t k = 0; k < named.size(); ++k) EXPECT_EQ(named[k], osteotomy.segments[k].entity) << k;
+}
+
+// An implant design on the egg skull with a 22 mm defect cut by an earlier product of the run: the
+// design is made once for a value of its entity and its skull, and again when a parameter changes.
+TEST(PlanEvaluationImplant, DesignsAgainOnlyWhenTheEntityOrTheSkullChanges) {
+  const Eigen::Vector3d centre(54.2, 10.0, 40.0);  // on the egg's outer surface, left side
+  Plan plan;
+  plan.id = "egg";
+  ImplantDesignEntity design;
+  design.id = plan.newEntityId("implant-design");
+  design.skull = "egg-with-defect";
+  design.defectCentre = centre;
+  design.thicknessMm = 3.0;  // a plate of one thickness
+  plan.entities.push_back(design);
+  DefectSpec spec;
+  spec.centre = centre;
+  spec.radius = 22.0;
+  PlanEvaluation evaluation(kTemplatePlan);
+  evaluation.made("egg-with-defect", makeDefect(testing::eggSkull(), spec));
+  EXPECT_GT(evaluation.defect("egg-with-defect").piece.F.rows(), 0);
+  EXPECT_NE(errorOf([&] { evaluation.defect("no-such-defect"); }).find("'no-such-defect' has not been made"), std::string::npos);
+
+  const std::shared_ptr<const ImplantDesign> first = evaluation.implant(plan, std::get<ImplantDesignEntity>(plan.entities[0]));
+  ASSERT_TRUE(first);
+  EXPECT_GT(first->solid.volume, 0.0);
+  EXPECT_EQ(evaluation.implant(plan, std::get<ImplantDesignEntity>(plan.entities[0])), first);  // asked again: the same design
+  std::get<ImplantDesignEntity>(plan.entities[0]).name = "Left parietal";  // a name shapes nothing
+  EXPECT_EQ(evaluation.implant(plan, std::get<ImplantDesignEntity>(plan.entities[0])), first);
+
+  // 5 mm thick instead of 3: designed again, and heavier.
+  std::get<ImplantDesignEntity>(plan.entities[0]).thicknessMm = 5.0;
+  const std::shared_ptr<const ImplantDesign> thicker = evaluation.implant(plan, std::get<ImplantDesignEntity>(plan.entities[0]));
+  EXPECT_NE(thicker, first);
+  EXPECT_GT(thicker->solid.volume, first->solid.volume);
+
+  // Another skull of that id (the defect made again): designed again.
+  spec.radius = 18.0;
+  evaluation.made("egg-with-defect", makeDefect(testing::eggSkull(), spec));
+  EXPECT_NE(evaluation.implant(plan, std::get<ImplantDesignEntity>(plan.entities[0])), thicker);
 }
 
 }  // namespace

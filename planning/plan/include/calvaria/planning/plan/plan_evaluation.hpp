@@ -104,7 +104,7 @@ class PlanEvaluation {
   };
   struct ImplantEntry {
     std::shared_ptr<const TriMesh> skull;
-    ImplantDesignEntity entity;
+    ImplantDesignEntity entity;  // its fields as designed; the id and name aside
     std::shared_ptr<const ImplantDesign> design;
   };
 
