@@ -52,8 +52,10 @@ std::vector<EditingSession::CutOf> EditingSession::cutsOfPlan() const {
 
 void EditingSession::rebuild() {
   const Plan& plan = history_.plan();
+  // The segments are cut by the plan's cuts as they are now, and held at them until the next rebuild.
+  std::vector<CutOf> cuts = cutsOfPlan();
   std::map<std::string, OsteotomyCuts> held;
-  for (CutOf& cut : cutsOfPlan()) held.emplace(cut.osteotomy, std::move(cut.cuts));
+  for (const CutOf& cut : cuts) held.emplace(cut.osteotomy, cut.cuts);
   evaluation_.holdCuts(std::move(held));
   for (const ShownBone& shown : shown_) index_.remove(shown.object);
   scene_.meshes.clear();
@@ -116,7 +118,7 @@ void EditingSession::rebuild() {
     previewSceneMesh_ = scene_.meshes.size();
     scene_.meshes.push_back(*previewMesh_);
   }
-  builtCuts_ = cutsOfPlan();
+  builtCuts_ = std::move(cuts);
   syncWithPlan();
 }
 

@@ -9,6 +9,7 @@
 #include "calvaria/interaction/move_segment_tool.hpp"
 #include "calvaria/planning/io/file_io.hpp"
 #include "calvaria/planning/plan/plan_file.hpp"
+#include "test_folder.hpp"
 
 namespace calvaria::interaction {
 namespace {
@@ -18,9 +19,7 @@ namespace fs = std::filesystem;
 class EditingSessionTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    folder_ = fs::temp_directory_path() / "calvaria_editing_session_test";
-    fs::remove_all(folder_);
-    fs::create_directories(folder_);
+    folder_ = testing::freshTestFolder("calvaria_editing_session");
     fs::copy_file(fs::path(CALVARIA_TEST_DATA) / "good" / "cube_ascii.stl", folder_ / "cube.stl");  // [0, 10]³
     plan_.id = "editing";
     plan_.date = "2026-12-13";
