@@ -14,9 +14,10 @@ target_compile_definitions(implant_reference_bench PRIVATE CALVARIA_ASSETS="${PR
 target_link_libraries(implant_reference_bench PRIVATE calvaria::planning benchmark::benchmark calvaria_options)
 
 # Not a Google Benchmark: prints the implant accuracy table (see the comment at its top).
-add_executable(implant_accuracy implant_accuracy.cpp)
-target_compile_definitions(implant_accuracy PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
-target_link_libraries(implant_accuracy PRIVATE calvaria::planning calvaria_options)
+add_executable(implant_accuracy implant_accuracy.cpp varied_accuracy.cpp)
+target_compile_definitions(implant_accuracy PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets"
+                           CALVARIA_VTK_MESHER="${CMAKE_CURRENT_SOURCE_DIR}/vtk_mesh_mask.py")
+target_link_libraries(implant_accuracy PRIVATE calvaria::planning calvaria_test_support calvaria_options)
 
 # The renderer's frame times against a plain Lambert renderer (see render_bench.cpp).
 set(spirv_files)

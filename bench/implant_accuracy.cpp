@@ -2,6 +2,9 @@
 // with each template method, with and without smoothing, and compares each with the removed bone.
 //
 //   build/release/bench/implant_accuracy [SITE]     (SITE: only the sites whose name contains it)
+//   build/release/bench/implant_accuracy --set varied [COUNT] [WORD]
+//       the varied defects of tests/support/varied_defects.hpp (48 unless COUNT; WORD: only the
+//       cases whose label holds it), a table per axis and overall (varied_accuracy.cpp)
 //
 // Columns: outer-surface deviation (mean, RMS, 95th-percentile Hausdorff, max; mm, both ways between
 // the implant's outside and the removed piece's outer surface), Dice of the solids voxelised at
@@ -50,7 +53,10 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
+int runVariedSet(int argc, char** argv);  // varied_accuracy.cpp
+
 int main(int argc, char** argv) {
+  if (argc > 2 && std::string(argv[1]) == "--set" && std::string(argv[2]) == "varied") return runVariedSet(argc - 3, argv + 3);
   const std::string only = argc > 1 ? argv[1] : "";
   MeshFromVolumeOptions meshing;
   meshing.iso = 0.5;

@@ -62,8 +62,8 @@ planning_room(cutting ROOMS geometry mesh spatial
           src/cut_report.cpp
   PRIVATE CGAL::CGAL)
 
-planning_room(implant ROOMS geometry mesh spatial io
-  SOURCES src/defect.cpp src/defect_finder.cpp src/symmetry_plane.cpp src/reference_method.cpp
+planning_room(implant ROOMS geometry mesh spatial volume io
+  SOURCES src/defect.cpp src/defect_tool.cpp src/defect_finder.cpp src/symmetry_plane.cpp src/reference_method.cpp
           src/reference_surface.cpp src/bent_sphere_reference.cpp src/implant_marker.cpp src/marker_proposal.cpp
           src/marker_smoothing.cpp src/marker_triangulation.cpp src/implant_solid.cpp src/implant_design.cpp
           src/implant_report.cpp src/solid_comparison.cpp

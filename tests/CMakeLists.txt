@@ -2,7 +2,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(calvaria_test_support STATIC support/synthetic_meshes.cpp)
+add_library(calvaria_test_support STATIC support/synthetic_meshes.cpp support/varied_defects.cpp)
 target_include_directories(calvaria_test_support PUBLIC support)
 target_link_libraries(calvaria_test_support PUBLIC calvaria::planning PRIVATE calvaria_options)
 

@@ -165,6 +165,27 @@ Volume readMetaImage(const std::filesystem::path& path) {
   return volume;
 }
 
+void writeMetaImage(const std::filesystem::path& path, const Volume& volume) {
+  if (lowerCaseExtension(path) != ".mha") throw FileError(path, "a MetaImage is written as .mha (header and voxels in one file)");
+  validateVolume(volume, path.string());
+  static const std::map<ScalarType, std::string> names = {
+      {ScalarType::Int8, "MET_CHAR"},   {ScalarType::UInt8, "MET_UCHAR"},  {ScalarType::Int16, "MET_SHORT"},
+      {ScalarType::UInt16, "MET_USHORT"}, {ScalarType::Int32, "MET_INT"},   {ScalarType::UInt32, "MET_UINT"},
+      {ScalarType::Float32, "MET_FLOAT"}, {ScalarType::Float64, "MET_DOUBLE"}};
+  std::ostringstream header;
+  header.precision(17);
+  const Eigen::Matrix3d& d = volume.direction;
+  header << "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\nCompressedData = False\n"
+         << "TransformMatrix = " << d(0, 0) << ' ' << d(1, 0) << ' ' << d(2, 0) << ' ' << d(0, 1) << ' ' << d(1, 1) << ' ' << d(2, 1)
+         << ' ' << d(0, 2) << ' ' << d(1, 2) << ' ' << d(2, 2) << "\nOffset = " << volume.origin.x() << ' ' << volume.origin.y() << ' '
+         << volume.origin.z() << "\nAnatomicalOrientation = RAI\nElementSpacing = " << volume.spacing.x() << ' ' << volume.spacing.y()
+         << ' ' << volume.spacing.z() << "\nDimSize = " << volume.size[0] << ' ' << volume.size[1] << ' ' << volume.size[2]
+         << "\nElementType = " << names.at(volume.type) << "\nElementDataFile = LOCAL\n";
+  std::string bytes = header.str();
+  bytes.append(reinterpret_cast<const char*>(volume.data.data()), volume.data.size());  // little-endian, as every reader here
+  writeFileAtomically(path, bytes);
+}
+
 bool isVolumePath(const std::filesystem::path& path) {
   const std::string extension = lowerCaseExtension(path);
   return extension == ".nrrd" || extension == ".nhdr" || extension == ".mhd" || extension == ".mha";
