@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <numbers>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "bone_tables.hpp"
 #include "calvaria/planning/common/error.hpp"
@@ -17,10 +20,18 @@ namespace {
 constexpr double kRayStart = 60.0;   // mm above the patch centre where the marker rays start
 constexpr double kRadialStep = 1.0;  // mm between probes when walking out to the border
 constexpr int kBisections = 7;       // refine the border to kRadialStep / 2^7 < 0.01 mm
-constexpr double kRimStep = 0.5;     // mm beyond the border where the edge markers take their height
-constexpr double kTableJump = 2.0;   // mm of height between the two rim probes that is no longer one table
+constexpr double kRimStep = 0.5;     // mm between probes walking the defect's wall out to the rim
 constexpr double kSolidRun = 2.0;    // mm of bone that must follow the border (ignores loose specks in the hole)
 constexpr double kSlopeReach = 3.0;  // mm either side of a point over which the reference's tilt is taken
+constexpr double kWallReach = 15.0;  // mm beyond where bone begins that the rim is looked for (a 45° bevel through 10 mm of bone)
+// mm the table's height over the reference may change within kOnTable: more than a voxel's stair step
+// of a segmentation meshed without smoothing (0.9 mm on the bundled CT), less than a 45° bevel drops
+constexpr double kRimDrop = 1.0;
+constexpr double kOnTable = 2.0;     // mm the bone must follow the table beyond the rim
+constexpr double kRimInset = 0.5;    // mm inside the rim where the wall under the border is probed
+constexpr double kWallAbove = 0.5;   // mm above the outside surface that bone still counts as the wall
+constexpr std::array<double, 1> kWallRows = {1.5};  // mm inside the border: a row of markers along the wall
+constexpr double kMinimumMarkerGap = 0.4;  // mm between two markers of one surface
 
 using Polygon = std::vector<Eigen::Vector2d>;
 
@@ -57,6 +68,27 @@ class RayProbe {
   }
 
   Eigen::Vector3d origin(const Eigen::Vector2d& q) const { return patch_.lift(q, kRayStart); }
+
+  // The height of the first bone entered under q near the guide, table or wall.
+  std::optional<double> entryHeight(const Eigen::Vector2d& q) const {
+    const auto guide = surfaceAt(guide_, q);
+    if (!guide) return std::nullopt;
+    const detail::BoneTables tables = skullNear(q, guide->outer->distance, guideTolerance_);
+    if (!tables.entry) return std::nullopt;
+    return patch_.height(tables.entry->point);
+  }
+
+  // The top of the skull's bone under q when it lies between the heights `low` and `high`: the
+  // defect's wall under the implant. `high` when the ray is in bone already there.
+  std::optional<double> boneTopBetween(const Eigen::Vector2d& q, double low, double high) const {
+    for (const SurfaceHit& hit : hitsOn(skull_, q)) {
+      const double h = patch_.height(hit.point);
+      if (h > high) continue;
+      if (h < low) return std::nullopt;
+      return hit.normal.dot(patch_.axis) > 0.0 ? h : high;
+    }
+    return std::nullopt;
+  }
 
   // How much shorter the bone's true thickness is than its length along the axis under q: the cosine
   // of the reference's tilt there, from its slope over kSlopeReach either side (a mirrored reference's
@@ -135,6 +167,45 @@ double borderDistance(const RayProbe& probe, double angle, MarkerSide side, doub
   return -1.0;
 }
 
+// Where the outer table begins beyond a border point found where bone begins: out along the
+// direction the heights of the first bone met climb the defect's wall (bevelled, carved, ragged)
+// until they run parallel to the reference, which follows the table's curve. nullopt when they never do.
+struct Rim {
+  Eigen::Vector2d at;
+  double height;  // of the outer table at the rim
+};
+
+std::optional<Rim> rimBeyond(const RayProbe& probe, const DefectPatch& patch, const Eigen::Vector2d& start) {
+  const Eigen::Vector2d d = start.normalized();
+  const double rho0 = start.norm();
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> rho, bone, table;
+  for (double r = rho0; r <= rho0 + kWallReach + 1e-9; r += kRimStep) {
+    rho.push_back(r);
+    const auto h = probe.entryHeight(r * d);
+    bone.push_back(h ? *h : kNone);
+    const auto reference = probe.referenceTable(r * d, MarkerSide::Outside);
+    table.push_back(reference ? patch.height(reference->point) : kNone);
+  }
+  // Out from where bone begins, the first place from which the bone keeps one height over the
+  // reference (it runs parallel to it: the table) for kOnTable mm, within kRimDrop (a voxel's stair).
+  const int m = static_cast<int>(rho.size()), run = static_cast<int>(std::lround(kOnTable / kRimStep));
+  for (int i = 0; i + run <= m; ++i) {
+    std::vector<double> misfit;
+    for (int j = i; j < i + run; ++j) {
+      const auto k = static_cast<std::size_t>(j);
+      if (!std::isfinite(bone[k]) || !std::isfinite(table[k])) break;
+      misfit.push_back(bone[k] - table[k]);
+    }
+    if (static_cast<int>(misfit.size()) < run) continue;
+    const auto [low, high] = std::minmax_element(misfit.begin(), misfit.end());
+    if (*high - *low > kRimDrop) continue;
+    const auto k = static_cast<std::size_t>(i);
+    return Rim{rho[k] * d, table[k] + detail::median(misfit)};
+  }
+  return std::nullopt;
+}
+
 // The outer table's border at `count` equal angles about the axis. A direction without bone is open
 // to a natural opening (the orbit, the skull base) or to the edge of the scan: its border point is
 // interpolated between the nearest closed directions, and the implant follows the reference there.
@@ -167,21 +238,6 @@ DefectBorder outerBorder(const RayProbe& probe, int count, const MarkerProposalO
     border.points.push_back(r * direction(2.0 * std::numbers::pi * k / count));
   }
   return border;
-}
-
-// The skull's table at a border point, from two probes just beyond it extrapolated back to it, so
-// that the bone's slope adds no bias; nullopt when either finds no table. Two inner-table probes
-// more than kTableJump apart in height see two structures, not one table: the one that reads it
-// higher stopped at a diploic cavity or the rounded edge of the cut (6.2 mm apart at one of 60
-// inside edge markers of the demo's defect, extrapolated 6 mm off the bone), so the lower one alone.
-std::optional<Eigen::Vector3d> tableAtRim(const RayProbe& probe, const DefectPatch& patch, const Eigen::Vector2d& at, MarkerSide side) {
-  const Eigen::Vector2d outward = at.normalized();
-  const auto near = probe.skullTable(at + kRimStep * outward, side);
-  const auto far = probe.skullTable(at + 2.0 * kRimStep * outward, side);
-  if (!near || !far) return std::nullopt;
-  const double nearHeight = patch.height(near->point), farHeight = patch.height(far->point);
-  if (side == MarkerSide::Inside && std::abs(nearHeight - farHeight) > kTableJump) return patch.lift(at, std::min(nearHeight, farHeight));
-  return patch.lift(at, 2.0 * nearHeight - farHeight);
 }
 
 double perimeter(const Polygon& polygon) {
@@ -247,6 +303,33 @@ std::vector<Eigen::Vector2d> latticeInside(const Polygon& polygon, double spacin
   return points;
 }
 
+// Inverse-square-distance interpolation of values known at border points.
+double interpolatedAt(const std::vector<std::pair<Eigen::Vector2d, double>>& known, const Eigen::Vector2d& q) {
+  double sum = 0.0, weights = 0.0;
+  for (const auto& [at, value] : known) {
+    const double w = 1.0 / std::max((q - at).squaredNorm(), 1e-6);
+    sum += w * value;
+    weights += w;
+  }
+  return weights > 0.0 ? sum / weights : 0.0;
+}
+
+std::size_t nearestIndex(const Polygon& polygon, const Eigen::Vector2d& p) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < polygon.size(); ++i)
+    if ((polygon[i] - p).squaredNorm() < (polygon[best] - p).squaredNorm()) best = i;
+  return best;
+}
+
+// The points in order, each kept only when it is at least `gap` from every point kept before it.
+std::vector<Eigen::Vector2d> spreadApart(const std::vector<Eigen::Vector2d>& points, double gap) {
+  std::vector<Eigen::Vector2d> kept;
+  for (const Eigen::Vector2d& p : points)
+    if (std::none_of(kept.begin(), kept.end(), [&](const Eigen::Vector2d& k) { return (k - p).squaredNorm() < gap * gap; }))
+      kept.push_back(p);
+  return kept;
+}
+
 }  // namespace
 
 double DefectBorder::radiusMax() const {
@@ -282,170 +365,180 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& ref
   const RayProbe probe(skull, referenceSurface, patch, options, borderGuide);
   if (!probe.referenceAt(Eigen::Vector2d::Zero()))
     throw Error("implant markers: the template surface does not pass over the defect centre; it does not cover the defect");
-
-  MarkerProposal proposal;
-  int serial = 0;
-  auto add = [&](MarkerKind kind, MarkerSide side, const Eigen::Vector3d& position) {
-    proposal.markers.push_back({fmt::format("marker-{}", ++serial), kind, side, position});
-  };
-
-  // The outside border and its edge markers.
-  const DefectBorder outer = traceBorder(probe, options, patch);
-  const Polygon& border = outer.points;
-  // Bone thickness a little outside the border, where the skull is whole.
-  std::vector<double> thickness;
-  for (const Eigen::Vector2d& p : border) {
-    const Eigen::Vector2d q = p + 3.0 * p.normalized();
-    if (const auto expected = probe.referenceAt(q)) {
-      const detail::BoneTables tables = probe.skullAt(q, expected->outer->distance);
-      // Along the ray the bone looks thicker where it is tilted: the outer table's normal corrects it.
-      if (tables.outer && tables.inner)
-        thickness.push_back((tables.inner->distance - tables.outer->distance) * std::abs(tables.outer->normal.dot(patch.axis)));
-    }
-  }
-  proposal.medianBoneThickness = detail::median(thickness);
   auto noSurface = [&](MarkerSide side, const Eigen::Vector2d& q) {
     const Eigen::Vector3d where = patch.lift(q, 0.0);
     return Error(fmt::format("implant markers: no {} surface under the border at ({:.1f}, {:.1f}, {:.1f})", markerSideName(side),
                              where.x(), where.y(), where.z()));
   };
-  const Polygon outsideBorder = shrunk(border, options.clearance);
-  std::vector<Eigen::Vector3d> outsideEdge;
-  for (std::size_t k = 0; k < border.size(); ++k) {
-    // On the reference when kept clear of the border or open there. Otherwise at the border, at the
-    // height of the outer table just beyond it: a ray right at the rim grazes the rounded edge of
-    // the cut, lower by a different amount at each marker, and the implant's edge would be jagged.
-    if (options.clearance > 0.0 || outer.open[k]) {
-      const auto hit = probe.referenceTable(outsideBorder[k], MarkerSide::Outside);
-      if (!hit) throw noSurface(MarkerSide::Outside, border[k]);
-      outsideEdge.push_back(hit->point);
-      continue;
-    }
-    if (const auto rim = tableAtRim(probe, patch, border[k], MarkerSide::Outside)) {
-      outsideEdge.push_back(*rim);
-      continue;
-    }
-    const auto hit = probe.skullTable(border[k], MarkerSide::Outside);
-    if (!hit) throw noSurface(MarkerSide::Outside, border[k]);
-    outsideEdge.push_back(hit->point);
-  }
 
-  // The inside border: where the inner table begins, but never outside the outer border, so the
-  // implant's side wall does not undercut the bone (where the inner table is missing under the rim,
-  // thin bone lost in the segmentation, the inside follows the reference under the outer border).
-  Polygon insideBorder;
-  std::vector<Eigen::Vector3d> insideEdge;
-  if (options.proposeInside) {
-    for (std::size_t k = 0; k < border.size(); ++k) {
-      const double angle = 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(border.size());
-      const double rho = borderDistance(probe, angle, MarkerSide::Inside, border[k].norm());
-      const bool onBone = options.clearance <= 0.0 && !outer.open[k];
-      const bool tableInside = onBone && rho >= 0.0;  // the inner table begins within the outer border
-      Eigen::Vector2d q = (rho >= 0.0 ? rho : border[k].norm()) * direction(angle);
-      // An inner table at or above the outer rim is a flake of the cut edge, not the inner table.
-      auto belowRim = [&](const std::optional<Eigen::Vector3d>& p) {
-        return p && patch.height(*p) <= patch.height(outsideEdge[k]) - options.minimumThickness ? p : std::nullopt;
-      };
-      auto onReference = [&](const Eigen::Vector2d& at) -> std::optional<Eigen::Vector3d> {
-        if (const auto hit = probe.referenceTable(at, MarkerSide::Inside)) return belowRim(hit->point);
-        return std::nullopt;
-      };
-      std::optional<Eigen::Vector3d> point;
-      if (tableInside) {
-        if (const auto hit = probe.skullTable(q, MarkerSide::Inside)) point = belowRim(hit->point);
-      } else if (onBone) {
-        // A cut wall as steep as the rays (a trephine cut along the axis) has its inner table just
-        // beyond the outer border: taken there as the outside edge is. The reference's inner table
-        // only where the rim has none: off the bone by a few mm at a large defect's border, it made
-        // the 45 mm bifrontal implant 3 mm too thin (bench/implant_accuracy).
-        point = belowRim(tableAtRim(probe, patch, border[k], MarkerSide::Inside));
-        if (!point) point = onReference(q);
-      } else {
-        q -= options.clearance * direction(angle);
-        point = onReference(q);
-      }
-      if (!point && proposal.medianBoneThickness > 0.0) point = outsideEdge[k] - proposal.medianBoneThickness * patch.axis;
-      if (!point) throw noSurface(MarkerSide::Inside, q);
-      insideBorder.push_back(q);
-      insideEdge.push_back(*point);
+  // The border: where bone begins, then out along the defect's wall (bevelled, carved, ragged) to
+  // where the outer table begins, the rim. The implant covers everything inside the rim.
+  DefectBorder outer = traceBorder(probe, options, patch);
+  const std::size_t n = outer.points.size();
+  std::vector<std::optional<double>> rimHeight(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (outer.open[k]) continue;
+    if (const auto rim = rimBeyond(probe, patch, outer.points[k])) {
+      outer.points[k] = rim->at;
+      rimHeight[k] = rim->height;
     }
+  }
+  const Polygon& border = outer.points;
+
+  // The bone's thickness a little outside the rim, where the skull is whole, at each border point.
+  MarkerProposal proposal;
+  std::vector<std::optional<double>> thicknessAt(n);
+  std::vector<double> thickness;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector2d q = border[k] + 3.0 * border[k].normalized();
+    if (const auto expected = probe.referenceAt(q)) {
+      const detail::BoneTables tables = probe.skullAt(q, expected->outer->distance);
+      // Along the ray the bone looks thicker where it is tilted: the outer table's normal corrects it.
+      if (tables.outer && tables.inner) {
+        thicknessAt[k] = (tables.inner->distance - tables.outer->distance) * std::abs(tables.outer->normal.dot(patch.axis));
+        thickness.push_back(*thicknessAt[k]);
+      }
+    }
+  }
+  proposal.medianBoneThickness = detail::median(thickness);
+
+  // The outside edge: on the rim, at the height of the outer table there (a ray right at the rim
+  // grazes the rounded edge of the cut); on the reference where the border is open or kept clear.
+  const Polygon implantBorder = shrunk(border, options.clearance);
+  std::vector<Eigen::Vector3d> outsideEdge;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (options.clearance > 0.0 || outer.open[k] || !rimHeight[k]) {
+      const auto hit = probe.referenceTable(implantBorder[k], MarkerSide::Outside);
+      if (!hit) throw noSurface(MarkerSide::Outside, border[k]);
+      outsideEdge.push_back(options.clearance > 0.0 || outer.open[k] ? hit->point : patch.lift(border[k], patch.height(hit->point)));
+      continue;
+    }
+    outsideEdge.push_back(patch.lift(border[k], *rimHeight[k]));
   }
 
   // The reference never fits the skull exactly: its misfit along the axis at the border, measured
   // under each edge marker, is spread over the defect by inverse-square-distance weights, so the
   // surface meets the border instead of stepping to it. This is the "fitting of the reference into
   // the defect" that the surface markers do in the paper.
-  auto misfitOf = [&](const std::vector<Eigen::Vector3d>& edge, MarkerSide side) {
-    std::vector<std::pair<Eigen::Vector2d, double>> misfit;
-    if (options.blendReferenceToBorder)
-      for (const Eigen::Vector3d& p : edge)
-        if (const auto beneath = probe.referenceTable(patch.flatten(p), side))
-          misfit.emplace_back(patch.flatten(p), patch.height(p) - patch.height(beneath->point));
-    return misfit;
-  };
-  // Inverse-square-distance interpolation of values known at border points.
-  auto interpolatedAt = [](const std::vector<std::pair<Eigen::Vector2d, double>>& misfit, const Eigen::Vector2d& q) {
-    double sum = 0.0, weights = 0.0;
-    for (const auto& [at, offset] : misfit) {
-      const double w = 1.0 / std::max((q - at).squaredNorm(), 1e-6);
-      sum += w * offset;
-      weights += w;
-    }
-    return weights > 0.0 ? sum / weights : 0.0;
-  };
-  const auto outsideMisfit = misfitOf(outsideEdge, MarkerSide::Outside), insideMisfit = misfitOf(insideEdge, MarkerSide::Inside);
-  // Where the outside surface will be over q: the reference there, moved by its misfit.
+  std::vector<std::pair<Eigen::Vector2d, double>> outsideMisfit;
+  if (options.blendReferenceToBorder)
+    for (const Eigen::Vector3d& p : outsideEdge)
+      if (const auto beneath = probe.referenceTable(patch.flatten(p), MarkerSide::Outside))
+        outsideMisfit.emplace_back(patch.flatten(p), patch.height(p) - patch.height(beneath->point));
   auto outsideHeight = [&](const Eigen::Vector2d& q) -> std::optional<double> {
     const auto hit = probe.referenceTable(q, MarkerSide::Outside);
     if (!hit) return std::nullopt;
     return patch.height(hit->point) + interpolatedAt(outsideMisfit, q);
   };
 
-  std::vector<MarkerSide> sides{MarkerSide::Outside};
-  if (options.proposeInside) sides.push_back(MarkerSide::Inside);
-  for (MarkerSide side : sides) {
-    const bool outside = side == MarkerSide::Outside;
-    const Polygon& implantBorder = outside ? outsideBorder : insideBorder;
-    const std::vector<Eigen::Vector3d>& edge = outside ? outsideEdge : insideEdge;
-    for (const Eigen::Vector3d& p : edge) add(MarkerKind::Edge, side, p);
-    const auto& misfit = outside ? outsideMisfit : insideMisfit;
-    // The bone's true thickness at each inside edge marker, under the outside surface to come.
-    std::vector<std::pair<Eigen::Vector2d, double>> borderThickness;
-    if (!outside && options.insideSurface == InsideSurface::BorderThickness)
-      for (const Eigen::Vector3d& p : edge)
-        if (const auto above = outsideHeight(patch.flatten(p)))
-          borderThickness.emplace_back(patch.flatten(p), (*above - patch.height(p)) * probe.tiltCosine(patch.flatten(p)));
-    // Surface markers. A few lattice points may fall in a small hole of the reference (thin bone the
-    // segmentation lost); they are left out and the triangulation bridges them.
-    const std::vector<Eigen::Vector2d> lattice = latticeInside(implantBorder, options.spacing);
-    std::size_t uncovered = 0;
-    std::optional<Eigen::Vector2d> firstGap;
-    for (const Eigen::Vector2d& q : lattice) {
-      if (!borderThickness.empty()) {
-        if (const auto above = outsideHeight(q)) {
-          const double thickness = std::max(options.minimumThickness, interpolatedAt(borderThickness, q) / probe.tiltCosine(q));
-          add(MarkerKind::Surface, side, patch.lift(q, *above - thickness));
-          continue;
-        }
-      }
-      if (const std::optional<SurfaceHit> hit = probe.referenceTable(q, side)) {
-        double h = patch.height(hit->point) + interpolatedAt(misfit, q);
-        if (!outside)  // keep the inside at least the minimum thickness below the outside
-          if (const auto above = outsideHeight(q)) h = std::min(h, *above - options.minimumThickness);
-        add(MarkerKind::Surface, side, hit->point + (h - patch.height(hit->point)) * patch.axis);
-      } else {
-        ++uncovered;
-        if (!firstGap) firstGap = q;
-      }
-    }
-    if (static_cast<double>(uncovered) > options.maxUncoveredFraction * static_cast<double>(lattice.size())) {
-      const Eigen::Vector3d where = patch.lift(*firstGap, 0.0);
-      throw Error(fmt::format("implant markers: the template has no {} surface over {} of {} places in the defect (first at "
-                              "({:.1f}, {:.1f}, {:.1f})): it does not cover the defect",
-                              markerSideName(side), uncovered, lattice.size(), where.x(), where.y(), where.z()));
+  // Where the markers go across the patch: the same places for the outside and the inside, so that
+  // both surfaces are triangulated alike and cannot cross between markers. Besides the lattice, two
+  // rows just inside the border follow the defect's wall.
+  std::vector<Eigen::Vector2d> places;
+  for (double inset : kWallRows)
+    for (const Eigen::Vector2d& q : shrunk(implantBorder, inset))
+      if (insidePolygon(implantBorder, q) && distanceToPolygon(implantBorder, q) > 0.5 * inset) places.push_back(q);
+  for (const Eigen::Vector2d& q : latticeInside(implantBorder, options.spacing))
+    if (distanceToPolygon(implantBorder, q) > kWallRows.back() + 0.5 * options.spacing) places.push_back(q);
+  places = spreadApart(places, kMinimumMarkerGap);
+
+  // The outside surface over each place; a few places may fall in a small hole of the reference
+  // (thin bone the segmentation lost): they are left out and the triangulation bridges them.
+  std::vector<Eigen::Vector2d> covered;
+  std::vector<double> top;
+  std::optional<Eigen::Vector2d> firstGap;
+  for (const Eigen::Vector2d& q : places) {
+    if (const auto h = outsideHeight(q)) {
+      covered.push_back(q);
+      top.push_back(*h);
+    } else if (distanceToPolygon(implantBorder, q) <= kWallRows.back() + 1e-6) {
+      // Along the wall, where the reference ends short of the rim: as high as the rim beside it.
+      covered.push_back(q);
+      top.push_back(patch.height(outsideEdge[nearestIndex(implantBorder, q)]));
+    } else if (!firstGap) {
+      firstGap = q;
     }
   }
+  const std::size_t uncovered = places.size() - covered.size();
+  if (static_cast<double>(uncovered) > options.maxUncoveredFraction * static_cast<double>(places.size())) {
+    const Eigen::Vector3d where = patch.lift(*firstGap, 0.0);
+    throw Error(fmt::format("implant markers: the template has no outside surface over {} of {} places in the defect (first at "
+                            "({:.1f}, {:.1f}, {:.1f})): it does not cover the defect",
+                            uncovered, places.size(), where.x(), where.y(), where.z()));
+  }
+  int serial = 0;
+  auto add = [&](MarkerKind kind, MarkerSide side, const Eigen::Vector3d& position) {
+    proposal.markers.push_back({fmt::format("marker-{}", ++serial), kind, side, position});
+  };
+  for (const Eigen::Vector3d& p : outsideEdge) add(MarkerKind::Edge, MarkerSide::Outside, p);
+  for (std::size_t i = 0; i < covered.size(); ++i) add(MarkerKind::Surface, MarkerSide::Outside, patch.lift(covered[i], top[i]));
+  if (!options.proposeInside) return proposal;
+
+  // The inside: under the outside by the bone's thickness at the border, interpolated across the
+  // defect (or on the reference's inner table), but never below bone the skull still has there: on
+  // a bevelled or carved wall the implant rests on the wall, so it fills the defect as the missing
+  // bone did and never reaches into the bone.
+  std::vector<std::pair<Eigen::Vector2d, double>> borderThickness;
+  for (std::size_t k = 0; k < n; ++k)
+    borderThickness.emplace_back(border[k], thicknessAt[k].value_or(proposal.medianBoneThickness));
+  std::vector<std::pair<Eigen::Vector2d, double>> insideMisfit;
+  if (options.insideSurface == InsideSurface::Reference && options.blendReferenceToBorder)
+    for (std::size_t k = 0; k < n; ++k)
+      if (const auto beneath = probe.referenceTable(border[k], MarkerSide::Inside))
+        insideMisfit.emplace_back(border[k], (patch.height(outsideEdge[k]) - borderThickness[k].second) - patch.height(beneath->point));
+  bool restsOnWall = false;
+  auto bottomAt = [&](const Eigen::Vector2d& q, double topHeight, const Eigen::Vector2d& wallProbe) -> std::optional<double> {
+    restsOnWall = false;
+    double h = topHeight - std::max(options.minimumThickness, interpolatedAt(borderThickness, q) / probe.tiltCosine(q));
+    if (options.insideSurface == InsideSurface::Reference) {
+      const auto hit = probe.referenceTable(q, MarkerSide::Inside);
+      if (!hit) return std::nullopt;
+      h = patch.height(hit->point) + interpolatedAt(insideMisfit, q);
+    }
+    if (const auto wall = probe.boneTopBetween(wallProbe, h, topHeight + kWallAbove)) {
+      h = std::max(h, *wall + options.clearance);
+      restsOnWall = true;
+    }
+    return std::min(h, topHeight - options.minimumThickness);
+  };
+  for (std::size_t k = 0; k < n; ++k) {
+    // Just inside the rim: at the rim itself the ray meets the rim's own edge.
+    const Eigen::Vector2d inward = implantBorder[k] - kRimInset * border[k].normalized();
+    const auto h = bottomAt(implantBorder[k], patch.height(outsideEdge[k]), inward);
+    if (!h) throw noSurface(MarkerSide::Inside, border[k]);
+    add(MarkerKind::Edge, MarkerSide::Inside, patch.lift(implantBorder[k], *h));
+    if (restsOnWall) proposal.onWall.push_back(proposal.markers.back().id);
+  }
+  for (std::size_t i = 0; i < covered.size(); ++i) {
+    const auto h = bottomAt(covered[i], top[i], covered[i]);
+    if (!h) throw noSurface(MarkerSide::Inside, covered[i]);
+    add(MarkerKind::Surface, MarkerSide::Inside, patch.lift(covered[i], *h));
+    if (restsOnWall) proposal.onWall.push_back(proposal.markers.back().id);
+  }
   return proposal;
+}
+
+void keepInsideUnderOutside(std::vector<ImplantMarker>& smoothed, const std::vector<ImplantMarker>& placed,
+                            const std::vector<std::string>& onWall, const DefectPatch& patch, double minimumThickness) {
+  std::unordered_map<std::string, double> placedHeight;
+  for (const ImplantMarker& marker : placed) placedHeight[marker.id] = patch.height(marker.position);
+  const std::unordered_set<std::string> resting(onWall.begin(), onWall.end());
+  // The outside height at each place, by the place's position on the patch to 1 µm.
+  auto key = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector2d q = patch.flatten(p);
+    return std::make_pair(std::llround(q.x() * 1e3), std::llround(q.y() * 1e3));
+  };
+  std::map<std::pair<long long, long long>, double> outsideHeight;
+  for (const ImplantMarker& marker : smoothed)
+    if (marker.side == MarkerSide::Outside) outsideHeight[key(marker.position)] = patch.height(marker.position);
+  for (ImplantMarker& marker : smoothed) {
+    if (marker.side != MarkerSide::Inside) continue;
+    double h = patch.height(marker.position);
+    if (resting.count(marker.id)) h = std::max(h, placedHeight.at(marker.id));
+    if (const auto above = outsideHeight.find(key(marker.position)); above != outsideHeight.end())
+      h = std::min(h, above->second - minimumThickness);
+    marker.position += (h - patch.height(marker.position)) * patch.axis;
+  }
 }
 
 void checkMarkersOnSurfaces(const std::vector<ImplantMarker>& markers, const SurfaceIndex& skull,

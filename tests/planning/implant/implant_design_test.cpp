@@ -164,9 +164,10 @@ TEST(ImplantDesign, TheInsideMeetsTheInnerTableUnderASteepCutWall) {
   options.referenceMesh = testing::sphericalShell(80.0, 77.0);
   const ImplantDesign design = designImplant(defect.defective, options);
   // 7 mm of bone everywhere (with the template's inner table at the border the implant was 3.3 mm
-  // thick at its thinnest and 16 % short of the removed volume).
+  // thick at its thinnest and 16 % short of the removed volume). At the border the side wall runs
+  // along the cut, parallel to the axis, through bone tilted 22° to it: 7 / cos 22° = 7.55 mm there.
   EXPECT_GT(design.solid.thicknessMin, 6.5);
-  EXPECT_LT(design.solid.thicknessMax, 7.5);
+  EXPECT_LT(design.solid.thicknessMax, 7.7);
   EXPECT_NEAR(design.solid.volume, defect.removedVolume, 0.05 * defect.removedVolume);
   EXPECT_GT(diceOfSolids(design.solid.mesh, defect.piece, 0.5), 0.9);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Placing the four kinds of implant markers automatically, and checking placed ones.
 
+#include <string>
 #include <vector>
 
 #include "calvaria/planning/implant/defect_patch.hpp"
@@ -39,7 +40,16 @@ struct MarkerProposalOptions {
 struct MarkerProposal {
   std::vector<ImplantMarker> markers;
   double medianBoneThickness = 0.0;  // mm, outer to inner table just outside the border
+  // Inside markers resting on the defect's wall (bone the skull still has under the implant):
+  // smoothing must not lower them into it.
+  std::vector<std::string> onWall;
 };
+
+// After smoothing: the inside markers of `onWall` no lower than they were placed, and every inside
+// marker at least `minimumThickness` under the outside marker at its place, so that the two
+// surfaces, triangulated alike, never cross.
+void keepInsideUnderOutside(std::vector<ImplantMarker>& smoothed, const std::vector<ImplantMarker>& placed,
+                            const std::vector<std::string>& onWall, const DefectPatch& patch, double minimumThickness);
 
 // The defect's outer border on the patch plane: where rays parallel to the axis first meet the
 // skull's outer table, at equal angles about the axis (counter-clockwise), `spacing` apart. A
