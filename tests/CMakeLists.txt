@@ -20,6 +20,7 @@ add_executable(planning_tests
   planning/implant/implant_design_test.cpp
   planning/implant/reference_surface_test.cpp
   planning/implant/symmetry_plane_test.cpp
+  planning/implant/varied_defect_test.cpp
   planning/io/bad_input_test.cpp
   planning/io/mesh_io_test.cpp
   planning/io/volume_io_test.cpp
@@ -40,7 +41,7 @@ add_executable(planning_tests
   planning/volume/mesh_from_volume_test.cpp
 )
 target_compile_definitions(planning_tests PRIVATE CALVARIA_TEST_DATA="${CALVARIA_TEST_DATA}"
-                           CALVARIA_ASSETS="${CALVARIA_ASSETS}")
+                           CALVARIA_ASSETS="${CALVARIA_ASSETS}" CALVARIA_VTK_MESHER="${PROJECT_SOURCE_DIR}/bench/vtk_mesh_mask.py")
 target_link_libraries(planning_tests PRIVATE calvaria_test_support calvaria::planning GTest::gtest_main
                       nlohmann_json::nlohmann_json ZLIB::ZLIB calvaria_options)
 gtest_discover_tests(planning_tests PROPERTIES LABELS planning DISCOVERY_TIMEOUT 60)

@@ -140,8 +140,12 @@ struct VariedDefectMaker::Cache {
 };
 
 VariedDefectMaker::VariedDefectMaker(const std::filesystem::path& assets, const std::filesystem::path& vtkMesher,
-                                     const std::filesystem::path& scratch)
+                                     const std::filesystem::path& scratch, std::optional<TriMesh> skull)
     : cache_(std::make_unique<Cache>()) {
+  if (skull) {
+    cache_->ourSkull = std::move(skull);
+    cache_->ourSkullIndex.emplace(*cache_->ourSkull);
+  }
   cache_->assets = assets;
   cache_->vtkMesher = vtkMesher;
   cache_->scratch = scratch;

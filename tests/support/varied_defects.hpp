@@ -62,7 +62,10 @@ struct MadeDefect {
 // is bench/vtk_mesh_mask.py (run with Debian's /usr/bin/python3); `scratch` a folder for its files.
 class VariedDefectMaker {
  public:
-  VariedDefectMaker(const std::filesystem::path& assets, const std::filesystem::path& vtkMesher, const std::filesystem::path& scratch);
+  // `skull`: Calvaria's mesh of the mask to place the centres on and to cut as a mesh; meshed as the
+  // demo does (300,000 triangles) when not given.
+  VariedDefectMaker(const std::filesystem::path& assets, const std::filesystem::path& vtkMesher, const std::filesystem::path& scratch,
+                    std::optional<TriMesh> skull = std::nullopt);
   ~VariedDefectMaker();
   // Throws Error when the case cannot be cut (no bone there) or a mesher fails.
   MadeDefect make(const VariedDefectCase& item);

@@ -28,6 +28,8 @@ constexpr double kWallReach = 15.0;  // mm beyond where bone begins that the rim
 // of a segmentation meshed without smoothing (0.9 mm on the bundled CT), less than a 45° bevel drops
 constexpr double kRimDrop = 1.0;
 constexpr double kOnTable = 2.0;     // mm the bone must follow the table beyond the rim
+constexpr int kRimNeighbours = 3;    // border points either side a rim is compared with
+constexpr double kRimOutlier = 4.0;  // mm wider than theirs that a wall is not believed
 constexpr double kRimInset = 0.5;    // mm inside the rim where the wall under the border is probed
 constexpr double kWallAbove = 0.5;   // mm above the outside surface that bone still counts as the wall
 constexpr std::array<double, 1> kWallRows = {1.5};  // mm inside the border: a row of markers along the wall
@@ -375,13 +377,29 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& ref
   // where the outer table begins, the rim. The implant covers everything inside the rim.
   DefectBorder outer = traceBorder(probe, options, patch);
   const std::size_t n = outer.points.size();
+  std::vector<std::optional<Rim>> rims(n);
+  for (std::size_t k = 0; k < n; ++k)
+    if (!outer.open[k]) rims[k] = rimBeyond(probe, patch, outer.points[k]);
+  // A wall is as wide as its neighbours: a rim found much farther out than those beside it is a
+  // groove or a fold of the bone beyond, not the wall's top (it made a spike of the border).
   std::vector<std::optional<double>> rimHeight(n);
   for (std::size_t k = 0; k < n; ++k) {
-    if (outer.open[k]) continue;
-    if (const auto rim = rimBeyond(probe, patch, outer.points[k])) {
-      outer.points[k] = rim->at;
-      rimHeight[k] = rim->height;
+    if (!rims[k]) continue;
+    std::vector<double> widths;
+    for (int j = -kRimNeighbours; j <= kRimNeighbours; ++j) {
+      const std::size_t i = (k + n + static_cast<std::size_t>(j + static_cast<int>(n))) % n;
+      if (rims[i]) widths.push_back(rims[i]->at.norm() - outer.points[i].norm());
     }
+    const double width = rims[k]->at.norm() - outer.points[k].norm(), usual = detail::median(widths);
+    if (width > usual + kRimOutlier) {  // as wide as the walls beside it, as high as their rims
+      const Rim& before = rims[(k + n - 1) % n].value_or(*rims[k]);
+      const Rim& after = rims[(k + 1) % n].value_or(*rims[k]);
+      outer.points[k] = (outer.points[k].norm() + usual) * outer.points[k].normalized();
+      rimHeight[k] = 0.5 * (before.height + after.height);
+      continue;
+    }
+    outer.points[k] = rims[k]->at;
+    rimHeight[k] = rims[k]->height;
   }
   const Polygon& border = outer.points;
 
@@ -409,6 +427,11 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& ref
   for (std::size_t k = 0; k < n; ++k) {
     if (options.clearance > 0.0 || outer.open[k] || !rimHeight[k]) {
       const auto hit = probe.referenceTable(implantBorder[k], MarkerSide::Outside);
+      if (!hit && !outer.open[k] && options.clearance <= 0.0)  // beyond the reference: on the bone where it begins
+        if (const auto bone = probe.entryHeight(border[k])) {
+          outsideEdge.push_back(patch.lift(border[k], *bone));
+          continue;
+        }
       if (!hit) throw noSurface(MarkerSide::Outside, border[k]);
       outsideEdge.push_back(options.clearance > 0.0 || outer.open[k] ? hit->point : patch.lift(border[k], patch.height(hit->point)));
       continue;

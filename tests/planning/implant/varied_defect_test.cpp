@@ -1,0 +1,63 @@
+// Implants for defects made as patients have them (tests/support/varied_defects.hpp): one case of
+// each wall kind, each meshed another way (Calvaria's mesh cut, the bone removed in the mask and
+// meshed by Calvaria, VTK's marching cubes raw, smoothed, and decimated to 100k), each skull in a
+// random pose. Each implant is designed as a user would, without its centre where the defect is
+// found, and compared with the bone removed. Tolerances in mm; bench/implant_accuracy --set varied
+// runs all 48 cases.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "calvaria/planning/implant/implant_design.hpp"
+#include "calvaria/planning/implant/solid_comparison.hpp"
+#include "calvaria/planning/io/mesh_io.hpp"
+#include "calvaria/planning/mesh/mesh_topology.hpp"
+#include "calvaria/planning/mesh/self_intersection.hpp"
+#include "test_folder.hpp"
+#include "varied_defects.hpp"
+
+namespace calvaria {
+namespace {
+
+struct Expected {
+  double mean;    // mm, whole implant surface against the removed bone's, both ways
+  double dice;    // at 0.5 mm
+  double volumeLow, volumeHigh;  // implant volume over the removed bone's
+};
+
+void checkCase(int index, const Expected& expected) {
+  const auto cases = testing::variedDefectCases();
+  const testing::VariedDefectCase& item = cases.at(static_cast<std::size_t>(index));
+  SCOPED_TRACE(item.label());
+  testing::VariedDefectMaker maker(CALVARIA_ASSETS, CALVARIA_VTK_MESHER, testing::freshTestFolder("varied-defect"),
+                                   readMesh(std::filesystem::path(CALVARIA_TEST_DATA) / "ct_skull_40k.stl"));
+  const testing::MadeDefect made = maker.make(item);
+  ImplantDesignOptions options;
+  options.defectCentre = made.centre;
+  const ImplantDesign design = designImplant(made.defective, options);
+  // Closed, outward and free of self-intersections, whatever the wall.
+  EXPECT_TRUE(isWatertight(design.solid.mesh));
+  EXPECT_GT(signedVolume(design.solid.mesh), 0.0);
+  EXPECT_EQ(selfIntersectingFacePairs(design.solid.mesh), 0u);
+  const SurfaceDeviation deviation = surfaceDeviation(design.solid.mesh, made.piece);
+  EXPECT_LT(deviation.mean, expected.mean);
+  EXPECT_GT(diceOfSolids(design.solid.mesh, made.piece, 0.5), expected.dice);
+  const double volume = design.solid.volume / made.removedVolume;
+  EXPECT_GT(volume, expected.volumeLow);
+  EXPECT_LT(volume, expected.volumeHigh);
+}
+
+// The targets (one-sided: mean <= 1.0 mm, Dice >= 0.85; midline: mean <= 1.5 mm, Dice >= 0.75;
+// volume within 10 %) where they are met; where not yet, the figures measured now less a margin, so
+// that they only get better (the README's implant section lists the gaps).
+TEST(VariedDefect, PerpendicularWallCutAsAMesh) { checkCase(0, {1.0, 0.85, 0.9, 1.1}); }
+// Midline, 34° bevel, the edge rounded by the mask's smoothing: measured mean 2.06 mm, Dice 0.60.
+TEST(VariedDefect, BevelledOutwardRemovedInTheMaskMeshedByCalvaria) { checkCase(1, {2.3, 0.55, 0.6, 1.1}); }
+// The undercut is left open (the implant goes in from outside): measured Dice 0.83.
+TEST(VariedDefect, BevelledInwardMeshedByVtkMarchingCubes) { checkCase(2, {1.0, 0.80, 0.7, 1.1}); }
+TEST(VariedDefect, RaggedWallMeshedByVtkAndDecimated) { checkCase(4, {1.0, 0.85, 0.8, 1.1}); }
+// Measured Dice 0.82, volume 0.74 of the removed bone's.
+TEST(VariedDefect, BallCarvedMeshedByVtkSmoothed) { checkCase(28, {1.0, 0.78, 0.7, 1.1}); }
+
+}  // namespace
+}  // namespace calvaria
