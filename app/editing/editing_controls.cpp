@@ -12,6 +12,11 @@ EditingControls::EditingControls(interaction::EditingSession& session) : session
 
 void EditingControls::choose(char key) {
   interaction::ToolContext& context = session_.toolContext();
+  // The tool in use is cancelled (what it had begun is dropped) before the next one takes its place.
+  const auto switchTo = [&](std::unique_ptr<interaction::Tool> next) {
+    if (tool_) tool_->cancel(context);
+    tool_ = std::move(next);
+  };
   const auto moveTool = [&] {
     auto tool = std::make_unique<interaction::MoveSegmentTool>();
     tool->setConstraint(moveMode_, moveAxis_);
@@ -19,26 +24,21 @@ void EditingControls::choose(char key) {
   };
   switch (key) {
     case 'n':
-      if (tool_) tool_->cancel(context);
-      tool_.reset();
+      switchTo(nullptr);
       break;
     case 'm':
-      if (tool_) tool_->cancel(context);
-      tool_ = moveTool();
+      switchTo(moveTool());
       break;
     case 'v':
-      if (tool_) tool_->cancel(context);
-      tool_ = std::make_unique<interaction::SelectTool>();
+      switchTo(std::make_unique<interaction::SelectTool>());
       break;
     case 't':
-      if (tool_) tool_->cancel(context);
-      tool_ = std::make_unique<interaction::AdjustPlaneTool>();
+      switchTo(std::make_unique<interaction::AdjustPlaneTool>());
       break;
     case 'c':
     case 'p':
-      if (tool_) tool_->cancel(context);
-      tool_ = std::make_unique<interaction::CuttingPlaneTool>(key == 'c' ? interaction::CuttingPlaneMethod::ThreePoints
-                                                                         : interaction::CuttingPlaneMethod::PerpendicularToBone);
+      switchTo(std::make_unique<interaction::CuttingPlaneTool>(key == 'c' ? interaction::CuttingPlaneMethod::ThreePoints
+                                                                          : interaction::CuttingPlaneMethod::PerpendicularToBone));
       break;
     case 'e':
     case 's':
@@ -48,26 +48,22 @@ void EditingControls::choose(char key) {
       auto* markers = dynamic_cast<interaction::MarkerTool*>(tool_.get());
       if (key == 'i' && (!markers || markers->dragging())) break;
       const MarkerKind kind = key == 'e' ? MarkerKind::Edge : key == 's' ? MarkerKind::Surface : markers->kind();
-      if (tool_) tool_->cancel(context);
-      tool_ = std::make_unique<interaction::MarkerTool>(kind, markerSide_);
+      switchTo(std::make_unique<interaction::MarkerTool>(kind, markerSide_));
       break;
     }
     case 'd':
     case 'a':
     case 'g':
       // d distance, a angle, g distance to the nearest reference point (landmark).
-      if (tool_) tool_->cancel(context);
-      tool_ = std::make_unique<interaction::MeasureTool>(key == 'd'   ? MeasurementKind::Distance
-                                                         : key == 'a' ? MeasurementKind::Angle
-                                                                      : MeasurementKind::ToReference);
+      switchTo(std::make_unique<interaction::MeasureTool>(key == 'd'   ? MeasurementKind::Distance
+                                                          : key == 'a' ? MeasurementKind::Angle
+                                                                       : MeasurementKind::ToReference));
       break;
     case 'l':
-      if (tool_) tool_->cancel(context);
-      tool_ = std::make_unique<interaction::CutPathTool>();
+      switchTo(std::make_unique<interaction::CutPathTool>());
       break;
     case 'w':
-      if (tool_) tool_->cancel(context);
-      tool_ = std::make_unique<interaction::TemplateTool>();
+      switchTo(std::make_unique<interaction::TemplateTool>());
       break;
     case 'x':
     case 'y':

@@ -177,7 +177,6 @@ MadeDefect VariedDefectMaker::make(const VariedDefectCase& item) {
   const Eigen::Vector3d axis = defectAxis(*c.ourSkull, spec.centre, 0.5 * spec.radius);
 
   MadeDefect made;
-  made.axis = axis;
   if (item.mesher == SkullMesher::CutAsMesh) {
     DefectResult cut = makeDefect(*c.ourSkull, spec);
     made.defective = std::move(cut.defective);

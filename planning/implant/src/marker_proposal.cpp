@@ -28,11 +28,11 @@ constexpr double kWallReach = 15.0;  // mm beyond where bone begins that the rim
 // of a segmentation meshed without smoothing (0.9 mm on the bundled CT), less than a 45° bevel drops
 constexpr double kRimDrop = 1.0;
 constexpr double kOnTable = 2.0;     // mm the bone must follow the table beyond the rim
-constexpr int kRimNeighbours = 3;    // border points either side a rim is compared with
+constexpr std::size_t kRimNeighbours = 3;    // border points either side a rim is compared with
 constexpr double kRimOutlier = 4.0;  // mm wider than theirs that a wall is not believed
 constexpr double kRimInset = 0.5;    // mm inside the rim where the wall under the border is probed
 constexpr double kWallAbove = 0.5;   // mm above the outside surface that bone still counts as the wall
-constexpr std::array<double, 1> kWallRows = {1.5};  // mm inside the border: a row of markers along the wall
+constexpr double kWallRow = 1.5;     // mm inside the border: a row of markers along the wall
 constexpr double kMinimumMarkerGap = 0.4;  // mm between two markers of one surface
 
 using Polygon = std::vector<Eigen::Vector2d>;
@@ -55,12 +55,10 @@ class RayProbe {
     return skullNear(q, referenceDistance, options_.tableTolerance);
   }
 
-  // The skull's outer (or inner) table under q, in the bone that begins near the guide.
-  std::optional<SurfaceHit> skullTable(const Eigen::Vector2d& q, MarkerSide side) const {
-    const auto guide = surfaceAt(guide_, q);
-    if (!guide) return std::nullopt;
-    const detail::BoneTables tables = skullNear(q, guide->outer->distance, guideTolerance_);
-    return side == MarkerSide::Outside ? tables.outer : tables.inner;
+  // The skull's outer table under q, in the bone that begins near the guide.
+  std::optional<SurfaceHit> outerTable(const Eigen::Vector2d& q) const {
+    const auto tables = skullNearGuide(q);
+    return tables ? tables->outer : std::nullopt;
   }
 
   std::optional<SurfaceHit> referenceTable(const Eigen::Vector2d& q, MarkerSide side) const {
@@ -73,11 +71,9 @@ class RayProbe {
 
   // The height of the first bone entered under q near the guide, table or wall.
   std::optional<double> entryHeight(const Eigen::Vector2d& q) const {
-    const auto guide = surfaceAt(guide_, q);
-    if (!guide) return std::nullopt;
-    const detail::BoneTables tables = skullNear(q, guide->outer->distance, guideTolerance_);
-    if (!tables.entry) return std::nullopt;
-    return patch_.height(tables.entry->point);
+    const auto tables = skullNearGuide(q);
+    if (!tables || !tables->entry) return std::nullopt;
+    return patch_.height(tables->entry->point);
   }
 
   // The top of the skull's bone under q when it lies between the heights `low` and `high`: the
@@ -115,6 +111,13 @@ class RayProbe {
   }
 
  private:
+  // The skull's bone under q that begins near the guide; nullopt where the guide has no surface.
+  std::optional<detail::BoneTables> skullNearGuide(const Eigen::Vector2d& q) const {
+    const auto guide = surfaceAt(guide_, q);
+    if (!guide) return std::nullopt;
+    return skullNear(q, guide->outer->distance, guideTolerance_);
+  }
+
   // The skull's bone entered within `tolerance` of `distance` along the ray through q.
   detail::BoneTables skullNear(const Eigen::Vector2d& q, double distance, double tolerance) const {
     return detail::boneTablesAlong(hitsOn(skull_, q), patch_.axis, distance - tolerance, distance + tolerance, options_.maxBoneThickness);
@@ -142,11 +145,11 @@ class RayProbe {
 
 Eigen::Vector2d direction(double angle) { return {std::cos(angle), std::sin(angle)}; }
 
-// Walks out from the centre along one direction of the parameter plane to where the skull's table
-// begins, and returns the distance from the centre, refined by bisection; -1 when no bone is found.
-double borderDistance(const RayProbe& probe, double angle, MarkerSide side, double limit) {
+// Walks out from the centre along one direction of the parameter plane to where the skull's outer
+// table begins, and returns the distance from the centre, refined by bisection; -1 when no bone is found.
+double borderDistance(const RayProbe& probe, double angle, double limit) {
   const Eigen::Vector2d d = direction(angle);
-  auto present = [&](double rho) { return probe.skullTable(rho * d, side).has_value(); };
+  auto present = [&](double rho) { return probe.outerTable(rho * d).has_value(); };
   double previous = 0.0;
   for (double rho = kRadialStep; rho <= limit; rho += kRadialStep) {
     if (!present(rho)) {
@@ -215,7 +218,7 @@ DefectBorder outerBorder(const RayProbe& probe, int count, const MarkerProposalO
   DefectBorder border;
   std::vector<double> rho(static_cast<std::size_t>(count));
   for (int k = 0; k < count; ++k) {
-    rho[static_cast<std::size_t>(k)] = borderDistance(probe, 2.0 * std::numbers::pi * k / count, MarkerSide::Outside, options.searchRadius);
+    rho[static_cast<std::size_t>(k)] = borderDistance(probe, 2.0 * std::numbers::pi * k / count, options.searchRadius);
     border.open.push_back(rho[static_cast<std::size_t>(k)] < 0.0);
   }
   const auto openCount = std::count(border.open.begin(), border.open.end(), true);
@@ -386,8 +389,8 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& ref
   for (std::size_t k = 0; k < n; ++k) {
     if (!rims[k]) continue;
     std::vector<double> widths;
-    for (int j = -kRimNeighbours; j <= kRimNeighbours; ++j) {
-      const std::size_t i = (k + n + static_cast<std::size_t>(j + static_cast<int>(n))) % n;
+    for (std::size_t step = 0; step <= 2 * kRimNeighbours; ++step) {  // k - kRimNeighbours .. k + kRimNeighbours, round the border
+      const std::size_t i = (k + n + step - kRimNeighbours) % n;
       if (rims[i]) widths.push_back(rims[i]->at.norm() - outer.points[i].norm());
     }
     const double width = rims[k]->at.norm() - outer.points[k].norm(), usual = detail::median(widths);
@@ -455,14 +458,13 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& ref
   };
 
   // Where the markers go across the patch: the same places for the outside and the inside, so that
-  // both surfaces are triangulated alike and cannot cross between markers. Besides the lattice, two
-  // rows just inside the border follow the defect's wall.
+  // both surfaces are triangulated alike and cannot cross between markers. Besides the lattice, a
+  // row just inside the border follows the defect's wall.
   std::vector<Eigen::Vector2d> places;
-  for (double inset : kWallRows)
-    for (const Eigen::Vector2d& q : shrunk(implantBorder, inset))
-      if (insidePolygon(implantBorder, q) && distanceToPolygon(implantBorder, q) > 0.5 * inset) places.push_back(q);
+  for (const Eigen::Vector2d& q : shrunk(implantBorder, kWallRow))
+    if (insidePolygon(implantBorder, q) && distanceToPolygon(implantBorder, q) > 0.5 * kWallRow) places.push_back(q);
   for (const Eigen::Vector2d& q : latticeInside(implantBorder, options.spacing))
-    if (distanceToPolygon(implantBorder, q) > kWallRows.back() + 0.5 * options.spacing) places.push_back(q);
+    if (distanceToPolygon(implantBorder, q) > kWallRow + 0.5 * options.spacing) places.push_back(q);
   places = spreadApart(places, kMinimumMarkerGap);
 
   // The outside surface over each place; a few places may fall in a small hole of the reference
@@ -474,7 +476,7 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& ref
     if (const auto h = outsideHeight(q)) {
       covered.push_back(q);
       top.push_back(*h);
-    } else if (distanceToPolygon(implantBorder, q) <= kWallRows.back() + 1e-6) {
+    } else if (distanceToPolygon(implantBorder, q) <= kWallRow + 1e-6) {
       // Along the wall, where the reference ends short of the rim: as high as the rim beside it.
       covered.push_back(q);
       top.push_back(patch.height(outsideEdge[nearestIndex(implantBorder, q)]));
@@ -509,35 +511,34 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& ref
     for (std::size_t k = 0; k < n; ++k)
       if (const auto beneath = probe.referenceTable(border[k], MarkerSide::Inside))
         insideMisfit.emplace_back(border[k], (patch.height(outsideEdge[k]) - borderThickness[k].second) - patch.height(beneath->point));
-  bool restsOnWall = false;
-  auto bottomAt = [&](const Eigen::Vector2d& q, double topHeight, const Eigen::Vector2d& wallProbe) -> std::optional<double> {
-    restsOnWall = false;
-    double h = topHeight - std::max(options.minimumThickness, interpolatedAt(borderThickness, q) / probe.tiltCosine(q));
+  struct Bottom {
+    double height;
+    bool onWall;  // raised onto bone the skull still has there
+  };
+  auto bottomAt = [&](const Eigen::Vector2d& q, double topHeight, const Eigen::Vector2d& wallProbe) -> std::optional<Bottom> {
+    double h = 0.0;
     if (options.insideSurface == InsideSurface::Reference) {
       const auto hit = probe.referenceTable(q, MarkerSide::Inside);
       if (!hit) return std::nullopt;
       h = patch.height(hit->point) + interpolatedAt(insideMisfit, q);
+    } else {
+      h = topHeight - std::max(options.minimumThickness, interpolatedAt(borderThickness, q) / probe.tiltCosine(q));
     }
-    if (const auto wall = probe.boneTopBetween(wallProbe, h, topHeight + kWallAbove)) {
-      h = std::max(h, *wall + options.clearance);
-      restsOnWall = true;
-    }
-    return std::min(h, topHeight - options.minimumThickness);
+    const auto wall = probe.boneTopBetween(wallProbe, h, topHeight + kWallAbove);
+    if (wall) h = std::max(h, *wall + options.clearance);
+    return Bottom{std::min(h, topHeight - options.minimumThickness), wall.has_value()};
+  };
+  auto addInside = [&](MarkerKind kind, const Eigen::Vector2d& q, const std::optional<Bottom>& bottom) {
+    if (!bottom) throw noSurface(MarkerSide::Inside, q);
+    add(kind, MarkerSide::Inside, patch.lift(q, bottom->height));
+    if (bottom->onWall) proposal.onWall.push_back(proposal.markers.back().id);
   };
   for (std::size_t k = 0; k < n; ++k) {
     // Just inside the rim: at the rim itself the ray meets the rim's own edge.
     const Eigen::Vector2d inward = implantBorder[k] - kRimInset * border[k].normalized();
-    const auto h = bottomAt(implantBorder[k], patch.height(outsideEdge[k]), inward);
-    if (!h) throw noSurface(MarkerSide::Inside, border[k]);
-    add(MarkerKind::Edge, MarkerSide::Inside, patch.lift(implantBorder[k], *h));
-    if (restsOnWall) proposal.onWall.push_back(proposal.markers.back().id);
+    addInside(MarkerKind::Edge, implantBorder[k], bottomAt(implantBorder[k], patch.height(outsideEdge[k]), inward));
   }
-  for (std::size_t i = 0; i < covered.size(); ++i) {
-    const auto h = bottomAt(covered[i], top[i], covered[i]);
-    if (!h) throw noSurface(MarkerSide::Inside, covered[i]);
-    add(MarkerKind::Surface, MarkerSide::Inside, patch.lift(covered[i], *h));
-    if (restsOnWall) proposal.onWall.push_back(proposal.markers.back().id);
-  }
+  for (std::size_t i = 0; i < covered.size(); ++i) addInside(MarkerKind::Surface, covered[i], bottomAt(covered[i], top[i], covered[i]));
   return proposal;
 }
 

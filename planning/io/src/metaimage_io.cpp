@@ -3,12 +3,14 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <charconv>
 #include <cstring>
 #include <map>
 #include <sstream>
+#include <string_view>
 
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/io/file_io.hpp"
@@ -41,14 +43,22 @@ std::vector<double> numbers(const std::string& value, std::size_t count, const s
   return result;
 }
 
+// MetaImage's names of the voxel types, for reading and writing.
+constexpr std::array<std::pair<std::string_view, ScalarType>, 8> kElementTypes = {{
+    {"MET_CHAR", ScalarType::Int8}, {"MET_UCHAR", ScalarType::UInt8}, {"MET_SHORT", ScalarType::Int16},
+    {"MET_USHORT", ScalarType::UInt16}, {"MET_INT", ScalarType::Int32}, {"MET_UINT", ScalarType::UInt32},
+    {"MET_FLOAT", ScalarType::Float32}, {"MET_DOUBLE", ScalarType::Float64}}};
+
 ScalarType elementType(const std::string& name, const std::filesystem::path& path) {
-  static const std::map<std::string, ScalarType> types = {
-      {"MET_CHAR", ScalarType::Int8},   {"MET_UCHAR", ScalarType::UInt8},  {"MET_SHORT", ScalarType::Int16},
-      {"MET_USHORT", ScalarType::UInt16}, {"MET_INT", ScalarType::Int32},   {"MET_UINT", ScalarType::UInt32},
-      {"MET_FLOAT", ScalarType::Float32}, {"MET_DOUBLE", ScalarType::Float64}};
-  const auto it = types.find(name);
-  if (it == types.end()) throw FileError(path, "ElementType " + name + " is not supported");
-  return it->second;
+  for (const auto& [metName, type] : kElementTypes)
+    if (metName == name) return type;
+  throw FileError(path, "ElementType " + name + " is not supported");
+}
+
+std::string_view elementTypeName(ScalarType type) {
+  for (const auto& [metName, t] : kElementTypes)
+    if (t == type) return metName;
+  return "MET_UCHAR";  // unreachable: every ScalarType is in the table
 }
 
 bool isTrue(const std::string& value) {
@@ -168,10 +178,6 @@ Volume readMetaImage(const std::filesystem::path& path) {
 void writeMetaImage(const std::filesystem::path& path, const Volume& volume) {
   if (lowerCaseExtension(path) != ".mha") throw FileError(path, "a MetaImage is written as .mha (header and voxels in one file)");
   validateVolume(volume, path.string());
-  static const std::map<ScalarType, std::string> names = {
-      {ScalarType::Int8, "MET_CHAR"},   {ScalarType::UInt8, "MET_UCHAR"},  {ScalarType::Int16, "MET_SHORT"},
-      {ScalarType::UInt16, "MET_USHORT"}, {ScalarType::Int32, "MET_INT"},   {ScalarType::UInt32, "MET_UINT"},
-      {ScalarType::Float32, "MET_FLOAT"}, {ScalarType::Float64, "MET_DOUBLE"}};
   std::ostringstream header;
   header.precision(17);
   const Eigen::Matrix3d& d = volume.direction;
@@ -180,7 +186,7 @@ void writeMetaImage(const std::filesystem::path& path, const Volume& volume) {
          << ' ' << d(0, 2) << ' ' << d(1, 2) << ' ' << d(2, 2) << "\nOffset = " << volume.origin.x() << ' ' << volume.origin.y() << ' '
          << volume.origin.z() << "\nAnatomicalOrientation = RAI\nElementSpacing = " << volume.spacing.x() << ' ' << volume.spacing.y()
          << ' ' << volume.spacing.z() << "\nDimSize = " << volume.size[0] << ' ' << volume.size[1] << ' ' << volume.size[2]
-         << "\nElementType = " << names.at(volume.type) << "\nElementDataFile = LOCAL\n";
+         << "\nElementType = " << elementTypeName(volume.type) << "\nElementDataFile = LOCAL\n";
   std::string bytes = header.str();
   bytes.append(reinterpret_cast<const char*>(volume.data.data()), volume.data.size());  // little-endian, as every reader here
   writeFileAtomically(path, bytes);

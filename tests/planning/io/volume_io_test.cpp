@@ -1,5 +1,8 @@
-// NRRD and MetaImage reading: geometry (sizes, spacing, origin, LPS directions) and voxel values.
+// NRRD and MetaImage reading, and MetaImage writing: geometry (sizes, spacing, origin, LPS directions) and voxel values.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
 
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/io/volume_io.hpp"
@@ -54,6 +57,24 @@ TEST(VolumeIo, BundledHeadCtKeepsItsSignedVoxels) {
   double highest = 0.0;
   for (std::size_t i = 0; i < v.voxelCount(); ++i) highest = std::max(highest, v.value(i));
   EXPECT_GT(highest, 1150.0);  // bone is present (values are about HU + 1024)
+}
+
+TEST(VolumeIo, WrittenMetaImageReadsBackTheSame) {
+  // The signed CT, its spacing and origin, with a direction that is not the identity.
+  Volume v = readVolume(fs::path(CALVARIA_ASSETS) / "ct" / "headsq.mhd");
+  v.direction << 0, 1, 0, -1, 0, 0, 0, 0, 1;
+  v.origin = Eigen::Vector3d(-12.5, 3.25, 100.0);
+  const fs::path path = fs::temp_directory_path() / ("calvaria_volume_io_" + std::to_string(::getpid()) + ".mha");
+  writeMetaImage(path, v);
+  const Volume back = readVolume(path);
+  fs::remove(path);
+  EXPECT_EQ(back.size, v.size);
+  EXPECT_EQ(back.type, v.type);
+  EXPECT_EQ(back.spacing, v.spacing);
+  EXPECT_EQ(back.origin, v.origin);
+  EXPECT_EQ(back.direction, v.direction);
+  EXPECT_EQ(back.data, v.data);
+  EXPECT_THROW(writeMetaImage(fs::temp_directory_path() / "volume.mhd", v), FileError);  // only .mha
 }
 
 TEST(VolumeIo, UnknownExtensionIsRefused) { EXPECT_THROW(readVolume("head.dcm"), FileError); }
