@@ -142,7 +142,6 @@ ImplantDesign designImplant(const SurfaceIndex& skullIndex, const ImplantDesignO
   const SurfaceIndex referenceIndex(design.referenceMesh);
 
   // Markers: proposed, or the user's, checked against their surfaces.
-  std::vector<std::string> onWall;
   if (options.markers) {
     checkMarkersOnSurfaces(*options.markers, skullIndex, referenceIndex, options.proposal.tableTolerance);
     design.markers = *options.markers;
@@ -153,10 +152,9 @@ ImplantDesign designImplant(const SurfaceIndex& skullIndex, const ImplantDesignO
     const MarkerProposal proposed = proposeMarkers(skullIndex, referenceIndex, design.patch, proposal, &guideIndex);
     design.markers = proposed.markers;
     design.medianBoneThickness = proposed.medianBoneThickness;
-    onWall = proposed.onWall;
   }
   design.smoothedMarkers = smoothMarkers(design.markers, design.patch.axis, options.smoothing);
-  keepInsideUnderOutside(design.smoothedMarkers, design.markers, onWall, design.patch, options.proposal.minimumThickness);
+  keepInsideOutOfBone(design.smoothedMarkers, skullIndex, design.patch, options.proposal.minimumThickness, options.proposal.clearance);
   design.solid = buildImplantSolid(design.markers, design.smoothedMarkers, design.patch, options.solid);
 
   // How well the implant's outer border meets the skull: points every 0.5 mm along it.

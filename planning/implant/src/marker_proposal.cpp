@@ -6,8 +6,6 @@
 #include <cmath>
 #include <map>
 #include <numbers>
-#include <unordered_map>
-#include <unordered_set>
 
 #include "bone_tables.hpp"
 #include "calvaria/planning/common/error.hpp"
@@ -458,13 +456,13 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& ref
   };
 
   // Where the markers go across the patch: the same places for the outside and the inside, so that
-  // both surfaces are triangulated alike and cannot cross between markers. Besides the lattice, a
-  // row just inside the border follows the defect's wall.
+  // both surfaces are triangulated alike and cannot cross between markers. The lattice first (the
+  // markers a user drags across the defect), then a row just inside the border along the defect's wall.
   std::vector<Eigen::Vector2d> places;
-  for (const Eigen::Vector2d& q : shrunk(implantBorder, kWallRow))
-    if (insidePolygon(implantBorder, q) && distanceToPolygon(implantBorder, q) > 0.5 * kWallRow) places.push_back(q);
   for (const Eigen::Vector2d& q : latticeInside(implantBorder, options.spacing))
     if (distanceToPolygon(implantBorder, q) > kWallRow + 0.5 * options.spacing) places.push_back(q);
+  for (const Eigen::Vector2d& q : shrunk(implantBorder, kWallRow))
+    if (insidePolygon(implantBorder, q) && distanceToPolygon(implantBorder, q) > 0.5 * kWallRow) places.push_back(q);
   places = spreadApart(places, kMinimumMarkerGap);
 
   // The outside surface over each place; a few places may fall in a small hole of the reference
@@ -511,11 +509,7 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& ref
     for (std::size_t k = 0; k < n; ++k)
       if (const auto beneath = probe.referenceTable(border[k], MarkerSide::Inside))
         insideMisfit.emplace_back(border[k], (patch.height(outsideEdge[k]) - borderThickness[k].second) - patch.height(beneath->point));
-  struct Bottom {
-    double height;
-    bool onWall;  // raised onto bone the skull still has there
-  };
-  auto bottomAt = [&](const Eigen::Vector2d& q, double topHeight, const Eigen::Vector2d& wallProbe) -> std::optional<Bottom> {
+  auto bottomAt = [&](const Eigen::Vector2d& q, double topHeight, const Eigen::Vector2d& wallProbe) -> std::optional<double> {
     double h = 0.0;
     if (options.insideSurface == InsideSurface::Reference) {
       const auto hit = probe.referenceTable(q, MarkerSide::Inside);
@@ -524,14 +518,12 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& ref
     } else {
       h = topHeight - std::max(options.minimumThickness, interpolatedAt(borderThickness, q) / probe.tiltCosine(q));
     }
-    const auto wall = probe.boneTopBetween(wallProbe, h, topHeight + kWallAbove);
-    if (wall) h = std::max(h, *wall + options.clearance);
-    return Bottom{std::min(h, topHeight - options.minimumThickness), wall.has_value()};
+    if (const auto wall = probe.boneTopBetween(wallProbe, h, topHeight + kWallAbove)) h = std::max(h, *wall + options.clearance);
+    return std::min(h, topHeight - options.minimumThickness);
   };
-  auto addInside = [&](MarkerKind kind, const Eigen::Vector2d& q, const std::optional<Bottom>& bottom) {
-    if (!bottom) throw noSurface(MarkerSide::Inside, q);
-    add(kind, MarkerSide::Inside, patch.lift(q, bottom->height));
-    if (bottom->onWall) proposal.onWall.push_back(proposal.markers.back().id);
+  auto addInside = [&](MarkerKind kind, const Eigen::Vector2d& q, const std::optional<double>& height) {
+    if (!height) throw noSurface(MarkerSide::Inside, q);
+    add(kind, MarkerSide::Inside, patch.lift(q, *height));
   };
   for (std::size_t k = 0; k < n; ++k) {
     // Just inside the rim: at the rim itself the ray meets the rim's own edge.
@@ -542,11 +534,8 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& ref
   return proposal;
 }
 
-void keepInsideUnderOutside(std::vector<ImplantMarker>& smoothed, const std::vector<ImplantMarker>& placed,
-                            const std::vector<std::string>& onWall, const DefectPatch& patch, double minimumThickness) {
-  std::unordered_map<std::string, double> placedHeight;
-  for (const ImplantMarker& marker : placed) placedHeight[marker.id] = patch.height(marker.position);
-  const std::unordered_set<std::string> resting(onWall.begin(), onWall.end());
+void keepInsideOutOfBone(std::vector<ImplantMarker>& smoothed, const SurfaceIndex& skull, const DefectPatch& patch,
+                         double minimumThickness, double clearance) {
   // The outside height at each place, by the place's position on the patch to 1 µm.
   auto key = [&](const Eigen::Vector3d& p) {
     const Eigen::Vector2d q = patch.flatten(p);
@@ -557,10 +546,19 @@ void keepInsideUnderOutside(std::vector<ImplantMarker>& smoothed, const std::vec
     if (marker.side == MarkerSide::Outside) outsideHeight[key(marker.position)] = patch.height(marker.position);
   for (ImplantMarker& marker : smoothed) {
     if (marker.side != MarkerSide::Inside) continue;
+    const auto above = outsideHeight.find(key(marker.position));
     double h = patch.height(marker.position);
-    if (resting.count(marker.id)) h = std::max(h, placedHeight.at(marker.id));
-    if (const auto above = outsideHeight.find(key(marker.position)); above != outsideHeight.end())
-      h = std::min(h, above->second - minimumThickness);
+    // Smoothing leaves edge markers where they are; a surface marker it lowered into the bone of
+    // the defect's wall goes back up onto it, as proposeMarkers placed it.
+    if (marker.kind == MarkerKind::Surface && above != outsideHeight.end()) {
+      const double top = above->second + kWallAbove;
+      const Eigen::Vector3d from = marker.position + (top - h) * patch.axis;
+      for (const SurfaceHit& hit : skull.allHits(from, -patch.axis, top - h)) {
+        h = hit.normal.dot(patch.axis) > 0.0 ? std::max(h, patch.height(hit.point) + clearance) : top;
+        break;
+      }
+    }
+    if (above != outsideHeight.end()) h = std::min(h, above->second - minimumThickness);
     marker.position += (h - patch.height(marker.position)) * patch.axis;
   }
 }

@@ -40,16 +40,15 @@ struct MarkerProposalOptions {
 struct MarkerProposal {
   std::vector<ImplantMarker> markers;
   double medianBoneThickness = 0.0;  // mm, outer to inner table just outside the border
-  // Inside markers resting on the defect's wall (bone the skull still has under the implant):
-  // smoothing must not lower them into it.
-  std::vector<std::string> onWall;
 };
 
-// After smoothing: the inside markers of `onWall` no lower than they were placed, and every inside
-// marker at least `minimumThickness` under the outside marker at its place, so that the two
-// surfaces, triangulated alike, never cross.
-void keepInsideUnderOutside(std::vector<ImplantMarker>& smoothed, const std::vector<ImplantMarker>& placed,
-                            const std::vector<std::string>& onWall, const DefectPatch& patch, double minimumThickness);
+// After smoothing, which may lower inside surface markers into the bone of a bevelled or carved
+// wall: each goes back up onto the bone under it (plus `clearance`), and every inside marker stays at
+// least `minimumThickness` under the outside marker at its place, so that the two surfaces,
+// triangulated alike, never cross. It asks only the skull and the markers, so that markers
+// recorded into a plan give the same implant again.
+void keepInsideOutOfBone(std::vector<ImplantMarker>& smoothed, const SurfaceIndex& skull, const DefectPatch& patch,
+                         double minimumThickness, double clearance);
 
 // The defect's outer border on the patch plane: where rays parallel to the axis first meet the
 // skull's outer table, at equal angles about the axis (counter-clockwise), `spacing` apart. A
