@@ -384,18 +384,19 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& ref
   // A wall is as wide as its neighbours: a rim found much farther out than those beside it is a
   // groove or a fold of the bone beyond, not the wall's top (it made a spike of the border).
   std::vector<std::optional<double>> rimHeight(n);
+  const Polygon begins = outer.points;  // where bone begins: the walls' widths are measured from it
   for (std::size_t k = 0; k < n; ++k) {
     if (!rims[k]) continue;
     std::vector<double> widths;
     for (std::size_t step = 0; step <= 2 * kRimNeighbours; ++step) {  // k - kRimNeighbours .. k + kRimNeighbours, round the border
       const std::size_t i = (k + n + step - kRimNeighbours) % n;
-      if (rims[i]) widths.push_back(rims[i]->at.norm() - outer.points[i].norm());
+      if (rims[i]) widths.push_back(rims[i]->at.norm() - begins[i].norm());
     }
-    const double width = rims[k]->at.norm() - outer.points[k].norm(), usual = detail::median(widths);
+    const double width = rims[k]->at.norm() - begins[k].norm(), usual = detail::median(widths);
     if (width > usual + kRimOutlier) {  // as wide as the walls beside it, as high as their rims
       const Rim& before = rims[(k + n - 1) % n].value_or(*rims[k]);
       const Rim& after = rims[(k + 1) % n].value_or(*rims[k]);
-      outer.points[k] = (outer.points[k].norm() + usual) * outer.points[k].normalized();
+      outer.points[k] = (begins[k].norm() + usual) * begins[k].normalized();
       rimHeight[k] = 0.5 * (before.height + after.height);
       continue;
     }
