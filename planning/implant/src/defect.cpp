@@ -21,8 +21,7 @@ Error noBoneError(const DefectSpec& spec) {
 
 // A round ball or a round perpendicular cylinder: the primitives, as defects were always cut.
 bool isPlain(const DefectSpec& spec) {
-  return spec.aspect == 1.0 && spec.irregularity == 0.0 && spec.raggedness == 0.0 &&
-         (spec.shape == DefectShape::Sphere || spec.bevelDegrees == 0.0);
+  return spec.aspect == 1.0 && spec.irregularity == 0.0 && spec.raggedness == 0.0 && spec.bevelDegrees == 0.0;
 }
 
 }  // namespace

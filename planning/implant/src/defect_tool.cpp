@@ -26,6 +26,8 @@ DefectTool::DefectTool(const DefectSpec& spec, const Eigen::Vector3d& axis) : sp
   if (!(spec.radius > 0.0)) throw Error(fmt::format("defect: the radius must be positive, not {} mm", spec.radius));
   if (!(spec.aspect >= 1.0 && spec.aspect <= 10.0))
     throw Error(fmt::format("defect: the outline's aspect must be from 1 to 10, not {}", spec.aspect));
+  if (spec.shape == DefectShape::Sphere && spec.bevelDegrees != 0.0)
+    throw Error("defect: a ball-carved defect has no bevel; the bevel is for a cylinder (a saw cut)");
   if (!(std::abs(spec.bevelDegrees) < 80.0))
     throw Error(fmt::format("defect: the bevel must be less than 80 degrees either way, not {}", spec.bevelDegrees));
   if (!(spec.raggedness >= 0.0 && spec.raggedness < 0.5 * spec.radius))

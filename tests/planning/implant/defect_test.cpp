@@ -3,9 +3,11 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/implant/defect.hpp"
+#include "calvaria/planning/implant/defect_tool.hpp"
 #include "calvaria/planning/mesh/mesh_topology.hpp"
 #include "synthetic_meshes.hpp"
 
@@ -49,6 +51,30 @@ TEST(Defect, SphereDefectKeepsTheShellClosed) {
   const DefectResult result = makeDefect(shell, spec);
   EXPECT_TRUE(meshStatistics(result.defective).watertight);
   EXPECT_NEAR(signedVolume(result.defective) + result.removedVolume, signedVolume(shell), 1e-3 * signedVolume(shell));
+}
+
+TEST(Defect, BevelledOvalRaggedCutRemovesTheBoneOfItsToolAndBadShapesAreRefused) {
+  const TriMesh shell = testing::sphericalShell(80.0, 73.0);
+  DefectSpec spec;
+  spec.centre = Eigen::Vector3d(80.0, 0.0, 0.0);
+  spec.radius = 18.0;
+  spec.bevelDegrees = 30.0;
+  spec.aspect = 1.8;
+  spec.raggedness = 1.5;
+  const DefectResult result = makeDefect(shell, spec);
+  EXPECT_TRUE(meshStatistics(result.defective).watertight);
+  EXPECT_TRUE(meshStatistics(result.piece).watertight);
+  EXPECT_NEAR(signedVolume(result.defective) + result.removedVolume, signedVolume(shell), 1e-3 * signedVolume(shell));
+  // Wider at the outer table than at the inner: the piece reaches farther from the axis outside.
+  const DefectTool tool(spec, result.axis);
+  EXPECT_GT(tool.radiusAt(0.0, 0.0), tool.radiusAt(0.0, -7.0) + 7.0 * std::tan(30.0 * std::numbers::pi / 180.0) - 2.0 * spec.raggedness);
+  // A bevel on a ball, a squashed or inside-out outline, a negative raggedness: each refused.
+  std::vector<DefectSpec> wrong(4, spec);
+  wrong[0].shape = DefectShape::Sphere;
+  wrong[1].aspect = 0.5;
+  wrong[2].raggedness = -1.0;
+  wrong[3].irregularity = 0.9;
+  for (const DefectSpec& bad : wrong) EXPECT_THROW(makeDefect(shell, bad), Error);
 }
 
 TEST(Defect, DefectAwayFromTheBoneIsAnError) {
