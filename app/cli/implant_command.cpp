@@ -98,6 +98,8 @@ void runImplant(const ImplantArguments& arguments, const CLI::App& command) {
   if (design.found)
     std::printf("defect           found by %s evidence near (%.1f, %.1f, %.1f)\n", design.found->evidence.c_str(),
                 design.found->centre.x(), design.found->centre.y(), design.found->centre.z());
+  if (!design.foundAlso.empty())
+    std::printf("also seen        %s (--defect-center picks one)\n", describeCandidates(design.foundAlso).c_str());
   std::printf("defect centre    (%.1f, %.1f, %.1f), axis (%.3f, %.3f, %.3f), border radius up to %.1f mm\n", c.x(), c.y(), c.z(),
               design.patch.axis.x(), design.patch.axis.y(), design.patch.axis.z(), design.defectRadius);
   std::printf("template         %s: %s (fit rms %.2f mm)\n", referenceMethodName(design.referenceMethod), design.referenceReason.c_str(),
@@ -111,6 +113,11 @@ void runImplant(const ImplantArguments& arguments, const CLI::App& command) {
               static_cast<long long>(design.solid.mesh.F.rows()), design.solid.volume, design.solid.outerArea, design.solid.thicknessMin,
               design.solid.thicknessMax);
   std::printf("border fit       implant border to skull: mean %.2f mm, max %.2f mm\n", design.borderDistanceMean, design.borderDistanceMax);
+  std::printf("side wall        %s; gap to the defect's wall: mean %.2f mm, max %.2f mm\n", design.insidePlacement.c_str(),
+              design.sideWallGapMean, design.sideWallGapMax);
+  if (design.predictedBoneVolume > 0.0)
+    std::printf("confidence       %.0f%% of the border open; volume %.2f of the %.0f mm³ the template predicts\n",
+                100.0 * design.openBorderFraction, design.solid.volume / design.predictedBoneVolume, design.predictedBoneVolume);
   std::printf("time             %.2f s after loading\n", seconds);
 }
 

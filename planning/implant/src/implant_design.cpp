@@ -57,7 +57,36 @@ LocatedDefect locateDefect(const SurfaceIndex& skull, Eigen::Vector3d centre, co
   return located;
 }
 
+// The gap between the implant's side wall and the defect's wall, at each wall face's centroid and
+// near its corners, and the bone the template predicts: the mean of the outside's and the inside's
+// area by the bone's thickness at the border.
+void measureConfidence(ImplantDesign& design, const SurfaceIndex& skull) {
+  const TriMesh& mesh = design.solid.mesh;
+  double sum = 0.0, wallArea = 0.0;
+  int count = 0;
+  design.sideWallGapMax = 0.0;
+  for (Eigen::Index f = design.solid.sideWallFaceStart; f < mesh.F.rows(); ++f) {
+    const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)), c = mesh.V.row(mesh.F(f, 2));
+    wallArea += 0.5 * (b - a).cross(c - a).norm();
+    for (const Eigen::Vector3d& p : {Eigen::Vector3d((a + b + c) / 3.0), Eigen::Vector3d((4.0 * a + b + c) / 6.0),
+                                     Eigen::Vector3d((a + 4.0 * b + c) / 6.0), Eigen::Vector3d((a + b + 4.0 * c) / 6.0)}) {
+      const auto nearest = skull.closestPoint(p, 30.0);
+      const double d = nearest ? nearest->distance : 30.0;
+      sum += d;
+      ++count;
+      design.sideWallGapMax = std::max(design.sideWallGapMax, d);
+    }
+  }
+  design.sideWallGapMean = count > 0 ? sum / count : 0.0;
+  const double innerArea = std::max(0.0, design.solid.area - design.solid.outerArea - wallArea);
+  design.predictedBoneVolume = 0.5 * (design.solid.outerArea + innerArea) * design.medianBoneThickness;
+}
+
+constexpr std::size_t kCandidatesTried = 4;  // defects found, the likeliest first, that a design is tried on
+
 }  // namespace
+
+ImplantDesign designAt(const SurfaceIndex& skullIndex, ImplantDesign design, const Eigen::Vector3d& hint, const ImplantDesignOptions& options);
 
 ImplantDesign designImplant(const TriMesh& skull, const ImplantDesignOptions& options) {
   checkSmoothingOptions(options.smoothing);  // before the index is built, so a typo is reported at once
@@ -81,19 +110,40 @@ ImplantDesign designImplant(const SurfaceIndex& skullIndex, const ImplantDesignO
     design.symmetryPlane = estimateSymmetryPlane(skull, planeOptions).plane;
   }
 
-  Eigen::Vector3d hint;
-  if (options.located) {
-    hint = options.located->patch.centre;
-  } else if (options.defectCentre) {
-    hint = *options.defectCentre;
+  if (options.located) return designAt(skullIndex, std::move(design), options.located->patch.centre, options);
+  if (options.defectCentre) {
+    const Eigen::Vector3d& hint = *options.defectCentre;
     if (!hint.allFinite()) throw Error("implant: the defect centre must be three finite numbers");
     if (!skullIndex.closestPoint(hint, 60.0))
       throw Error(fmt::format("implant: the defect centre ({:.1f}, {:.1f}, {:.1f}) is more than 60 mm from the skull", hint.x(),
                               hint.y(), hint.z()));
-  } else {
-    design.found = findDefect(skullIndex, *design.symmetryPlane, options.search);
-    hint = design.found->centre;
+    return designAt(skullIndex, std::move(design), hint, options);
   }
+  // Found without help: the likeliest defect first; where its border or its template cannot be
+  // made (an opening that is not the defect), the next, and when none can, all of them by name.
+  const std::vector<FoundDefect> candidates = findDefectCandidates(skullIndex, *design.symmetryPlane, options.search);
+  if (candidates.empty()) findDefect(skullIndex, *design.symmetryPlane, options.search);  // throws its "no defect found"
+  std::string firstRefusal;
+  for (std::size_t i = 0; i < std::min<std::size_t>(candidates.size(), kCandidatesTried); ++i) {
+    ImplantDesign attempt = design;
+    attempt.found = candidates[i];
+    attempt.foundAlso.assign(candidates.begin(), candidates.end());
+    attempt.foundAlso.erase(attempt.foundAlso.begin() + static_cast<std::ptrdiff_t>(i));
+    try {
+      return designAt(skullIndex, std::move(attempt), candidates[i].centre, options);
+    } catch (const FoldedSolidError&) {
+      throw;  // the defect was found; its design is what failed
+    } catch (const Error& error) {
+      if (firstRefusal.empty()) firstRefusal = error.what();
+    }
+  }
+  throw Error(fmt::format("implant: no defect it saw could be designed for (the likeliest: {}); it saw: {}; give the defect centre "
+                          "with --defect-center X,Y,Z",
+                          firstRefusal, describeCandidates(candidates)));
+}
+
+ImplantDesign designAt(const SurfaceIndex& skullIndex, ImplantDesign design, const Eigen::Vector3d& hint, const ImplantDesignOptions& options) {
+  const TriMesh& skull = skullIndex.mesh();
   const LocatedDefect located = options.located ? *options.located : locateDefect(skullIndex, hint, options);
   design.patch = located.patch;
   design.defectRadius = located.radius;
@@ -142,20 +192,42 @@ ImplantDesign designImplant(const SurfaceIndex& skullIndex, const ImplantDesignO
   const SurfaceIndex referenceIndex(design.referenceMesh);
 
   // Markers: proposed, or the user's, checked against their surfaces.
+  auto buildFromMarkers = [&] {
+    design.smoothedMarkers = smoothMarkers(design.markers, design.patch.axis, options.smoothing);
+    keepInsideOutOfBone(design.smoothedMarkers, skullIndex, design.patch, options.proposal.minimumThickness, options.proposal.clearance);
+    design.solid = buildImplantSolid(design.markers, design.smoothedMarkers, design.patch, options.solid);
+  };
   if (options.markers) {
     checkMarkersOnSurfaces(*options.markers, skullIndex, referenceIndex, options.proposal.tableTolerance);
     design.markers = *options.markers;
+    design.insidePlacement = "the user's markers";
+    buildFromMarkers();
   } else {
     MarkerProposalOptions proposal = options.proposal;
     proposal.proposeInside = !options.solid.thickness;
     const SurfaceIndex guideIndex(located.guide);
-    const MarkerProposal proposed = proposeMarkers(skullIndex, referenceIndex, design.patch, proposal, &guideIndex);
-    design.markers = proposed.markers;
-    design.medianBoneThickness = proposed.medianBoneThickness;
+    auto propose = [&] {
+      const MarkerProposal proposed = proposeMarkers(skullIndex, referenceIndex, design.patch, proposal, &guideIndex);
+      design.markers = proposed.markers;
+      design.medianBoneThickness = proposed.medianBoneThickness;
+      design.openBorderFraction = proposed.openBorderFraction;
+      design.insideFollowsWall = proposal.insideFollowsWall && proposal.proposeInside;
+    };
+    propose();
+    try {
+      buildFromMarkers();
+      design.insidePlacement = design.insideFollowsWall ? "along the defect's wall to the inner table's rim" : "under the outside's border";
+    } catch (const FoldedSolidError& folded) {
+      if (!design.insideFollowsWall) throw;
+      // The wall's rims fold the solid (a wall that overhangs the defect steeply, a ragged rim):
+      // the inside's border goes under the outside's, which cannot fold, and the report says so.
+      proposal.insideFollowsWall = false;
+      propose();
+      buildFromMarkers();
+      design.insidePlacement = fmt::format("under the outside's border: along the wall {}", folded.what());
+    }
   }
-  design.smoothedMarkers = smoothMarkers(design.markers, design.patch.axis, options.smoothing);
-  keepInsideOutOfBone(design.smoothedMarkers, skullIndex, design.patch, options.proposal.minimumThickness, options.proposal.clearance);
-  design.solid = buildImplantSolid(design.markers, design.smoothedMarkers, design.patch, options.solid);
+  measureConfidence(design, skullIndex);
 
   // How well the implant's outer border meets the skull: points every 0.5 mm along it.
   std::vector<Eigen::Vector3d> loop;  // the outside edge markers, in border order

@@ -26,10 +26,26 @@ nlohmann::ordered_json implantReportObject(const ImplantDesign& design, const st
   report["outer_area_mm2"] = rounded(design.solid.outerArea, 0.01);
   report["thickness_mm"] = {{"min", rounded(design.solid.thicknessMin)}, {"max", rounded(design.solid.thicknessMax)}};
   report["border_to_defect_mm"] = {{"mean", rounded(design.borderDistanceMean)}, {"max", rounded(design.borderDistanceMax)}};
+  nlohmann::ordered_json confidence = {{"template_fit_rms_mm", rounded(design.referenceFitRms)},
+                                       {"open_border_fraction", rounded(design.openBorderFraction)},
+                                       {"border_bone_thickness_mm", rounded(design.medianBoneThickness)},
+                                       {"side_wall_gap_mm", {{"mean", rounded(design.sideWallGapMean)}, {"max", rounded(design.sideWallGapMax)}}},
+                                       {"inside_border", design.insidePlacement}};
+  if (design.predictedBoneVolume > 0.0) {
+    confidence["predicted_bone_volume_mm3"] = rounded(design.predictedBoneVolume, 0.01);
+    confidence["volume_to_predicted"] = rounded(design.solid.volume / design.predictedBoneVolume);
+  }
+  report["confidence"] = confidence;
   report["defect"] = {{"centre", point(design.patch.centre)},
                       {"axis", {rounded(design.patch.axis.x(), 1e-6), rounded(design.patch.axis.y(), 1e-6), rounded(design.patch.axis.z(), 1e-6)}},
                       {"border_radius_max_mm", rounded(design.defectRadius)},
                       {"found_by", design.found ? design.found->evidence : "given"}};
+  if (!design.foundAlso.empty()) {
+    nlohmann::ordered_json seen = nlohmann::ordered_json::array();
+    for (const FoundDefect& other : design.foundAlso)
+      seen.push_back({{"centre", point(other.centre)}, {"radius_mm", rounded(other.radius)}, {"evidence", other.evidence}});
+    report["defect"]["also_seen"] = seen;
+  }
   nlohmann::ordered_json referenceEntry = {{"method", referenceMethodName(design.referenceMethod)},
                                           {"reason", design.referenceReason},
                                           {"fit_rms_mm", rounded(design.referenceFitRms)}};

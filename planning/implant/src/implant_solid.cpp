@@ -106,6 +106,7 @@ ImplantSolid buildImplantSolid(const std::vector<ImplantMarker>& placed, const s
   std::vector<int> outerLoop(static_cast<std::size_t>(outside.borderCount)), innerLoop(static_cast<std::size_t>(inside.borderCount));
   for (int k = 0; k < outside.borderCount; ++k) outerLoop[static_cast<std::size_t>(k)] = k;
   for (int k = 0; k < inside.borderCount; ++k) innerLoop[static_cast<std::size_t>(k)] = k + static_cast<int>(no);
+  result.sideWallFaceStart = static_cast<Eigen::Index>(faces.size() / 3);
   zipBorders(solid, outerLoop, innerLoop, faces);
   solid.F = Eigen::Map<const Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>>(faces.data(), static_cast<Eigen::Index>(faces.size() / 3), 3);
 
@@ -114,7 +115,7 @@ ImplantSolid buildImplantSolid(const std::vector<ImplantMarker>& placed, const s
   if (!(result.volume > 0.0))
     throw Error("implant: the inside surface lies outside the outside surface; check the inside markers or the thickness");
   if (const std::size_t crossings = options.checkSelfIntersections ? selfIntersectingFacePairs(solid) : 0; crossings > 0)
-    throw Error(fmt::format("implant: the solid intersects itself ({} pairs of faces cross); the inside and outside markers "
+    throw FoldedSolidError(fmt::format("implant: the solid intersects itself ({} pairs of faces cross); the inside and outside markers "
                             "are too close or out of order",
                             crossings));
   result.area = surfaceArea(solid);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <numbers>
 
@@ -30,6 +31,7 @@ constexpr std::size_t kRimNeighbours = 3;    // border points either side a rim 
 constexpr double kRimOutlier = 4.0;  // mm wider than theirs that a wall is not believed
 constexpr double kRimInset = 0.5;    // mm inside the rim where the wall under the border is probed
 constexpr double kWallAbove = 0.5;   // mm above the outside surface that bone still counts as the wall
+constexpr double kInnerRimBack = 1.0;  // mm inside where bone begins from above that the inner rim is looked for
 constexpr double kWallRow = 1.5;     // mm inside the border: a row of markers along the wall
 constexpr double kMinimumMarkerGap = 0.4;  // mm between two markers of one surface
 
@@ -72,6 +74,18 @@ class RayProbe {
     const auto tables = skullNearGuide(q);
     if (!tables || !tables->entry) return std::nullopt;
     return patch_.height(tables->entry->point);
+  }
+
+  // The height at which bone is first entered going up from `depth` mm under the reference's outer
+  // surface at q: the inner table, or a wall that overhangs the defect (a bevel wider inside). nullopt
+  // where the reference has no surface there, the ray starts in bone, or meets none below the reference.
+  std::optional<double> undersideHeight(const Eigen::Vector2d& q, double depth) const {
+    const auto top = referenceTable(q, MarkerSide::Outside);
+    if (!top) return std::nullopt;
+    const double topHeight = patch_.height(top->point);
+    const auto hit = skull_.firstHit(patch_.lift(q, topHeight - depth), patch_.axis, depth + kWallAbove);
+    if (!hit || hit->normal.dot(patch_.axis) >= 0.0) return std::nullopt;
+    return patch_.height(hit->point);
   }
 
   // The top of the skull's bone under q when it lies between the heights `low` and `high`: the
@@ -170,22 +184,25 @@ double borderDistance(const RayProbe& probe, double angle, double limit) {
   return -1.0;
 }
 
-// Where the outer table begins beyond a border point found where bone begins: out along the
-// direction the heights of the first bone met climb the defect's wall (bevelled, carved, ragged)
-// until they run parallel to the reference, which follows the table's curve. nullopt when they never do.
+// Where a table begins beyond a border point found where bone begins: out along the direction the
+// heights of the first bone met (from above: the outer table; from below: the inner one) follow the
+// defect's wall (bevelled, carved, ragged) until they run parallel to the reference, which follows
+// the table's curve. nullopt when they never do.
 struct Rim {
   Eigen::Vector2d at;
-  double height;  // of the outer table at the rim
+  double height;  // of the table at the rim
 };
 
-std::optional<Rim> rimBeyond(const RayProbe& probe, const DefectPatch& patch, const Eigen::Vector2d& start) {
+using BoneHeight = std::function<std::optional<double>(const Eigen::Vector2d&)>;
+
+std::optional<Rim> rimBeyond(const RayProbe& probe, const DefectPatch& patch, const Eigen::Vector2d& start, const BoneHeight& boneHeight) {
   const Eigen::Vector2d d = start.normalized();
   const double rho0 = start.norm();
   constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
   std::vector<double> rho, bone, table;
   for (double r = rho0; r <= rho0 + kWallReach + 1e-9; r += kRimStep) {
     rho.push_back(r);
-    const auto h = probe.entryHeight(r * d);
+    const auto h = boneHeight(r * d);
     bone.push_back(h ? *h : kNone);
     const auto reference = probe.referenceTable(r * d, MarkerSide::Outside);
     table.push_back(reference ? patch.height(reference->point) : kNone);
@@ -207,6 +224,33 @@ std::optional<Rim> rimBeyond(const RayProbe& probe, const DefectPatch& patch, co
     return Rim{rho[k] * d, table[k] + detail::median(misfit)};
   }
   return std::nullopt;
+}
+
+// Moves each border point with a rim onto it and returns the rims' heights. A wall is as wide as its
+// neighbours: a rim found much farther out than those beside it is a groove or a fold of the bone
+// beyond, not the wall's edge (it made a spike of the border); it takes their width and height.
+std::vector<std::optional<double>> placeOnRims(Polygon& points, const Polygon& begins, const std::vector<std::optional<Rim>>& rims) {
+  const std::size_t n = points.size();
+  std::vector<std::optional<double>> heights(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!rims[k]) continue;
+    std::vector<double> widths;
+    for (std::size_t step = 0; step <= 2 * kRimNeighbours; ++step) {  // k - kRimNeighbours .. k + kRimNeighbours, round the border
+      const std::size_t i = (k + n + step - kRimNeighbours) % n;
+      if (rims[i]) widths.push_back(rims[i]->at.norm() - begins[i].norm());
+    }
+    const double width = rims[k]->at.norm() - begins[k].norm(), usual = detail::median(widths);
+    if (width > usual + kRimOutlier) {
+      const Rim& before = rims[(k + n - 1) % n].value_or(*rims[k]);
+      const Rim& after = rims[(k + 1) % n].value_or(*rims[k]);
+      points[k] = (begins[k].norm() + usual) * begins[k].normalized();
+      heights[k] = 0.5 * (before.height + after.height);
+      continue;
+    }
+    points[k] = rims[k]->at;
+    heights[k] = rims[k]->height;
+  }
+  return heights;
 }
 
 // The outer table's border at `count` equal angles about the axis. A direction without bone is open
@@ -378,35 +422,17 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& ref
   // where the outer table begins, the rim. The implant covers everything inside the rim.
   DefectBorder outer = traceBorder(probe, options, patch);
   const std::size_t n = outer.points.size();
+  const Polygon begins = outer.points;  // where bone begins: the walls' widths are measured from it
+  const BoneHeight fromAbove = [&](const Eigen::Vector2d& q) { return probe.entryHeight(q); };
   std::vector<std::optional<Rim>> rims(n);
   for (std::size_t k = 0; k < n; ++k)
-    if (!outer.open[k]) rims[k] = rimBeyond(probe, patch, outer.points[k]);
-  // A wall is as wide as its neighbours: a rim found much farther out than those beside it is a
-  // groove or a fold of the bone beyond, not the wall's top (it made a spike of the border).
-  std::vector<std::optional<double>> rimHeight(n);
-  const Polygon begins = outer.points;  // where bone begins: the walls' widths are measured from it
-  for (std::size_t k = 0; k < n; ++k) {
-    if (!rims[k]) continue;
-    std::vector<double> widths;
-    for (std::size_t step = 0; step <= 2 * kRimNeighbours; ++step) {  // k - kRimNeighbours .. k + kRimNeighbours, round the border
-      const std::size_t i = (k + n + step - kRimNeighbours) % n;
-      if (rims[i]) widths.push_back(rims[i]->at.norm() - begins[i].norm());
-    }
-    const double width = rims[k]->at.norm() - begins[k].norm(), usual = detail::median(widths);
-    if (width > usual + kRimOutlier) {  // as wide as the walls beside it, as high as their rims
-      const Rim& before = rims[(k + n - 1) % n].value_or(*rims[k]);
-      const Rim& after = rims[(k + 1) % n].value_or(*rims[k]);
-      outer.points[k] = (begins[k].norm() + usual) * begins[k].normalized();
-      rimHeight[k] = 0.5 * (before.height + after.height);
-      continue;
-    }
-    outer.points[k] = rims[k]->at;
-    rimHeight[k] = rims[k]->height;
-  }
+    if (!outer.open[k]) rims[k] = rimBeyond(probe, patch, outer.points[k], fromAbove);
+  const std::vector<std::optional<double>> rimHeight = placeOnRims(outer.points, begins, rims);
   const Polygon& border = outer.points;
+  MarkerProposal proposal;
+  proposal.openBorderFraction = static_cast<double>(std::count(outer.open.begin(), outer.open.end(), true)) / static_cast<double>(n);
 
   // The bone's thickness a little outside the rim, where the skull is whole, at each border point.
-  MarkerProposal proposal;
   std::vector<std::optional<double>> thicknessAt(n);
   std::vector<double> thickness;
   for (std::size_t k = 0; k < n; ++k) {
@@ -498,19 +524,40 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& ref
   for (std::size_t i = 0; i < covered.size(); ++i) add(MarkerKind::Surface, MarkerSide::Outside, patch.lift(covered[i], top[i]));
   if (!options.proposeInside) return proposal;
 
+  // The inside's border: where the inner table begins, found from below the way the rim was from
+  // above, so that the implant's side follows the defect's wall from rim to rim: narrower inside on a
+  // wall bevelled outward or carved by a ball, wider inside under a wall that overhangs the defect.
+  // Where it is not found (the border is open there), the inside edge lies under the outside one.
+  const double undersideDepth = options.maxBoneThickness;
+  const BoneHeight fromBelow = [&](const Eigen::Vector2d& q) { return probe.undersideHeight(q, undersideDepth); };
+  std::vector<std::optional<Rim>> innerRims(n);
+  for (std::size_t k = 0; k < n; ++k)
+    if (options.insideFollowsWall && !outer.open[k]) innerRims[k] = rimBeyond(probe, patch, std::max(begins[k].norm() - kInnerRimBack, kRimStep) * begins[k].normalized(), fromBelow);
+  Polygon innerPoints = border;
+  const std::vector<std::optional<double>> innerRimHeight = placeOnRims(innerPoints, begins, innerRims);
+  const Polygon innerBorder = shrunk(innerPoints, options.clearance);
+
+  // The bone's thickness at each border point: at the inner rim, from the outside surface above it to
+  // the inner table there (along the true normal); where there is none, a little outside the rim.
+  std::vector<std::pair<Eigen::Vector2d, double>> borderThickness;
+  for (std::size_t k = 0; k < n; ++k) {
+    std::optional<double> at = thicknessAt[k];
+    if (innerRimHeight[k])
+      if (const auto top = outsideHeight(innerPoints[k]); top && *top - *innerRimHeight[k] >= options.minimumThickness)
+        at = (*top - *innerRimHeight[k]) * probe.tiltCosine(innerPoints[k]);
+    borderThickness.emplace_back(innerPoints[k], at.value_or(proposal.medianBoneThickness));
+  }
+
   // The inside: under the outside by the bone's thickness at the border, interpolated across the
   // defect (or on the reference's inner table), but never below bone the skull still has there: on
-  // a bevelled or carved wall the implant rests on the wall, so it fills the defect as the missing
-  // bone did and never reaches into the bone.
-  std::vector<std::pair<Eigen::Vector2d, double>> borderThickness;
-  for (std::size_t k = 0; k < n; ++k)
-    borderThickness.emplace_back(border[k], thicknessAt[k].value_or(proposal.medianBoneThickness));
+  // a wall the inside's border does not reach the implant rests on the wall, so it fills the defect
+  // as the missing bone did and never reaches into the bone.
   std::vector<std::pair<Eigen::Vector2d, double>> insideMisfit;
   if (options.insideSurface == InsideSurface::Reference && options.blendReferenceToBorder)
     for (std::size_t k = 0; k < n; ++k)
       if (const auto beneath = probe.referenceTable(border[k], MarkerSide::Inside))
         insideMisfit.emplace_back(border[k], (patch.height(outsideEdge[k]) - borderThickness[k].second) - patch.height(beneath->point));
-  auto bottomAt = [&](const Eigen::Vector2d& q, double topHeight, const Eigen::Vector2d& wallProbe) -> std::optional<double> {
+  auto bottomAt = [&](const Eigen::Vector2d& q, double topHeight, const std::optional<Eigen::Vector2d>& wallProbe) -> std::optional<double> {
     double h = 0.0;
     if (options.insideSurface == InsideSurface::Reference) {
       const auto hit = probe.referenceTable(q, MarkerSide::Inside);
@@ -519,7 +566,8 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& ref
     } else {
       h = topHeight - std::max(options.minimumThickness, interpolatedAt(borderThickness, q) / probe.tiltCosine(q));
     }
-    if (const auto wall = probe.boneTopBetween(wallProbe, h, topHeight + kWallAbove)) h = std::max(h, *wall + options.clearance);
+    if (!wallProbe) return h;  // under an overhang: the bone above is the wall's, not the implant's top
+    if (const auto wall = probe.boneTopBetween(*wallProbe, h, topHeight + kWallAbove)) h = std::max(h, *wall + options.clearance);
     return std::min(h, topHeight - options.minimumThickness);
   };
   auto addInside = [&](MarkerKind kind, const Eigen::Vector2d& q, const std::optional<double>& height) {
@@ -527,11 +575,36 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& ref
     add(kind, MarkerSide::Inside, patch.lift(q, *height));
   };
   for (std::size_t k = 0; k < n; ++k) {
+    if (innerRimHeight[k]) {
+      add(MarkerKind::Edge, MarkerSide::Inside, patch.lift(innerBorder[k], *innerRimHeight[k]));
+      continue;
+    }
     // Just inside the rim: at the rim itself the ray meets the rim's own edge.
     const Eigen::Vector2d inward = implantBorder[k] - kRimInset * border[k].normalized();
     addInside(MarkerKind::Edge, implantBorder[k], bottomAt(implantBorder[k], patch.height(outsideEdge[k]), inward));
   }
-  for (std::size_t i = 0; i < covered.size(); ++i) addInside(MarkerKind::Surface, covered[i], bottomAt(covered[i], top[i], covered[i]));
+  // The outside's places that lie within the inside's border, then a row along the inside's border.
+  std::vector<Eigen::Vector2d> insidePlaces;
+  for (std::size_t i = 0; i < covered.size(); ++i) {
+    if (!insidePolygon(innerBorder, covered[i]) || distanceToPolygon(innerBorder, covered[i]) <= 0.5 * kWallRow) continue;
+    addInside(MarkerKind::Surface, covered[i], bottomAt(covered[i], top[i], covered[i]));
+    insidePlaces.push_back(covered[i]);
+  }
+  const std::size_t shared = insidePlaces.size();
+  for (const Eigen::Vector2d& q : shrunk(innerBorder, kWallRow))
+    if (insidePolygon(innerBorder, q) && distanceToPolygon(innerBorder, q) > 0.5 * kWallRow) insidePlaces.push_back(q);
+  insidePlaces = spreadApart(insidePlaces, kMinimumMarkerGap);
+  for (std::size_t i = shared; i < insidePlaces.size(); ++i) {
+    const Eigen::Vector2d& q = insidePlaces[i];
+    const std::size_t k = nearestIndex(innerBorder, q);
+    const auto above = outsideHeight(q);
+    if (!above && innerRimHeight[k]) {  // beyond the reference: as high as the inside's edge beside it
+      add(MarkerKind::Surface, MarkerSide::Inside, patch.lift(q, *innerRimHeight[k]));
+      continue;
+    }
+    if (!above) throw noSurface(MarkerSide::Inside, q);
+    addInside(MarkerKind::Surface, q, bottomAt(q, *above, std::nullopt));
+  }
   return proposal;
 }
 

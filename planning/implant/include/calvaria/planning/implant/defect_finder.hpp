@@ -10,6 +10,7 @@
 //    which mirroring cannot see.
 
 #include <string>
+#include <vector>
 
 #include "calvaria/planning/geometry/plane.hpp"
 #include "calvaria/planning/spatial/surface_index.hpp"
@@ -26,6 +27,10 @@ struct DefectSearchOptions {
   int rayDirections = 12000;     // directions for the opening test
   double vaultBelowEquator = 0.3;  // cosine to the skull base's direction up to which an opening counts as the vault's
   double midlineReach = 10.0;      // mm beyond its radius from the mid-sagittal plane that an opening may lie
+  double mirrorSupport = 0.3;      // of its own area that a one-sided opening must lack in the mirror image
+  // mm: a one-sided opening narrower is a foramen or thin bone the segmentation lost (the intact CT
+  // skull has two of 7-9 mm), not a craniectomy; a burr hole's is given by its centre
+  double minimumOneSidedRadius = 10.0;
 };
 
 struct FoundDefect {
@@ -33,7 +38,13 @@ struct FoundDefect {
   double radius = 0.0;                               // mm, rough
   std::string evidence;                              // "mirror" or "opening"
   double area = 0.0;                                 // mm² (mirror) or solid angle in sr (opening)
+  double score = 0.0;                                // mm² of bone it lacks: candidates are ranked by it
 };
+
+// Every defect the search saw, the likeliest first (empty when none).
+std::vector<FoundDefect> findDefectCandidates(const SurfaceIndex& skull, const Plane& symmetryPlane, const DefectSearchOptions& options = {});
+// "(x, y, z), about N mm across, by EVIDENCE; ..." for a message that lets the user pick one.
+std::string describeCandidates(const std::vector<FoundDefect>& candidates);
 
 // Throws Error when no defect is found, saying how to give the centre instead.
 FoundDefect findDefect(const SurfaceIndex& skull, const Plane& symmetryPlane, const DefectSearchOptions& options = {});

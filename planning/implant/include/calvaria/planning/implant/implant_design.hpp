@@ -52,6 +52,7 @@ struct ImplantDesign {
   double defectRadius = 0.0;                 // mm, largest distance of the outer border from the axis
   TriMesh borderGuide;                       // the sphere the border was traced near
   std::optional<FoundDefect> found;          // how the defect was found, when it was not given
+  std::vector<FoundDefect> foundAlso;        // the other defects the search saw, likeliest first
   std::optional<Plane> symmetryPlane;
   ReferenceMethod referenceMethod = ReferenceMethod::Mirror;  // the one used
   std::string referenceReason;                // why that one
@@ -64,6 +65,16 @@ struct ImplantDesign {
   std::vector<ImplantMarker> markers;        // as placed
   std::vector<ImplantMarker> smoothedMarkers;
   double borderDistanceMean = 0.0, borderDistanceMax = 0.0;  // mm, implant's outer border to the skull
+  // How sure the design is (the report's "confidence"): the share of the border that met no bone,
+  // the gap between the implant's side and the defect's wall, and the implant's volume against the
+  // bone the template predicts (its outside and inside area by the bone thickness at the border).
+  double openBorderFraction = 0.0;
+  double sideWallGapMean = 0.0, sideWallGapMax = 0.0;  // mm
+  double predictedBoneVolume = 0.0;                    // mm³
+  // Whether the inside's border follows the defect's wall to the inner table's rim, or lies under the
+  // outside's (a wall along the axis) because following it folded the solid: `insidePlacement` says which.
+  bool insideFollowsWall = true;
+  std::string insidePlacement;
 };
 
 ImplantDesign designImplant(const TriMesh& skull, const ImplantDesignOptions& options = {});

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/implant/marker_proposal.hpp"
 #include "calvaria/planning/mesh/tri_mesh.hpp"
 
@@ -20,6 +21,13 @@ struct ImplantSolidOptions {
   bool checkSelfIntersections = true;
 };
 
+// The joined surfaces cross: the markers fold the solid. A design from proposed markers answers it
+// by placing them again more cautiously (implant_design.cpp); a user's markers are refused with it.
+class FoldedSolidError : public Error {
+ public:
+  using Error::Error;
+};
+
 struct ImplantSolid {
   TriMesh mesh;          // closed, consistently oriented, outward, no self-intersections
   TriMesh outerSurface;  // the outside surface alone, normals out of the head
@@ -27,6 +35,7 @@ struct ImplantSolid {
   double outerArea = 0.0;  // mm², outside surface
   double volume = 0.0;   // mm³
   double thicknessMin = 0.0, thicknessMax = 0.0;  // mm, outside surface vertices to the inside surface
+  Eigen::Index sideWallFaceStart = 0;  // the faces from here on are the side wall, between the two borders
 };
 
 // `placed` are the markers as placed (their projection is triangulated), `positions` the same

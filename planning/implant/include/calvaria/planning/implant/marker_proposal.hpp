@@ -35,11 +35,15 @@ struct MarkerProposalOptions {
   double maxUncoveredFraction = 0.1;  // of the surface-marker places the reference may leave bare
   bool blendReferenceToBorder = true;  // move surface markers by the reference's misfit at the border
   double minimumThickness = 1.0;      // mm the inside markers stay below the outside surface
+  // The inside's border on the inner table's own rim, so that the implant's side follows the defect's
+  // wall; false: under the outside's border (a wall along the axis), the cautious placement.
+  bool insideFollowsWall = true;
 };
 
 struct MarkerProposal {
   std::vector<ImplantMarker> markers;
   double medianBoneThickness = 0.0;  // mm, outer to inner table just outside the border
+  double openBorderFraction = 0.0;   // of the border directions that met no bone (interpolated across)
 };
 
 // After smoothing, which may lower inside surface markers into the bone of a bevelled or carved
