@@ -375,6 +375,16 @@ Product readProduct(const Json& json, const std::string& path, const std::filesy
     if (product.shape != "cylinder" && product.shape != "sphere")
       r.fail(r.at("shape"), "expected \"cylinder\" or \"sphere\", found \"" + product.shape + "\"");
     product.depthMm = r.optionalPositive("depth_mm");
+    product.bevelDegrees = r.number("bevel_deg", product.bevelDegrees);
+    product.raggedMm = r.number("ragged_mm", product.raggedMm);
+    product.aspect = r.number("aspect", product.aspect);
+    product.orientationDegrees = r.number("orientation_deg", product.orientationDegrees);
+    product.irregularity = r.number("irregularity", product.irregularity);
+    if (r.has("seed")) {
+      const long long seed = r.integer("seed");
+      if (seed < 0 || seed > 4294967295LL) r.fail(r.at("seed"), "must be a whole number from 0 to 4294967295");
+      product.seed = static_cast<unsigned>(seed);
+    }
     r.finish();
     return product;
   }

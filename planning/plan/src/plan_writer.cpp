@@ -142,6 +142,13 @@ Json productJson(const Product& product) {
     j["radius_mm"] = d->radius;
     j["shape"] = d->shape;
     if (d->depthMm) j["depth_mm"] = *d->depthMm;
+    const DefectProduct plain;  // the wall and outline fields only where they differ from a plain trephine cut
+    if (d->bevelDegrees != plain.bevelDegrees) j["bevel_deg"] = d->bevelDegrees;
+    if (d->raggedMm != plain.raggedMm) j["ragged_mm"] = d->raggedMm;
+    if (d->aspect != plain.aspect) j["aspect"] = d->aspect;
+    if (d->orientationDegrees != plain.orientationDegrees) j["orientation_deg"] = d->orientationDegrees;
+    if (d->irregularity != plain.irregularity) j["irregularity"] = d->irregularity;
+    if (d->seed != plain.seed) j["seed"] = d->seed;
   }
   return j;
 }

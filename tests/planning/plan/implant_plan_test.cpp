@@ -59,6 +59,13 @@ TEST(ImplantPlan, DesignAndProductsReadBackToTheSameBytes) {
   design.smoothingRadiusMm = 5.0;
   design.smoothingIterations = 0;
   design.markers = {{"marker-7", MarkerKind::Edge, MarkerSide::Inside, Eigen::Vector3d(1.25, -2, 3)}};
+  auto& defect = std::get<DefectProduct>(plan.products[0]);
+  defect.bevelDegrees = -25.0;
+  defect.raggedMm = 1.5;
+  defect.aspect = 2.2;
+  defect.orientationDegrees = 30.0;
+  defect.irregularity = 0.2;
+  defect.seed = 7;
   const std::string text = formatPlan(plan);
   const Plan back = parsePlan(text, "plan.json");
   EXPECT_EQ(formatPlan(back), text);
@@ -73,6 +80,13 @@ TEST(ImplantPlan, DesignAndProductsReadBackToTheSameBytes) {
   EXPECT_EQ(read.markers[0].side, MarkerSide::Inside);
   EXPECT_EQ(read.markers[0].position, Eigen::Vector3d(1.25, -2, 3));
   EXPECT_EQ(std::get<ImplantProduct>(back.products[1]).compareWith, "egg-with-defect");
+  const auto& readDefect = std::get<DefectProduct>(back.products[0]);
+  EXPECT_EQ(readDefect.bevelDegrees, -25.0);
+  EXPECT_EQ(readDefect.raggedMm, 1.5);
+  EXPECT_EQ(readDefect.aspect, 2.2);
+  EXPECT_EQ(readDefect.orientationDegrees, 30.0);
+  EXPECT_EQ(readDefect.irregularity, 0.2);
+  EXPECT_EQ(readDefect.seed, 7u);
 
   const ImplantDesignOptions options = implantDesignOptions(read, back, "plan.json");
   EXPECT_EQ(options.referenceMethod, ReferenceMethod::Sphere);
@@ -103,6 +117,12 @@ TEST(ImplantPlan, ReferencesAndValuesAreChecked) {
             std::string::npos);
   EXPECT_NE(planErrorOf(plan(design, R"({"type": "defect", "id": "cut", "input": "m", "center": [0, 0, 0], "radius_mm": -1})"))
                 .find("products[0].radius_mm: must be positive"),
+            std::string::npos);
+  EXPECT_NE(planErrorOf(plan(design, R"({"type": "defect", "id": "cut", "input": "m", "center": [0, 0, 0], "radius_mm": 20, "seed": -3})"))
+                .find("products[0].seed: must be a whole number from 0 to 4294967295"),
+            std::string::npos);
+  EXPECT_NE(planErrorOf(plan(design, R"({"type": "defect", "id": "cut", "input": "m", "center": [0, 0, 0], "radius_mm": 20, "bevel_deg": "x"})"))
+                .find("products[0].bevel_deg: expected a number"),
             std::string::npos);
   EXPECT_NE(planErrorOf(plan(R"({"type": "implant_design", "id": "d", "skull": "cut", "template": "ellipse"})", defect))
                 .find("entities[0].template: expected \"auto\""),

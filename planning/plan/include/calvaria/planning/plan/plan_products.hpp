@@ -45,6 +45,14 @@ struct DefectProduct {
   double radius = 20.0;
   std::string shape = "cylinder";   // "cylinder" or "sphere"
   std::optional<double> depthMm;    // cylinder half length; the core's default when absent
+  // The wall and the outline (DefectSpec): a bevel (+ wider outside), a ragged wall, an oval or an
+  // irregular outline, and the seed of the raggedness and the irregularity.
+  double bevelDegrees = 0.0;
+  double raggedMm = 0.0;
+  double aspect = 1.0;
+  double orientationDegrees = 0.0;
+  double irregularity = 0.0;
+  unsigned seed = 1;
 };
 
 // The implant of an implant_design entity: the solid, and its figures in the report.
