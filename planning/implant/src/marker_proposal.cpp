@@ -547,6 +547,11 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& ref
         at = (*top - *innerRimHeight[k]) * probe.tiltCosine(innerPoints[k]);
     borderThickness.emplace_back(innerPoints[k], at.value_or(proposal.medianBoneThickness));
   }
+  // Reported as the border's thickness: what the inside follows (3 mm beyond the rim the bone can
+  // still be thinned by a wall that overhangs the defect).
+  std::vector<double> followed;
+  for (const auto& [at, value] : borderThickness) followed.push_back(value);
+  proposal.medianBoneThickness = detail::median(followed);
 
   // The inside: under the outside by the bone's thickness at the border, interpolated across the
   // defect (or on the reference's inner table), but never below bone the skull still has there: on

@@ -10,6 +10,7 @@
 #include "calvaria/planning/implant/implant_design.hpp"
 #include "calvaria/planning/implant/marker_smoothing.hpp"
 #include "calvaria/planning/implant/marker_triangulation.hpp"
+#include "calvaria/planning/implant/symmetry_plane.hpp"
 #include "calvaria/planning/implant/solid_comparison.hpp"
 #include "calvaria/planning/io/mesh_io.hpp"
 #include "calvaria/planning/mesh/mesh_topology.hpp"
@@ -186,6 +187,30 @@ Case ctCraniectomy(const Eigen::Vector3d& direction, double radius) {
   made.spec.cylinderHalfLength = 12.0 + radius * radius / 180.0 + 10.0;  // through the bone at the rim
   made.defect = makeDefect(skull, made.spec);
   return made;
+}
+
+// The 45 mm fronto-orbital defect opens into the orbit and the temporal fossa (a known limit): found
+// without help it is refused, and the message names every defect the search saw, with its centre,
+// so that the user can give one; the likeliest is where it was cut.
+TEST(ImplantDesign, ADefectThatCannotBeDesignedForNamesWhatTheSearchSaw) {
+  const Case c = ctCraniectomy(Eigen::Vector3d(-0.45, -0.9, -0.05), 45.0);
+  std::string message;
+  try {
+    designImplant(c.defect.defective);
+  } catch (const Error& error) {
+    message = error.what();
+  }
+  ASSERT_NE(message.find("no defect it saw could be designed for"), std::string::npos) << message;
+  ASSERT_NE(message.find("; it saw: ("), std::string::npos) << message;
+  ASSERT_NE(message.find("--defect-center"), std::string::npos) << message;
+  SymmetryPlaneOptions planeOptions;
+  const Plane plane = estimateSymmetryPlane(c.defect.defective, planeOptions).plane;
+  const std::vector<FoundDefect> seen = findDefectCandidates(SurfaceIndex(c.defect.defective), plane);
+  ASSERT_FALSE(seen.empty());
+  // The likeliest lies near where it was cut (measured: 21.5 mm, the opening reaching into the orbit
+  // pulls it down), and is named first.
+  EXPECT_LT((seen.front().centre - c.spec.centre).norm(), 25.0);
+  EXPECT_NE(message.find(describeCandidates(seen).substr(0, 20)), std::string::npos) << message;
 }
 
 TEST(ImplantDesign, LargeOccipitalDefectOfTheCtSkullMeetsTheMidlineTargets) {

@@ -6,6 +6,7 @@
 // runs all 48 cases.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 
 #include "calvaria/planning/implant/implant_design.hpp"
@@ -45,19 +46,32 @@ void checkCase(int index, const Expected& expected) {
   const double volume = design.solid.volume / made.removedVolume;
   EXPECT_GT(volume, expected.volumeLow);
   EXPECT_LT(volume, expected.volumeHigh);
+  // The report's confidence: the side follows the defect's wall (a gap of at most a voxel on average),
+  // the border met bone all round, and the template's prediction of the bone is within a quarter.
+  EXPECT_TRUE(design.insideFollowsWall) << design.insidePlacement;
+  EXPECT_LT(design.sideWallGapMean, 0.8);
+  EXPECT_EQ(design.openBorderFraction, 0.0);
+  EXPECT_NEAR(design.solid.volume / design.predictedBoneVolume, 1.0, 0.25);
+  std::printf("case %d: mean %.2f mm, Dice %.3f, volume %.2f, side-wall gap %.2f mm, volume over predicted %.2f\n", index,
+              deviation.mean, diceOfSolids(design.solid.mesh, made.piece, 0.5), volume, design.sideWallGapMean,
+              design.solid.volume / design.predictedBoneVolume);
 }
 
 // The targets (one-sided: mean <= 1.0 mm, Dice >= 0.85; midline: mean <= 1.5 mm, Dice >= 0.75;
 // volume within 10 %) where they are met; where not yet, the figures measured now less a margin, so
 // that they only get better (the README's implant section lists the gaps).
+// Measured: mean 0.40 mm, Dice 0.930, volume 1.03.
 TEST(VariedDefect, PerpendicularWallCutAsAMesh) { checkCase(0, {1.0, 0.85, 0.9, 1.1}); }
-// Midline, 34° bevel, the edge rounded by the mask's smoothing: measured mean 2.06 mm, Dice 0.60.
-TEST(VariedDefect, BevelledOutwardRemovedInTheMaskMeshedByCalvaria) { checkCase(1, {2.3, 0.55, 0.6, 1.1}); }
-// The undercut is left open (the implant goes in from outside): measured Dice 0.83.
-TEST(VariedDefect, BevelledInwardMeshedByVtkMarchingCubes) { checkCase(2, {1.0, 0.80, 0.7, 1.1}); }
-TEST(VariedDefect, RaggedWallMeshedByVtkAndDecimated) { checkCase(4, {1.0, 0.85, 0.8, 1.1}); }
-// Measured Dice 0.82, volume 0.74 of the removed bone's.
-TEST(VariedDefect, BallCarvedMeshedByVtkSmoothed) { checkCase(28, {1.0, 0.78, 0.7, 1.1}); }
+// Midline, 34° bevel, the edge rounded by the mask's smoothing: measured mean 2.00 mm, Dice 0.616,
+// volume 0.86 (the sphere template lies off the forehead's curve; the side follows the wall).
+TEST(VariedDefect, BevelledOutwardRemovedInTheMaskMeshedByCalvaria) { checkCase(1, {2.3, 0.55, 0.8, 1.1}); }
+// The inside reaches under the overhang to the inner table's rim: measured mean 0.48 mm, Dice 0.896,
+// volume 0.93 (it was Dice 0.83, volume 0.79 with the inside's border under the outside's).
+TEST(VariedDefect, BevelledInwardMeshedByVtkMarchingCubes) { checkCase(2, {1.0, 0.85, 0.9, 1.1}); }
+// Measured: mean 0.57 mm, Dice 0.897, volume 1.01.
+TEST(VariedDefect, RaggedWallMeshedByVtkAndDecimated) { checkCase(4, {1.0, 0.85, 0.9, 1.1}); }
+// Measured: mean 0.49 mm, Dice 0.901, volume 1.01 (it was Dice 0.82, volume 0.74).
+TEST(VariedDefect, BallCarvedMeshedByVtkSmoothed) { checkCase(28, {1.0, 0.85, 0.9, 1.1}); }
 
 }  // namespace
 }  // namespace calvaria

@@ -42,7 +42,7 @@ struct MarkerProposalOptions {
 
 struct MarkerProposal {
   std::vector<ImplantMarker> markers;
-  double medianBoneThickness = 0.0;  // mm, outer to inner table just outside the border
+  double medianBoneThickness = 0.0;  // mm, outer to inner table at the border (the inside follows it)
   double openBorderFraction = 0.0;   // of the border directions that met no bone (interpolated across)
 };
 
