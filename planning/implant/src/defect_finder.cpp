@@ -264,12 +264,15 @@ std::string describeCandidates(const std::vector<FoundDefect>& candidates) {
   return text;
 }
 
+Error noDefectFound(const DefectSearchOptions& options) {
+  return Error(fmt::format("no defect found: the skull's mirror image has no bone it lacks (over {:.0f} mm²) and no opening "
+                           "of the vault reaches its midline; give the defect centre with --defect-center X,Y,Z",
+                           options.minimumArea));
+}
+
 FoundDefect findDefect(const SurfaceIndex& skull, const Plane& symmetryPlane, const DefectSearchOptions& options) {
   const std::vector<FoundDefect> candidates = findDefectCandidates(skull, symmetryPlane, options);
-  if (candidates.empty())
-    throw Error(fmt::format("no defect found: the skull's mirror image has no bone it lacks (over {:.0f} mm²) and no opening "
-                            "of the vault reaches its midline; give the defect centre with --defect-center X,Y,Z",
-                            options.minimumArea));
+  if (candidates.empty()) throw noDefectFound(options);
   return candidates.front();
 }
 

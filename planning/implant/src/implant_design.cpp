@@ -84,9 +84,10 @@ void measureConfidence(ImplantDesign& design, const SurfaceIndex& skull) {
 
 constexpr std::size_t kCandidatesTried = 4;  // defects found, the likeliest first, that a design is tried on
 
-}  // namespace
-
+// The design about a defect near `hint`, once the symmetry plane is known (defined below).
 ImplantDesign designAt(const SurfaceIndex& skullIndex, ImplantDesign design, const Eigen::Vector3d& hint, const ImplantDesignOptions& options);
+
+}  // namespace
 
 ImplantDesign designImplant(const TriMesh& skull, const ImplantDesignOptions& options) {
   checkSmoothingOptions(options.smoothing);  // before the index is built, so a typo is reported at once
@@ -122,7 +123,7 @@ ImplantDesign designImplant(const SurfaceIndex& skullIndex, const ImplantDesignO
   // Found without help: the likeliest defect first; where its border or its template cannot be
   // made (an opening that is not the defect), the next, and when none can, all of them by name.
   const std::vector<FoundDefect> candidates = findDefectCandidates(skullIndex, *design.symmetryPlane, options.search);
-  if (candidates.empty()) findDefect(skullIndex, *design.symmetryPlane, options.search);  // throws its "no defect found"
+  if (candidates.empty()) throw noDefectFound(options.search);
   std::string firstRefusal;
   for (std::size_t i = 0; i < std::min<std::size_t>(candidates.size(), kCandidatesTried); ++i) {
     ImplantDesign attempt = design;
@@ -141,6 +142,8 @@ ImplantDesign designImplant(const SurfaceIndex& skullIndex, const ImplantDesignO
                           "with --defect-center X,Y,Z",
                           firstRefusal, describeCandidates(candidates)));
 }
+
+namespace {
 
 ImplantDesign designAt(const SurfaceIndex& skullIndex, ImplantDesign design, const Eigen::Vector3d& hint, const ImplantDesignOptions& options) {
   const TriMesh& skull = skullIndex.mesh();
@@ -248,5 +251,7 @@ ImplantDesign designAt(const SurfaceIndex& skullIndex, ImplantDesign design, con
   design.borderDistanceMean = count > 0 ? sum / count : 0.0;
   return design;
 }
+
+}  // namespace
 
 }  // namespace calvaria

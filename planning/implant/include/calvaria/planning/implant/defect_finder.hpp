@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/geometry/plane.hpp"
 #include "calvaria/planning/spatial/surface_index.hpp"
 
@@ -43,6 +44,8 @@ struct FoundDefect {
 
 // Every defect the search saw, the likeliest first (empty when none).
 std::vector<FoundDefect> findDefectCandidates(const SurfaceIndex& skull, const Plane& symmetryPlane, const DefectSearchOptions& options = {});
+// The error for a skull in which the search saw nothing, saying how to give the centre instead.
+Error noDefectFound(const DefectSearchOptions& options);
 // "(x, y, z), about N mm across, by EVIDENCE; ..." for a message that lets the user pick one.
 std::string describeCandidates(const std::vector<FoundDefect>& candidates);
 
