@@ -37,6 +37,16 @@ add_library(Teem::teem UNKNOWN IMPORTED)
 set_target_properties(Teem::teem PROPERTIES IMPORTED_LOCATION "${TEEM_LIBRARY}"
                       INTERFACE_INCLUDE_DIRECTORIES "${TEEM_INCLUDE_DIR}")
 find_package(ZLIB REQUIRED)
+# DICOM: GDCM reads the slices and decodes every transfer syntax (JPEG, JPEG 2000, RLE) for us.
+find_package(GDCM 3.0 REQUIRED)
+# Debian's NIFTIConfig.cmake names /usr/lib instead of the multiarch folder, so locate nifti2 directly.
+find_path(NIFTI_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti REQUIRED)
+find_library(NIFTI2_LIBRARY nifti2 REQUIRED)
+find_library(ZNZ_LIBRARY znz REQUIRED)
+add_library(Nifti::nifti2 UNKNOWN IMPORTED)
+set_target_properties(Nifti::nifti2 PROPERTIES IMPORTED_LOCATION "${NIFTI2_LIBRARY}"
+                      INTERFACE_INCLUDE_DIRECTORIES "${NIFTI_INCLUDE_DIR}"
+                      INTERFACE_LINK_LIBRARIES "${ZNZ_LIBRARY};ZLIB::ZLIB;m")
 find_package(OpenSSL REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)

@@ -7,7 +7,7 @@
 #   common                          errors, report numbers
 #   geometry  mesh                  planes, polylines, splines, 2D triangulation; TriMesh and its tools
 #   spatial   volume                ray and nearest-point indexes (Embree, k-d tree); 3D images, iso-surfaces
-#   io                              mesh and volume files, atomic writes, SHA-256
+#   io                              mesh and volume files (DICOM, NIfTI, NRRD, MetaImage), atomic writes, SHA-256
 #   cutting                         plane cuts, cut paths, kerf, sections, osteotomy reports
 #   implant   strip_template        the two product families
 #   plan                            the Plan document, its products and `calvaria run`
@@ -54,8 +54,9 @@ planning_room(volume ROOMS mesh
 
 planning_room(io ROOMS mesh volume
   SOURCES src/file_io.cpp src/sha256.cpp src/mesh_io.cpp src/stl_io.cpp src/obj_io.cpp src/ply_io.cpp
-          src/nrrd_io.cpp src/metaimage_io.cpp
-  PRIVATE Teem::teem ZLIB::ZLIB OpenSSL::Crypto)
+          src/nrrd_io.cpp src/metaimage_io.cpp src/nifti_io.cpp src/dicom_series.cpp src/volume_io.cpp
+          src/segmentation_nrrd.cpp
+  PRIVATE Teem::teem ZLIB::ZLIB OpenSSL::Crypto gdcmMSFF Nifti::nifti2)
 
 planning_room(cutting ROOMS geometry mesh spatial
   SOURCES src/plane_cut.cpp src/cut_path.cpp src/bone_cut.cpp src/solid_parts.cpp src/plane_section.cpp

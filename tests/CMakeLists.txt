@@ -2,9 +2,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(calvaria_test_support STATIC support/synthetic_meshes.cpp support/varied_defects.cpp)
+add_library(calvaria_test_support STATIC support/synthetic_meshes.cpp support/varied_defects.cpp
+            support/dicom_series_writer.cpp)
 target_include_directories(calvaria_test_support PUBLIC support)
-target_link_libraries(calvaria_test_support PUBLIC calvaria::planning PRIVATE calvaria_options)
+target_link_libraries(calvaria_test_support PUBLIC calvaria::planning PRIVATE gdcmMSFF calvaria_options)
 
 set(CALVARIA_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
 set(CALVARIA_ASSETS "${PROJECT_SOURCE_DIR}/assets")
@@ -22,6 +23,7 @@ add_executable(planning_tests
   planning/implant/symmetry_plane_test.cpp
   planning/implant/varied_defect_test.cpp
   planning/io/bad_input_test.cpp
+  planning/io/dicom_series_test.cpp
   planning/io/mesh_io_test.cpp
   planning/io/volume_io_test.cpp
   planning/mesh/mesh_boolean_test.cpp
@@ -43,7 +45,7 @@ add_executable(planning_tests
 target_compile_definitions(planning_tests PRIVATE CALVARIA_TEST_DATA="${CALVARIA_TEST_DATA}"
                            CALVARIA_ASSETS="${CALVARIA_ASSETS}" CALVARIA_VTK_MESHER="${PROJECT_SOURCE_DIR}/bench/vtk_mesh_mask.py")
 target_link_libraries(planning_tests PRIVATE calvaria_test_support calvaria::planning GTest::gtest_main
-                      nlohmann_json::nlohmann_json ZLIB::ZLIB calvaria_options)
+                      nlohmann_json::nlohmann_json ZLIB::ZLIB Nifti::nifti2 calvaria_options)
 gtest_discover_tests(planning_tests PROPERTIES LABELS planning DISCOVERY_TIMEOUT 60)
 
 # The command line as a user meets it: exit codes, one-line errors, the bundled data.

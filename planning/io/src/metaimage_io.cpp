@@ -176,7 +176,9 @@ Volume readMetaImage(const std::filesystem::path& path) {
 }
 
 void writeMetaImage(const std::filesystem::path& path, const Volume& volume) {
-  if (lowerCaseExtension(path) != ".mha") throw FileError(path, "a MetaImage is written as .mha (header and voxels in one file)");
+  const std::string extension = lowerCaseExtension(path);
+  if (extension != ".mha" && extension != ".mhd")
+    throw FileError(path, "a MetaImage is written as .mha (header and voxels in one file) or .mhd (beside a .raw)");
   validateVolume(volume, path.string());
   std::ostringstream header;
   header.precision(17);
@@ -186,22 +188,20 @@ void writeMetaImage(const std::filesystem::path& path, const Volume& volume) {
          << ' ' << d(0, 2) << ' ' << d(1, 2) << ' ' << d(2, 2) << "\nOffset = " << volume.origin.x() << ' ' << volume.origin.y() << ' '
          << volume.origin.z() << "\nAnatomicalOrientation = RAI\nElementSpacing = " << volume.spacing.x() << ' ' << volume.spacing.y()
          << ' ' << volume.spacing.z() << "\nDimSize = " << volume.size[0] << ' ' << volume.size[1] << ' ' << volume.size[2]
-         << "\nElementType = " << elementTypeName(volume.type) << "\nElementDataFile = LOCAL\n";
+         << "\nElementType = " << elementTypeName(volume.type) << "\nElementDataFile = ";
+  const std::string_view voxels(reinterpret_cast<const char*>(volume.data.data()), volume.data.size());  // little-endian
+  if (extension == ".mhd") {
+    // The data file first: a header never names voxels that are not there.
+    const std::filesystem::path dataFile = std::filesystem::path(path).replace_extension(".raw");
+    writeFileAtomically(dataFile, voxels);
+    header << dataFile.filename().string() << '\n';
+    writeFileAtomically(path, header.str());
+    return;
+  }
+  header << "LOCAL\n";
   std::string bytes = header.str();
-  bytes.append(reinterpret_cast<const char*>(volume.data.data()), volume.data.size());  // little-endian, as every reader here
+  bytes.append(voxels);
   writeFileAtomically(path, bytes);
-}
-
-bool isVolumePath(const std::filesystem::path& path) {
-  const std::string extension = lowerCaseExtension(path);
-  return extension == ".nrrd" || extension == ".nhdr" || extension == ".mhd" || extension == ".mha";
-}
-
-Volume readVolume(const std::filesystem::path& path) {
-  const std::string extension = lowerCaseExtension(path);
-  if (extension == ".nrrd" || extension == ".nhdr") return readNrrd(path);
-  if (extension == ".mhd" || extension == ".mha") return readMetaImage(path);
-  throw FileError(path, "unknown volume format '" + extension + "' (expected .nrrd, .nhdr, .mhd or .mha)");
 }
 
 }  // namespace calvaria

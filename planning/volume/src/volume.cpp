@@ -62,6 +62,10 @@ std::vector<double> voxelValues(const Volume& volume) {
   return values;
 }
 
+double defaultBoneThreshold(const Volume& volume) {
+  return volume.units == VoxelUnits::Hounsfield ? kBoneThresholdHu : kMaskThreshold;
+}
+
 void validateVolume(const Volume& volume, const std::string& source) {
   for (int a = 0; a < 3; ++a)
     if (volume.size[a] <= 0)

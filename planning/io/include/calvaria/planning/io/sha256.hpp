@@ -4,10 +4,12 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace calvaria {
 
 std::string sha256Hex(std::string_view bytes);
+std::string sha256Hex(const std::vector<std::string_view>& parts);  // of the parts one after the other
 std::string sha256OfFile(const std::filesystem::path& path);  // throws FileError
 
 }  // namespace calvaria

@@ -15,6 +15,16 @@ namespace calvaria {
 
 enum class ScalarType { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
 
+// What the voxel values measure. A DICOM CT's rescaled values and a NIfTI CT are Hounsfield units; a
+// mask, a label map or a file that does not say is Unknown (its values are taken as they are).
+enum class VoxelUnits { Unknown, Hounsfield };
+
+// Bone in a CT (HU): cortical bone is 700-2000 HU, cancellous 300-700, soft tissue below 100. 300 HU
+// keeps the thin temporal squama and orbital walls that a higher threshold opens.
+inline constexpr double kBoneThresholdHu = 300.0;
+// A mask's inside is 1, its outside 0.
+inline constexpr double kMaskThreshold = 0.5;
+
 std::size_t bytesPerVoxel(ScalarType type);
 std::string scalarTypeName(ScalarType type);
 
@@ -24,6 +34,7 @@ struct Volume {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();            // mm, LPS, centre of voxel (0, 0, 0)
   Eigen::Matrix3d direction = Eigen::Matrix3d::Identity();     // unit axis directions as columns
   ScalarType type = ScalarType::UInt8;
+  VoxelUnits units = VoxelUnits::Unknown;
   std::vector<std::byte> data;                                 // voxelCount() * bytesPerVoxel(type)
 
   std::size_t voxelCount() const {
@@ -47,6 +58,9 @@ struct Volume {
 // Every voxel value as double (#voxels, i fastest): algorithms read this once instead of switching on
 // the type per voxel.
 std::vector<double> voxelValues(const Volume& volume);
+
+// The threshold that separates bone: kBoneThresholdHu for a CT in HU, kMaskThreshold otherwise.
+double defaultBoneThreshold(const Volume& volume);
 
 // Checks what every reader must guarantee: three positive sizes, positive finite spacing, an
 // orthonormal direction matrix, data of the right length, finite values. Throws FileError naming `source`.
