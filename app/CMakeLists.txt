@@ -7,7 +7,9 @@ add_executable(calvaria
   cli/mesh_summary.cpp
   cli/info_command.cpp
   cli/convert_command.cpp
+  cli/convert_volume_command.cpp
   cli/mesh_from_volume_command.cpp
+  cli/new_command.cpp
   cli/defect_command.cpp
   cli/cut_command.cpp
   cli/implant_command.cpp

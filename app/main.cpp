@@ -20,7 +20,9 @@ int main(int argc, char** argv) {
   spdlog::set_pattern("calvaria: %v");
   calvaria::app::addInfoCommand(app);
   calvaria::app::addConvertCommand(app);
+  calvaria::app::addConvertVolumeCommand(app);
   calvaria::app::addMeshFromVolumeCommand(app);
+  calvaria::app::addNewCommand(app);
   calvaria::app::addDefectCommand(app);
   calvaria::app::addCutCommand(app);
   calvaria::app::addImplantCommand(app);

@@ -48,9 +48,13 @@ target_link_libraries(planning_tests PRIVATE calvaria_test_support calvaria::pla
                       nlohmann_json::nlohmann_json ZLIB::ZLIB Nifti::nifti2 calvaria_options)
 gtest_discover_tests(planning_tests PROPERTIES LABELS planning DISCOVERY_TIMEOUT 60)
 
+# DICOM series for the command-line tests, written with GDCM from the bundled CT.
+add_executable(write_dicom_series tools/write_dicom_series.cpp)
+target_link_libraries(write_dicom_series PRIVATE calvaria_test_support calvaria::planning calvaria_options)
+
 # The command line as a user meets it: exit codes, one-line errors, the bundled data.
 add_test(NAME cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh" "$<TARGET_FILE:calvaria>"
-         "${CALVARIA_TEST_DATA}" "${CALVARIA_ASSETS}")
+         "${CALVARIA_TEST_DATA}" "${CALVARIA_ASSETS}" "$<TARGET_FILE:write_dicom_series>")
 set_tests_properties(cli PROPERTIES LABELS cli TIMEOUT 900)
 
 # The renderer on Mesa's lavapipe with the validation layer on; golden images in render/expected/.

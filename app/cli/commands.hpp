@@ -8,7 +8,9 @@ namespace calvaria::app {
 
 void addInfoCommand(CLI::App& app);
 void addConvertCommand(CLI::App& app);
+void addConvertVolumeCommand(CLI::App& app);
 void addMeshFromVolumeCommand(CLI::App& app);
+void addNewCommand(CLI::App& app);
 void addDefectCommand(CLI::App& app);
 void addCutCommand(CLI::App& app);
 void addImplantCommand(CLI::App& app);

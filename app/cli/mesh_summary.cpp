@@ -36,7 +36,13 @@ std::string describeVolume(const Volume& v) {
   text += fmt::format("  voxels           {} x {} x {} ({})\n", v.size[0], v.size[1], v.size[2], scalarTypeName(v.type));
   text += fmt::format("  spacing          {:.4g} x {:.4g} x {:.4g} mm\n", v.spacing.x(), v.spacing.y(), v.spacing.z());
   text += fmt::format("  origin           ({:.3f}, {:.3f}, {:.3f}) mm, LPS\n", v.origin.x(), v.origin.y(), v.origin.z());
-  text += fmt::format("  values           {:.6g} .. {:.6g}\n", lowest, highest);
+  text += fmt::format("  direction        i ({:.3f}, {:.3f}, {:.3f})  j ({:.3f}, {:.3f}, {:.3f})  k ({:.3f}, {:.3f}, {:.3f})\n",
+                      v.direction(0, 0), v.direction(1, 0), v.direction(2, 0), v.direction(0, 1), v.direction(1, 1),
+                      v.direction(2, 1), v.direction(0, 2), v.direction(1, 2), v.direction(2, 2));
+  const bool hu = v.units == VoxelUnits::Hounsfield;
+  text += fmt::format("  values           {:.6g} .. {:.6g}{}\n", lowest, highest, hu ? " HU" : "");
+  text += fmt::format("  bone threshold   {} (the default of mesh-from-volume: {})\n", defaultBoneThreshold(v),
+                      hu ? "a CT in Hounsfield units" : "a mask; give --iso for a CT stored otherwise");
   return text;
 }
 

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The calvaria command line as a user meets it: exit codes, one-line errors, the bundled data.
-#   cli_test.sh CALVARIA TEST_DATA ASSETS
+#   cli_test.sh CALVARIA TEST_DATA ASSETS WRITE_DICOM_SERIES
 set -uo pipefail
-calvaria=$1 data=$2 assets=$3
+calvaria=$1 data=$2 assets=$3 write_dicom=$4
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 scripts="$here/scripts" expected="$here/expected"
 work=$(mktemp -d)
@@ -381,6 +381,65 @@ check "implant record" 0 "$calvaria" implant "$defective" --plan "$work/case/pla
       echo "FAIL recorded markers gave another implant"; failed=$((failed + 1)); fi; }
 check "implant record without plan" 2 "$calvaria" implant "$defective" --record --out "$work/x.stl" &&
   contains "implant record without plan" "$work/err" "--record needs --plan"
+
+# A patient's CT as a hospital's archive gives it: DICOM series written with GDCM from the bundled CT
+# (stored as HU + 1024), two series in one folder, file names in no order; then a plan from it.
+"$write_dicom" "$assets/ct/headsq.mhd" "$work/dicom/thin" --hu-offset 1024 --shuffle --uid 1.2.826.0.1.3680043.2.1125.7.1 \
+  --description "Head 1.5 mm" >/dev/null
+"$write_dicom" "$assets/ct/headsq.mhd" "$work/dicom/jpeg" --hu-offset 1024 --top-first --jpeg --uid 1.2.826.0.1.3680043.2.1125.7.2 \
+  --description "Head JPEG" --size 32 32 40 --prefix J >/dev/null
+check "info dicom" 0 "$calvaria" info "$work/dicom" &&
+  contains "info dicom lists series" "$work/out" "DICOM series     2" &&
+  contains "info dicom marks the default" "$work/out" "* 1.2.826.0.1.3680043.2.1125.7.1  CT    93 slices of 64 x 64  \"Head 1.5 mm\"" &&
+  contains "info dicom HU" "$work/out" "-1024 .. 2902 HU" &&
+  contains "info dicom threshold" "$work/out" "bone threshold   300"
+check "info dicom series" 0 "$calvaria" info "$work/dicom" --series 1.2.826.0.1.3680043.2.1125.7.2 &&
+  contains "info dicom other series" "$work/out" "voxels           32 x 32 x 40 (int16)"
+check "convert-volume dicom" 0 "$calvaria" convert-volume "$work/dicom" "$work/ct.nii.gz" &&
+  check "convert-volume back" 0 "$calvaria" info "$work/ct.nii.gz" &&
+  contains "convert-volume keeps HU" "$work/out" "-1024 .. 2902 HU"
+check "convert-volume unknown" 2 "$calvaria" convert-volume "$work/dicom" "$work/ct.vti" &&
+  contains "convert-volume unknown" "$work/err" "unknown volume format '.vti' to write"
+check "mesh-from-volume dicom" 0 "$calvaria" mesh-from-volume "$work/dicom" --bone --largest-component --out "$work/ct_bone.stl" &&
+  contains "mesh-from-volume dicom threshold" "$work/out" "threshold        300 HU" &&
+  contains "mesh-from-volume dicom watertight" "$work/out" "watertight       yes"
+check "mesh-from-volume bone on a mask" 2 "$calvaria" mesh-from-volume "$assets/volumes/Skull.nrrd" --bone --out "$work/x.stl" &&
+  contains "mesh-from-volume bone on a mask" "$work/err" "--bone thresholds a CT in Hounsfield units"
+mkdir -p "$work/patient"
+check "new" 0 "$calvaria" new "$work/patient/case.plan.json" --ct "$work/dicom" &&
+  contains "new records the series" "$work/patient/case.plan.json" '"series": "1.2.826.0.1.3680043.2.1125.7.1"' &&
+  contains "new path is relative" "$work/patient/case.plan.json" '"path": "../dicom"' &&
+  check "new then run" 0 "$calvaria" run "$work/patient/case.plan.json" --out "$work/patient/out" &&
+  contains "new then run verified" "$work/patient/out/report.json" '"status": "verified"' &&
+  check "new skull" 0 "$calvaria" info "$work/patient/out/skull.stl" &&
+  contains "new skull watertight" "$work/out" "watertight       yes"
+check "new never overwrites" 2 "$calvaria" new "$work/patient/case.plan.json" --ct "$work/dicom" &&
+  contains "new never overwrites" "$work/err" "already exists"
+# Renaming the slices leaves the plan's hash as it was; a changed voxel stops the run.
+for f in "$work/dicom/thin"/IM*; do mv "$f" "$work/dicom/thin/renamed_$(basename "$f")"; done
+check "renamed slices verified" 0 "$calvaria" run "$work/patient/case.plan.json" --out "$work/patient/out2" &&
+  contains "renamed slices verified" "$work/patient/out2/report.json" '"status": "verified"'
+"$write_dicom" "$assets/ct/headsq.mhd" "$work/dicom/thin" --hu-offset 1000 --uid 1.2.826.0.1.3680043.2.1125.7.1 --prefix X >/dev/null
+rm -f "$work/dicom/thin"/renamed_*
+check "changed series stops the run" 2 "$calvaria" run "$work/patient/case.plan.json" --out "$work/patient/out3" &&
+  contains "changed series stops the run" "$work/err" "changed since the plan recorded it"
+# Every series that is not one regular grid: exit 2, one line naming the series and what is wrong.
+bad_series() {  # bad_series NAME PHRASE WRITER_OPTIONS...
+  local name=$1 phrase=$2
+  shift 2
+  "$write_dicom" "$assets/ct/headsq.mhd" "$work/bad/$name" --hu-offset 1024 "$@" >/dev/null
+  check "dicom $name" 2 "$calvaria" info "$work/bad/$name" || return
+  [[ $(wc -l <"$work/err") -eq 1 ]] || { echo "FAIL dicom $name: more than one line"; failed=$((failed + 1)); }
+  contains "dicom $name" "$work/err" "$phrase"
+}
+bad_series missing "1 slice missing between" --skip 30
+bad_series uneven "uneven slice spacing" --skew 30
+bad_series sizes "slices of different sizes" --resize 5
+bad_series tilt "gantry tilt of 15.00°" --tilt 15
+mkdir -p "$work/bad/empty" && echo "not a scan" >"$work/bad/empty/readme.txt"
+check "dicom empty" 2 "$calvaria" new "$work/bad/empty.plan.json" --ct "$work/bad/empty" &&
+  contains "dicom empty" "$work/err" "no DICOM files found"
+[[ ! -e "$work/bad/empty.plan.json" ]] || { echo "FAIL a refused scan wrote a plan"; failed=$((failed + 1)); }
 
 echo "$passed passed, $failed failed"
 [[ $failed -eq 0 ]]

@@ -149,6 +149,10 @@ PlanInput readInput(const Json& json, const std::string& path, const std::filesy
       r.fail(r.at("sha256"), "expected 64 lower-case hexadecimal digits");
     input.sha256 = sha;
   }
+  if (r.has("series")) input.series = r.string("series");
+  if (r.has("segment")) input.segment = r.string("segment");
+  if ((!input.series.empty() || !input.segment.empty()) && input.kind != InputKind::Volume)
+    r.fail(r.at(input.series.empty() ? "segment" : "series"), "only a volume input has a series or a segment");
   r.finish();
   return input;
 }
@@ -350,7 +354,7 @@ Product readProduct(const Json& json, const std::string& path, const std::filesy
   if (type == "mesh_from_volume") {
     MeshFromVolumeProduct product;
     readIdInputAndFile(r, product);
-    product.iso = r.number("iso", product.iso);
+    if (r.has("iso")) product.iso = r.number("iso");
     product.smoothingSigmaMm = r.number("smoothing_sigma_mm", product.smoothingSigmaMm);
     if (product.smoothingSigmaMm < 0) r.fail(r.at("smoothing_sigma_mm"), "must not be negative");
     product.largestComponentOnly = r.boolean("largest_component_only", product.largestComponentOnly);

@@ -3,6 +3,7 @@
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/io/file_io.hpp"
 #include "calvaria/planning/io/mesh_io.hpp"
+#include "calvaria/planning/io/dicom_series.hpp"
 #include "calvaria/planning/io/sha256.hpp"
 #include "products/product_makers.hpp"
 
@@ -33,13 +34,26 @@ const TriMesh& sourceMesh(const std::string& id, const ProductContext& context) 
 
 }  // namespace detail
 
+VolumeReadOptions volumeReadOptions(const PlanInput& input) {
+  VolumeReadOptions options;
+  options.seriesUid = input.series;
+  options.segment = input.segment;
+  return options;
+}
+
+std::string inputSha256(const PlanInput& input, const std::filesystem::path& resolved) {
+  if (input.kind == InputKind::Volume && isDicomPath(resolved))
+    return sha256OfVolume(readVolume(resolved, volumeReadOptions(input)));
+  return sha256OfFile(resolved);
+}
+
 std::vector<InputCheck> checkInputs(const Plan& plan, const std::filesystem::path& planFile) {
   std::vector<InputCheck> checks;
   for (const PlanInput& input : plan.inputs) {
     InputCheck check;
     check.id = input.id;
     check.path = resolveInputPath(planFile, input);
-    check.sha256 = sha256OfFile(check.path);
+    check.sha256 = inputSha256(input, check.path);
     if (!input.sha256) check.status = InputCheck::Status::Unrecorded;
     else if (*input.sha256 != check.sha256) check.status = InputCheck::Status::Changed;
     checks.push_back(std::move(check));

@@ -125,7 +125,7 @@ Json productJson(const Product& product) {
       },
       product);
   if (const auto* m = std::get_if<MeshFromVolumeProduct>(&product)) {
-    j["iso"] = m->iso;
+    if (m->iso) j["iso"] = *m->iso;
     j["smoothing_sigma_mm"] = m->smoothingSigmaMm;
     j["largest_component_only"] = m->largestComponentOnly;
     j["min_component_volume_mm3"] = m->minComponentVolumeMm3;
@@ -169,6 +169,8 @@ std::string formatPlan(const Plan& plan) {
     j["kind"] = input.kind == InputKind::Mesh ? "mesh" : "volume";
     j["path"] = input.path.generic_string();
     if (input.sha256) j["sha256"] = *input.sha256;
+    if (!input.series.empty()) j["series"] = input.series;
+    if (!input.segment.empty()) j["segment"] = input.segment;
     json["inputs"].push_back(j);
   }
   json["parameters"] = {{"weld_tolerance_mm", plan.parameters.weldToleranceMm}};

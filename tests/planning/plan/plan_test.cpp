@@ -29,7 +29,7 @@ TEST(Plan, DemoPlanLoads) {
   EXPECT_EQ(plan.products.size(), 5u);
   ASSERT_TRUE(plan.inputs[0].sha256.has_value());
   EXPECT_TRUE(std::holds_alternative<MeshFromVolumeProduct>(plan.products[2]));
-  EXPECT_EQ(std::get<MeshFromVolumeProduct>(plan.products[2]).iso, 0.5);
+  EXPECT_EQ(std::get<MeshFromVolumeProduct>(plan.products[2]).iso, 0.5);  // given in the plan
   // The craniectomy cut into the CT skull, and the implant designed for it.
   ASSERT_TRUE(std::holds_alternative<DefectProduct>(plan.products[3]));
   EXPECT_EQ(std::get<DefectProduct>(plan.products[3]).input, "skull-from-ct");

@@ -1,15 +1,16 @@
 #include "calvaria/planning/io/mesh_io.hpp"
 #include "calvaria/planning/io/volume_io.hpp"
 #include "calvaria/planning/volume/mesh_from_volume.hpp"
+#include "calvaria/planning/plan/plan_run.hpp"
 #include "product_makers.hpp"
 
 namespace calvaria::detail {
 
 ReportJson makeMeshFromVolume(const MeshFromVolumeProduct& product, const ProductContext& context) {
   const PlanInput& input = *context.plan.findInput(product.input);
-  const Volume volume = readVolume(resolveInputPath(context.planFile, input));
+  const Volume volume = readVolume(resolveInputPath(context.planFile, input), volumeReadOptions(input));
   MeshFromVolumeOptions options;
-  options.iso = product.iso;
+  options.iso = product.iso.value_or(defaultBoneThreshold(volume));
   options.smoothingSigmaMm = product.smoothingSigmaMm;
   options.largestComponentOnly = product.largestComponentOnly;
   options.minComponentVolume = product.minComponentVolumeMm3;
@@ -21,14 +22,15 @@ ReportJson makeMeshFromVolume(const MeshFromVolumeProduct& product, const Produc
   writeMesh(context.outputFolder / product.file, result.mesh);
 
   ReportJson entry;
-  entry["parameters"] = {{"iso", product.iso},
+  entry["parameters"] = {{"iso", options.iso},
                          {"smoothing_sigma_mm", product.smoothingSigmaMm},
                          {"largest_component_only", product.largestComponentOnly},
                          {"min_component_volume_mm3", product.minComponentVolumeMm3},
                          {"target_triangles", product.targetTriangles}};
   entry["volume"] = {{"size", volume.size},
                      {"spacing_mm", {volume.spacing.x(), volume.spacing.y(), volume.spacing.z()}},
-                     {"scalar_type", scalarTypeName(volume.type)}};
+                     {"scalar_type", scalarTypeName(volume.type)},
+                     {"units", volume.units == VoxelUnits::Hounsfield ? "HU" : "unknown"}};
   entry["components_found"] = result.componentsFound;
   entry["components_kept"] = result.componentsKept;
   entry["statistics"] = statisticsJson(meshStatistics(result.mesh));

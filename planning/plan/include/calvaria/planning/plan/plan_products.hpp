@@ -27,7 +27,7 @@ struct MeshFromVolumeProduct {
   std::string id;
   std::string input;  // id of a volume input
   std::string file;
-  double iso = 0.5;
+  std::optional<double> iso;  // absent: the volume's bone threshold (300 HU for a CT, 0.5 for a mask)
   double smoothingSigmaMm = 0.0;
   bool largestComponentOnly = true;
   double minComponentVolumeMm3 = 0.0;

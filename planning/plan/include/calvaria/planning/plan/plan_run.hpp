@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "calvaria/planning/io/volume_io.hpp"
 #include "calvaria/planning/plan/plan.hpp"
 
 namespace calvaria {
@@ -19,6 +20,13 @@ struct InputCheck {
   std::string sha256;          // of the file now
   enum class Status { Verified, Changed, Unrecorded } status = Status::Verified;
 };
+
+// How a volume input is read: the DICOM series or the segment it names.
+VolumeReadOptions volumeReadOptions(const PlanInput& input);
+
+// The SHA-256 a plan records for an input at `resolved`: of the file's bytes, or for a DICOM series of
+// its voxels and grid (sha256OfVolume), so that renaming or re-sorting the slices changes nothing.
+std::string inputSha256(const PlanInput& input, const std::filesystem::path& resolved);
 
 // Hashes every input. Throws FileError for an input that cannot be read.
 std::vector<InputCheck> checkInputs(const Plan& plan, const std::filesystem::path& planFile);
