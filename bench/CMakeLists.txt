@@ -13,6 +13,11 @@ add_executable(implant_reference_bench implant_reference_bench.cpp)
 target_compile_definitions(implant_reference_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(implant_reference_bench PRIVATE calvaria::planning benchmark::benchmark calvaria_options)
 
+# Not a Google Benchmark: a 512 x 512 x 300 DICOM series read, its time and the reader's peak memory.
+add_executable(dicom_read_bench dicom_read_bench.cpp)
+target_compile_definitions(dicom_read_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+target_link_libraries(dicom_read_bench PRIVATE calvaria::planning calvaria_test_support calvaria_options)
+
 # Not a Google Benchmark: prints the implant accuracy table (see the comment at its top).
 add_executable(implant_accuracy implant_accuracy.cpp varied_accuracy.cpp)
 target_compile_definitions(implant_accuracy PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets"

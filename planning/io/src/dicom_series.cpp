@@ -2,6 +2,7 @@
 // order the slices (it stops before the pixel data), gdcm::ImageReader decodes one slice at a time
 // straight into the volume, so memory stays at the volume's own size.
 
+#include <Eigen/Geometry>
 #include <gdcmDirectory.h>
 #include <gdcmImage.h>
 #include <gdcmImageReader.h>
