@@ -17,6 +17,7 @@ add_executable(calvaria
   cli/render_command.cpp
   cli/picture.cpp
   cli/picture_inputs.cpp
+  cli/slice_picture.cpp
   cli/view_command.cpp
   cli/vr_command.cpp
   editing/editing_controls.cpp

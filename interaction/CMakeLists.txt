@@ -5,6 +5,7 @@ add_library(interaction
   src/hand_grab.cpp
   src/plan_scene.cpp
   src/render_interop.cpp
+  src/slice_scene.cpp
   src/plan_history.cpp
   src/pointer_ray.cpp
   src/tool.cpp

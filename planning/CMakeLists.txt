@@ -50,7 +50,7 @@ planning_room(spatial ROOMS mesh
   PRIVATE embree Threads::Threads)
 
 planning_room(volume ROOMS mesh
-  SOURCES src/volume.cpp src/volume_filter.cpp src/mesh_from_volume.cpp)
+  SOURCES src/volume.cpp src/volume_filter.cpp src/mesh_from_volume.cpp src/volume_slice.cpp)
 
 planning_room(io ROOMS mesh volume
   SOURCES src/file_io.cpp src/sha256.cpp src/mesh_io.cpp src/stl_io.cpp src/obj_io.cpp src/ply_io.cpp

@@ -15,6 +15,7 @@ add_library(renderer
   src/offscreen_renderer.cpp
   src/overlay_geometry.cpp
   src/overlay_pass.cpp
+  src/slice_pass.cpp
   src/pass_layout.cpp
   src/pipeline_builder.cpp
   src/rgba_image.cpp

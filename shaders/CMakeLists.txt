@@ -35,6 +35,8 @@ calvaria_shader(flat.frag flat.frag)
 calvaria_shader(imgui.vert imgui.vert)
 calvaria_shader(imgui_world.vert imgui_world.vert)
 calvaria_shader(imgui.frag imgui.frag)
+calvaria_shader(slice.vert slice.vert)
+calvaria_shader(slice.frag slice.frag)
 
 add_custom_target(calvaria_shaders ALL DEPENDS ${spirv_files})
 set(CALVARIA_SHADER_DIR "${CMAKE_CURRENT_BINARY_DIR}" CACHE INTERNAL "where the compiled shaders are")

@@ -41,6 +41,7 @@ add_executable(planning_tests
   planning/strip_template/strip_template_test.cpp
   planning/strip_template/template_printout_test.cpp
   planning/volume/mesh_from_volume_test.cpp
+  planning/volume/volume_slice_test.cpp
 )
 target_compile_definitions(planning_tests PRIVATE CALVARIA_TEST_DATA="${CALVARIA_TEST_DATA}"
                            CALVARIA_ASSETS="${CALVARIA_ASSETS}" CALVARIA_VTK_MESHER="${PROJECT_SOURCE_DIR}/bench/vtk_mesh_mask.py")

@@ -12,7 +12,12 @@ void PictureWriter::write(const render::Scene& scene, const PictureOptions& opti
   camera.setView(options.view);
   camera.setOrthographic(options.orthographic);
   camera.fitTo(render::sceneBounds(scene), aspect);
-  const render::RgbaImage image = renderer_.render(scene, camera.cameraView(aspect), options.width, options.height);
+  write(scene, camera.cameraView(aspect), options.width, options.height, file);
+}
+
+void PictureWriter::write(const render::Scene& scene, const render::CameraView& camera, int width, int height,
+                          const std::filesystem::path& file) {
+  const render::RgbaImage image = renderer_.render(scene, camera, width, height);
   gpu_.checkValidation();
   writeFileAtomically(file, render::encodePng(image));
 }

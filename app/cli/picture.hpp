@@ -23,6 +23,8 @@ class PictureWriter {
  public:
   PictureWriter();
   void write(const render::Scene& scene, const PictureOptions& options, const std::filesystem::path& file);
+  // From a camera of the caller's (a CT slice's).
+  void write(const render::Scene& scene, const render::CameraView& camera, int width, int height, const std::filesystem::path& file);
   const std::string& deviceName() const { return gpu_.deviceName(); }
 
  private:

@@ -5,6 +5,8 @@
 #include "commands.hpp"
 #include "picture.hpp"
 #include "picture_inputs.hpp"
+#include "slice_picture.hpp"
+#include "calvaria/interaction/slice_scene.hpp"
 
 namespace calvaria::app {
 
@@ -16,9 +18,15 @@ void addRenderCommand(CLI::App& app) {
       "osteotomy where the plan moves them (with --as-cut where the cut left them) and the strip templates on\n"
       "them. Examples:\n"
       "  calvaria render skull.stl --view left --out left.png\n"
-      "  calvaria render case.plan.json --products out/ --view anterior --size 1600x1200 --out a.png");
+      "  calvaria render case.plan.json --products out/ --view anterior --size 1600x1200 --out a.png\n"
+      "With --slice, one CT slice instead (axial from the feet, coronal from the front, sagittal from the\n"
+      "patient's left; or along a cutting plane of the plan), every mesh drawn on it as its section curve:\n"
+      "  calvaria render case.plan.json --products out/ --slice axial:40 --out axial.png\n"
+      "  calvaria render skull.stl implant.stl --ct DICOM/ --slice coronal:-12 --window bone --out c.png\n"
+      "  calvaria render case.plan.json --slice plane:cutting-plane-2 --out along_the_cut.png");
   static std::vector<std::string> inputs;
   static std::string output, view = "anterior", size = "1600x1200", products;
+  static std::string slice, ct, window;
   static bool orthographic = false, asCut = false;
   static float opacity = 1.0f;
   command->add_option("INPUT", inputs, "meshes (.stl, .obj, .ply) and plans (.json)")->required();
@@ -31,11 +39,27 @@ void addRenderCommand(CLI::App& app) {
   command->add_flag("--as-cut", asCut, "bone segments where the cut left them, before they are moved (with --products)");
   command->add_option("--bone-opacity", opacity, "opacity of the bone, 0..1 (below 1 an implant shows through)")
       ->check(CLI::Range(0.05f, 1.0f));
+  command->add_option("--slice", slice, "one CT slice: axial:Z, coronal:Y, sagittal:X (mm, LPS; alone: the middle) or plane:ID");
+  command->add_option("--ct", ct, "the CT to slice (default: the plan's volume input)");
+  command->add_option("--window", window, "window for --slice: bone, soft-tissue, brain, mask or CENTRE,WIDTH (default: bone for a CT)");
   command->callback([] {
     if (std::filesystem::path(output).extension() != ".png") throw Error("--out: " + output + ": the picture must be a .png file");
     const auto [width, height] = parsePictureSize(size, "--size");
     const render::Scene scene =
         sceneOfInputs(inputs, products, opacity, asCut ? interaction::SegmentPlacement::AsCut : interaction::SegmentPlacement::Planned);
+    if (!slice.empty()) {
+      const Volume volume = sliceVolume(inputs, ct);
+      const SlicePlane plane = parseSlice(slice, volume, inputs);
+      const DisplayWindow shown = parseWindow(window, volume);
+      const render::Scene picture = sliceScene(scene, volume, plane, shown);
+      PictureWriter pictures;
+      pictures.write(picture, interaction::sliceCamera(plane, float(width) / float(height)), width, height, output);
+      std::printf("%s: %dx%d, %s slice, window %s (L %g, W %g), %zu section curve%s, drawn on %s\n", output.c_str(), width, height,
+                  slice.c_str(), shown.name.c_str(), shown.centre, shown.width, picture.polylines.size(),
+                  picture.polylines.size() == 1 ? "" : "s", pictures.deviceName().c_str());
+      return;
+    }
+    if (!ct.empty() || !window.empty()) throw Error("--ct and --window go with --slice");
     PictureOptions options;
     options.view = *render::anatomicalViewNamed(view);
     options.width = width, options.height = height;

@@ -48,8 +48,11 @@ render::Scene planScene(const Plan& plan, const std::filesystem::path& planFile,
       if (input.kind == InputKind::Mesh) scene.meshes.push_back(meshFileObject(resolveInputPath(planFile, input), kBoneColour));
     return scene;
   }
+  bool boneShown = false;              // a defect or an osteotomy's segments show the skull
+  const Product* firstSurface = nullptr;  // the first skull surface the plan makes
   for (const Product& product : plan.products) {
     if (const auto* osteotomy = std::get_if<OsteotomyProduct>(&product)) {
+      boneShown = true;
       // The segments as the run wrote them, each where the plan moves it.
       std::vector<std::filesystem::path> files;
       std::vector<TriMesh> meshes;
@@ -87,9 +90,18 @@ render::Scene planScene(const Plan& plan, const std::filesystem::path& planFile,
       continue;
     }
     const bool implant = std::holds_alternative<ImplantProduct>(product);
+    const bool surface = std::holds_alternative<MeshFromVolumeProduct>(product) || std::holds_alternative<CleanMeshProduct>(product);
+    if (surface && !firstSurface) firstSurface = &product;
     if (!implant && !std::holds_alternative<DefectProduct>(product)) continue;  // the skull shows once, with its defect
+    boneShown = boneShown || !implant;
     const std::filesystem::path path = madeFile(productsFolder / std::visit([](const auto& p) { return p.file; }, product), planFile, productsFolder);
     scene.meshes.push_back(meshFileObject(path, implant ? kImplantColour : kBoneColour));
+  }
+  // A plan that only makes the skull's surface (a new plan from a scan) shows that surface.
+  if (!boneShown && firstSurface) {
+    const std::filesystem::path path =
+        madeFile(productsFolder / std::visit([](const auto& p) { return p.file; }, *firstSurface), planFile, productsFolder);
+    scene.meshes.insert(scene.meshes.begin(), meshFileObject(path, kBoneColour));
   }
   return scene;
 }

@@ -1,5 +1,6 @@
 #include "calvaria/renderer/gpu_resources.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 #include "calvaria/renderer/render_error.hpp"
@@ -70,9 +71,9 @@ GpuBuffer uploadBuffer(const GpuContext& context, const void* bytes, VkDeviceSiz
 
 GpuImage::GpuImage(const GpuContext& context, const GpuImageSpec& spec) : device_(context.device()), spec_(spec) {
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-  info.imageType = VK_IMAGE_TYPE_2D;
+  info.imageType = spec.depth > 1 ? VK_IMAGE_TYPE_3D : VK_IMAGE_TYPE_2D;
   info.format = spec.format;
-  info.extent = {spec.width, spec.height, 1};
+  info.extent = {spec.width, spec.height, spec.depth};
   info.mipLevels = 1;
   info.arrayLayers = spec.layers;
   info.samples = spec.samples;
@@ -88,7 +89,7 @@ GpuImage::GpuImage(const GpuContext& context, const GpuImageSpec& spec) : device
     CALVARIA_VK(vkBindImageMemory(device_, image_, memory_, 0));
     VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     viewInfo.image = image_;
-    viewInfo.viewType = spec.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
+    viewInfo.viewType = spec.depth > 1 ? VK_IMAGE_VIEW_TYPE_3D : spec.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
     viewInfo.format = spec.format;
     viewInfo.subresourceRange = {spec.aspect, 0, 1, 0, spec.layers};
     CALVARIA_VK(vkCreateImageView(device_, &viewInfo, nullptr, &view_));
@@ -144,6 +145,33 @@ GpuImage uploadImage(const GpuContext& context, const std::uint8_t* rgba, std::u
     copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     copy.imageExtent = {width, height, 1};
     vkCmdCopyBufferToImage(commands, staging.handle(), image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
+    transitionImage(commands, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+  });
+  return image;
+}
+
+GpuImage uploadVolumeImage(const GpuContext& context, const std::uint16_t* halves, std::uint32_t width, std::uint32_t height,
+                           std::uint32_t depth) {
+  const VkDeviceSize bytes = VkDeviceSize(width) * height * depth * 2;
+  GpuBuffer staging(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+  std::memcpy(staging.mapped(), halves, static_cast<std::size_t>(bytes));
+  GpuImageSpec spec{width, height, 1, VK_FORMAT_R16_SFLOAT, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
+  spec.depth = std::max(depth, 2u);  // a one-slice volume still samples as 3D: its slice twice
+  GpuImage image(context, spec);
+  context.submitAndWait([&](VkCommandBuffer commands) {
+    transitionImage(commands, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, 1, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                    VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    // One copy of every slice; a one-slice volume is copied into both of its image's slices.
+    const std::uint32_t copies = depth > 1 ? 1 : spec.depth;
+    for (std::uint32_t c = 0; c < copies; ++c) {
+      VkBufferImageCopy copy{};
+      copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+      copy.imageOffset = {0, 0, static_cast<std::int32_t>(c)};
+      copy.imageExtent = {width, height, depth > 1 ? depth : 1};
+      vkCmdCopyBufferToImage(commands, staging.handle(), image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
+    }
     transitionImage(commands, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);

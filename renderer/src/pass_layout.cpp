@@ -5,8 +5,8 @@
 namespace calvaria::render {
 
 PassLayout::PassLayout(VkDevice device, VkDescriptorType resource, VkShaderStageFlags resourceStages, VkShaderStageFlags pushStages,
-                       std::uint32_t pushBytes)
-    : device_(device), resource_(resource) {
+                       std::uint32_t pushBytes, VkDescriptorSetLayout below)
+    : device_(device), resource_(resource), setIndex_(below ? 1 : 0) {
   VkDescriptorSetLayoutBinding binding{};
   binding.binding = 0;
   binding.descriptorType = resource;
@@ -19,8 +19,9 @@ PassLayout::PassLayout(VkDevice device, VkDescriptorType resource, VkShaderStage
 
   const VkPushConstantRange range{pushStages, 0, pushBytes};
   VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  layoutInfo.setLayoutCount = 1;
-  layoutInfo.pSetLayouts = setLayout_.address();
+  const VkDescriptorSetLayout both[2] = {below, setLayout_.get()};
+  layoutInfo.setLayoutCount = below ? 2 : 1;
+  layoutInfo.pSetLayouts = below ? both : setLayout_.address();
   layoutInfo.pushConstantRangeCount = 1;
   layoutInfo.pPushConstantRanges = &range;
   CALVARIA_VK(vkCreatePipelineLayout(device_, &layoutInfo, nullptr, pipelineLayout_.create(device_)));
@@ -58,8 +59,12 @@ void PassLayout::writeImage(VkSampler sampler, VkImageView view) const {
   vkUpdateDescriptorSets(device_, 1, &write, 0, nullptr);
 }
 
+void PassLayout::bindBelow(VkCommandBuffer commands, VkPipelineLayout layout) const {
+  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set_, 0, nullptr);
+}
+
 void PassLayout::bind(VkCommandBuffer commands) const {
-  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 1, &set_, 0, nullptr);
+  vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), setIndex_, 1, &set_, 0, nullptr);
 }
 
 }  // namespace calvaria::render

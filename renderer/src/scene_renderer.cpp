@@ -5,10 +5,12 @@
 namespace calvaria::render {
 
 SceneRenderer::SceneRenderer(const GpuContext& context, const TargetFormat& format)
-    : context_(context), format_(format), uniforms_(context), meshes_(context, uniforms_, format), overlays_(context, uniforms_, format) {}
+    : context_(context), format_(format), uniforms_(context), slices_(context, uniforms_, format),
+      meshes_(context, uniforms_, format), overlays_(context, uniforms_, format) {}
 
 void SceneRenderer::prepare(const Scene& scene, std::span<const CameraView> views, VkExtent2D extent, const ImDrawData* ui) {
   uniforms_.write(views, extent, scene.section);
+  slices_.prepare(scene);
   meshes_.prepare(scene);
   overlays_.prepare(scene);
   ui_ = ui;
@@ -34,6 +36,8 @@ void SceneRenderer::record(VkCommandBuffer commands, const Scene& scene) const {
   const VkRect2D scissor{{0, 0}, extent};
   vkCmdSetViewport(commands, 0, 1, &viewport);
   vkCmdSetScissor(commands, 0, 1, &scissor);
+  // Slices first: opaque, they are under every see-through mesh drawn after them.
+  slices_.record(commands, scene);
   uniforms_.bind(commands);
   meshes_.record(commands, scene);
   overlays_.recordPlanes(commands);

@@ -43,6 +43,12 @@ constexpr std::uint32_t kImguiWorldVertex[] = {
 constexpr std::uint32_t kImguiFragment[] = {
 #include "imgui.frag.spv.inc"
 };
+constexpr std::uint32_t kSliceVertex[] = {
+#include "slice.vert.spv.inc"
+};
+constexpr std::uint32_t kSliceFragment[] = {
+#include "slice.frag.spv.inc"
+};
 
 }  // namespace
 
@@ -59,5 +65,7 @@ std::span<const std::uint32_t> flatFragment() { return kFlatFragment; }
 std::span<const std::uint32_t> imguiVertex() { return kImguiVertex; }
 std::span<const std::uint32_t> imguiWorldVertex() { return kImguiWorldVertex; }
 std::span<const std::uint32_t> imguiFragment() { return kImguiFragment; }
+std::span<const std::uint32_t> sliceVertex() { return kSliceVertex; }
+std::span<const std::uint32_t> sliceFragment() { return kSliceFragment; }
 
 }  // namespace calvaria::render::shader_code

@@ -19,5 +19,7 @@ std::span<const std::uint32_t> flatFragment();
 std::span<const std::uint32_t> imguiVertex();
 std::span<const std::uint32_t> imguiWorldVertex();  // a panel placed in the world
 std::span<const std::uint32_t> imguiFragment();
+std::span<const std::uint32_t> sliceVertex();
+std::span<const std::uint32_t> sliceFragment();
 
 }  // namespace calvaria::render::shader_code

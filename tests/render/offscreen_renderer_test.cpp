@@ -4,11 +4,17 @@
 // what is inside it). Any validation error fails the test.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <glm/gtc/matrix_transform.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <imgui.h>
 
 #include "calvaria/scene/camera.hpp"
 #include "calvaria/interaction/render_interop.hpp"
+#include "calvaria/interaction/slice_scene.hpp"
+#include "calvaria/planning/volume/volume_slice.hpp"
 #include "calvaria/planning/mesh/primitive_meshes.hpp"
 #include "calvaria/renderer/gpu_context.hpp"
 #include "calvaria/renderer/offscreen_renderer.hpp"
@@ -319,6 +325,74 @@ TEST_F(OffscreenRendererTest, ImGuiPanelsAreDrawnOverTheScene) {
 TEST_F(OffscreenRendererTest, ImageSizeOutOfRangeIsAClearError) {
   Scene scene;
   EXPECT_THROW(renderer_->render(scene, CameraView{}, 0, 10), RenderError);
+}
+
+
+// A ball of bone (1000 HU) in air (-1000 HU), 64 voxels of 2 mm on an oblique grid, and the sphere
+// mesh of its surface: the GPU's slice must show the CT where the CPU's reference sampling does, with
+// the mesh's section curve on the ball's border.
+TEST_F(OffscreenRendererTest, CtSliceSamplesTheVolumeWhereItLiesWithTheSectionCurveOnIt) {
+  Volume ct;
+  ct.size = {64, 64, 64};
+  ct.spacing = Eigen::Vector3d(2.0, 2.0, 2.0);
+  ct.direction = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix();
+  ct.origin = -ct.direction * Eigen::Vector3d(63.0, 63.0, 63.0);  // the grid's middle at the world's origin
+  ct.type = ScalarType::Int16;
+  ct.units = VoxelUnits::Hounsfield;
+  ct.data.resize(ct.voxelCount() * 2);
+  const Eigen::Vector3d ball(10.0, -5.0, 0.0);
+  for (int k = 0; k < 64; ++k)
+    for (int j = 0; j < 64; ++j)
+      for (int i = 0; i < 64; ++i) {
+        const double r = (ct.position(Eigen::Vector3d(i, j, k)) - ball).norm();
+        const auto hu = static_cast<std::int16_t>(std::clamp(1000.0 - 1000.0 * (r - 30.0), -1000.0, 1000.0));  // 2 mm ramp
+        std::memcpy(ct.data.data() + 2 * ct.index(i, j, k), &hu, 2);
+      }
+  Scene meshes;
+  meshes.meshes.push_back(sceneMesh(sphereMesh(ball, 30.0, 48, 96), {0.89f, 0.85f, 0.76f}));
+  const SlicePlane plane = middleSlice(ct, SliceAxis::Axial);
+  Scene scene;
+  scene.background = glm::vec3(0.0f);
+  scene.volume = interaction::volumeImage(ct);
+  scene.slices.push_back(interaction::sceneSlice(plane, boneWindow()));
+  scene.polylines = interaction::sliceSectionCurves(meshes, plane);
+  ASSERT_EQ(scene.polylines.size(), 1u);
+  const RgbaImage image = renderer_->render(scene, interaction::sliceCamera(plane, float(kWidth) / float(kHeight)), kWidth, kHeight);
+  expectGolden(image, "ct_slice");
+
+  // The picture's pixel (x, y) shows the plane's point at mm (x, y) from the centre: the camera fits
+  // the plane's height to the picture's.
+  const double mmPerPixel = 2.0 * plane.halfHeightMm / kHeight;
+  const auto pictureOf = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3d d = p - plane.centre;
+    return std::pair<int, int>(int(std::lround(kWidth / 2.0 + d.dot(plane.right) / mmPerPixel - 0.5)),
+                               int(std::lround(kHeight / 2.0 + d.dot(plane.down) / mmPerPixel - 0.5)));
+  };
+  // Inside the ball: grey as the bone window gives 1000 HU (0.75); in air inside the volume: black.
+  const auto [cx, cy] = pictureOf(ball);
+  EXPECT_NEAR(image.at(cx, cy)[0], 0.75 * 255, 3.0);
+  const auto [ax, ay] = pictureOf(ball + Eigen::Vector3d(-45, 0, 0));
+  EXPECT_LE(image.at(ax, ay)[0], 2);
+  // Against the CPU's trilinear reference, on a ring crossing the ramp (away from the yellow curve).
+  int compared = 0;
+  for (int angle = 0; angle < 360; angle += 15) {
+    const double t = angle * M_PI / 180.0;
+    const Eigen::Vector3d p = ball + 27.0 * (std::cos(t) * plane.right + std::sin(t) * plane.down);
+    const auto [x, y] = pictureOf(p);
+    const auto expected = sampleVolume(ct, plane.point((x + 0.5 - kWidth / 2.0) * mmPerPixel, (y + 0.5 - kHeight / 2.0) * mmPerPixel));
+    ASSERT_TRUE(expected.has_value());
+    EXPECT_NEAR(image.at(x, y)[1], boneWindow().grey(*expected) * 255.0, 4.0) << angle;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 24);
+  // The section curve: yellow where the ball's border is, 30 mm from its centre, on the picture's right.
+  const auto [ex, ey] = pictureOf(ball + 30.0 * plane.right);
+  bool yellow = false;
+  for (int dx = -2; dx <= 2; ++dx) {
+    const std::uint8_t* p = image.at(ex + dx, ey);
+    yellow = yellow || (p[0] > 200 && p[1] > 170 && p[2] < 90);
+  }
+  EXPECT_TRUE(yellow);
 }
 
 }  // namespace

@@ -42,9 +42,10 @@ struct GpuImageSpec {
   VkImageUsageFlags usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
   VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+  std::uint32_t depth = 1;  // > 1: a 3D image (a CT's voxels), one layer
 };
 
-// A 2D image (array) in device memory with a view over all its layers.
+// A 2D image (array), or a 3D image when spec.depth > 1, in device memory with a view over all of it.
 class GpuImage {
  public:
   GpuImage() = default;
@@ -86,6 +87,11 @@ class ImageView {
 // An RGBA8 texture filled with `rgba` (width * height * 4 bytes) through a staging buffer, ready to be
 // sampled (SHADER_READ_ONLY_OPTIMAL).
 GpuImage uploadImage(const GpuContext& context, const std::uint8_t* rgba, std::uint32_t width, std::uint32_t height);
+
+// A 3D R16_SFLOAT texture of `width` × `height` × `depth` half floats (x fastest), through a staging
+// buffer, ready to be sampled: a volume's voxels for the slices.
+GpuImage uploadVolumeImage(const GpuContext& context, const std::uint16_t* halves, std::uint32_t width, std::uint32_t height,
+                           std::uint32_t depth);
 
 // An image layout transition (synchronization2) over all of an image's layers.
 void transitionImage(VkCommandBuffer commands, VkImage image, VkImageAspectFlags aspect, std::uint32_t layers, VkImageLayout from,

@@ -15,6 +15,7 @@
 #include "calvaria/renderer/mesh_pass.hpp"
 #include "calvaria/renderer/overlay_pass.hpp"
 #include "calvaria/renderer/scene_uniforms.hpp"
+#include "calvaria/renderer/slice_pass.hpp"
 
 namespace calvaria::render {
 
@@ -35,6 +36,7 @@ class SceneRenderer {
   const GpuContext& context_;
   TargetFormat format_;
   SceneUniforms uniforms_;
+  SlicePass slices_;
   MeshPass meshes_;
   OverlayPass overlays_;
   std::unique_ptr<ImGuiPass> imgui_;  // made with the first frame that has panels

@@ -30,8 +30,12 @@ class SceneUniforms {
   // One view, or two (the eyes) for multiview. The GPU must be done with the previous frame.
   void write(std::span<const CameraView> views, VkExtent2D extent, const std::optional<SectionPlane>& section);
   void bind(VkCommandBuffer commands) const;
+  // For a pass whose layout has the uniforms as its set 0 but push constants of its own (those make
+  // the layouts incompatible, so the set is bound again with the pass's layout).
+  void bindFor(VkCommandBuffer commands, VkPipelineLayout layout) const { layout_.bindBelow(commands, layout); }
 
   VkPipelineLayout layout() const { return layout_.pipelineLayout(); }
+  VkDescriptorSetLayout setLayout() const { return layout_.setLayout(); }  // for passes that add a set of their own
   const glm::mat4& viewProjection(std::size_t view) const { return viewProjection_[view]; }
   const glm::vec3& eye(std::size_t view) const { return eye_[view]; }
   VkExtent2D extent() const { return extent_; }

@@ -93,6 +93,24 @@ struct Legend {
   std::string title;  // e.g. "deviation (mm)"
 };
 
+// A CT (or a mask) as a 3D image for the slices to sample: its voxels as half floats (x fastest, in the
+// volume's own units: HU for a CT), and where it lies. Shared by pointer and uploaded once, as meshes.
+struct VolumeImage {
+  int width = 0, height = 0, depth = 0;
+  std::vector<std::uint16_t> halfValues;  // IEEE half floats, width × height × depth
+  glm::mat4 textureFromWorld{1.0f};       // world mm to texture coordinates, 0..1 across the voxels' extent
+  std::uint64_t revision = 0;
+};
+
+// One slice of the scene's volume drawn as an opaque rectangle in the world: the voxels under it in
+// grey by a window (centre and width in the volume's units), black where it leaves the volume.
+struct VolumeSlice {
+  glm::vec3 centre{0.0f};
+  glm::vec3 right{1.0f, 0.0f, 0.0f}, down{0.0f, 1.0f, 0.0f};  // unit directions of the picture's x and y
+  float halfWidth = 100.0f, halfHeight = 100.0f;              // mm
+  float windowCentre = 500.0f, windowWidth = 2000.0f;
+};
+
 // The 3-axis move/rotate handle: arrows along the axes (and rings about them when `rotate`, of
 // radius kGizmoRingShare × size), the active axis drawn bright.
 inline constexpr float kGizmoRingShare = 0.8f;
@@ -130,6 +148,8 @@ struct Scene {
   std::optional<Gizmo> gizmo;
   std::optional<Legend> legend;
   std::optional<SectionPlane> section;
+  std::shared_ptr<const VolumeImage> volume;  // what `slices` sample; none: no slices are drawn
+  std::vector<VolumeSlice> slices;
   // Where the frame's ImGui panels go when not over the picture: a panel in the world (the headset's
   // menu on the off hand), as the transform from its pixels (x right, y down) to world mm.
   std::optional<glm::mat4> panelInWorld;
