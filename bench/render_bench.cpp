@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <glm/gtc/matrix_transform.hpp>
@@ -18,6 +19,9 @@
 
 #include "calvaria/scene/camera.hpp"
 #include "calvaria/interaction/render_interop.hpp"
+#include "calvaria/interaction/slice_scene.hpp"
+#include "calvaria/planning/io/volume_io.hpp"
+#include "calvaria/planning/volume/volume_slice.hpp"
 #include "calvaria/planning/cutting/plane_section.hpp"
 #include "calvaria/planning/mesh/primitive_meshes.hpp"
 #include "calvaria/renderer/gpu_context.hpp"
@@ -102,6 +106,14 @@ void benchmarkMesh(const render::GpuContext& gpu, const char* title, const TriMe
   plain.meshes[0].closed = true;
   const float low = float(skull.V.col(2).minCoeff()), high = float(skull.V.col(2).maxCoeff());
   const Eigen::Vector3d centre = skull.V.colwise().mean().transpose();
+  // The CT the skull was meshed from, for its three slices through the middle (a slice view).
+  const Volume mask = readVolume(std::filesystem::path(CALVARIA_ASSETS) / "volumes" / "Skull.nrrd");
+  const std::shared_ptr<const render::VolumeImage> ctImage = interaction::volumeImage(mask);
+  const auto addSlices = [&](render::Scene& s) {
+    s.volume = ctImage;
+    for (const SliceAxis axis : {SliceAxis::Axial, SliceAxis::Coronal, SliceAxis::Sagittal})
+      s.slices.push_back(interaction::sceneSlice(middleSlice(mask, axis), maskWindow()));
+  };
 
   const std::vector<Feature> features = {
       {"renderer, everything off", false, [](render::Scene&) {}},
@@ -115,6 +127,7 @@ void benchmarkMesh(const render::GpuContext& gpu, const char* title, const TriMe
          s.legend = render::Legend{*s.meshes[0].colouring, "height (mm)"};
        }},
       {"+ overlays (100 markers, plane, curve)", false, [&](render::Scene& s) { addOverlays(s, skull); }},
+      {"+ three CT slices (3D texture)", false, addSlices},
       {"all of the above", true,
        [&](render::Scene& s) {
          s.meshes[0].opacity = 0.35f;

@@ -24,7 +24,7 @@ double number(const std::string& text, const std::string& spec) {
 
 }  // namespace
 
-Volume sliceVolume(const std::vector<std::string>& inputs, const std::string& ct) {
+std::optional<Volume> ctOfInputs(const std::vector<std::string>& inputs, const std::string& ct) {
   if (!ct.empty()) return readVolume(ct);
   for (const std::string& input : inputs) {
     if (!isPlanPath(input)) continue;
@@ -32,7 +32,13 @@ Volume sliceVolume(const std::vector<std::string>& inputs, const std::string& ct
     for (const PlanInput& planInput : plan.inputs)
       if (planInput.kind == InputKind::Volume) return readVolume(resolveInputPath(input, planInput), volumeReadOptions(planInput));
   }
-  throw Error("--slice: no CT to slice: give --ct VOLUME, or a plan with a volume input");
+  return std::nullopt;
+}
+
+Volume sliceVolume(const std::vector<std::string>& inputs, const std::string& ct) {
+  std::optional<Volume> volume = ctOfInputs(inputs, ct);
+  if (!volume) throw Error("--slice: no CT to slice: give --ct VOLUME, or a plan with a volume input");
+  return std::move(*volume);
 }
 
 SlicePlane parseSlice(const std::string& spec, const Volume& volume, const std::vector<std::string>& inputs) {

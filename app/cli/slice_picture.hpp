@@ -1,6 +1,7 @@
 #pragma once
 // `calvaria render … --slice`: one CT slice with every mesh's section curve on it, for reports.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,7 +12,8 @@
 namespace calvaria::app {
 
 // The volume the slice samples: `ct` when given, else the first volume input of the first plan among
-// `inputs`. Throws Error when there is none.
+// `inputs`; none when neither is there. sliceVolume throws Error instead.
+std::optional<Volume> ctOfInputs(const std::vector<std::string>& inputs, const std::string& ct);
 Volume sliceVolume(const std::vector<std::string>& inputs, const std::string& ct);
 
 // "axial:Z", "coronal:Y", "sagittal:X" (mm, LPS; without ":" the middle slice), or "plane:ID", the

@@ -45,6 +45,9 @@ void addViewCommand(CLI::App& app) {
   command->add_flag("--hide-panel", options->hidePanel, "start without the panel (h shows it)");
   command->add_option("--script", options->scriptFile, "replay mouse and keys from this JSON file (see the docs), then close");
   command->add_flag("--recover", options->recover, "open the plan's autosave (changes a session did not save)");
+  command->add_option("--ct", options->ct, "the CT to show slices of (default: the plan's volume input)");
+  command->add_option("--slice", options->slices, "show this CT slice from the start: axial, coronal, sagittal or AXIS:MM (repeatable)");
+  command->add_option("--window", options->window, "the slices' window: bone, soft-tissue, brain, mask or CENTRE,WIDTH");
   command->callback([options] { DesktopViewer(*options).run(); });
 }
 

@@ -15,6 +15,8 @@
 #include "calvaria/renderer/render_error.hpp"
 #include "commands.hpp"
 #include "picture_inputs.hpp"
+#include "slice_picture.hpp"
+#include "calvaria/interaction/slice_scene.hpp"
 
 namespace calvaria::app {
 namespace {
@@ -75,6 +77,7 @@ DesktopViewer::DesktopViewer(ViewOptions options) : options_(std::move(options))
   } else {
     looked_ = sceneOfInputs(options_.inputs, options_.products, 1.0f);
   }
+  openCt();
   const render::Scene& scene = currentScene();
   if (script_ && options_.frames == 0) options_.frames = script_->lastFrame() + 1;
 
@@ -107,6 +110,31 @@ DesktopViewer::~DesktopViewer() {
   if (!ui_) return;
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext(ui_);
+}
+
+void DesktopViewer::openCt() {
+  std::optional<Volume> volume = ctOfInputs(options_.inputs, options_.ct);
+  if (!volume) {
+    if (!options_.slices.empty() || !options_.window.empty()) throw Error("--slice: no CT to show: give --ct VOLUME, or a plan with a volume input");
+    return;
+  }
+  CtSlices ct;
+  ct.image = interaction::volumeImage(*volume);
+  ct.window = parseWindow(options_.window, *volume);
+  ct.preset = ct.window.name == "bone" ? 0 : ct.window.name == "soft tissue" ? 1 : ct.window.name == "brain" ? 2 : ct.window.name == "full range" ? 3 : 4;
+  volume->data = {};  // the voxels live on in the image (half floats); the grid is what the slices need
+  ct.grid = std::move(*volume);
+  constexpr SliceAxis kAxes[3] = {SliceAxis::Axial, SliceAxis::Coronal, SliceAxis::Sagittal};
+  for (int a = 0; a < 3; ++a) ct.position[a] = float(middleSlice(ct.grid, kAxes[a]).centre[2 - a]);
+  for (const std::string& spec : options_.slices) {
+    const std::size_t colon = spec.find(':');
+    const auto axis = sliceAxisNamed(spec.substr(0, colon));
+    if (!axis) throw Error("--slice: '" + spec + "': expected axial, coronal or sagittal, with :MM or without");
+    const int a = static_cast<int>(*axis);
+    ct.shown[a] = true;
+    if (colon != std::string::npos) ct.position[a] = float(parseSlice(spec, ct.grid, {}).centre[2 - a]);
+  }
+  panel_.ct = std::move(ct);
 }
 
 void DesktopViewer::run() {
@@ -171,6 +199,7 @@ DesktopViewer::Turn DesktopViewer::frame() {
            input.scroll != 0.0 ? boneUnderMouse(input, pixelsWide, pixelsHigh) : std::nullopt);
   render::Scene& shown = currentScene();
   if (!options_.hidePanel) drawViewerPanel(shown, camera_, bounds_, pixelsWide / pixelsHigh, panel_);
+  if (panel_.ct) applyCtSlices(*panel_.ct, shown);
   if (controls_ && !options_.hidePanel) {
     // A narrow window starts with the plan panel folded, so that it leaves the bone to the mouse.
     if (drawn_ == 0 && pixelsWide < 1000.0f) ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);

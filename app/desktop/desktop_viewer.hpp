@@ -30,6 +30,9 @@ namespace calvaria::app {
 struct ViewOptions {
   std::vector<std::string> inputs;  // meshes, or one plan
   std::string view = "anterior", size = "1280x960", products, screenshot, resizeTo, scriptFile;
+  std::string ct;                   // the CT whose slices the panel shows (default: the plan's volume input)
+  std::vector<std::string> slices;  // slices shown from the start: axial, coronal, sagittal, or AXIS:MM
+  std::string window;               // bone, soft-tissue, brain, mask or CENTRE,WIDTH
   int frames = 0, minimiseAfter = 0;
   bool noVsync = false, hidePanel = false, recover = false;
 };
@@ -51,6 +54,7 @@ class DesktopViewer {
   enum class Turn { Drawn, Skipped, Close };
   Turn frame();  // one turn of the loop
   render::Scene& currentScene() { return session_ ? session_->scene() : looked_; }
+  void openCt();  // the CT of --ct or of the plan, for the panel's slices
   std::optional<glm::vec3> boneUnderMouse(const render::WindowInput& input, float pixelsWide, float pixelsHigh) const;
 
   ViewOptions options_;

@@ -4,7 +4,51 @@
 
 #include <array>
 
+#include "calvaria/interaction/slice_scene.hpp"
+
 namespace calvaria::app {
+
+namespace {
+
+constexpr std::array<SliceAxis, 3> kAxes{SliceAxis::Axial, SliceAxis::Coronal, SliceAxis::Sagittal};
+
+void drawCtSlices(CtSlices& ct) {
+  ImGui::Separator();
+  ImGui::TextUnformatted("CT slices");
+  constexpr std::array<const char*, 3> names{"axial (S)", "coronal (P)", "sagittal (L)"};
+  for (int a = 0; a < 3; ++a) {
+    ImGui::PushID(a);
+    ImGui::Checkbox("##shown", &ct.shown[a]);
+    ImGui::SameLine();
+    const auto [low, high] = sliceRange(ct.grid, kAxes[a]);
+    ImGui::SetNextItemWidth(200);
+    ImGui::SliderFloat(names[a], &ct.position[a], float(low), float(high), "%.1f mm");
+    ImGui::PopID();
+  }
+  ImGui::SetNextItemWidth(140);
+  if (ImGui::Combo("window", &ct.preset, "bone\0soft tissue\0brain\0full range\0custom\0")) {
+    if (ct.preset == 0) ct.window = boneWindow();
+    if (ct.preset == 1) ct.window = softTissueWindow();
+    if (ct.preset == 2) ct.window = brainWindow();
+    if (ct.preset == 3) ct.window = defaultWindow(ct.grid);
+  }
+  float level = float(ct.window.centre), width = float(ct.window.width);
+  ImGui::SetNextItemWidth(90);
+  const bool a = ImGui::DragFloat("L", &level, 5.0f);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(90);
+  const bool b = ImGui::DragFloat("W", &width, 5.0f, 1.0f, 1e5f);
+  if (a || b) ct.window = {level, std::max(width, 1.0f), "custom"}, ct.preset = 4;
+}
+
+}  // namespace
+
+void applyCtSlices(const CtSlices& ct, render::Scene& scene) {
+  scene.slices.clear();
+  scene.volume = ct.image;
+  for (int a = 0; a < 3; ++a)
+    if (ct.shown[a]) scene.slices.push_back(interaction::sceneSlice(standardSlice(ct.grid, kAxes[a], ct.position[a]), ct.window));
+}
 
 void drawViewerPanel(render::Scene& scene, render::OrbitCamera& camera, const render::Bounds& bounds, float aspect,
                      ViewerPanelState& state) {
@@ -59,6 +103,7 @@ void drawViewerPanel(render::Scene& scene, render::OrbitCamera& camera, const re
   } else {
     scene.section.reset();
   }
+  if (state.ct) drawCtSlices(*state.ct);
   ImGui::Separator();
   ImGui::Text("%.1f ms a frame", state.frameMilliseconds);
   ImGui::End();

@@ -179,6 +179,15 @@ GpuImage uploadVolumeImage(const GpuContext& context, const std::uint16_t* halve
   return image;
 }
 
+void createLinearSampler(VkDevice device, OwnedSampler& sampler) {
+  VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  info.magFilter = VK_FILTER_LINEAR;
+  info.minFilter = VK_FILTER_LINEAR;
+  info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  info.maxLod = 0.0f;  // one mip level
+  CALVARIA_VK(vkCreateSampler(device, &info, nullptr, sampler.create(device)));
+}
+
 void transitionImage(VkCommandBuffer commands, VkImage image, VkImageAspectFlags aspect, std::uint32_t layers, VkImageLayout from,
                      VkImageLayout to, VkPipelineStageFlags2 sourceStage, VkAccessFlags2 sourceAccess,
                      VkPipelineStageFlags2 destinationStage, VkAccessFlags2 destinationAccess) {

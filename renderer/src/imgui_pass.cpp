@@ -19,12 +19,7 @@ ImGuiPass::ImGuiPass(const GpuContext& context, const TargetFormat& format)
   ImGui::GetIO().Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);
   atlas_ = uploadImage(context_, pixels, static_cast<std::uint32_t>(width), static_cast<std::uint32_t>(height));
 
-  VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-  samplerInfo.magFilter = VK_FILTER_LINEAR;
-  samplerInfo.minFilter = VK_FILTER_LINEAR;
-  samplerInfo.addressModeU = samplerInfo.addressModeV = samplerInfo.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-  samplerInfo.maxLod = 1.0f;
-  CALVARIA_VK(vkCreateSampler(device, &samplerInfo, nullptr, sampler_.create(device)));
+  createLinearSampler(device, sampler_);
 
   layout_.writeImage(sampler_.get(), atlas_.view());
 

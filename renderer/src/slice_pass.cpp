@@ -19,13 +19,7 @@ SlicePass::SlicePass(const GpuContext& context, const SceneUniforms& uniforms, c
       uniforms_(uniforms),
       layout_(context.device(), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT,
               VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, sizeof(SliceConstants), uniforms.setLayout()) {
-  const VkDevice device = context_.device();
-  VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-  samplerInfo.magFilter = VK_FILTER_LINEAR;
-  samplerInfo.minFilter = VK_FILTER_LINEAR;
-  samplerInfo.addressModeU = samplerInfo.addressModeV = samplerInfo.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-  samplerInfo.maxLod = 0.0f;
-  CALVARIA_VK(vkCreateSampler(device, &samplerInfo, nullptr, sampler_.create(device)));
+  createLinearSampler(context_.device(), sampler_);
 
   PipelineSpec spec{shader_code::sliceVertex(), shader_code::sliceFragment(), {}, {}};
   pipeline_ = buildPipeline(context_, layout_.pipelineLayout(), format, spec);

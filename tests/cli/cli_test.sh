@@ -413,6 +413,41 @@ check "new" 0 "$calvaria" new "$work/patient/case.plan.json" --ct "$work/dicom" 
   contains "new then run verified" "$work/patient/out/report.json" '"status": "verified"' &&
   check "new skull" 0 "$calvaria" info "$work/patient/out/skull.stl" &&
   contains "new skull watertight" "$work/out" "watertight       yes"
+# The skull's section curve on the CT slices, as the papers check their products (golden pictures).
+check "render slice coronal" 0 "$calvaria" render "$work/patient/case.plan.json" --products "$work/patient/out" \
+  --slice coronal:100 --size 400x300 --out "$work/slice_coronal.png" &&
+  contains "render slice coronal" "$work/out" "window bone (L 500, W 2000)" && golden "$work/slice_coronal.png" slice_coronal.png
+# The viewer shows the plan's CT slices in the 3D scene (the panel, which moves them, hidden: it shows the frame time).
+if command -v xvfb-run >/dev/null; then
+  check "view ct slices" 0 env CALVARIA_VULKAN_VALIDATION=1 xvfb-run -a -s "-screen 0 1280x1024x24" "$calvaria" view \
+    "$work/patient/case.plan.json" --products "$work/patient/out" --slice axial:60 --slice sagittal --view left --hide-panel \
+    --size 640x480 --frames 3 --screenshot "$work/view_ct_slices.png" && golden "$work/view_ct_slices.png" view_ct_slices.png
+fi
+check "render slice out of range" 2 "$calvaria" render "$work/patient/case.plan.json" --slice axial:900 --out "$work/x.png" &&
+  contains "render slice out of range" "$work/err" "the volume spans axial"
+check "render slice unknown" 2 "$calvaria" render "$work/patient/case.plan.json" --slice oblique:3 --out "$work/x.png" &&
+  contains "render slice unknown" "$work/err" "expected axial:Z, coronal:Y, sagittal:X or plane:ID"
+check "render slice without ct" 2 "$calvaria" render "$assets/meshes/skull_low_resolution.obj" --slice axial --out "$work/x.png" &&
+  contains "render slice without ct" "$work/err" "no CT to slice"
+# Along a cutting plane: the bundled CT skull mask, the demo's surface of it and a plane tilted through the forehead.
+mkdir -p "$work/oblique"
+cat >"$work/oblique/plan.json" <<JSON
+{"calvaria_plan": 1, "id": "oblique", "date": "2026-12-18", "next_entity_number": 2,
+ "inputs": [{"id": "mask", "kind": "volume", "path": "$assets/volumes/Skull.nrrd"},
+            {"id": "skull", "kind": "mesh", "path": "$work/demo1/skull_from_ct.stl"}],
+ "entities": [{"type": "cutting_plane", "id": "cutting-plane-1", "name": "Frontal cut",
+               "point": [300.0, -20.0, 520.0], "normal": [0.0, 0.6, 0.8]}],
+ "products": [{"type": "clean_mesh", "id": "skull-clean", "input": "skull", "file": "skull.stl"}]}
+JSON
+check "render slice plane" 0 "$calvaria" render "$work/oblique/plan.json" --slice plane:cutting-plane-1 --size 400x300 \
+  --out "$work/slice_plane.png" &&
+  contains "render slice plane mask window" "$work/out" "window full range" && golden "$work/slice_plane.png" slice_plane.png
+check "render slice no such plane" 2 "$calvaria" render "$work/oblique/plan.json" --slice plane:cutting-plane-9 --out "$work/x.png" &&
+  contains "render slice no such plane" "$work/err" "no cutting plane 'cutting-plane-9'"
+# A DICOMDIR, as a CD from the archive holds it (written by GDCM's gdcmgendir), reads its series.
+"$write_dicom" "$assets/ct/headsq.mhd" "$work/cd/DICOM/SER1" --hu-offset 1024 >/dev/null  # a DICOMDIR needs Explicit VR
+(cd "$work/cd" && gdcmgendir -r -i DICOM -o DICOMDIR >/dev/null 2>&1)
+check "info dicomdir" 0 "$calvaria" info "$work/cd/DICOMDIR" && contains "info dicomdir" "$work/out" "93 slices of 64 x 64"
 check "new never overwrites" 2 "$calvaria" new "$work/patient/case.plan.json" --ct "$work/dicom" &&
   contains "new never overwrites" "$work/err" "already exists"
 # Renaming the slices leaves the plan's hash as it was; a changed voxel stops the run.

@@ -66,6 +66,7 @@ std::vector<fs::path> writeDicomSeries(const Volume& volume, const fs::path& fol
     image.SetDimension(1, static_cast<unsigned>(ny));
     image.SetPixelFormat(gdcm::PixelFormat::INT16);
     image.SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
+    image.SetTransferSyntax(options.implicitVr ? gdcm::TransferSyntax::ImplicitVRLittleEndian : gdcm::TransferSyntax::ExplicitVRLittleEndian);
     Eigen::Vector3d position = volume.position(Eigen::Vector3d(0, 0, k));
     if (options.skewSlice && *options.skewSlice == k) position += 0.2 * volume.spacing.z() * volume.direction.col(2);
     position += std::tan(options.gantryTiltDegrees * M_PI / 180.0) * k * volume.spacing.z() * column;
@@ -94,6 +95,10 @@ std::vector<fs::path> writeDicomSeries(const Volume& volume, const fs::path& fol
     setString(dataSet, gdcm::Tag(0x0020, 0x0011), gdcm::VR::IS, "2");
     setString(dataSet, gdcm::Tag(0x0020, 0x0013), gdcm::VR::IS, std::to_string(numbers[k]));
     setString(dataSet, gdcm::Tag(0x0010, 0x0010), gdcm::VR::PN, "Phantom^Head");
+    setString(dataSet, gdcm::Tag(0x0010, 0x0020), gdcm::VR::LO, "PHANTOM-1");  // a DICOMDIR needs the patient and study ids
+    setString(dataSet, gdcm::Tag(0x0020, 0x0010), gdcm::VR::SH, "1");
+    setString(dataSet, gdcm::Tag(0x0008, 0x0020), gdcm::VR::DA, "20261213");
+    setString(dataSet, gdcm::Tag(0x0008, 0x0030), gdcm::VR::TM, "120000");
     if (options.gantryTiltDegrees != 0.0)
       setString(dataSet, gdcm::Tag(0x0018, 0x1120), gdcm::VR::DS, std::to_string(options.gantryTiltDegrees));
 

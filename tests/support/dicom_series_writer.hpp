@@ -23,6 +23,7 @@ struct DicomWriteOptions {
   std::optional<int> resizeSlice;         // write this slice half as wide (mixed sizes)
   double gantryTiltDegrees = 0.0;         // shear the positions along the column direction (gantry tilt)
   bool jpegLossless = false;              // JPEG lossless transfer syntax (a compressed archive)
+  bool implicitVr = false;                // Implicit VR Little Endian (older scanners) instead of Explicit
   std::string prefix = "IM";              // file names: PREFIX0001 (no extension, as archives write them)
 };
 

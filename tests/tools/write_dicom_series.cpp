@@ -1,7 +1,7 @@
 // write_dicom_series VOLUME FOLDER [options]: a volume as a DICOM CT series, for the command-line tests
 // and for trying Calvaria on a scan without a hospital's archive. Values are written as HU; a volume
 // stored as HU + 1024 (the bundled headsq.mhd) is shifted with --hu-offset 1024.
-//   --uid UID --description TEXT --top-first --shuffle --skip K --skew K --resize K --tilt DEG --jpeg
+//   --uid UID --description TEXT --top-first --shuffle --skip K --skew K --resize K --tilt DEG --jpeg --implicit
 //   --size NX NY NZ (resampled first)  --hu-offset N  --prefix NAME
 #include <cstdio>
 #include <cstdlib>
@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
       else if (flag == "--resize") options.resizeSlice = std::atoi(next());
       else if (flag == "--tilt") options.gantryTiltDegrees = std::atof(next());
       else if (flag == "--jpeg") options.jpegLossless = true;
+      else if (flag == "--implicit") options.implicitVr = true;
       else if (flag == "--prefix") options.prefix = next();
       else if (flag == "--hu-offset") offset = std::atof(next());
       else if (flag == "--size") {

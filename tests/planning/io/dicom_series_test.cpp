@@ -88,7 +88,10 @@ TEST_F(DicomSeriesTest, AxialSeriesReadsBackVoxelForVoxelInHounsfieldUnits) {
 
 TEST_F(DicomSeriesTest, TopSliceFirstAndShuffledNamesAreOrderedByPosition) {
   const Volume ct = headCtInHu();
-  test::writeDicomSeries(ct, folder_ / "top_first", with([](auto& o) { o.topSliceFirst = true; }));
+  test::writeDicomSeries(ct, folder_ / "top_first", with([](auto& o) {
+    o.topSliceFirst = true;
+    o.implicitVr = true;  // and in the older transfer syntax
+  }));
   test::writeDicomSeries(ct, folder_ / "shuffled", with([](auto& o) { o.shuffledNames = true; }));
   const Volume topFirst = readVolume(folder_ / "top_first");
   const Volume shuffled = readVolume(folder_ / "shuffled");

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "calvaria/renderer/gpu_context.hpp"
+#include "calvaria/renderer/vulkan_handle.hpp"
 
 namespace calvaria::render {
 
@@ -92,6 +93,9 @@ GpuImage uploadImage(const GpuContext& context, const std::uint8_t* rgba, std::u
 // buffer, ready to be sampled: a volume's voxels for the slices.
 GpuImage uploadVolumeImage(const GpuContext& context, const std::uint16_t* halves, std::uint32_t width, std::uint32_t height,
                            std::uint32_t depth);
+
+// A sampler that filters linearly and clamps to the edge (the font atlas, a CT's voxels), into `sampler`.
+void createLinearSampler(VkDevice device, OwnedSampler& sampler);
 
 // An image layout transition (synchronization2) over all of an image's layers.
 void transitionImage(VkCommandBuffer commands, VkImage image, VkImageAspectFlags aspect, std::uint32_t layers, VkImageLayout from,

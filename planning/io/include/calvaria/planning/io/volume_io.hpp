@@ -15,9 +15,9 @@
 namespace calvaria {
 
 struct VolumeReadOptions {
-  std::string seriesUid;     // DICOM: the series to read (empty: the CT series with the most slices)
-  std::string segment;       // a .seg.nrrd: the segment of this name, as a 0/1 mask
-  std::optional<int> label;  // a label map or .seg.nrrd: the voxels of this label, as a 0/1 mask
+  std::string seriesUid{};   // DICOM: the series to read (empty: the CT series with the most slices)
+  std::string segment{};     // a .seg.nrrd: the segment of this name, as a 0/1 mask
+  std::optional<int> label{};  // a label map or .seg.nrrd: the voxels of this label, as a 0/1 mask
 };
 
 Volume readVolume(const std::filesystem::path& path, const VolumeReadOptions& options = {});

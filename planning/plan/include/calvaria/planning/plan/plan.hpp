@@ -24,8 +24,8 @@ struct PlanInput {
   InputKind kind = InputKind::Mesh;
   std::filesystem::path path;         // relative to the plan file (or absolute)
   std::optional<std::string> sha256;  // lower-case hex; absent until the plan records it
-  std::string series;                 // a volume that is a DICOM folder: the series (empty: the CT with most slices)
-  std::string segment;                // a volume that is a 3D Slicer .seg.nrrd: the segment (empty: its only one)
+  std::string series{};               // a volume that is a DICOM folder: the series (empty: the CT with most slices)
+  std::string segment{};              // a volume that is a 3D Slicer .seg.nrrd: the segment (empty: its only one)
 };
 
 // Parameters a plan may override; the defaults are the values used when a plan says nothing.
