@@ -8,7 +8,7 @@ layout(push_constant) uniform Slice {
   vec4 centre;
   vec4 right;
   vec4 down;    // w: window centre
-  vec4 window;  // x: window width
+  vec4 window;  // x: window width, y: the threshold previewed, z: 1 to preview it
 } slice;
 
 layout(location = 0) in vec3 textureCoordinate;
@@ -24,5 +24,8 @@ void main() {
   // The target is sRGB: a linear grey would darken the window's middle. Convert so that the picture's
   // grey is the window's value, as every CT viewer shows it.
   const float linear = grey <= 0.04045 ? grey / 12.92 : pow((grey + 0.055) / 1.055, 2.4);
-  outColour = vec4(vec3(linear), 1.0);
+  // What a threshold would make bone, tinted orange over the grey (selected, not branched: lavapipe
+  // runs both sides of a branch anyway).
+  const float tinted = slice.window.z * step(slice.window.y, value);
+  outColour = vec4(mix(vec3(linear), vec3(1.0, 0.35, 0.05), 0.45 * tinted), 1.0);
 }

@@ -9,7 +9,7 @@ layout(push_constant) uniform Slice {
   vec4 centre;  // xyz, w: half width
   vec4 right;   // xyz, w: half height
   vec4 down;    // xyz, w: window centre
-  vec4 window;  // x: window width
+  vec4 window;  // x: window width, y: threshold, z: preview it
 } slice;
 
 layout(location = 0) out vec3 textureCoordinate;

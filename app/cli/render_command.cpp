@@ -29,6 +29,7 @@ void addRenderCommand(CLI::App& app) {
   static std::string slice, ct, window;
   static bool orthographic = false, asCut = false;
   static float opacity = 1.0f;
+  static double threshold = 0.0;
   command->add_option("INPUT", inputs, "meshes (.stl, .obj, .ply) and plans (.json)")->required();
   command->add_option("--out", output, "the picture (.png)")->required();
   command->add_option("--view", view, "anterior, posterior, left, right, superior or inferior")
@@ -41,8 +42,9 @@ void addRenderCommand(CLI::App& app) {
       ->check(CLI::Range(0.05f, 1.0f));
   command->add_option("--slice", slice, "one CT slice: axial:Z, coronal:Y, sagittal:X (mm, LPS; alone: the middle) or plane:ID");
   command->add_option("--ct", ct, "the CT to slice (default: the plan's volume input)");
+  auto* thresholdOption = command->add_option("--threshold", threshold, "with --slice: tint the voxels above this value (a bone threshold previewed)");
   command->add_option("--window", window, "window for --slice: bone, soft-tissue, brain, mask or CENTRE,WIDTH (default: bone for a CT)");
-  command->callback([] {
+  command->callback([thresholdOption] {
     if (std::filesystem::path(output).extension() != ".png") throw Error("--out: " + output + ": the picture must be a .png file");
     const auto [width, height] = parsePictureSize(size, "--size");
     const render::Scene scene =
@@ -51,7 +53,8 @@ void addRenderCommand(CLI::App& app) {
       const Volume volume = sliceVolume(inputs, ct);
       const SlicePlane plane = parseSlice(slice, volume, inputs);
       const DisplayWindow shown = parseWindow(window, volume);
-      const render::Scene picture = sliceScene(scene, volume, plane, shown);
+      const render::Scene picture =
+          sliceScene(scene, volume, plane, shown, thresholdOption->count() ? std::optional<double>(threshold) : std::nullopt);
       PictureWriter pictures;
       pictures.write(picture, interaction::sliceCamera(plane, float(width) / float(height)), width, height, output);
       std::printf("%s: %dx%d, %s slice, window %s (L %g, W %g), %zu section curve%s, drawn on %s\n", output.c_str(), width, height,
@@ -59,7 +62,7 @@ void addRenderCommand(CLI::App& app) {
                   picture.polylines.size() == 1 ? "" : "s", pictures.deviceName().c_str());
       return;
     }
-    if (!ct.empty() || !window.empty()) throw Error("--ct and --window go with --slice");
+    if (!ct.empty() || !window.empty() || thresholdOption->count()) throw Error("--ct, --window and --threshold go with --slice");
     PictureOptions options;
     options.view = *render::anatomicalViewNamed(view);
     options.width = width, options.height = height;

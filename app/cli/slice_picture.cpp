@@ -85,11 +85,12 @@ DisplayWindow parseWindow(const std::string& text, const Volume& volume) {
   throw Error("--window: '" + text + "': expected bone, soft-tissue, brain, mask or CENTRE,WIDTH (width > 0)");
 }
 
-render::Scene sliceScene(const render::Scene& meshes, const Volume& volume, const SlicePlane& plane, const DisplayWindow& window) {
+render::Scene sliceScene(const render::Scene& meshes, const Volume& volume, const SlicePlane& plane, const DisplayWindow& window,
+                         std::optional<double> threshold) {
   render::Scene scene;
   scene.background = glm::vec3(0.0f);
   scene.volume = interaction::volumeImage(volume);
-  scene.slices.push_back(interaction::sceneSlice(plane, window));
+  scene.slices.push_back(interaction::sceneSlice(plane, window, threshold));
   scene.polylines = interaction::sliceSectionCurves(meshes, plane);
   return scene;
 }

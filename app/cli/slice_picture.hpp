@@ -24,6 +24,8 @@ SlicePlane parseSlice(const std::string& spec, const Volume& volume, const std::
 DisplayWindow parseWindow(const std::string& text, const Volume& volume);
 
 // The slice, with the section curves of `meshes`' meshes (which are not drawn themselves).
-render::Scene sliceScene(const render::Scene& meshes, const Volume& volume, const SlicePlane& plane, const DisplayWindow& window);
+// With `threshold`, the voxels above it tinted (the bone threshold previewed).
+render::Scene sliceScene(const render::Scene& meshes, const Volume& volume, const SlicePlane& plane, const DisplayWindow& window,
+                         std::optional<double> threshold = std::nullopt);
 
 }  // namespace calvaria::app

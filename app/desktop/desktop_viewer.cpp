@@ -121,6 +121,7 @@ void DesktopViewer::openCt() {
   CtSlices ct;
   ct.image = interaction::volumeImage(*volume);
   ct.window = parseWindow(options_.window, *volume);
+  ct.threshold = float(defaultBoneThreshold(*volume));
   ct.preset = ct.window.name == "bone" ? 0 : ct.window.name == "soft tissue" ? 1 : ct.window.name == "brain" ? 2 : ct.window.name == "full range" ? 3 : 4;
   volume->data = {};  // the voxels live on in the image (half floats); the grid is what the slices need
   ct.grid = std::move(*volume);

@@ -39,6 +39,10 @@ void drawCtSlices(CtSlices& ct) {
   ImGui::SetNextItemWidth(90);
   const bool b = ImGui::DragFloat("W", &width, 5.0f, 1.0f, 1e5f);
   if (a || b) ct.window = {level, std::max(width, 1.0f), "custom"}, ct.preset = 4;
+  ImGui::Checkbox("bone above", &ct.previewThreshold);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(120);
+  ImGui::DragFloat("##threshold", &ct.threshold, 5.0f, -1024.0f, 4000.0f, "%.0f");
 }
 
 }  // namespace
@@ -47,7 +51,9 @@ void applyCtSlices(const CtSlices& ct, render::Scene& scene) {
   scene.slices.clear();
   scene.volume = ct.image;
   for (int a = 0; a < 3; ++a)
-    if (ct.shown[a]) scene.slices.push_back(interaction::sceneSlice(standardSlice(ct.grid, kAxes[a], ct.position[a]), ct.window));
+    if (ct.shown[a])
+      scene.slices.push_back(interaction::sceneSlice(standardSlice(ct.grid, kAxes[a], ct.position[a]), ct.window,
+                                                     ct.previewThreshold ? std::optional<double>(ct.threshold) : std::nullopt));
 }
 
 void drawViewerPanel(render::Scene& scene, render::OrbitCamera& camera, const render::Bounds& bounds, float aspect,

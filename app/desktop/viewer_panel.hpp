@@ -19,6 +19,8 @@ struct CtSlices {
   float position[3] = {0.0f, 0.0f, 0.0f};              // mm along S, P, L (LPS z, y, x)
   int preset = 0;                                      // bone, soft tissue, brain, the volume's range, custom
   DisplayWindow window;
+  bool previewThreshold = false;  // tint what a threshold makes bone, before meshing
+  float threshold = 300.0f;
 };
 
 // The scene's slices as `slices` says.

@@ -27,7 +27,7 @@ std::shared_ptr<render::VolumeImage> volumeImage(const Volume& volume) {
   return image;
 }
 
-render::VolumeSlice sceneSlice(const SlicePlane& plane, const DisplayWindow& window) {
+render::VolumeSlice sceneSlice(const SlicePlane& plane, const DisplayWindow& window, std::optional<double> threshold) {
   render::VolumeSlice slice;
   slice.centre = toGlm(plane.centre);
   slice.right = toGlm(plane.right);
@@ -36,6 +36,7 @@ render::VolumeSlice sceneSlice(const SlicePlane& plane, const DisplayWindow& win
   slice.halfHeight = static_cast<float>(plane.halfHeightMm);
   slice.windowCentre = static_cast<float>(window.centre);
   slice.windowWidth = static_cast<float>(window.width);
+  if (threshold) slice.threshold = static_cast<float>(*threshold);
   return slice;
 }
 

@@ -1,5 +1,7 @@
 #include "calvaria/renderer/slice_pass.hpp"
 
+#include <cmath>
+
 #include "calvaria/renderer/render_error.hpp"
 #include "shader_code.hpp"
 
@@ -47,7 +49,8 @@ void SlicePass::record(VkCommandBuffer commands, const Scene& scene) const {
   for (const VolumeSlice& slice : scene.slices) {
     SliceConstants constants{source_->textureFromWorld, glm::vec4(slice.centre, slice.halfWidth),
                              glm::vec4(slice.right, slice.halfHeight), glm::vec4(slice.down, slice.windowCentre),
-                             glm::vec4(slice.windowWidth, 0.0f, 0.0f, 0.0f)};
+                             glm::vec4(slice.windowWidth, std::isnan(slice.threshold) ? 0.0f : slice.threshold,
+                                       std::isnan(slice.threshold) ? 0.0f : 1.0f, 0.0f)};
     vkCmdPushConstants(commands, layout_.pipelineLayout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        sizeof constants, &constants);
     vkCmdDraw(commands, 6, 1, 0, 0);

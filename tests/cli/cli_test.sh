@@ -423,6 +423,10 @@ if command -v xvfb-run >/dev/null; then
     "$work/patient/case.plan.json" --products "$work/patient/out" --slice axial:60 --slice sagittal --view left --hide-panel \
     --size 640x480 --frames 3 --screenshot "$work/view_ct_slices.png" && golden "$work/view_ct_slices.png" view_ct_slices.png
 fi
+check "render slice threshold" 0 "$calvaria" render "$work/patient/case.plan.json" --slice axial:60 --threshold 300 --size 200x200 \
+  --out "$work/threshold.png" && [[ -s "$work/threshold.png" ]] && passed=$((passed + 1))
+check "render threshold without slice" 2 "$calvaria" render "$work/patient/case.plan.json" --threshold 300 --out "$work/x.png" &&
+  contains "render threshold without slice" "$work/err" "--threshold go with --slice"
 check "render slice out of range" 2 "$calvaria" render "$work/patient/case.plan.json" --slice axial:900 --out "$work/x.png" &&
   contains "render slice out of range" "$work/err" "the volume spans axial"
 check "render slice unknown" 2 "$calvaria" render "$work/patient/case.plan.json" --slice oblique:3 --out "$work/x.png" &&

@@ -393,6 +393,15 @@ TEST_F(OffscreenRendererTest, CtSliceSamplesTheVolumeWhereItLiesWithTheSectionCu
     yellow = yellow || (p[0] > 200 && p[1] > 170 && p[2] < 90);
   }
   EXPECT_TRUE(yellow);
+
+  // The bone threshold previewed: inside the ball (above 300 HU) tinted orange, the air left grey.
+  scene.slices.front() = interaction::sceneSlice(plane, boneWindow(), 300.0);
+  scene.polylines.clear();
+  const RgbaImage preview = renderer_->render(scene, interaction::sliceCamera(plane, float(kWidth) / float(kHeight)), kWidth, kHeight);
+  const std::uint8_t* inside = preview.at(cx, cy);
+  EXPECT_GT(inside[0], inside[1] + 40);
+  EXPECT_GT(inside[1], inside[2] + 20);
+  EXPECT_EQ(preview.at(ax, ay)[0], image.at(ax, ay)[0]);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // checked on the CT as the papers do), and the camera that looks at a slice as a radiologist does.
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "calvaria/planning/volume/volume.hpp"
@@ -16,7 +17,8 @@ namespace calvaria::interaction {
 // coordinates. Memory: two bytes a voxel, as an int16 CT's own.
 std::shared_ptr<render::VolumeImage> volumeImage(const Volume& volume);
 
-render::VolumeSlice sceneSlice(const SlicePlane& plane, const DisplayWindow& window);
+// With `threshold`, the voxels above it are tinted: the bone a mesh would enclose, before meshing.
+render::VolumeSlice sceneSlice(const SlicePlane& plane, const DisplayWindow& window, std::optional<double> threshold = std::nullopt);
 
 // The colour the section of the scene's `index`-th mesh is drawn in: distinct and bright on grey.
 glm::vec3 sectionColour(std::size_t index);

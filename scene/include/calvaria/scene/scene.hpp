@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -109,6 +110,8 @@ struct VolumeSlice {
   glm::vec3 right{1.0f, 0.0f, 0.0f}, down{0.0f, 1.0f, 0.0f};  // unit directions of the picture's x and y
   float halfWidth = 100.0f, halfHeight = 100.0f;              // mm
   float windowCentre = 500.0f, windowWidth = 2000.0f;
+  // The bone threshold previewed before meshing: voxels above it tinted orange. NaN: no preview.
+  float threshold = std::numeric_limits<float>::quiet_NaN();
 };
 
 // The 3-axis move/rotate handle: arrows along the axes (and rings about them when `rotate`, of
