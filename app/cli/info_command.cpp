@@ -47,16 +47,19 @@ void addInfoCommand(CLI::App& app) {
   addVolumeChoice(command, choice);
   command->callback([] {
     if (isVolumePath(file)) {
-      std::string header;
-      VolumeReadOptions options = choice.options();
-      if (isDicomPath(file)) {
+      const VolumeReadOptions options = choice.options();
+      if (isDicomPath(file) && !options.label) {  // (readVolume below refuses a label for a series)
+        // The folder is scanned once: for its list of series, and for the one read from it.
         const DicomFolder folder = scanDicomFolder(file);
         const DicomSeries* chosen = &defaultDicomSeries(folder, file);
         for (const DicomSeries& s : folder.series)
           if (s.uid == options.seriesUid) chosen = &s;
-        header = describeDicomFolder(folder, *chosen);
-        options.seriesUid = chosen->uid;
-      } else if (isSegmentationPath(file)) {
+        const Volume volume = readDicomSeries(*chosen);
+        std::printf("%s\n%s%s", file.c_str(), describeDicomFolder(folder, *chosen).c_str(), describeVolume(volume).c_str());
+        return;
+      }
+      std::string header;
+      if (isSegmentationPath(file)) {
         const auto segments = segmentationSegments(file);
         header = describeSegments(segments);
         if (options.segment.empty() && !options.label && segments.size() > 1) {

@@ -40,9 +40,8 @@ bool isVolumePath(const std::filesystem::path& path) {
 Volume readVolume(const std::filesystem::path& path, const VolumeReadOptions& options) {
   const std::string extension = lowerCaseExtension(path);
   if (isDicomPath(path)) {
-    Volume volume = readDicomSeries(path, options.seriesUid);
     if (options.label) throw FileError(path, "--label picks a segment of a label map; a DICOM series is a scan");
-    return volume;
+    return readDicomSeries(path, options.seriesUid);
   }
   if (!options.seriesUid.empty()) throw FileError(path, "a series is chosen in a DICOM folder; this is a single volume");
   if (isSegmentationPath(path)) return readSegmentation(path, options);

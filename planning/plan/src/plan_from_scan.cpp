@@ -21,12 +21,16 @@ PlanFromScan planFromScan(const fs::path& planFile, const fs::path& scan, const 
   input.kind = InputKind::Volume;
   input.segment = options.segment;
   input.series = options.series;
+  std::optional<Volume> read;
   if (isDicomPath(scan) && input.series.empty()) {
-    // Record the series read, so that a series added to the folder later does not change the plan.
+    // Record the series read, so that a series added to the folder later does not change the plan;
+    // read it from the folder already scanned.
     const DicomFolder folder = scanDicomFolder(scan);
-    input.series = defaultDicomSeries(folder, scan).uid;
+    const DicomSeries& series = defaultDicomSeries(folder, scan);
+    input.series = series.uid;
+    read = readDicomSeries(series);
   }
-  const Volume volume = readVolume(scan, volumeReadOptions(input));
+  const Volume volume = read ? std::move(*read) : readVolume(scan, volumeReadOptions(input));
   if (options.boneThreshold && !std::isfinite(*options.boneThreshold))
     throw Error("--bone: the threshold must be a finite number");
   result.seriesUid = input.series;
