@@ -36,6 +36,7 @@ calvaria_shader(imgui.vert imgui.vert)
 calvaria_shader(imgui_world.vert imgui_world.vert)
 calvaria_shader(imgui.frag imgui.frag)
 calvaria_shader(slice.vert slice.vert)
+calvaria_shader(slice.vert slice_screen.vert ON_SCREEN)
 calvaria_shader(slice.frag slice.frag)
 
 add_custom_target(calvaria_shaders ALL DEPENDS ${spirv_files})

@@ -75,7 +75,7 @@ gtest_discover_tests(render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
 # The interaction layer: camera, scene building (no GPU).
 add_executable(interaction_tests interaction/camera_test.cpp interaction/tools_test.cpp interaction/gizmo_test.cpp
                                  interaction/editing_session_test.cpp interaction/implant_preview_test.cpp
-                                 interaction/template_tool_test.cpp)
+                                 interaction/template_tool_test.cpp interaction/slice_view_test.cpp)
 target_compile_definitions(interaction_tests PRIVATE CALVARIA_TEST_DATA="${CALVARIA_TEST_DATA}" CALVARIA_ASSETS="${CALVARIA_ASSETS}")
 target_link_libraries(interaction_tests PRIVATE calvaria_test_support calvaria::interaction GTest::gtest_main calvaria_options)
 gtest_discover_tests(interaction_tests PROPERTIES LABELS interaction DISCOVERY_TIMEOUT 60)

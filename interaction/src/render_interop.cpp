@@ -61,6 +61,17 @@ std::shared_ptr<render::MeshData> meshData(const TriMesh& mesh, double creaseDeg
   return data;
 }
 
+TriMesh triMesh(const render::MeshData& data, const glm::mat4& transform) {
+  TriMesh mesh;
+  mesh.V.resize(static_cast<Eigen::Index>(data.positions.size()), 3);
+  for (std::size_t v = 0; v < data.positions.size(); ++v)
+    mesh.V.row(static_cast<Eigen::Index>(v)) = toEigen(glm::vec3(transform * glm::vec4(data.positions[v], 1.0f))).transpose();
+  mesh.F.resize(static_cast<Eigen::Index>(data.indices.size() / 3), 3);
+  for (std::size_t f = 0; f < data.indices.size() / 3; ++f)
+    for (int k = 0; k < 3; ++k) mesh.F(static_cast<Eigen::Index>(f), k) = static_cast<int>(data.indices[3 * f + k]);
+  return mesh;
+}
+
 std::vector<render::Polyline> sectionPolylines(const PlaneSection& section, const glm::vec3& colour, float width) {
   std::vector<render::Polyline> lines;
   for (const SectionCurve& curve : section.curves) {

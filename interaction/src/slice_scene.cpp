@@ -52,15 +52,8 @@ std::vector<render::Polyline> sliceSectionCurves(const render::Scene& scene, con
   for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
     const render::SceneMesh& object = scene.meshes[m];
     if (!object.visible || !object.mesh) continue;
-    const render::MeshData& data = *object.mesh;
     // The drawn mesh in world coordinates: its transform (a moved segment) applied.
-    TriMesh mesh;
-    mesh.V.resize(static_cast<Eigen::Index>(data.positions.size()), 3);
-    for (std::size_t v = 0; v < data.positions.size(); ++v)
-      mesh.V.row(static_cast<Eigen::Index>(v)) = toEigen(glm::vec3(object.transform * glm::vec4(data.positions[v], 1.0f))).transpose();
-    mesh.F.resize(static_cast<Eigen::Index>(data.indices.size() / 3), 3);
-    for (std::size_t f = 0; f < data.indices.size() / 3; ++f)
-      for (int k = 0; k < 3; ++k) mesh.F(static_cast<Eigen::Index>(f), k) = static_cast<int>(data.indices[3 * f + k]);
+    const TriMesh mesh = triMesh(*object.mesh, object.transform);
     for (render::Polyline& line : sectionPolylines(planeSection(mesh, cut), sectionColour(m))) {
       line.onTop = true;
       curves.push_back(std::move(line));
@@ -80,6 +73,25 @@ render::CameraView sliceCamera(const SlicePlane& plane, float aspect) {
   else halfWidth = halfHeight * aspect;
   camera.projection = glm::orthoRH_ZO(-halfWidth, halfWidth, -halfHeight, halfHeight, 1.0f, 2.0f * reach);
   return camera;
+}
+
+glm::vec2 pixelOfPoint(const SlicePlane& plane, const glm::vec4& rectangle, const Eigen::Vector3d& point) {
+  const Eigen::Vector3d offset = point - plane.centre;
+  const double u = offset.dot(plane.right) / plane.halfWidthMm, v = offset.dot(plane.down) / plane.halfHeightMm;  // -1..1
+  return {rectangle.x + 0.5f * float(u + 1.0) * (rectangle.z - rectangle.x), rectangle.y + 0.5f * float(v + 1.0) * (rectangle.w - rectangle.y)};
+}
+
+Eigen::Vector3d pointOfPixel(const SlicePlane& plane, const glm::vec4& rectangle, const glm::vec2& pixel) {
+  const double u = 2.0 * (pixel.x - rectangle.x) / std::max(rectangle.z - rectangle.x, 1e-6f) - 1.0;
+  const double v = 2.0 * (pixel.y - rectangle.y) / std::max(rectangle.w - rectangle.y, 1e-6f) - 1.0;
+  return plane.point(u * plane.halfWidthMm, v * plane.halfHeightMm);
+}
+
+char patientDirectionLetter(const Eigen::Vector3d& direction) {
+  Eigen::Index axis = 0;
+  direction.cwiseAbs().maxCoeff(&axis);
+  static constexpr char kPositive[] = "LPS", kNegative[] = "RAI";
+  return direction[axis] >= 0.0 ? kPositive[axis] : kNegative[axis];
 }
 
 }  // namespace calvaria::interaction

@@ -42,6 +42,7 @@ void SceneRenderer::record(VkCommandBuffer commands, const Scene& scene) const {
   meshes_.record(commands, scene);
   overlays_.recordPlanes(commands);
   overlays_.recordLinesAndText(commands);
+  slices_.recordOnScreen(commands, scene);
   if (ui_) imgui_->record(commands, *ui_, extent, clipFromPanel_ ? &*clipFromPanel_ : nullptr);
 }
 

@@ -46,6 +46,9 @@ constexpr std::uint32_t kImguiFragment[] = {
 constexpr std::uint32_t kSliceVertex[] = {
 #include "slice.vert.spv.inc"
 };
+constexpr std::uint32_t kSliceScreenVertex[] = {
+#include "slice_screen.vert.spv.inc"
+};
 constexpr std::uint32_t kSliceFragment[] = {
 #include "slice.frag.spv.inc"
 };
@@ -66,6 +69,7 @@ std::span<const std::uint32_t> imguiVertex() { return kImguiVertex; }
 std::span<const std::uint32_t> imguiWorldVertex() { return kImguiWorldVertex; }
 std::span<const std::uint32_t> imguiFragment() { return kImguiFragment; }
 std::span<const std::uint32_t> sliceVertex() { return kSliceVertex; }
+std::span<const std::uint32_t> sliceScreenVertex() { return kSliceScreenVertex; }
 std::span<const std::uint32_t> sliceFragment() { return kSliceFragment; }
 
 }  // namespace calvaria::render::shader_code

@@ -20,6 +20,7 @@ std::span<const std::uint32_t> imguiVertex();
 std::span<const std::uint32_t> imguiWorldVertex();  // a panel placed in the world
 std::span<const std::uint32_t> imguiFragment();
 std::span<const std::uint32_t> sliceVertex();
+std::span<const std::uint32_t> sliceScreenVertex();  // slice.vert with ON_SCREEN
 std::span<const std::uint32_t> sliceFragment();
 
 }  // namespace calvaria::render::shader_code

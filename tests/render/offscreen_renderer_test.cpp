@@ -328,10 +328,10 @@ TEST_F(OffscreenRendererTest, ImageSizeOutOfRangeIsAClearError) {
 }
 
 
-// A ball of bone (1000 HU) in air (-1000 HU), 64 voxels of 2 mm on an oblique grid, and the sphere
-// mesh of its surface: the GPU's slice must show the CT where the CPU's reference sampling does, with
-// the mesh's section curve on the ball's border.
-TEST_F(OffscreenRendererTest, CtSliceSamplesTheVolumeWhereItLiesWithTheSectionCurveOnIt) {
+// A ball of bone (1000 HU, radius 30 mm, at `kBall`) in air (-1000 HU), 64 voxels of 2 mm on an
+// oblique grid whose middle is the world's origin, with a 2 mm ramp at the ball's border.
+const Eigen::Vector3d kBall(10.0, -5.0, 0.0);
+Volume ballCt() {
   Volume ct;
   ct.size = {64, 64, 64};
   ct.spacing = Eigen::Vector3d(2.0, 2.0, 2.0);
@@ -340,14 +340,22 @@ TEST_F(OffscreenRendererTest, CtSliceSamplesTheVolumeWhereItLiesWithTheSectionCu
   ct.type = ScalarType::Int16;
   ct.units = VoxelUnits::Hounsfield;
   ct.data.resize(ct.voxelCount() * 2);
-  const Eigen::Vector3d ball(10.0, -5.0, 0.0);
   for (int k = 0; k < 64; ++k)
     for (int j = 0; j < 64; ++j)
       for (int i = 0; i < 64; ++i) {
-        const double r = (ct.position(Eigen::Vector3d(i, j, k)) - ball).norm();
+        const double r = (ct.position(Eigen::Vector3d(i, j, k)) - kBall).norm();
         const auto hu = static_cast<std::int16_t>(std::clamp(1000.0 - 1000.0 * (r - 30.0), -1000.0, 1000.0));  // 2 mm ramp
         std::memcpy(ct.data.data() + 2 * ct.index(i, j, k), &hu, 2);
       }
+  return ct;
+}
+
+// A ball of bone (1000 HU) in air (-1000 HU), 64 voxels of 2 mm on an oblique grid, and the sphere
+// mesh of its surface: the GPU's slice must show the CT where the CPU's reference sampling does, with
+// the mesh's section curve on the ball's border.
+TEST_F(OffscreenRendererTest, CtSliceSamplesTheVolumeWhereItLiesWithTheSectionCurveOnIt) {
+  const Volume ct = ballCt();
+  const Eigen::Vector3d ball = kBall;
   Scene meshes;
   meshes.meshes.push_back(sceneMesh(sphereMesh(ball, 30.0, 48, 96), {0.89f, 0.85f, 0.76f}));
   const SlicePlane plane = middleSlice(ct, SliceAxis::Axial);
@@ -402,6 +410,49 @@ TEST_F(OffscreenRendererTest, CtSliceSamplesTheVolumeWhereItLiesWithTheSectionCu
   EXPECT_GT(inside[0], inside[1] + 40);
   EXPECT_GT(inside[1], inside[2] + 20);
   EXPECT_EQ(preview.at(ax, ay)[0], image.at(ax, ay)[0]);
+}
+
+
+// A 2D slice view: the same slice drawn flat in a rectangle of the picture, over a mesh that fills
+// the picture, must show the CT where the CPU's reference sampling does at every pixel of the
+// rectangle, and leave every pixel outside it as the scene without the view.
+TEST_F(OffscreenRendererTest, SliceViewOnScreenShowsTheVolumeInItsRectangleOverTheScene) {
+  const Volume ct = ballCt();
+  const SlicePlane plane = middleSlice(ct, SliceAxis::Axial);  // the ball off the middle both ways: a flip would show
+  Scene scene;
+  scene.meshes.push_back(sceneMesh(sphereMesh(Eigen::Vector3d::Zero(), 40.0, 32, 64), {0.2f, 0.6f, 0.9f}));
+  const CameraView camera = interaction::sliceCamera(plane, float(kWidth) / float(kHeight));
+  const RgbaImage without = renderer_->render(scene, camera, kWidth, kHeight);
+  // The view's rectangle: 150 pixels wide at (100, 50), in the plane's proportions.
+  const float wide = 150.0f, high = wide * float(plane.halfHeightMm / plane.halfWidthMm);
+  const glm::vec4 rectangle(100.0f, 50.0f, 100.0f + wide, 50.0f + high);
+  scene.volume = interaction::volumeImage(ct);
+  render::VolumeSlice view = interaction::sceneSlice(plane, boneWindow());
+  view.onScreen = rectangle;
+  scene.slices.push_back(view);
+  const RgbaImage with = renderer_->render(scene, camera, kWidth, kHeight);
+  int inside = 0, matched = 0, outsideChanged = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const bool in = x >= 101 && x + 1 < int(rectangle.z) && y >= 51 && y + 1 < int(rectangle.w);  // a pixel's margin at the edges
+      const bool out = x < 99 || x > int(rectangle.z) + 1 || y < 49 || y > int(rectangle.w) + 1;
+      if (out) outsideChanged += std::memcmp(with.at(x, y), without.at(x, y), 4) != 0;
+      if (!in) continue;
+      const Eigen::Vector3d point = interaction::pointOfPixel(plane, rectangle, glm::vec2(x + 0.5f, y + 0.5f));
+      const std::optional<double> value = sampleVolume(ct, point);
+      const double expected = value ? boneWindow().grey(*value) * 255.0 : 0.0;
+      // The ramp is 2 mm wide: a value off by the GPU's half floats and filtering, or a neighbour's.
+      matched += std::abs(double(with.at(x, y)[1]) - expected) <= 6.0;
+      ++inside;
+    }
+  EXPECT_EQ(outsideChanged, 0);
+  EXPECT_GT(inside, 10000);
+  EXPECT_GE(matched, inside * 99 / 100) << matched << " of " << inside;
+  // Where the picture's middle is the ball: bone grey (0.75), not the mesh's blue.
+  const glm::vec2 ballPixel = interaction::pixelOfPoint(plane, rectangle, kBall - (kBall - plane.centre).dot(plane.normal()) * plane.normal());
+  const std::uint8_t* centre = with.at(int(ballPixel.x), int(ballPixel.y));
+  EXPECT_NEAR(centre[0], 0.75 * 255, 3.0);
+  EXPECT_NEAR(centre[2], 0.75 * 255, 3.0);
 }
 
 }  // namespace

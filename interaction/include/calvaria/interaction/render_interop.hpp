@@ -30,6 +30,10 @@ inline constexpr double kCreaseAngleDegrees = 50.0;
 // vertex count and a cut face gets vertices of its own.
 std::shared_ptr<render::MeshData> meshData(const TriMesh& mesh, double creaseDegrees = kCreaseAngleDegrees);
 
+// The reverse, for a drawn mesh that has no planning mesh beside it: its triangles in world
+// coordinates, `transform` applied.
+TriMesh triMesh(const render::MeshData& data, const glm::mat4& transform = glm::mat4(1.0f));
+
 // The curves of a plane section as polylines of `colour`, `width` pixels wide.
 std::vector<render::Polyline> sectionPolylines(const PlaneSection& section, const glm::vec3& colour, float width = 2.5f);
 

@@ -31,4 +31,13 @@ std::vector<render::Polyline> sliceSectionCurves(const render::Scene& scene, con
 // right and down are the plane's), the plane's whole extent fitting a picture of `aspect`.
 render::CameraView sliceCamera(const SlicePlane& plane, float aspect);
 
+// A 2D slice view: the plane's extent drawn in a rectangle of the screen (pixels x0, y0, x1, y1 from
+// the top-left), the plane's right along the screen's right and its down along the screen's down.
+glm::vec2 pixelOfPoint(const SlicePlane& plane, const glm::vec4& rectangle, const Eigen::Vector3d& point);
+Eigen::Vector3d pointOfPixel(const SlicePlane& plane, const glm::vec4& rectangle, const glm::vec2& pixel);
+
+// The patient direction nearest `direction` (LPS) as a radiologist labels a view's edge: R, L, A, P,
+// S or I (L for +x, P for +y, S for +z).
+char patientDirectionLetter(const Eigen::Vector3d& direction);
+
 }  // namespace calvaria::interaction

@@ -112,6 +112,9 @@ struct VolumeSlice {
   float windowCentre = 500.0f, windowWidth = 2000.0f;
   // The bone threshold previewed before meshing: voxels above it tinted orange. NaN: no preview.
   float threshold = std::numeric_limits<float>::quiet_NaN();
+  // A 2D slice view: drawn flat in this rectangle of the picture (pixels from its top-left: x0, y0,
+  // x1, y1) over the scene and under the panels, the slice's right and down along the picture's.
+  std::optional<glm::vec4> onScreen;
 };
 
 // The 3-axis move/rotate handle: arrows along the axes (and rings about them when `rotate`, of
