@@ -39,7 +39,17 @@ EditingSession::EditingSession(const std::filesystem::path& planFile, Plan plan)
     : planFile_(planFile), history_(std::move(plan), autosavePath(planFile)), evaluation_(planFile), context_{history_, index_, {}, {}, {}, {}} {
   for (const PlanInput& input : history_.plan().inputs)
     if (input.kind == InputKind::Mesh) inputMeshes_.emplace(input.id, evaluation_.mesh(history_.plan(), input.id));
+  if (const MeshFromVolumeProduct* surface = scanSurfaceOf(history_.plan()))
+    inputMeshes_.emplace(surface->id, evaluation_.surface(history_.plan(), *surface));
   rebuild();
+}
+
+const MeshFromVolumeProduct* scanSurfaceOf(const Plan& plan) {
+  for (const PlanInput& input : plan.inputs)
+    if (input.kind == InputKind::Mesh) return nullptr;
+  for (const Product& product : plan.products)
+    if (const auto* surface = std::get_if<MeshFromVolumeProduct>(&product)) return surface;
+  return nullptr;
 }
 
 std::vector<EditingSession::CutOf> EditingSession::cutsOfPlan() const {
@@ -70,7 +80,8 @@ void EditingSession::rebuild() {
     if (!osteotomy) continue;
     const auto input = inputMeshes_.find(osteotomy->input);
     if (input == inputMeshes_.end())
-      throw Error(fmt::format("osteotomy '{}': editing needs its input '{}' to be a mesh input of the plan", osteotomy->id, osteotomy->input));
+      throw Error(fmt::format("osteotomy '{}': editing needs its input '{}' to be a mesh input of the plan, or the surface of its scan",
+                              osteotomy->id, osteotomy->input));
     const EvaluatedOsteotomy& evaluated = evaluation_.osteotomy(plan, *osteotomy);
     cut.insert(input->first);
     for (const EvaluatedSegment& segment : evaluated.segments) {

@@ -8,7 +8,9 @@
 #include "calvaria/interaction/editing_session.hpp"
 #include "calvaria/interaction/move_segment_tool.hpp"
 #include "calvaria/planning/io/file_io.hpp"
+#include "calvaria/planning/io/volume_io.hpp"
 #include "calvaria/planning/plan/plan_file.hpp"
+#include "calvaria/planning/plan/plan_from_scan.hpp"
 #include "test_folder.hpp"
 
 namespace calvaria::interaction {
@@ -239,6 +241,48 @@ TEST_F(EditingSessionTest, AChangeThatTheBoneCannotBeCutAfterIsUndoneWithANotice
   const std::string notice = session.takeNotice();
   EXPECT_NE(notice.find("not cut"), std::string::npos) << notice;
   EXPECT_TRUE(session.takeNotice().empty());  // said once
+}
+
+// A plan made from a scan (no mesh input): the session meshes its surface product and edits on it,
+// an osteotomy of that product included.
+TEST_F(EditingSessionTest, APlanFromAScanIsEditedOnItsMeshedSurface) {
+  Volume ct;  // a ball of bone (1000 HU, radius 20 mm) in air, 2 mm voxels
+  ct.size = {30, 30, 30};
+  ct.spacing = Eigen::Vector3d(2.0, 2.0, 2.0);
+  ct.origin = Eigen::Vector3d(-29.0, -29.0, -29.0);
+  ct.type = ScalarType::Int16;
+  ct.data.resize(ct.voxelCount() * 2);
+  for (int k = 0; k < 30; ++k)
+    for (int j = 0; j < 30; ++j)
+      for (int i = 0; i < 30; ++i) {
+        const std::int16_t hu = ct.position(Eigen::Vector3d(i, j, k)).norm() < 20.0 ? 1000 : -1000;
+        std::memcpy(ct.data.data() + 2 * ct.index(i, j, k), &hu, 2);
+      }
+  writeVolume(folder_ / "ball.nii.gz", ct);
+  const fs::path planFile = folder_ / "scan.plan.json";
+  PlanFromScanOptions options;
+  options.date = "2026-12-18";
+  options.targetTriangles = 0;
+  Plan plan = planFromScan(planFile, folder_ / "ball.nii.gz", options).plan;
+  ASSERT_NE(scanSurfaceOf(plan), nullptr);
+  const std::string surface = scanSurfaceOf(plan)->id;
+  {
+    EditingSession session(planFile, plan);
+    ASSERT_EQ(session.scene().meshes.size(), 1u);
+    EXPECT_EQ(session.scene().meshes[0].name, surface);
+    // The ball's surface, picked along -x: within a voxel of radius 20 mm.
+    const std::optional<PickResult> hit = session.index().pick(Eigen::Vector3d(60, 0.5, 0.5), -Eigen::Vector3d::UnitX(), layer::kBone);
+    ASSERT_TRUE(hit.has_value());
+    EXPECT_NEAR(hit->position.x(), 20.0, 2.0);
+  }
+  // Cut in two by a plane through its middle.
+  plan.entities.push_back(CuttingPlaneEntity{"cutting-plane-1", "", Plane{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()}});
+  plan.nextEntityNumber = 2;
+  OsteotomyProduct cut;
+  cut.id = "halves", cut.input = surface, cut.file = "half.stl", cut.planes = {"cutting-plane-1"}, cut.kerfMm = 0.0;
+  plan.products.push_back(cut);
+  EditingSession session(planFile, plan);
+  EXPECT_EQ(session.scene().meshes.size(), 2u);
 }
 
 }  // namespace

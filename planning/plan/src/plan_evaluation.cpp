@@ -6,6 +6,8 @@
 
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/io/mesh_io.hpp"
+#include "calvaria/planning/io/volume_io.hpp"
+#include "calvaria/planning/plan/plan_run.hpp"
 #include "calvaria/planning/plan/implant_plan.hpp"
 
 namespace calvaria {
@@ -65,6 +67,25 @@ std::shared_ptr<const TriMesh> PlanEvaluation::mesh(const Plan& plan, const std:
   auto& [readFrom, mesh] = inputs_[id];
   if (!mesh || readFrom != file) mesh = std::make_shared<const TriMesh>(readMesh(file)), readFrom = file;
   return mesh;
+}
+
+MeshFromVolumeOptions meshFromVolumeOptions(const MeshFromVolumeProduct& product, const Volume& volume) {
+  MeshFromVolumeOptions options;
+  options.iso = product.iso.value_or(defaultBoneThreshold(volume));
+  options.smoothingSigmaMm = product.smoothingSigmaMm;
+  options.largestComponentOnly = product.largestComponentOnly;
+  options.minComponentVolume = product.minComponentVolumeMm3;
+  options.targetTriangles = static_cast<std::size_t>(product.targetTriangles);
+  return options;
+}
+
+std::shared_ptr<const TriMesh> PlanEvaluation::surface(const Plan& plan, const MeshFromVolumeProduct& product) {
+  if (const auto made = madeMeshes_.find(product.id); made != madeMeshes_.end()) return made->second;
+  const PlanInput* input = plan.findInput(product.input);
+  if (!input || input->kind != InputKind::Volume) throw Error(fmt::format("mesh_from_volume '{}': '{}' is no volume input of the plan", product.id, product.input));
+  const Volume volume = readVolume(resolveInputPath(planFile_, *input), volumeReadOptions(*input));
+  made(product.id, meshFromVolume(volume, meshFromVolumeOptions(product, volume)).mesh);
+  return madeMeshes_[product.id];
 }
 
 void PlanEvaluation::made(const std::string& productId, TriMesh mesh) {

@@ -30,11 +30,15 @@ glm::vec3 markerColour(MarkerKind kind, MarkerSide side);
 inline constexpr ObjectId kMarkersObject = ~ObjectId(0);
 inline constexpr ObjectId kTemplateObject = ~ObjectId(0) - 1;
 
+// The product whose surface a plan without mesh inputs is edited on (a plan made from a scan by
+// `calvaria new`): its first mesh_from_volume product; null when the plan has a mesh input or none.
+const MeshFromVolumeProduct* scanSurfaceOf(const Plan& plan);
+
 class EditingSession {
  public:
-  // Reads the mesh inputs and cuts the osteotomies (whose inputs must be mesh inputs). Pieces no
-  // bone_segment entity names can be grabbed all the same: the first move names them. Throws Error
-  // naming what cannot be read or cut.
+  // Reads the mesh inputs (or, for a plan from a scan, meshes its scanSurfaceOf) and cuts the
+  // osteotomies (whose inputs must be those meshes). Pieces no bone_segment entity names can be
+  // grabbed all the same: the first move names them. Throws Error naming what cannot be read or cut.
   EditingSession(const std::filesystem::path& planFile, Plan plan);
 
   // Cuts the bone along a cutting plane or a cut path of the plan, as one undo step: it joins the

@@ -1,6 +1,7 @@
 #include "calvaria/planning/io/mesh_io.hpp"
 #include "calvaria/planning/io/volume_io.hpp"
 #include "calvaria/planning/volume/mesh_from_volume.hpp"
+#include "calvaria/planning/plan/plan_evaluation.hpp"
 #include "calvaria/planning/plan/plan_run.hpp"
 #include "product_makers.hpp"
 
@@ -9,12 +10,7 @@ namespace calvaria::detail {
 ReportJson makeMeshFromVolume(const MeshFromVolumeProduct& product, const ProductContext& context) {
   const PlanInput& input = *context.plan.findInput(product.input);
   const Volume volume = readVolume(resolveInputPath(context.planFile, input), volumeReadOptions(input));
-  MeshFromVolumeOptions options;
-  options.iso = product.iso.value_or(defaultBoneThreshold(volume));
-  options.smoothingSigmaMm = product.smoothingSigmaMm;
-  options.largestComponentOnly = product.largestComponentOnly;
-  options.minComponentVolume = product.minComponentVolumeMm3;
-  options.targetTriangles = static_cast<std::size_t>(product.targetTriangles);
+  MeshFromVolumeOptions options = meshFromVolumeOptions(product, volume);
   options.progress = [&](double f) {
     if (context.progress) context.progress(0.9 * f);
   };

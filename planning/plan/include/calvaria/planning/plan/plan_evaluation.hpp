@@ -24,6 +24,7 @@
 #include "calvaria/planning/plan/plan.hpp"
 #include "calvaria/planning/plan/segment_template.hpp"
 #include "calvaria/planning/spatial/surface_index.hpp"
+#include "calvaria/planning/volume/mesh_from_volume.hpp"
 
 namespace calvaria {
 
@@ -60,6 +61,10 @@ struct EvaluatedTemplate {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
 };
 
+// How a mesh_from_volume product meshes `volume`: its fields, the threshold by the volume's units
+// where the product gives none.
+MeshFromVolumeOptions meshFromVolumeOptions(const MeshFromVolumeProduct& product, const Volume& volume);
+
 class PlanEvaluation {
  public:
   // Input files are found beside `planFile`.
@@ -71,6 +76,9 @@ class PlanEvaluation {
   // defect with the bone it removed.
   void made(const std::string& productId, TriMesh mesh);
   void made(const std::string& productId, DefectResult defect);
+  // The surface a mesh_from_volume product makes, meshed here once (not written) unless a run made
+  // it: what the editing session shows of a plan whose bone comes from a scan.
+  std::shared_ptr<const TriMesh> surface(const Plan& plan, const MeshFromVolumeProduct& product);
   // The defect a defect product made (the skull with the hole, the removed bone); throws Error when
   // it has not been made.
   const DefectResult& defect(const std::string& productId) const;
