@@ -21,8 +21,12 @@ add_executable(calvaria
   cli/view_command.cpp
   cli/vr_command.cpp
   editing/editing_controls.cpp
+  editing/ct_slices.cpp
   desktop/desktop_viewer.cpp
   desktop/viewer_panel.cpp
+  desktop/slice_views.cpp
+  desktop/file_browser.cpp
+  desktop/opened_files.cpp
   desktop/planning_panel.cpp
   desktop/product_maker.cpp
   desktop/view_script.cpp

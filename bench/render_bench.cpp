@@ -128,6 +128,17 @@ void benchmarkMesh(const render::GpuContext& gpu, const char* title, const TriMe
        }},
       {"+ overlays (100 markers, plane, curve)", false, [&](render::Scene& s) { addOverlays(s, skull); }},
       {"+ three CT slices (3D texture)", false, addSlices},
+      {"+ three 2D slice views (240 px)", false,
+       [&](render::Scene& s) {
+         s.volume = ctImage;
+         float x = 10.0f;
+         for (const SliceAxis axis : {SliceAxis::Axial, SliceAxis::Coronal, SliceAxis::Sagittal}) {
+           render::VolumeSlice view = interaction::sceneSlice(middleSlice(mask, axis), maskWindow());
+           view.onScreen = glm::vec4(x, 470.0f, x + 240.0f, 710.0f);  // the viewer's views, along the bottom
+           s.slices.push_back(view);
+           x += 250.0f;
+         }
+       }},
       {"all of the above", true,
        [&](render::Scene& s) {
          s.meshes[0].opacity = 0.35f;

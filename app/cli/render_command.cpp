@@ -40,7 +40,7 @@ void addRenderCommand(CLI::App& app) {
   command->add_flag("--as-cut", asCut, "bone segments where the cut left them, before they are moved (with --products)");
   command->add_option("--bone-opacity", opacity, "opacity of the bone, 0..1 (below 1 an implant shows through)")
       ->check(CLI::Range(0.05f, 1.0f));
-  command->add_option("--slice", slice, "one CT slice: axial:Z, coronal:Y, sagittal:X (mm, LPS; alone: the middle) or plane:ID");
+  command->add_option("--slice", slice, "one CT slice: axial:Z, coronal:Y, sagittal:X (mm, LPS; alone: the middle) or plane:ID (a cutting plane, a strip template's main plane, or TEMPLATE/STRIP)");
   command->add_option("--ct", ct, "the CT to slice (default: the plan's volume input)");
   auto* thresholdOption = command->add_option("--threshold", threshold, "with --slice: tint the voxels above this value (a bone threshold previewed)");
   command->add_option("--window", window, "window for --slice: bone, soft-tissue, brain, mask or CENTRE,WIDTH (default: bone for a CT)");
@@ -57,8 +57,11 @@ void addRenderCommand(CLI::App& app) {
           sliceScene(scene, volume, plane, shown, thresholdOption->count() ? std::optional<double>(threshold) : std::nullopt);
       PictureWriter pictures;
       pictures.write(picture, interaction::sliceCamera(plane, float(width) / float(height)), width, height, output);
-      std::printf("%s: %dx%d, %s slice, window %s (L %g, W %g), %zu section curve%s, drawn on %s\n", output.c_str(), width, height,
-                  slice.c_str(), shown.name.c_str(), shown.centre, shown.width, picture.polylines.size(),
+      const Eigen::Vector3d normal = plane.normal();
+      std::printf("%s: %dx%d, %s slice through (%.2f, %.2f, %.2f) mm, normal (%.4f, %.4f, %.4f), window %s (L %g, W %g), "
+                  "%zu section curve%s, drawn on %s\n",
+                  output.c_str(), width, height, slice.c_str(), plane.centre.x(), plane.centre.y(), plane.centre.z(), normal.x(),
+                  normal.y(), normal.z(), shown.name.c_str(), shown.centre, shown.width, picture.polylines.size(),
                   picture.polylines.size() == 1 ? "" : "s", pictures.deviceName().c_str());
       return;
     }

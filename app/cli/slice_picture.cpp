@@ -6,6 +6,7 @@
 #include "calvaria/interaction/slice_scene.hpp"
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/io/volume_io.hpp"
+#include "calvaria/planning/plan/plan_evaluation.hpp"
 #include "calvaria/planning/plan/plan_file.hpp"
 #include "calvaria/planning/plan/plan_run.hpp"
 
@@ -45,15 +46,31 @@ SlicePlane parseSlice(const std::string& spec, const Volume& volume, const std::
   const std::size_t colon = spec.find(':');
   const std::string kind = spec.substr(0, colon);
   if (kind == "plane") {
-    const std::string id = colon == std::string::npos ? "" : spec.substr(colon + 1);
+    // plane:ID, a cutting plane; plane:TEMPLATE (its main plane) or plane:TEMPLATE/STRIP (H, V1, …):
+    // a strip template's plane where the template lies on the bone as cut, as the CT shows it.
+    const std::string named = colon == std::string::npos ? "" : spec.substr(colon + 1);
+    const std::size_t slash = named.find('/');
+    const std::string id = named.substr(0, slash), strip = slash == std::string::npos ? "" : named.substr(slash + 1);
     for (const std::string& input : inputs) {
       if (!isPlanPath(input)) continue;
       const Plan plan = loadPlan(input);
-      if (const Entity* entity = plan.findEntity(id))
-        if (const auto* cuttingPlane = std::get_if<CuttingPlaneEntity>(entity))
-          return obliqueSlice(volume, cuttingPlane->plane.point, cuttingPlane->plane.normal);
+      const Entity* entity = plan.findEntity(id);
+      if (!entity) continue;
+      if (const auto* cuttingPlane = std::get_if<CuttingPlaneEntity>(entity); cuttingPlane && strip.empty())
+        return obliqueSlice(volume, cuttingPlane->plane.point, cuttingPlane->plane.normal);
+      if (const auto* stripTemplate = std::get_if<StripTemplateEntity>(entity)) {
+        PlanEvaluation evaluation(input);
+        const StripTemplate& strips = evaluation.stripTemplate(plan, *stripTemplate).made->strips;
+        if (strip.empty()) return obliqueSlice(volume, strips.mainPlane.point, strips.mainPlane.normal);
+        std::string known;
+        for (const TemplateStrip& each : strips.strips) {
+          if (each.id == strip) return obliqueSlice(volume, each.plane.point, each.plane.normal);
+          known += (known.empty() ? "" : ", ") + each.id;
+        }
+        throw Error("--slice: '" + spec + "': strip template '" + id + "' has no strip '" + strip + "' (it has " + known + ")");
+      }
     }
-    throw Error("--slice: '" + spec + "': no cutting plane '" + id + "' in the plans given");
+    throw Error("--slice: '" + spec + "': no cutting plane or strip template '" + id + "' in the plans given");
   }
   const auto axis = sliceAxisNamed(kind);
   if (!axis) throw Error("--slice: '" + spec + "': expected axial:Z, coronal:Y, sagittal:X or plane:ID");

@@ -47,6 +47,8 @@ void addViewCommand(CLI::App& app) {
   command->add_flag("--recover", options->recover, "open the plan's autosave (changes a session did not save)");
   command->add_option("--ct", options->ct, "the CT to show slices of (default: the plan's volume input)");
   command->add_option("--slice", options->slices, "show this CT slice from the start: axial, coronal, sagittal or AXIS:MM (repeatable)");
+  command->add_flag("--slice-views", options->sliceViews,
+                    "show the three 2D slice views (the wheel scrolls a view, a click puts the crosshair there)");
   command->add_option("--window", options->window, "the slices' window: bone, soft-tissue, brain, mask or CENTRE,WIDTH");
   command->callback([options] { DesktopViewer(*options).run(); });
 }

@@ -28,6 +28,9 @@ void addVrCommand(CLI::App& app) {
       ->check(CLI::IsMember({"eye", "third"}));
   command->add_option("--spectator-size", options->spectatorSize, "the spectator window's size WIDTHxHEIGHT (default 960x540)");
   command->add_option("--screenshot", options->screenshot, "write the spectator's last frame to this PNG file");
+  command->add_option("--ct", options->ct, "the CT whose slices the menu shows (default: the plan's volume input)");
+  command->add_option("--slice", options->slices, "show this CT slice from the start: axial, coronal, sagittal or AXIS:MM (repeatable)");
+  command->add_option("--window", options->window, "the slices' window: bone, soft-tissue, brain, mask or CENTRE,WIDTH");
   command->add_flag("--vulkan-validation", options->validation, "run with the Vulkan validation layer (any error fails the run)");
   command->callback([options] { VrSession(*options).run(); });
 }

@@ -13,10 +13,12 @@
 #include "calvaria/planning/io/file_io.hpp"
 #include "calvaria/planning/plan/plan_file.hpp"
 #include "calvaria/renderer/render_error.hpp"
+#include "calvaria/planning/io/volume_io.hpp"
+#include "calvaria/planning/volume/mesh_from_volume.hpp"
 #include "commands.hpp"
+#include "opened_files.hpp"
+#include "scan_surface_notice.hpp"
 #include "picture_inputs.hpp"
-#include "slice_picture.hpp"
-#include "calvaria/interaction/slice_scene.hpp"
 
 namespace calvaria::app {
 namespace {
@@ -52,6 +54,20 @@ void navigate(render::OrbitCamera& camera, const render::WindowInput& input, con
 
 bool isPlanFile(const std::string& input) { return std::filesystem::path(input).extension() == ".json"; }
 
+// A scan opened without a plan or meshes: its bone at the volume's threshold, the largest piece, to
+// look at (a plan from it is `calvaria new`).
+render::SceneMesh boneOfScan(const Volume& volume, const std::string& scan) {
+  MeshFromVolumeOptions options;
+  options.iso = defaultBoneThreshold(volume);
+  options.largestComponentOnly = true;
+  render::SceneMesh bone;
+  bone.name = std::filesystem::path(scan).filename().string() + " bone";
+  bone.mesh = interaction::meshData(meshFromVolume(volume, options).mesh);
+  bone.colour = interaction::kBoneColour;
+  bone.closed = true;
+  return bone;
+}
+
 }  // namespace
 
 DesktopViewer::DesktopViewer(ViewOptions options) : options_(std::move(options)), minimiseCheck_(options_.minimiseAfter) {
@@ -72,7 +88,8 @@ DesktopViewer::DesktopViewer(ViewOptions options) : options_(std::move(options))
         std::fprintf(stderr, "%s: a session ended without saving its changes; `calvaria view %s --recover` opens them\n",
                      planFile.string().c_str(), planFile.string().c_str());
     }
-    session_.emplace(planFile, std::move(*opened));
+    announceScanSurface(planFile, *opened);
+    session_ = std::make_unique<interaction::EditingSession>(planFile, std::move(*opened));
     controls_.emplace(*session_);
   } else {
     looked_ = sceneOfInputs(options_.inputs, options_.products, 1.0f);
@@ -102,6 +119,9 @@ DesktopViewer::DesktopViewer(ViewOptions options) : options_(std::move(options))
   IMGUI_CHECKVERSION();
   ui_ = ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the user's folder
+  // The renderer's ImGui pass honours each command's vertex offset: long curves (a skull's section
+  // on a slice view) may pass the 65,536 vertices of 16-bit indices.
+  ImGui::GetIO().BackendFlags |= ImGuiBackendFlags_RendererHasVtxOffset;
   ImGui::GetIO().Fonts->Build();         // the font atlas the renderer's ImGui pass uploads
   ImGui_ImplGlfw_InitForVulkan(window_->handle(), true);
 }
@@ -113,29 +133,11 @@ DesktopViewer::~DesktopViewer() {
 }
 
 void DesktopViewer::openCt() {
-  std::optional<Volume> volume = ctOfInputs(options_.inputs, options_.ct);
-  if (!volume) {
-    if (!options_.slices.empty() || !options_.window.empty()) throw Error("--slice: no CT to show: give --ct VOLUME, or a plan with a volume input");
-    return;
-  }
-  CtSlices ct;
-  ct.image = interaction::volumeImage(*volume);
-  ct.window = parseWindow(options_.window, *volume);
-  ct.threshold = float(defaultBoneThreshold(*volume));
-  ct.preset = ct.window.name == "bone" ? 0 : ct.window.name == "soft tissue" ? 1 : ct.window.name == "brain" ? 2 : ct.window.name == "full range" ? 3 : 4;
-  volume->data = {};  // the voxels live on in the image (half floats); the grid is what the slices need
-  ct.grid = std::move(*volume);
-  constexpr SliceAxis kAxes[3] = {SliceAxis::Axial, SliceAxis::Coronal, SliceAxis::Sagittal};
-  for (int a = 0; a < 3; ++a) ct.position[a] = float(middleSlice(ct.grid, kAxes[a]).centre[2 - a]);
-  for (const std::string& spec : options_.slices) {
-    const std::size_t colon = spec.find(':');
-    const auto axis = sliceAxisNamed(spec.substr(0, colon));
-    if (!axis) throw Error("--slice: '" + spec + "': expected axial, coronal or sagittal, with :MM or without");
-    const int a = static_cast<int>(*axis);
-    ct.shown[a] = true;
-    if (colon != std::string::npos) ct.position[a] = float(parseSlice(spec, ct.grid, {}).centre[2 - a]);
-  }
-  panel_.ct = std::move(ct);
+  panel_.ct = openCtSlices(options_.inputs, options_.ct, options_.window, options_.slices);
+  if (!panel_.ct && (!options_.slices.empty() || !options_.window.empty() || options_.sliceViews))
+    throw Error(std::string(options_.sliceViews ? "--slice-views" : options_.slices.empty() ? "--window" : "--slice") +
+                ": no CT to show: give --ct VOLUME, or a plan with a volume input");
+  panel_.views.shown = options_.sliceViews;
 }
 
 void DesktopViewer::run() {
@@ -156,12 +158,66 @@ void DesktopViewer::run() {
 }
 
 std::optional<glm::vec3> DesktopViewer::boneUnderMouse(const render::WindowInput& input, float pixelsWide, float pixelsHigh) const {
-  if (!session_) return std::nullopt;
+  if (!session_ && !lookedIndex_) {  // meshes looked at: index them once, as bone
+    lookedIndex_ = std::make_unique<SceneIndex>();
+    for (std::size_t k = 0; k < looked_.meshes.size(); ++k)
+      if (looked_.meshes[k].mesh && !looked_.meshes[k].mesh->indices.empty())
+        lookedIndex_->addMesh(k + 1, std::make_shared<const SurfaceIndex>(interaction::triMesh(*looked_.meshes[k].mesh, looked_.meshes[k].transform)),
+                              layer::kBone);
+  }
   const interaction::Ray ray = interaction::rayThroughPixel(camera_.cameraView(pixelsWide / pixelsHigh), input.cursorX + 0.5,
                                                             input.cursorY + 0.5, int(pixelsWide), int(pixelsHigh));
-  const std::optional<PickResult> hit = session_->index().pick(ray.origin, ray.direction, layer::kBone);
+  const std::optional<PickResult> hit = (session_ ? session_->index() : *lookedIndex_).pick(ray.origin, ray.direction, layer::kBone);
   if (!hit) return std::nullopt;
   return interaction::toGlm(hit->position);
+}
+
+void DesktopViewer::crosshairToClickedBone(const render::WindowInput& input, float pixelsWide, float pixelsHigh) {
+  if (!panel_.ct || std::hypot(input.cursorX - pressX_, input.cursorY - pressY_) > 3.0) return;
+  if (const std::optional<glm::vec3> bone = boneUnderMouse(input, pixelsWide, pixelsHigh))
+    moveSlicesTo(*panel_.ct, interaction::toEigen(*bone));
+}
+
+void DesktopViewer::open(const std::vector<std::string>& paths, float aspect) {
+  // Everything is made before anything is replaced: what cannot be opened leaves the view as it was.
+  try {
+    const OpenRequest request = classifyOpened(paths);
+    std::unique_ptr<interaction::EditingSession> session;
+    render::Scene looked;
+    std::optional<CtSlices> ct;
+    bool keepPlan = false;
+    if (!request.plan.empty()) {
+      Plan plan = loadPlan(request.plan);
+      announceScanSurface(request.plan, plan);
+      session = std::make_unique<interaction::EditingSession>(request.plan, std::move(plan));
+      ct = openCtSlices({request.plan}, "", "", {});
+    } else {
+      if (!request.meshes.empty()) looked = sceneOfInputs(request.meshes, "", 1.0f);
+      if (!request.scan.empty()) {
+        Volume volume = readVolume(request.scan);
+        keepPlan = request.meshes.empty() && session_;  // a scan alone, while a plan is open: its CT for the slices
+        if (request.meshes.empty() && !session_) looked.meshes.push_back(boneOfScan(volume, request.scan));
+        ct = ctSlicesOf(std::move(volume));
+      }
+    }
+    if (!keepPlan) {
+      controls_.reset();
+      session_ = std::move(session);
+      if (session_) controls_.emplace(*session_);
+      looked_ = std::move(looked);
+      lookedIndex_.reset();
+      planning_.moveBy = planning_.turnBy = Eigen::Vector3f::Zero();
+      bounds_ = render::sceneBounds(currentScene());
+      camera_.fitTo(bounds_, aspect);
+    }
+    panel_.ct = std::move(ct);
+    panel_.views = {};
+    panel_.views.shown = panel_.ct.has_value();
+    panel_.notice = "opened " + (paths.size() == 1 ? paths[0] : std::to_string(paths.size()) + " files");
+  } catch (const std::exception& e) {
+    panel_.notice = std::string("could not open: ") + e.what();
+    std::fprintf(stderr, "calvaria view: %s\n", panel_.notice.c_str());
+  }
 }
 
 DesktopViewer::Turn DesktopViewer::frame() {
@@ -180,6 +236,7 @@ DesktopViewer::Turn DesktopViewer::frame() {
     ImGuiIO& feed = ImGui::GetIO();
     feed.MousePos = ImVec2(float(input.cursorX), float(input.cursorY));
     feed.MouseDown[0] = input.left;
+    feed.MouseWheel = float(input.scroll);
   }
   ImGui::NewFrame();
   const ImGuiIO& io = ImGui::GetIO();
@@ -194,13 +251,23 @@ DesktopViewer::Turn DesktopViewer::frame() {
   if (controls_ && controls_->handle(input, commands, camera_.cameraView(pixelsWide / pixelsHigh), int(pixelsWide), int(pixelsHigh)))
     input.left = false;  // the left button went to the tool: no orbiting with it
   // Orbit and zoom about the bone under the mouse (when a plan is open: its index picks it).
-  if (input.left && !orbiting_) orbitAnchor_ = boneUnderMouse(input, pixelsWide, pixelsHigh);
+  if (input.left && !orbiting_) {
+    orbitAnchor_ = boneUnderMouse(input, pixelsWide, pixelsHigh);
+    pressX_ = input.cursorX, pressY_ = input.cursorY;
+  }
+  if (!input.left && orbiting_) crosshairToClickedBone(input, pixelsWide, pixelsHigh);
   orbiting_ = input.left;
   navigate(camera_, input, bounds_, pixelsWide, pixelsHigh, orbitAnchor_,
            input.scroll != 0.0 ? boneUnderMouse(input, pixelsWide, pixelsHigh) : std::nullopt);
   render::Scene& shown = currentScene();
   if (!options_.hidePanel) drawViewerPanel(shown, camera_, bounds_, pixelsWide / pixelsHigh, panel_);
-  if (panel_.ct) applyCtSlices(*panel_.ct, shown);
+  std::optional<std::vector<std::string>> toOpen;
+  if (panel_.browser.shown) toOpen = drawFileBrowser(panel_.browser);
+  if (!input.dropped.empty()) toOpen = input.dropped;  // dropped on the window
+  // The 2D views are part of the picture: they stay when the panels are hidden.
+  const bool sliceViews = panel_.ct && panel_.views.shown;
+  if (sliceViews) drawSliceViews(*panel_.ct, panel_.views, shown, pixelsWide, pixelsHigh);
+  else if (panel_.ct) panel_.ct->onScreen = {};
   if (controls_ && !options_.hidePanel) {
     // A narrow window starts with the plan panel folded, so that it leaves the bone to the mouse.
     if (drawn_ == 0 && pixelsWide < 1000.0f) ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
@@ -208,14 +275,18 @@ DesktopViewer::Turn DesktopViewer::frame() {
     controls_->drawStatusBar(pixelsWide, pixelsHigh);
   }
   ImGui::Render();
+  // After the panels are made (their draw data holds what they show): the scene they were drawn
+  // for may be replaced here; the frame draws the new one.
+  if (toOpen) open(*toOpen, pixelsWide / pixelsHigh);
   const auto now = std::chrono::steady_clock::now();
   panel_.frameMilliseconds = std::chrono::duration<double, std::milli>(now - lastFrame_).count();
   lastFrame_ = now;
   // The tools' half-drawn points go into a copy (cheap: the meshes are shared) drawn this frame.
-  render::Scene drawnScene = shown;
+  render::Scene drawnScene = currentScene();
   if (controls_) controls_->addToolOverlays(drawnScene);
+  if (panel_.ct) applyCtSlices(*panel_.ct, drawnScene);
   if (!target_->drawFrame(drawnScene, camera_.cameraView(pixelsWide / pixelsHigh), framebuffer,
-                          options_.hidePanel ? nullptr : ImGui::GetDrawData()))
+                          options_.hidePanel && !sliceViews ? nullptr : ImGui::GetDrawData()))
     return Turn::Skipped;  // minimised
   ++drawn_;
   if (drawn_ == 1 && resized_) window.setSize(resized_->first, resized_->second);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "calvaria/interaction/editing_session.hpp"
+#include "calvaria/planning/spatial/scene_index.hpp"
 #include "calvaria/renderer/desktop_window.hpp"
 #include "calvaria/renderer/gpu_context.hpp"
 #include "calvaria/renderer/window_target.hpp"
@@ -35,6 +36,7 @@ struct ViewOptions {
   std::string window;               // bone, soft-tissue, brain, mask or CENTRE,WIDTH
   int frames = 0, minimiseAfter = 0;
   bool noVsync = false, hidePanel = false, recover = false;
+  bool sliceViews = false;          // the three 2D slice views from the start
 };
 
 class DesktopViewer {
@@ -55,15 +57,21 @@ class DesktopViewer {
   Turn frame();  // one turn of the loop
   render::Scene& currentScene() { return session_ ? session_->scene() : looked_; }
   void openCt();  // the CT of --ct or of the plan, for the panel's slices
+  // File ▸ Open or a drop: a plan, meshes, a scan (see opened_files.hpp) replace what is shown; the
+  // panel says what was opened or why not. `aspect`: the picture's, to fit the camera to.
+  void open(const std::vector<std::string>& paths, float aspect);
   std::optional<glm::vec3> boneUnderMouse(const render::WindowInput& input, float pixelsWide, float pixelsHigh) const;
+  // A left click that did not drag, on the bone in 3D: the CT views' crosshair goes there.
+  void crosshairToClickedBone(const render::WindowInput& input, float pixelsWide, float pixelsHigh);
 
   ViewOptions options_;
   std::optional<std::pair<int, int>> resized_;
   std::optional<ViewScript> script_;
   // A plan alone opens for editing; meshes, or a plan's products, are for looking at.
-  std::optional<interaction::EditingSession> session_;
+  std::unique_ptr<interaction::EditingSession> session_;
   std::optional<EditingControls> controls_;
   render::Scene looked_;
+  mutable std::unique_ptr<SceneIndex> lookedIndex_;  // what the mouse picks in `looked_`, made at the first pick
   // Destroyed in reverse: the window's target, the GPU, then the window.
   std::optional<render::DesktopWindow> window_;
   std::unique_ptr<render::GpuContext> gpu_;
@@ -76,6 +84,7 @@ class DesktopViewer {
   CommandKeys commandKeys_;
   std::optional<glm::vec3> orbitAnchor_;  // the bone under the mouse where the orbit began
   bool orbiting_ = false;
+  double pressX_ = 0.0, pressY_ = 0.0;     // where the left button went down
   int drawn_ = 0;
   MinimiseCheck minimiseCheck_{0};
   std::chrono::steady_clock::time_point lastFrame_;

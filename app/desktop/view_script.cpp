@@ -1,5 +1,7 @@
 #include "view_script.hpp"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "calvaria/planning/common/error.hpp"
@@ -29,12 +31,16 @@ ViewScript::ViewScript(const std::filesystem::path& file) {
         event.cursor = std::pair(value[0].get<double>(), value[1].get<double>());
       else if (key == "left" && value.is_boolean())
         event.left = value.get<bool>();
+      else if (key == "drop" && value.is_array() && std::all_of(value.begin(), value.end(), [](const auto& v) { return v.is_string(); }))
+        event.dropped = value.get<std::vector<std::string>>();
+      else if (key == "scroll" && value.is_number())
+        event.scroll = value.get<double>();
       else if (key == "keys" && value.is_string())
         event.keys = value.get<std::string>();
       else if (key == "command" && value.is_string() && (value == "undo" || value == "redo" || value == "save" || value == "wait_for_implant"))
         event.command = value.get<std::string>();
       else
-        throw Error(where + "." + key + ": not understood (cursor [x, y], left true/false, keys \"…\", command undo/redo/save/wait_for_implant)");
+        throw Error(where + "." + key + ": not understood (cursor [x, y], left true/false, scroll N, drop [paths], keys \"…\", command undo/redo/save/wait_for_implant)");
     }
     if (!events_.empty() && event.frame < events_.back().frame) throw Error(where + ": frames must not go backwards");
     events_.push_back(std::move(event));
@@ -49,6 +55,8 @@ render::WindowInput ViewScript::input(int frame, EditCommands& commands) {
     if (event.cursor) cursorX_ = event.cursor->first, cursorY_ = event.cursor->second;
     if (event.left) left_ = *event.left;
     input.typed += event.keys;
+    input.scroll += event.scroll;
+    input.dropped.insert(input.dropped.end(), event.dropped.begin(), event.dropped.end());
     commands.undo |= event.command == "undo";
     commands.redo |= event.command == "redo";
     commands.save |= event.command == "save";

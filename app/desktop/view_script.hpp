@@ -6,7 +6,8 @@
 //               {"frame": 5, "cursor": [190, 80], "left": false},
 //               {"frame": 6, "command": "save"}]}
 // Each event sets that frame's input: the cursor (pixels from the top-left), whether the left button
-// is held (kept until an event changes it), characters typed, and "undo", "redo", "save" or
+// is held (kept until an event changes it), wheel steps ("scroll": 3, this frame only), files dropped
+// on the window ("drop": ["case.plan.json"]), characters typed, and "undo", "redo", "save" or
 // "wait_for_implant" (the frame waits until the implant preview of the plan as it is now is done, so
 // that a screenshot shows it whatever the machine's speed).
 
@@ -31,6 +32,8 @@ class ViewScript {
     int frame = 0;
     std::optional<std::pair<double, double>> cursor;
     std::optional<bool> left;
+    double scroll = 0.0;  // wheel steps this frame, up positive
+    std::vector<std::string> dropped;  // files and folders dropped on the window this frame
     std::string keys, command;
   };
   std::vector<Event> events_;

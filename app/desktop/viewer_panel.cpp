@@ -4,34 +4,29 @@
 
 #include <array>
 
-#include "calvaria/interaction/slice_scene.hpp"
 
 namespace calvaria::app {
 
 namespace {
 
-constexpr std::array<SliceAxis, 3> kAxes{SliceAxis::Axial, SliceAxis::Coronal, SliceAxis::Sagittal};
-
-void drawCtSlices(CtSlices& ct) {
+void drawCtSlices(CtSlices& ct, SliceViews& views) {
   ImGui::Separator();
   ImGui::TextUnformatted("CT slices");
+  ImGui::SameLine();
+  ImGui::Checkbox("2D views", &views.shown);
   constexpr std::array<const char*, 3> names{"axial (S)", "coronal (P)", "sagittal (L)"};
   for (int a = 0; a < 3; ++a) {
     ImGui::PushID(a);
     ImGui::Checkbox("##shown", &ct.shown[a]);
     ImGui::SameLine();
-    const auto [low, high] = sliceRange(ct.grid, kAxes[a]);
+    const auto [low, high] = sliceRange(ct.grid, kSliceAxes[a]);
     ImGui::SetNextItemWidth(200);
     ImGui::SliderFloat(names[a], &ct.position[a], float(low), float(high), "%.1f mm");
     ImGui::PopID();
   }
   ImGui::SetNextItemWidth(140);
-  if (ImGui::Combo("window", &ct.preset, "bone\0soft tissue\0brain\0full range\0custom\0")) {
-    if (ct.preset == 0) ct.window = boneWindow();
-    if (ct.preset == 1) ct.window = softTissueWindow();
-    if (ct.preset == 2) ct.window = brainWindow();
-    if (ct.preset == 3) ct.window = defaultWindow(ct.grid);
-  }
+  int preset = ct.preset;
+  if (ImGui::Combo("window", &preset, kWindowPresetNames, int(std::size(kWindowPresetNames)))) setWindowPreset(ct, preset);
   float level = float(ct.window.centre), width = float(ct.window.width);
   ImGui::SetNextItemWidth(90);
   const bool a = ImGui::DragFloat("L", &level, 5.0f);
@@ -47,20 +42,19 @@ void drawCtSlices(CtSlices& ct) {
 
 }  // namespace
 
-void applyCtSlices(const CtSlices& ct, render::Scene& scene) {
-  scene.slices.clear();
-  scene.volume = ct.image;
-  for (int a = 0; a < 3; ++a)
-    if (ct.shown[a])
-      scene.slices.push_back(interaction::sceneSlice(standardSlice(ct.grid, kAxes[a], ct.position[a]), ct.window,
-                                                     ct.previewThreshold ? std::optional<double>(ct.threshold) : std::nullopt));
-}
-
 void drawViewerPanel(render::Scene& scene, render::OrbitCamera& camera, const render::Bounds& bounds, float aspect,
                      ViewerPanelState& state) {
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(360, 0), ImGuiCond_FirstUseEver);
-  ImGui::Begin("Calvaria");
+  ImGui::Begin("Calvaria", nullptr, ImGuiWindowFlags_MenuBar);
+  if (ImGui::BeginMenuBar()) {
+    if (ImGui::BeginMenu("File")) {
+      if (ImGui::MenuItem("Open...")) state.browser.shown = true;
+      ImGui::EndMenu();
+    }
+    ImGui::EndMenuBar();
+  }
+  if (!state.notice.empty()) ImGui::TextWrapped("%s", state.notice.c_str());
   ImGui::TextUnformatted("View");
   constexpr std::array<const char*, 6> names{"Anterior", "Posterior", "Left", "Right", "Superior", "Inferior"};
   for (int k = 0; k < 6; ++k) {
@@ -109,7 +103,7 @@ void drawViewerPanel(render::Scene& scene, render::OrbitCamera& camera, const re
   } else {
     scene.section.reset();
   }
-  if (state.ct) drawCtSlices(*state.ct);
+  if (state.ct) drawCtSlices(*state.ct, state.views);
   ImGui::Separator();
   ImGui::Text("%.1f ms a frame", state.frameMilliseconds);
   ImGui::End();

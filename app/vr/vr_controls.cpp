@@ -19,6 +19,7 @@ constexpr float kRayLengthMetres = 1.0f;
 constexpr float kSnapPulse = 0.35f, kContactPulse = 0.15f;
 constexpr std::int64_t kPulseNanoseconds = 15'000'000;
 constexpr float kThumbstickDeadZone = 0.2f, kThumbstickDegreesPerSecond = 90.0f;
+constexpr float kSliceReachMetres = 0.015f;  // how near a slice's plane a grip takes it
 
 int index(xr::Hand hand) { return static_cast<int>(hand); }
 
@@ -45,7 +46,25 @@ PlanRay rayInPlan(const glm::mat4& planFromStage, const glm::mat4& stageFromAim)
 
 }  // namespace
 
-VrControls::VrControls(interaction::EditingSession& session, EditingControls& controls) : session_(session), controls_(controls) {}
+VrControls::VrControls(interaction::EditingSession& session, EditingControls& controls, CtSlices* ct)
+    : session_(session), controls_(controls), ct_(ct) {}
+
+std::optional<int> VrControls::sliceAtHand(const glm::vec3& handInPlan, float millimetresPerMetre) const {
+  if (!ct_) return std::nullopt;
+  std::optional<int> nearest;
+  double nearestDistance = kSliceReachMetres * millimetresPerMetre;
+  for (int a = 0; a < 3; ++a) {
+    if (!ct_->shown[a]) continue;
+    const SlicePlane plane = ctSlice(*ct_, a);
+    const Eigen::Vector3d offset = interaction::toEigen(handInPlan) - plane.centre;
+    const double distance = std::abs(offset.dot(plane.normal()));
+    if (distance > nearestDistance || std::abs(offset.dot(plane.right)) > plane.halfWidthMm ||
+        std::abs(offset.dot(plane.down)) > plane.halfHeightMm)
+      continue;
+    nearest = a, nearestDistance = distance;
+  }
+  return nearest;
+}
 
 std::optional<glm::vec2> VrControls::menuPixelUnderRay(const glm::mat4& stageFromAim) const {
   if (!menuOpen_) return std::nullopt;
@@ -56,7 +75,7 @@ std::optional<glm::vec2> VrControls::menuPixelUnderRay(const glm::mat4& stageFro
   const float t = glm::dot(corner - origin, normal) / facing;
   if (t <= 0.0f) return std::nullopt;
   const glm::vec3 pixel(glm::inverse(stageFromMenu_) * glm::vec4(origin + t * direction, 1.0f));
-  if (pixel.x < 0.0f || pixel.y < 0.0f || pixel.x >= kMenuWidthPixels || pixel.y >= kMenuHeightPixels) return std::nullopt;
+  if (pixel.x < 0.0f || pixel.y < 0.0f || pixel.x >= kMenuWidthPixels || pixel.y >= menuHeightPixels()) return std::nullopt;
   return glm::vec2(pixel);
 }
 
@@ -75,7 +94,7 @@ void VrControls::update(const std::array<xr::HandState, 2>& hands, glm::mat4& st
     stageFromMenu_ = left.stageFromGrip * glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.06f, -0.04f)) *
                      glm::rotate(glm::mat4(1.0f), glm::radians(-35.0f), glm::vec3(1, 0, 0)) *
                      glm::translate(glm::mat4(1.0f), glm::vec3(-0.5f * kMenuWidthPixels * kMenuMetresPerPixel,
-                                                               kMenuHeightPixels * kMenuMetresPerPixel, 0.0f)) *
+                                                               menuHeightPixels() * kMenuMetresPerPixel, 0.0f)) *
                      glm::scale(glm::mat4(1.0f), glm::vec3(kMenuMetresPerPixel, -kMenuMetresPerPixel, kMenuMetresPerPixel));
   menuPointer_ = right.aimTracked ? menuPixelUnderRay(right.stageFromAim) : std::nullopt;
   ImGuiIO& io = ImGui::GetIO();
@@ -93,11 +112,18 @@ void VrControls::update(const std::array<xr::HandState, 2>& hands, glm::mat4& st
   for (int hand = 0; hand < 2; ++hand) {
     if (!pressedNow(hand, &xr::HandState::grab) || !now_[hand].gripTracked) continue;
     const int other = 1 - hand;
-    if (now_[other].grab && !grab_.holding() && now_[other].gripTracked) {
+    if (now_[other].grab && !grab_.holding() && !sliceGrab_ && now_[other].gripTracked) {
       worldGrab_ = WorldGrab{glm::vec3(left.stageFromGrip[3]), glm::vec3(right.stageFromGrip[3]), stageFromPlan};
       continue;
     }
-    if (grab_.holding() || worldGrab_) continue;
+    if (grab_.holding() || worldGrab_ || sliceGrab_) continue;
+    // A grip on a slice's plane takes the slice; elsewhere, the segment under the ray.
+    const glm::vec3 handInPlan(planFromStage * now_[hand].stageFromGrip[3]);
+    if (const std::optional<int> slice = sliceAtHand(handInPlan, glm::length(glm::vec3(planFromStage[0])))) {
+      sliceGrab_ = SliceGrab{hand, *slice, ct_->position[*slice], handInPlan};
+      pulses_.push_back({static_cast<xr::Hand>(hand), kContactPulse, kPulseNanoseconds});
+      continue;
+    }
     const PlanRay aim = rayInPlan(planFromStage, now_[hand].stageFromAim);
     if (grab_.close(poseInPlan(planFromStage, now_[hand].stageFromGrip), aim.origin, aim.direction, context))
       grabbingHand_ = static_cast<xr::Hand>(hand);
@@ -124,6 +150,17 @@ void VrControls::update(const std::array<xr::HandState, 2>& hands, glm::mat4& st
     const float turn = -stick * glm::radians(kThumbstickDegreesPerSecond) / 90.0f;  // one 90 Hz frame
     stageFromPlan = glm::translate(glm::mat4(1.0f), middle) * glm::rotate(glm::mat4(1.0f), turn, glm::vec3(0, 1, 0)) *
                     glm::translate(glm::mat4(1.0f), -middle) * stageFromPlan;
+  }
+  if (sliceGrab_) {
+    const xr::HandState& holding = now_[sliceGrab_->hand];
+    if (!holding.grab || !holding.gripTracked) {
+      sliceGrab_.reset();
+    } else {
+      const glm::vec3 handInPlan(planFromStage * holding.stageFromGrip[3]);
+      const int a = sliceGrab_->axis;
+      moveSlice(*ct_, a, sliceGrab_->startPosition + positionAlong(a, interaction::toEigen(handInPlan)) -
+                             positionAlong(a, interaction::toEigen(sliceGrab_->startHand)));
+    }
   }
   if (grab_.holding() && grabbingHand_) {
     const int hand = index(*grabbingHand_);
@@ -158,7 +195,7 @@ void VrControls::update(const std::array<xr::HandState, 2>& hands, glm::mat4& st
 
 void VrControls::drawMenu() {
   ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
-  ImGui::SetNextWindowSize(ImVec2(kMenuWidthPixels, kMenuHeightPixels));
+  ImGui::SetNextWindowSize(ImVec2(kMenuWidthPixels, menuHeightPixels()));
   ImGui::Begin("Calvaria", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
   int column = 0;
   for (const ToolKey& tool : kToolKeys) {
@@ -188,6 +225,19 @@ void VrControls::drawMenu() {
     ImGui::PushID(static_cast<int>(k));
     ImGui::Checkbox(meshes[k].name.empty() ? "bone" : meshes[k].name.c_str(), &meshes[k].visible);
     ImGui::PopID();
+  }
+  if (ct_) {  // the CT's slices in the room, and their window
+    ImGui::Separator();
+    ImGui::TextUnformatted("CT slices");
+    constexpr const char* kNames[3] = {"axial", "coronal", "sagittal"};
+    for (int a = 0; a < 3; ++a) {
+      ImGui::SameLine();
+      ImGui::Checkbox(kNames[a], &ct_->shown[a]);
+    }
+    for (int preset = 0; preset < 4; ++preset) {
+      if (preset > 0) ImGui::SameLine();
+      if (ImGui::Button(kWindowPresetNames[preset], ImVec2(95.0f, 24.0f))) setWindowPreset(*ct_, preset);
+    }
   }
   ImGui::Text("%zu step%s, at %zu", history.stepNames().size(), history.stepNames().size() == 1 ? "" : "s", history.currentStep() + 1);
   ImGui::TextWrapped("%s", controls_.statusLine().c_str());

@@ -6,6 +6,8 @@
 // and scale the whole skull (world in hand), a thumbstick pushed sideways turns it. The left hand's menu button opens the menu, an ImGui
 // panel on that hand worked with the ray (tools, undo, redo, save, reset view, snapping, what is shown); X
 // undoes and Y redoes. Haptic pulses on every snap step and when the ray first meets the bone.
+// With a CT, the menu turns its axial, coronal and sagittal slices on as planes through the skull,
+// and a grip closed on a slice's plane carries the slice along its normal.
 
 #include <array>
 #include <optional>
@@ -16,12 +18,14 @@
 #include "calvaria/interaction/editing_session.hpp"
 #include "calvaria/interaction/hand_grab.hpp"
 #include "calvaria/xr/controller_actions.hpp"
+#include "ct_slices.hpp"
 #include "editing_controls.hpp"
 
 namespace calvaria::app {
 
 // The menu panel: its pixels, and its size on the hand.
 inline constexpr float kMenuWidthPixels = 420.0f, kMenuHeightPixels = 380.0f;
+inline constexpr float kMenuCtRowsPixels = 60.0f;  // the CT slices' rows, added below when the plan has a CT
 inline constexpr float kMenuMetresPerPixel = 0.0005f;  // 21 cm x 19 cm
 
 struct HapticPulse {
@@ -32,7 +36,10 @@ struct HapticPulse {
 
 class VrControls {
  public:
-  VrControls(interaction::EditingSession& session, EditingControls& controls);
+  // `ct`: the plan's CT slices, shown as planes in the room and grabbed there (none: no CT).
+  VrControls(interaction::EditingSession& session, EditingControls& controls, CtSlices* ct = nullptr);
+
+  float menuHeightPixels() const { return kMenuHeightPixels + (ct_ ? kMenuCtRowsPixels : 0.0f); }
 
   // This frame's hands (in the room) acting on the plan, which `stageFromPlan` places in the room
   // (world in hand changes it). `eye` sizes the gizmo. Call between ImGui::NewFrame and Render,
@@ -54,11 +61,20 @@ class VrControls {
     glm::vec3 left, right;
     glm::mat4 stageFromPlan;
   };
+  struct SliceGrab {  // a grip holding a CT slice: the slice follows the hand along its normal
+    int hand = 0, axis = 0;
+    float startPosition = 0.0f;
+    glm::vec3 startHand{0.0f};  // plan mm
+  };
   void drawMenu();
+  // The shown slice whose plane the hand at `handInPlan` touches (within kSliceReachMetres), if any.
+  std::optional<int> sliceAtHand(const glm::vec3& handInPlan, float millimetresPerMetre) const;
   std::optional<glm::vec2> menuPixelUnderRay(const glm::mat4& stageFromAim) const;
 
   interaction::EditingSession& session_;
   EditingControls& controls_;
+  CtSlices* ct_ = nullptr;
+  std::optional<SliceGrab> sliceGrab_;
   interaction::HandGrab grab_;
   std::optional<xr::Hand> grabbingHand_;
   std::optional<WorldGrab> worldGrab_;

@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <thread>
 
+#include <fmt/format.h>
+
 #include "asset_location.hpp"
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/io/file_io.hpp"
@@ -19,6 +21,7 @@
 #include "calvaria/xr/world_placement.hpp"
 #include "calvaria/xr/xr_error.hpp"
 #include "commands.hpp"
+#include "scan_surface_notice.hpp"
 #include "picture_inputs.hpp"
 
 namespace calvaria::app {
@@ -48,9 +51,17 @@ double median(std::vector<double> values) {
 }  // namespace
 
 VrSession::VrSession(VrOptions options) : options_(std::move(options)) {
-  if (!options_.planFile.empty()) session_.emplace(options_.planFile, loadPlan(options_.planFile));
+  if (!options_.planFile.empty()) {
+    Plan plan = loadPlan(options_.planFile);
+    announceScanSurface(options_.planFile, plan);
+    session_.emplace(options_.planFile, std::move(plan));
+  }
+  else if (!options_.ct.empty() || !options_.slices.empty()) throw Error("--ct and --slice go with a plan: give the plan first");
   else looked_ = sceneOfInputs({(assetFolder() / "plans" / "osteotomy.plan.json").string()}, "", 1.0f);
 
+  if (session_) ct_ = openCtSlices({options_.planFile}, options_.ct, options_.window, options_.slices);
+  if (!ct_ && (!options_.slices.empty() || !options_.window.empty()))
+    throw Error(std::string(options_.slices.empty() ? "--window" : "--slice") + ": no CT to show: give --ct VOLUME, or a plan with a volume input");
   if (!options_.screenshot.empty() && options_.spectatorName.empty()) throw Error("--screenshot: it is the spectator's picture: give --spectator too");
   if (!options_.screenshot.empty() && std::filesystem::path(options_.screenshot).extension() != ".png")
     throw Error("--screenshot: " + options_.screenshot + ": the picture must be a .png file");
@@ -82,12 +93,12 @@ VrSession::VrSession(VrOptions options) : options_(std::move(options)) {
   ui_ = ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;
   ImGui::GetIO().Fonts->Build();
-  ImGui::GetIO().DisplaySize = ImVec2(kMenuWidthPixels, kMenuHeightPixels);
   ImGui::GetIO().DeltaTime = 1.0f / 90.0f;
   if (session_) {
     controls_.emplace(*session_);
-    vr_.emplace(*session_, *controls_);
+    vr_.emplace(*session_, *controls_, ct_ ? &*ct_ : nullptr);
   }
+  ImGui::GetIO().DisplaySize = ImVec2(kMenuWidthPixels, vr_ ? vr_->menuHeightPixels() : kMenuHeightPixels);
   if (window_) spectator_.emplace(*spectatorViewNamed(options_.spectatorName), *window_, headset_->gpu());
 }
 
@@ -138,6 +149,13 @@ void VrSession::run() {
               shown_, headset.runtimeName().c_str(), headset.roomSpaceName().c_str(), headset.eyeExtent().width,
               headset.eyeExtent().height, headset.submitsDepth() ? " with depth" : "", headset.gpu().deviceName().c_str(),
               median(frameMilliseconds_), median(cpuMilliseconds_), median(inputMilliseconds_), median(recordMilliseconds_));
+  if (ct_) {  // where the slices were left
+    constexpr const char* kNames[3] = {"axial S", "coronal P", "sagittal L"};
+    std::string shown;
+    for (int a = 0; a < 3; ++a)
+      if (ct_->shown[a]) shown += std::string(shown.empty() ? "" : ", ") + kNames[a] + " " + fmt::format("{:.1f}", ct_->position[a]) + " mm";
+    std::printf("CT slices: %s\n", shown.empty() ? "none shown" : shown.c_str());
+  }
 }
 
 void VrSession::frame() {
@@ -165,6 +183,7 @@ void VrSession::frame() {
     }
     ImGui::Render();
     scene = currentScene();  // a copy for this frame (cheap: the meshes are shared)
+    if (ct_) applyCtSlices(*ct_, scene);
     if (vr_) {
       controls_->addToolOverlays(scene);
       std::array<const std::array<glm::vec3, 26>*, 2> joints{};

@@ -15,6 +15,7 @@
 #include "calvaria/xr/controller_actions.hpp"
 #include "calvaria/xr/hand_tracking.hpp"
 #include "calvaria/xr/headset.hpp"
+#include "ct_slices.hpp"
 #include "editing_controls.hpp"
 #include "vr_controls.hpp"
 #include "vr_spectator.hpp"
@@ -27,6 +28,8 @@ namespace calvaria::app {
 struct VrOptions {
   std::string planFile;  // empty: the bundled osteotomy plan, to look at
   std::string bindingsFile, spectatorName, spectatorSize = "960x540", screenshot;
+  std::string ct, window;           // the CT of the slices (default: the plan's volume input), their window
+  std::vector<std::string> slices;  // shown from the start: axial, coronal, sagittal or AXIS:MM
   int frames = 0;
   bool validation = false;
 };
@@ -52,6 +55,7 @@ class VrSession {
   VrOptions options_;
   std::optional<interaction::EditingSession> session_;
   render::Scene looked_;
+  std::optional<CtSlices> ct_;  // the plan's CT, its slices planes in the room
   std::optional<render::DesktopWindow> window_;  // the spectator's
   std::optional<xr::Headset> headset_;
   std::optional<xr::ControllerActions> hands_;

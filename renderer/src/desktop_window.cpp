@@ -50,6 +50,10 @@ DesktopWindow::DesktopWindow(const std::string& title, int width, int height) {
     if (button == GLFW_MOUSE_BUTTON_RIGHT) input.right = down;
     if (button == GLFW_MOUSE_BUTTON_MIDDLE) input.middle = down;
   });
+  glfwSetDropCallback(window_, [](GLFWwindow* window, int count, const char** paths) {
+    auto& input = *static_cast<WindowInput*>(glfwGetWindowUserPointer(window));
+    for (int k = 0; k < count; ++k) input.dropped.emplace_back(paths[k]);
+  });
   glfwSetScrollCallback(window_, [](GLFWwindow* window, double, double y) {
     static_cast<WindowInput*>(glfwGetWindowUserPointer(window))->scroll += y;
   });
@@ -68,6 +72,7 @@ WindowInput DesktopWindow::takeInput() {
   taken.control = held(GLFW_KEY_LEFT_CONTROL) || held(GLFW_KEY_RIGHT_CONTROL);
   input_.dragX = input_.dragY = input_.scroll = 0.0;
   input_.typed.clear();
+  input_.dropped.clear();
   input_.escape = false;
   return taken;
 }

@@ -422,6 +422,30 @@ if command -v xvfb-run >/dev/null; then
   check "view ct slices" 0 env CALVARIA_VULKAN_VALIDATION=1 xvfb-run -a -s "-screen 0 1280x1024x24" "$calvaria" view \
     "$work/patient/case.plan.json" --products "$work/patient/out" --slice axial:60 --slice sagittal --view left --hide-panel \
     --size 640x480 --frames 3 --screenshot "$work/view_ct_slices.png" && golden "$work/view_ct_slices.png" view_ct_slices.png
+  # The three 2D views: a click on the bone in 3D puts the crosshair there (the coronal and sagittal
+  # views through it), then the wheel over the axial view scrolls it six slices up.
+  cat >"$work/views_script.json" <<'JSON'
+{"events": [{"frame": 2, "cursor": [520, 200]}, {"frame": 3, "left": true}, {"frame": 4, "left": false},
+            {"frame": 5, "cursor": [138, 558]}, {"frame": 6, "scroll": 6}, {"frame": 7}]}
+JSON
+  check "view slice views" 0 env CALVARIA_VULKAN_VALIDATION=1 xvfb-run -a -s "-screen 0 1280x1024x24" "$calvaria" view \
+    "$work/patient/case.plan.json" --products "$work/patient/out" --slice-views --hide-panel --size 960x720 \
+    --script "$work/views_script.json" --screenshot "$work/view_slice_views.png" && golden "$work/view_slice_views.png" view_slice_views.png
+  check "view slice views without ct" 2 xvfb-run -a "$calvaria" view "$assets/meshes/skull.obj" --slice-views --frames 1 &&
+    contains "view slice views without ct" "$work/err" "--slice-views: no CT to show"
+  # Dropped on the window: a DICOM folder alone shows its bone and the 2D views (golden); a file of no
+  # kind the viewer opens is refused in the panel and on stderr, the view kept; a plan opens for editing.
+  printf '{"events": [{"frame": 2, "drop": ["%s"]}, {"frame": 4}]}' "$work/dicom/thin" >"$work/drop_scan.json"
+  check "view drop scan" 0 env CALVARIA_VULKAN_VALIDATION=1 xvfb-run -a -s "-screen 0 1280x1024x24" "$calvaria" view \
+    "$assets/meshes/skull_low_resolution.obj" --hide-panel --size 960x720 --script "$work/drop_scan.json" \
+    --screenshot "$work/view_dropped_scan.png" && golden "$work/view_dropped_scan.png" view_dropped_scan.png
+  echo "notes" >"$work/notes.txt"
+  printf '{"events": [{"frame": 2, "drop": ["%s"]}, {"frame": 3, "drop": ["%s"]}, {"frame": 5}]}' "$work/notes.txt" \
+    "$work/patient/case.plan.json" >"$work/drop_plan.json"
+  check "view drop refused then plan" 0 xvfb-run -a "$calvaria" view "$assets/meshes/skull_low_resolution.obj" --size 320x240 \
+    --script "$work/drop_plan.json" &&
+    contains "view drop refused" "$work/err" "could not open: $work/notes.txt: not a plan (.json), a mesh (.stl, .obj, .ply) or a scan" &&
+    contains "view drop plan meshes its scan" "$work/out" "case.plan.json: meshing the scan 'ct' for the surface 'skull'"
 fi
 check "render slice threshold" 0 "$calvaria" render "$work/patient/case.plan.json" --slice axial:60 --threshold 300 --size 200x200 \
   --out "$work/threshold.png" && [[ -s "$work/threshold.png" ]] && passed=$((passed + 1))
@@ -447,7 +471,20 @@ check "render slice plane" 0 "$calvaria" render "$work/oblique/plan.json" --slic
   --out "$work/slice_plane.png" &&
   contains "render slice plane mask window" "$work/out" "window full range" && golden "$work/slice_plane.png" slice_plane.png
 check "render slice no such plane" 2 "$calvaria" render "$work/oblique/plan.json" --slice plane:cutting-plane-9 --out "$work/x.png" &&
-  contains "render slice no such plane" "$work/err" "no cutting plane 'cutting-plane-9'"
+  contains "render slice no such plane" "$work/err" "no cutting plane or strip template 'cutting-plane-9'"
+# A strip template's planes: the main plane (as the run's report has it), a strip's, an unknown strip.
+check "render slice template plane" 0 "$calvaria" render "$assets/plans/templates.plan.json" --ct "$assets/volumes/Skull.nrrd" \
+  --slice plane:strip-template-9 --size 200x150 --out "$work/template_plane.png" &&
+  contains "render slice template plane is the main plane" "$work/out" "$(python3 -c '
+import json, sys
+report = json.load(open(sys.argv[1]))
+plane = next(p for p in report["products"] if p["id"] == "frontal-template")["main_plane"]
+print("normal (%s)" % ", ".join("%.4f" % x for x in plane["normal"]))' "$work/demo1/templates/report.json")"
+check "render slice template strip" 0 "$calvaria" render "$assets/plans/templates.plan.json" --ct "$assets/volumes/Skull.nrrd" \
+  --slice plane:strip-template-9/V1 --size 200x150 --out "$work/template_strip.png"
+check "render slice template no strip" 2 "$calvaria" render "$assets/plans/templates.plan.json" --ct "$assets/volumes/Skull.nrrd" \
+  --slice plane:strip-template-9/V9 --out "$work/x.png" &&
+  contains "render slice template no strip" "$work/err" "strip template 'strip-template-9' has no strip 'V9' (it has H, V1"
 # A DICOMDIR, as a CD from the archive holds it (written by GDCM's gdcmgendir), reads its series.
 "$write_dicom" "$assets/ct/headsq.mhd" "$work/cd/DICOM/SER1" --hu-offset 1024 >/dev/null  # a DICOMDIR needs Explicit VR
 (cd "$work/cd" && gdcmgendir -r -i DICOM -o DICOMDIR >/dev/null 2>&1)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `calvaria vr` in the simulated headset, with the OpenXR core validation layer and the Vulkan
 # validation layer on: looking round the bundled osteotomy plan, then a planning session (markers,
-# a segment carried 10 mm, the menu's Undo and Save) checked in the saved plan; the submitted eye
+# a segment carried 10 mm, the menu's Undo and Save) checked in the saved plan; CT slices grabbed; the submitted eye
 # images compared with tests/xr/expected/; and the one-line refusal when no runtime is there.
 #   vr_session_check.sh CALVARIA MANIFEST ASSETS [ACCEPT_DIR]
 set -uo pipefail
@@ -78,6 +78,15 @@ plan=$(tr -d ' \n' <"$work/hands.plan.json")
 [[ $(grep -o '"kind":"edge","side":"outside"' <<<"$plan" | wc -l) -eq 3 ]] || fail "bare hands: not 3 edge markers in the saved plan"
 grep -q '"translation":\[0.0,-10.0,0.0\]' <<<"$plan" || fail "bare hands: the frontal bone is not back after Undo"
 golden "$work/frames/frame_00044_eye0.png" vr_bare_hands.png
+
+# CT slices in the room, on a plan made by `calvaria new` from the bundled CT: the axial and sagittal
+# slices shown from the start, the right grip carries the axial one 30 mm up, the menu opens with its
+# CT slices rows; where the slices were left is in the summary.
+"$calvaria" new "$work/ct.plan.json" --ct "$assets/ct/headsq.mhd" --bone 1250 >/dev/null || fail "new from the bundled CT"
+rm -f "$work/ct.plan.json.autosave"
+session ct_slices "$here/scripts/ct_slices.txt" "$work/ct.json" "$work/ct.plan.json" --slice axial --slice sagittal
+grep -q "CT slices: axial S 99.0 mm, sagittal L 100.8 mm" "$work/out" || { fail "the grip did not carry the axial slice 30 mm up"; cat "$work/out"; }
+for frame in 00016 00023; do golden "$work/frames/frame_${frame}_eye0.png" "vr_ct_slices_${frame}_eye0.png"; done
 
 # World in hand: both grips on nothing spread 20 -> 30 cm and turn: the skull grows 1.5 times and turns;
 # then a thumbstick turns it 10 degrees more.

@@ -20,6 +20,7 @@ struct WindowInput {
   std::string typed;                        // characters typed, in order
   bool escape = false;
   bool shift = false, control = false;      // held now
+  std::vector<std::string> dropped;         // files and folders dropped on the window, in order
 };
 
 class DesktopWindow {
