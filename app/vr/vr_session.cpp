@@ -154,7 +154,8 @@ void VrSession::run() {
     std::string shown;
     for (int a = 0; a < 3; ++a)
       if (ct_->shown[a]) shown += std::string(shown.empty() ? "" : ", ") + kNames[a] + " " + fmt::format("{:.1f}", ct_->position[a]) + " mm";
-    std::printf("CT slices: %s\n", shown.empty() ? "none shown" : shown.c_str());
+    std::printf("CT slices: %s; window %s (L %g, W %g)\n", shown.empty() ? "none shown" : shown.c_str(), ct_->window.name.c_str(),
+                ct_->window.centre, ct_->window.width);
   }
 }
 

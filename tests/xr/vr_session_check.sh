@@ -80,13 +80,15 @@ grep -q '"translation":\[0.0,-10.0,0.0\]' <<<"$plan" || fail "bare hands: the fr
 golden "$work/frames/frame_00044_eye0.png" vr_bare_hands.png
 
 # CT slices in the room, on a plan made by `calvaria new` from the bundled CT: the axial and sagittal
-# slices shown from the start, the right grip carries the axial one 30 mm up, the menu opens with its
-# CT slices rows; where the slices were left is in the summary.
+# slices shown from the start, the right grip carries the axial one 30 mm up, the menu opens and its
+# CT slices rows turn the coronal slice on and pick the soft tissue window; where the slices were left
+# and the window are in the summary.
 "$calvaria" new "$work/ct.plan.json" --ct "$assets/ct/headsq.mhd" --bone 1250 >/dev/null || fail "new from the bundled CT"
 rm -f "$work/ct.plan.json.autosave"
 session ct_slices "$here/scripts/ct_slices.txt" "$work/ct.json" "$work/ct.plan.json" --slice axial --slice sagittal
-grep -q "CT slices: axial S 99.0 mm, sagittal L 100.8 mm" "$work/out" || { fail "the grip did not carry the axial slice 30 mm up"; cat "$work/out"; }
-for frame in 00016 00023; do golden "$work/frames/frame_${frame}_eye0.png" "vr_ct_slices_${frame}_eye0.png"; done
+grep -q "CT slices: axial S 99.0 mm, coronal P 100.8 mm, sagittal L 100.8 mm; window soft tissue (L 40, W 400)" "$work/out" ||
+  { fail "the grip did not carry the axial slice 30 mm up, or the menu did not show the coronal one in the soft tissue window"; cat "$work/out"; }
+for frame in 00016 00033; do golden "$work/frames/frame_${frame}_eye0.png" "vr_ct_slices_${frame}_eye0.png"; done
 
 # World in hand: both grips on nothing spread 20 -> 30 cm and turn: the skull grows 1.5 times and turns;
 # then a thumbstick turns it 10 degrees more.
