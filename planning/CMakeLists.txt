@@ -36,7 +36,7 @@ endfunction()
 planning_room(common PUBLIC nlohmann_json::nlohmann_json)
 
 planning_room(geometry ROOMS common
-  SOURCES src/plane_fit.cpp src/polyline.cpp src/thin_plate_spline.cpp src/nested_cdt.cpp
+  SOURCES src/plane_fit.cpp src/polyline.cpp src/thin_plate_spline.cpp src/nested_cdt.cpp src/grown_polygon.cpp
   PRIVATE CGAL::CGAL)
 
 planning_room(mesh ROOMS common

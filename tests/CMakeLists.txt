@@ -18,6 +18,7 @@ add_executable(planning_tests
   planning/cutting/plane_section_test.cpp
   planning/geometry/plane_fit_test.cpp
   planning/geometry/thin_plate_spline_test.cpp
+  planning/geometry/grown_polygon_test.cpp
   planning/implant/defect_test.cpp
   planning/implant/implant_design_test.cpp
   planning/implant/reference_surface_test.cpp

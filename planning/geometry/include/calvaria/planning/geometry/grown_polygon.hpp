@@ -1,0 +1,27 @@
+#pragma once
+// A polygon grown by a distance, as a triangulated region on a square grid: the points within
+// `distance` of the polygon or inside it, cut out of the grid by marching squares on the signed
+// distance, so that the border is smooth (its vertices interpolated on the grid's edges) and the
+// inside is the grid's own squares. A cranioplasty plate's outline is its defect grown by the overlap
+// onto sound bone, and the plate is a height field over this triangulation.
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace calvaria {
+
+struct GridRegion {
+  std::vector<Eigen::Vector2d> vertices;
+  std::vector<Eigen::Vector3i> triangles;  // counter-clockwise
+  std::vector<std::vector<int>> borders;   // closed loops of vertex indices, the outer one first, counter-clockwise
+};
+
+// `polygon`: a closed loop (its last point not repeating the first), either orientation, at least 3
+// points. `distance` ≥ 0, `gridMm` > 0. Throws Error for a bad polygon or grid, or a grid of more than
+// 16 million squares.
+GridRegion triangulateGrownPolygon(const std::vector<Eigen::Vector2d>& polygon, double distance, double gridMm);
+
+// The signed distance from `q` to the polygon's border: negative inside.
+double signedDistanceToPolygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& q);
+
+}  // namespace calvaria
