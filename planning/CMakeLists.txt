@@ -9,7 +9,8 @@
 #   spatial   volume                ray and nearest-point indexes (Embree, k-d tree); 3D images, iso-surfaces
 #   io                              mesh and volume files (DICOM, NIfTI, NRRD, MetaImage), atomic writes, SHA-256
 #   cutting                         plane cuts, cut paths, kerf, sections, osteotomy reports
-#   implant   strip_template        the two product families
+#   implant   strip_template        the product families: implants, strip templates,
+#   plate                           cranioplasty plates
 #   plan                            the Plan document, its products and `calvaria run`
 
 find_package(PkgConfig REQUIRED)
@@ -75,7 +76,10 @@ planning_room(strip_template ROOMS geometry mesh spatial io cutting
           src/template_positioning.cpp src/template_printout.cpp
   PRIVATE CGAL::CGAL PkgConfig::cairo)
 
-planning_room(plan ROOMS geometry mesh spatial volume io cutting implant strip_template
+planning_room(plate ROOMS geometry mesh spatial
+  SOURCES src/cranioplasty_plate.cpp)
+
+planning_room(plan ROOMS geometry mesh spatial volume io cutting implant strip_template plate
   SOURCES src/plan.cpp src/plan_entities.cpp src/plan_products.cpp src/plan_reader.cpp src/plan_references.cpp
           src/plan_writer.cpp src/plan_evaluation.cpp src/plan_run.cpp src/osteotomy_cuts.cpp src/segment_template.cpp src/implant_plan.cpp src/plan_from_scan.cpp
           src/products/clean_mesh_product.cpp src/products/mesh_from_volume_product.cpp

@@ -34,6 +34,7 @@ add_executable(planning_tests
   planning/mesh/mesh_topology_test.cpp
   planning/mesh/tri_mesh_test.cpp
   planning/plan/implant_plan_test.cpp
+  planning/plate/cranioplasty_plate_test.cpp
   planning/plan/plan_evaluation_test.cpp
   planning/plan/plan_run_test.cpp
   planning/plan/plan_test.cpp

@@ -37,15 +37,27 @@ GridRegion triangulateGrownPolygon(const std::vector<Eigen::Vector2d>& polygon, 
   const int nx = int(std::ceil((high.x() - low.x()) / gridMm)), ny = int(std::ceil((high.y() - low.y()) / gridMm));
   if (double(nx) * double(ny) > 16e6) throw Error("grown polygon: the grid would have more than 16 million squares");
 
-  // The value at each node: distance beyond the grown border (≤ 0 inside), never exactly 0 so that
-  // no border vertex falls on a node.
+  // The value at each node: distance beyond the grown border (≤ 0 inside). A node nearer the border
+  // than a twentieth of a square is moved onto it (its value 0, inside), so that no triangle at the
+  // border is a sliver and the border is not shifted.
   const auto node = [&](int i, int j) { return j * (nx + 1) + i; };
   std::vector<double> value(std::size_t(nx + 1) * std::size_t(ny + 1));
+  std::vector<Eigen::Vector2d> position(value.size());
   for (int j = 0; j <= ny; ++j)
     for (int i = 0; i <= nx; ++i) {
-      double v = signedDistanceToPolygon(polygon, low + gridMm * Eigen::Vector2d(i, j)) - distance;
-      if (std::abs(v) < 1e-9 * gridMm) v = 1e-9 * gridMm;
+      const Eigen::Vector2d q = low + gridMm * Eigen::Vector2d(i, j);
+      double v = signedDistanceToPolygon(polygon, q) - distance;
+      Eigen::Vector2d at = q;
+      if (std::abs(v) < 0.05 * gridMm) {
+        // Along the distance's gradient to where it is the distance.
+        const double e = 0.01 * gridMm;
+        const Eigen::Vector2d gradient(signedDistanceToPolygon(polygon, q + Eigen::Vector2d(e, 0)) - signedDistanceToPolygon(polygon, q - Eigen::Vector2d(e, 0)),
+                                       signedDistanceToPolygon(polygon, q + Eigen::Vector2d(0, e)) - signedDistanceToPolygon(polygon, q - Eigen::Vector2d(0, e)));
+        if (gradient.squaredNorm() > 1e-12) at = q - v * gradient * (2.0 * e) / gradient.squaredNorm();
+        v = 0.0;
+      }
       value[std::size_t(node(i, j))] = v;
+      position[std::size_t(node(i, j))] = at;
     }
 
   GridRegion region;
@@ -53,21 +65,24 @@ GridRegion triangulateGrownPolygon(const std::vector<Eigen::Vector2d>& polygon, 
   std::map<std::pair<int, int>, int> edgeVertex;
   const auto vertexAtNode = [&](int n) {
     const auto [found, added] = nodeVertex.try_emplace(n, int(region.vertices.size()));
-    if (added) region.vertices.push_back(low + gridMm * Eigen::Vector2d(n % (nx + 1), n / (nx + 1)));
+    if (added) region.vertices.push_back(position[std::size_t(n)]);
     return found->second;
   };
   const auto vertexOnEdge = [&](int a, int b) {
+    // A node on the border is the crossing itself.
+    if (value[std::size_t(a)] == 0.0) return vertexAtNode(a);
+    if (value[std::size_t(b)] == 0.0) return vertexAtNode(b);
     const std::pair<int, int> key(std::min(a, b), std::max(a, b));
     const auto [found, added] = edgeVertex.try_emplace(key, int(region.vertices.size()));
     if (added) {
       const double va = value[std::size_t(a)], vb = value[std::size_t(b)];
-      const Eigen::Vector2d pa = low + gridMm * Eigen::Vector2d(a % (nx + 1), a / (nx + 1));
-      const Eigen::Vector2d pb = low + gridMm * Eigen::Vector2d(b % (nx + 1), b / (nx + 1));
-      region.vertices.push_back(pa + (va / (va - vb)) * (pb - pa));
+      region.vertices.push_back(position[std::size_t(a)] + (va / (va - vb)) * (position[std::size_t(b)] - position[std::size_t(a)]));
     }
     return found->second;
   };
-  const auto fan = [&](const std::vector<int>& loop) {
+  const auto fan = [&](std::vector<int> loop) {
+    loop.erase(std::unique(loop.begin(), loop.end()), loop.end());  // a border node met twice
+    while (loop.size() > 1 && loop.front() == loop.back()) loop.pop_back();
     for (std::size_t k = 1; k + 1 < loop.size(); ++k) region.triangles.emplace_back(loop[0], loop[k], loop[k + 1]);
   };
   for (int j = 0; j < ny; ++j)

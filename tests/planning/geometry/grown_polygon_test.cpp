@@ -46,10 +46,9 @@ TEST(GrownPolygon, ASquareGrownBy5mmHasItsSidesAndRoundedCorners) {
   ASSERT_EQ(region.borders.size(), 1u);
   for (const int v : region.borders[0]) EXPECT_NEAR(signedDistanceToPolygon(square, region.vertices[std::size_t(v)]), 5.0, 0.02);
   expectOneSheet(region);
-  // Not grown: the square itself, clockwise given (its corners, on grid nodes, lose at most half a
-  // square each: 4 x 0.125 mm²).
+  // Not grown: the square itself, clockwise given (its sides and corners on grid nodes).
   const std::vector<Eigen::Vector2d> clockwise{{0, 0}, {0, 20}, {20, 20}, {20, 0}};
-  EXPECT_NEAR(areaOf(triangulateGrownPolygon(clockwise, 0.0, 0.5)), 400.0, 0.51);
+  EXPECT_NEAR(areaOf(triangulateGrownPolygon(clockwise, 0.0, 0.5)), 400.0, 0.01);
 }
 
 // An L whose notch the growth fills in part: the area against a fine count of the points within the

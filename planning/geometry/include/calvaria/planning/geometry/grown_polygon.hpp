@@ -1,7 +1,8 @@
 #pragma once
 // A polygon grown by a distance, as a triangulated region on a square grid: the points within
 // `distance` of the polygon or inside it, cut out of the grid by marching squares on the signed
-// distance, so that the border is smooth (its vertices interpolated on the grid's edges) and the
+// distance, so that the border is smooth (its vertices interpolated on the grid's edges, or nodes
+// moved onto it where they lie within a twentieth of a square, so that no triangle is a sliver) and the
 // inside is the grid's own squares. A cranioplasty plate's outline is its defect grown by the overlap
 // onto sound bone, and the plate is a height field over this triangulation.
 

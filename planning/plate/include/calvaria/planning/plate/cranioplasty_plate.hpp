@@ -1,0 +1,54 @@
+#pragma once
+// A cranioplasty plate (paper 002, 2.2.2): a thin titanium sheet over a defect that overlaps the sound
+// bone around it. The region is the defect's outline grown by the overlap on a plane across the
+// region's mean normal (the paper's reorientation, so that the region is a height field); its heights
+// come from the bone in the overlap and from a reconstruction across the defect (an implant's outer
+// surface), a thin-plate smoothing spline is fitted to them (the smoothing by generalised
+// cross-validation unless given), evaluated on the region's grid, and the sheet is thickened away
+// from the bone into a closed solid. The inside is the spline: on the bone in the overlap, smooth
+// across the defect.
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "calvaria/planning/mesh/tri_mesh.hpp"
+
+namespace calvaria {
+
+inline constexpr double kPlateOverlapMm = 10.0;    // beyond the defect's border onto sound bone
+inline constexpr double kPlateThicknessMm = 0.5;   // the paper's blanks are 0.2-0.7 mm
+inline constexpr double kPlateGridMm = 1.0;        // the spline evaluated on this grid
+inline constexpr std::size_t kPlateFitPoints = 600;  // heights the spline is fitted to, evenly over the region
+// The steepest the region may be against its mean normal and stay a height field.
+inline constexpr double kPlateSteepestDegrees = 75.0;
+
+struct PlateOptions {
+  double overlapMm = kPlateOverlapMm;
+  double thicknessMm = kPlateThicknessMm;
+  std::optional<double> smoothing;  // mm² on the spline's diagonal; none: generalised cross-validation
+  double gridMm = kPlateGridMm;
+  std::size_t fitPoints = kPlateFitPoints;
+};
+
+struct CranioplastyPlate {
+  TriMesh solid;  // closed, oriented outward, the inside on the bone
+  TriMesh inside;  // the spline's sheet, its normals toward the bone
+  std::vector<Eigen::Vector3d> outline;      // the plate's border on its inside, closed, in order
+  std::vector<Eigen::Vector3d> defectOutline;  // the defect's border it spans
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // the region's mean normal: the press direction
+  double smoothing = 0.0;           // as chosen or given, mm²
+  double fitRms = 0.0;              // mm, the spline from the heights it was fitted to
+  double overlapGapMean = 0.0, overlapGapMax = 0.0;  // mm, the inside to the bone in the overlap
+  double maxCurvature = 0.0;        // 1/mm, the inside's largest normal curvature
+  double borderSlopeChangeDegrees = 0.0;  // the largest angle between the plate and the bone within 3 mm outside the defect
+  double area = 0.0, volume = 0.0;  // mm² of the inside, mm³
+};
+
+// `skull`: the skull with the defect (outward). `defectSurface`: the outer surface across the defect,
+// open, its border on the defect's rim (an implant's outer surface). Throws Error naming the problem:
+// an overlap ≤ 0, a thickness outside 0.1-3 mm, a defect surface without a border, a region that is
+// no height field, an overlap that runs off the bone, a solid that intersects itself.
+CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, const PlateOptions& options = {});
+
+}  // namespace calvaria

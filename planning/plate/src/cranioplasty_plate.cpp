@@ -1,0 +1,208 @@
+#include "calvaria/planning/plate/cranioplasty_plate.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+
+#include "calvaria/planning/common/error.hpp"
+#include "calvaria/planning/geometry/grown_polygon.hpp"
+#include "calvaria/planning/geometry/thin_plate_spline.hpp"
+#include "calvaria/planning/mesh/mesh_topology.hpp"
+#include "calvaria/planning/mesh/self_intersection.hpp"
+#include "calvaria/planning/mesh/shell_thickening.hpp"
+#include "calvaria/planning/spatial/surface_index.hpp"
+
+namespace calvaria {
+namespace {
+
+constexpr double kFitMarginMm = 4.0;
+
+// The plane across the region: (u, v) in it, heights along the axis.
+struct PlateFrame {
+  Eigen::Vector3d origin, u, v, axis;
+  Eigen::Vector2d flatten(const Eigen::Vector3d& p) const { return {u.dot(p - origin), v.dot(p - origin)}; }
+  Eigen::Vector3d lift(const Eigen::Vector2d& q, double h) const { return origin + q.x() * u + q.y() * v + h * axis; }
+};
+
+PlateFrame frameAlong(const Eigen::Vector3d& origin, const Eigen::Vector3d& axis) {
+  PlateFrame frame{origin, axis.unitOrthogonal(), Eigen::Vector3d::Zero(), axis};
+  frame.v = axis.cross(frame.u);
+  return frame;
+}
+
+std::vector<Eigen::Vector3d> defectBorder(const TriMesh& defectSurface) {
+  const std::vector<std::vector<int>> loops = boundaryLoops(defectSurface);
+  if (loops.empty()) throw Error("plate: the surface across the defect has no border (it must be open, its border on the defect's rim)");
+  const std::vector<int>& longest = *std::max_element(loops.begin(), loops.end(), [](const auto& a, const auto& b) { return a.size() < b.size(); });
+  std::vector<Eigen::Vector3d> border;
+  for (const int v : longest) border.push_back(defectSurface.V.row(v).transpose());
+  return border;
+}
+
+Eigen::Vector3d meanNormal(const TriMesh& mesh) {
+  const Eigen::MatrixX3d normals = faceNormals(mesh);
+  const Eigen::VectorXd areas = faceAreas(mesh);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) sum += areas(f) * normals.row(f).transpose();
+  if (sum.norm() < 1e-9) throw Error("plate: the surface across the defect has no mean direction");
+  return sum.normalized();
+}
+
+// The outer table under a point of the region: the first surface met coming down the axis, the
+// reconstruction inside the defect and the bone outside it.
+struct RegionHeights {
+  std::vector<double> heights;
+  std::vector<Eigen::Vector3d> normals;
+  std::vector<bool> onBone;
+};
+
+RegionHeights heightsOver(const std::vector<Eigen::Vector2d>& points, const std::vector<Eigen::Vector2d>& defect, const PlateFrame& frame,
+                          const SurfaceIndex& bone, const SurfaceIndex& reconstruction, double above) {
+  RegionHeights region;
+  const double steepest = std::cos(kPlateSteepestDegrees * M_PI / 180.0);
+  for (const Eigen::Vector2d& q : points) {
+    const Eigen::Vector3d start = frame.lift(q, above);
+    const bool inDefect = signedDistanceToPolygon(defect, q) < 0.0;
+    std::optional<SurfaceHit> hit = inDefect ? reconstruction.firstHit(start, -frame.axis) : bone.firstHit(start, -frame.axis);
+    if (!hit) hit = inDefect ? bone.firstHit(start, -frame.axis) : reconstruction.firstHit(start, -frame.axis);
+    if (!hit) {
+      const Eigen::Vector3d where = frame.lift(q, 0.0);
+      throw Error(fmt::format("plate: the overlap runs off the bone near ({:.1f}, {:.1f}, {:.1f}) mm; give a smaller overlap", where.x(),
+                              where.y(), where.z()));
+    }
+    if (hit->normal.dot(frame.axis) < steepest) {
+      throw Error(fmt::format("plate: the region is no height field along its mean normal: the surface at ({:.1f}, {:.1f}, {:.1f}) mm "
+                              "is steeper than {:.0f} degrees to it",
+                              hit->point.x(), hit->point.y(), hit->point.z(), kPlateSteepestDegrees));
+    }
+    region.heights.push_back(frame.axis.dot(hit->point - frame.origin));
+    region.normals.push_back(hit->normal);
+    region.onBone.push_back(!inDefect);
+  }
+  return region;
+}
+
+Eigen::Vector3d splineNormal(const ThinPlateSpline& spline, const PlateFrame& frame, const Eigen::Vector2d& q) {
+  const Eigen::Vector2d g = spline.gradient(q);
+  return (frame.axis - g.x() * frame.u - g.y() * frame.v).normalized();
+}
+
+}  // namespace
+
+CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, const PlateOptions& options) {
+  if (!std::isfinite(options.overlapMm) || options.overlapMm <= 0.0) throw Error("plate: the overlap must be more than 0 mm");
+  if (!std::isfinite(options.thicknessMm) || options.thicknessMm < 0.1 || options.thicknessMm > 3.0)
+    throw Error(fmt::format("plate: a thickness of {} mm is outside 0.1-3 mm", options.thicknessMm));
+  if (!std::isfinite(options.gridMm) || options.gridMm < 0.1 || options.gridMm > 5.0) throw Error("plate: the grid must be 0.1-5 mm");
+  if (options.smoothing && (!std::isfinite(*options.smoothing) || *options.smoothing < 0.0))
+    throw Error("plate: the smoothing must be 0 or more (or chosen by cross-validation)");
+  if (options.fitPoints < 20) throw Error("plate: at least 20 fit points are needed");
+
+  CranioplastyPlate plate;
+  plate.defectOutline = defectBorder(defectSurface);
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : plate.defectOutline) centre += p / double(plate.defectOutline.size());
+  const SurfaceIndex bone(skull), reconstruction(defectSurface);
+  const BoundingBox box = boundingBox(skull);
+  const double above = (box.max - box.min).norm() + 10.0;  // a start above everything along any axis
+
+  // The axis: the reconstruction's mean normal first, then the whole region's (bone and defect).
+  PlateFrame frame = frameAlong(centre, meanNormal(defectSurface));
+  std::vector<Eigen::Vector2d> defect;
+  GridRegion fitRegion;
+  RegionHeights fitHeights;
+  for (int pass = 0; pass < 2; ++pass) {
+    defect.clear();
+    for (const Eigen::Vector3d& p : plate.defectOutline) defect.push_back(frame.flatten(p));
+    // The fit points: a grid over the region grown kFitMarginMm more (a spline bends at the edge of
+    // its data: the plate's edge stays inside it), at the spacing that gives about fitPoints of them;
+    // without the margin where it would run off the bone.
+    for (const double margin : {kFitMarginMm, 0.0}) {
+      const GridRegion rough = triangulateGrownPolygon(defect, options.overlapMm + margin, 4.0);
+      double area = 0.0;
+      for (const Eigen::Vector3i& t : rough.triangles) {
+        const Eigen::Vector2d a = rough.vertices[std::size_t(t[0])], b = rough.vertices[std::size_t(t[1])], c = rough.vertices[std::size_t(t[2])];
+        area += 0.5 * std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+      }
+      fitRegion = triangulateGrownPolygon(defect, options.overlapMm + margin, std::max(std::sqrt(area / double(options.fitPoints)), 0.5));
+      try {
+        fitHeights = heightsOver(fitRegion.vertices, defect, frame, bone, reconstruction, above);
+        break;
+      } catch (const Error&) {
+        if (margin == 0.0) throw;
+      }
+    }
+    if (pass == 1) break;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& n : fitHeights.normals) sum += n;
+    frame = frameAlong(centre, sum.normalized());
+  }
+  plate.axis = frame.axis;
+
+  const ThinPlateSpline spline = options.smoothing
+                                     ? ThinPlateSpline(fitRegion.vertices, fitHeights.heights, *options.smoothing, 2 * options.fitPoints)
+                                     : ThinPlateSpline::fittedByCrossValidation(fitRegion.vertices, fitHeights.heights, 2 * options.fitPoints);
+  plate.smoothing = spline.smoothing();
+  double squared = 0.0;
+  for (std::size_t i = 0; i < fitRegion.vertices.size(); ++i) squared += std::pow(spline(fitRegion.vertices[i]) - fitHeights.heights[i], 2);
+  plate.fitRms = std::sqrt(squared / double(fitRegion.vertices.size()));
+
+  // The inside: the region's grid lifted onto the spline, its faces turned toward the bone.
+  const GridRegion region = triangulateGrownPolygon(defect, options.overlapMm, options.gridMm);
+  TriMesh& inside = plate.inside;
+  inside.V.resize(Eigen::Index(region.vertices.size()), 3);
+  for (std::size_t i = 0; i < region.vertices.size(); ++i)
+    inside.V.row(Eigen::Index(i)) = frame.lift(region.vertices[i], spline(region.vertices[i])).transpose();
+  inside.F.resize(Eigen::Index(region.triangles.size()), 3);
+  for (std::size_t t = 0; t < region.triangles.size(); ++t)
+    inside.F.row(Eigen::Index(t)) << region.triangles[t][0], region.triangles[t][2], region.triangles[t][1];
+  for (const int v : region.borders.front()) plate.outline.push_back(inside.V.row(v).transpose());
+  plate.area = surfaceArea(inside);
+
+  // Away from the bone by the thickness: the sheet's outward side faces the bone, so thickening it
+  // "inward" moves the copy out of the head, and the solid is oriented as it should be.
+  plate.solid = thickenInward(inside, options.thicknessMm);
+  if (!isWatertight(plate.solid)) throw Error("plate: the thickened plate is not a closed solid");
+  if (selfIntersectingFacePairs(plate.solid) > 0) throw Error("plate: the plate intersects itself (a smaller overlap, or more smoothing)");
+  plate.volume = signedVolume(plate.solid);
+
+  // How it sits: the inside to the bone in the overlap (1 mm clear of the defect's rim, where the bone
+  // turns into the hole), its curvature, and its slope against the bone just outside the defect.
+  double gapSum = 0.0;
+  int gapCount = 0;
+  for (std::size_t i = 0; i < region.vertices.size(); ++i) {
+    const Eigen::Vector2d& q = region.vertices[i];
+    const double outside = signedDistanceToPolygon(defect, q);
+    const Eigen::Vector3d p = inside.V.row(Eigen::Index(i)).transpose();
+    if (outside > 1.0) {
+      if (const std::optional<SurfacePoint> nearest = bone.closestPoint(p, 20.0)) {
+        gapSum += nearest->distance;
+        plate.overlapGapMax = std::max(plate.overlapGapMax, nearest->distance);
+        ++gapCount;
+      }
+    }
+    // The principal curvatures of the graph z = f(u, v): the eigenvalues of the second fundamental
+    // form (the Hessian over √(1 + |∇f|²)) against the first (I + ∇f ∇fᵀ).
+    const double h = 0.25;
+    const Eigen::Vector2d g = spline.gradient(q);
+    Eigen::Matrix2d hessian;
+    hessian.col(0) = (spline.gradient(q + Eigen::Vector2d(h, 0)) - spline.gradient(q - Eigen::Vector2d(h, 0))) / (2 * h);
+    hessian.col(1) = (spline.gradient(q + Eigen::Vector2d(0, h)) - spline.gradient(q - Eigen::Vector2d(0, h))) / (2 * h);
+    const Eigen::Matrix2d second = 0.5 * (hessian + hessian.transpose()) / std::sqrt(1.0 + g.squaredNorm());
+    const Eigen::Matrix2d first = Eigen::Matrix2d::Identity() + g * g.transpose();
+    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> principal(second, first);
+    plate.maxCurvature = std::max(plate.maxCurvature, principal.eigenvalues().cwiseAbs().maxCoeff());
+  }
+  plate.overlapGapMean = gapCount > 0 ? gapSum / gapCount : 0.0;
+  for (std::size_t i = 0; i < fitRegion.vertices.size(); ++i) {
+    const double outside = signedDistanceToPolygon(defect, fitRegion.vertices[i]);
+    if (!fitHeights.onBone[i] || outside > 3.0) continue;
+    const double cosine = std::clamp(splineNormal(spline, frame, fitRegion.vertices[i]).dot(fitHeights.normals[i]), -1.0, 1.0);
+    plate.borderSlopeChangeDegrees = std::max(plate.borderSlopeChangeDegrees, std::acos(cosine) * 180.0 / M_PI);
+  }
+  return plate;
+}
+
+}  // namespace calvaria

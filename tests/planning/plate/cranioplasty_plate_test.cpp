@@ -1,0 +1,171 @@
+// The cranioplasty plate on a skull-like sphere (radius 90 mm, the vault's) with a hole cut from it,
+// its cap as the reconstruction across the defect: round and oval defects, in several poses. The
+// plate's inside must follow the true surface (the sphere) over the defect and sit on the bone in the
+// overlap, its border an overlap beyond the defect's, its volume the area times the thickness, and
+// the solid closed and free of self-intersections. Tolerances in mm.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+
+#include "calvaria/planning/common/error.hpp"
+#include "calvaria/planning/mesh/mesh_topology.hpp"
+#include "calvaria/planning/mesh/primitive_meshes.hpp"
+#include "calvaria/planning/mesh/self_intersection.hpp"
+#include "calvaria/planning/plate/cranioplasty_plate.hpp"
+
+namespace calvaria {
+namespace {
+
+constexpr double kRadius = 90.0;
+
+// The sphere's faces split by `inDefect` (on the unit direction of their centroid): the skull keeps
+// the others, the reconstruction is the defect's own.
+struct CutSphere {
+  TriMesh skull, cap;
+};
+
+TriMesh facesWhere(const TriMesh& mesh, const std::vector<bool>& keep) {
+  TriMesh part;
+  std::vector<int> index(std::size_t(mesh.V.rows()), -1);
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3i> faces;
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+    if (!keep[std::size_t(f)]) continue;
+    Eigen::Vector3i face;
+    for (int k = 0; k < 3; ++k) {
+      int& at = index[std::size_t(mesh.F(f, k))];
+      if (at < 0) at = int(vertices.size()), vertices.push_back(mesh.V.row(mesh.F(f, k)).transpose());
+      face[k] = at;
+    }
+    faces.push_back(face);
+  }
+  part.V.resize(Eigen::Index(vertices.size()), 3);
+  for (std::size_t v = 0; v < vertices.size(); ++v) part.V.row(Eigen::Index(v)) = vertices[v].transpose();
+  part.F.resize(Eigen::Index(faces.size()), 3);
+  for (std::size_t f = 0; f < faces.size(); ++f) part.F.row(Eigen::Index(f)) = faces[f].transpose();
+  return part;
+}
+
+// A defect of half-widths a and b (mm along the sphere, an ellipse about the direction `towards`),
+// the whole turned by `pose` and moved to `centre`.
+CutSphere cutSphere(double a, double b, const Eigen::Vector3d& towards, const Eigen::Isometry3d& pose) {
+  TriMesh sphere = sphereMesh(Eigen::Vector3d::Zero(), kRadius, 180, 360);
+  const Eigen::Vector3d axis = towards.normalized(), across = axis.unitOrthogonal(), other = axis.cross(across);
+  std::vector<bool> inDefect(std::size_t(sphere.F.rows()));
+  for (Eigen::Index f = 0; f < sphere.F.rows(); ++f) {
+    const Eigen::Vector3d c = faceCentroid(sphere, f).normalized();
+    if (c.dot(axis) <= 0.0) continue;
+    const double x = kRadius * std::atan2(c.dot(across), c.dot(axis)), y = kRadius * std::atan2(c.dot(other), c.dot(axis));
+    inDefect[std::size_t(f)] = (x * x) / (a * a) + (y * y) / (b * b) < 1.0;
+  }
+  std::vector<bool> bone(inDefect.size());
+  for (std::size_t f = 0; f < bone.size(); ++f) bone[f] = !inDefect[f];
+  CutSphere cut{facesWhere(sphere, bone), facesWhere(sphere, inDefect)};
+  for (TriMesh* mesh : {&cut.skull, &cut.cap}) transformMesh(*mesh, pose.linear(), pose.translation());
+  return cut;
+}
+
+struct Case {
+  const char* name;
+  double a, b;
+  Eigen::Vector3d towards;
+  Eigen::Isometry3d pose;
+};
+
+TEST(CranioplastyPlate, FollowsTheVaultOverRoundAndOvalDefectsInAnyPose) {
+  Eigen::Isometry3d turned = Eigen::Isometry3d::Identity();
+  turned.rotate(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 0.5).normalized()));
+  turned.translation() = Eigen::Vector3d(320.0, -40.0, 510.0);
+  const std::vector<Case> cases = {
+      {"round 25 mm, on top", 25.0, 25.0, Eigen::Vector3d::UnitZ(), Eigen::Isometry3d::Identity()},
+      {"oval 40 x 22 mm, parietal", 40.0, 22.0, Eigen::Vector3d(1.0, 0.2, 0.8), Eigen::Isometry3d::Identity()},
+      {"round 30 mm, turned and moved", 30.0, 30.0, Eigen::Vector3d(-0.3, 1.0, 0.4), turned},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const CutSphere cut = cutSphere(c.a, c.b, c.towards, c.pose);
+    const CranioplastyPlate plate = makePlate(cut.skull, cut.cap);
+    const Eigen::Vector3d centre = c.pose.translation();
+    // The inside on the sphere: everywhere within 0.05 mm on average, 0.15 mm at worst.
+    double sum = 0.0, worst = 0.0;
+    for (Eigen::Index v = 0; v < plate.inside.V.rows(); ++v) {
+      const double off = std::abs((plate.inside.V.row(v).transpose() - centre).norm() - kRadius);
+      sum += off, worst = std::max(worst, off);
+    }
+    const double mean = sum / double(plate.inside.V.rows());
+    EXPECT_LT(mean, 0.05);
+    EXPECT_LT(worst, 0.15);
+    EXPECT_LE(plate.overlapGapMax, 0.1);
+    // The border an overlap (10 mm, measured in the plane across the axis) beyond the defect's: on the
+    // sphere, within a few tenths of a mm of 10 mm to 12 mm along the bone.
+    for (const Eigen::Vector3d& p : plate.outline) {
+      double nearest = 1e9;
+      for (const Eigen::Vector3d& q : plate.defectOutline) nearest = std::min(nearest, (p - q).norm());
+      EXPECT_GT(nearest, 9.5);
+      EXPECT_LT(nearest, 12.5);
+    }
+    EXPECT_TRUE(isWatertight(plate.solid));
+    EXPECT_EQ(selfIntersectingFacePairs(plate.solid), 0u);
+    EXPECT_NEAR(plate.volume, plate.area * kPlateThicknessMm, 0.03 * plate.area * kPlateThicknessMm);
+    // A sphere's curvature is 1/90 per mm; the plate's at most a little more.
+    EXPECT_LT(plate.maxCurvature, 1.0 / kRadius * 1.5);
+    EXPECT_LT(plate.borderSlopeChangeDegrees, 3.0);
+    EXPECT_NEAR(plate.axis.dot(c.pose.linear() * c.towards.normalized()), 1.0, 0.02);
+    std::printf("%s: inside to the vault %.3f mean, %.3f max; overlap gap %.3f mean, %.3f max; smoothing %.3g; fit %.3f; "
+                "curvature %.4f/mm; slope change %.2f deg; %.0f mm2, %.0f mm3\n",
+                c.name, mean, worst, plate.overlapGapMean, plate.overlapGapMax, plate.smoothing, plate.fitRms, plate.maxCurvature,
+                plate.borderSlopeChangeDegrees, plate.area, plate.volume);
+  }
+}
+
+TEST(CranioplastyPlate, ThicknessIsTheAskedOne) {
+  const CutSphere cut = cutSphere(25.0, 25.0, Eigen::Vector3d::UnitZ(), Eigen::Isometry3d::Identity());
+  PlateOptions options;
+  options.thicknessMm = 0.7;
+  const CranioplastyPlate plate = makePlate(cut.skull, cut.cap, options);
+  // The outside's vertices 0.7 mm outside the sphere (the inside's copy moved out of the head).
+  int outside = 0;
+  for (Eigen::Index v = 0; v < plate.solid.V.rows(); ++v) {
+    const double r = plate.solid.V.row(v).norm();
+    if (r > kRadius + 0.35) {
+      EXPECT_NEAR(r, kRadius + 0.7, 0.05);
+      ++outside;
+    }
+  }
+  EXPECT_EQ(outside, plate.inside.V.rows());
+}
+
+TEST(CranioplastyPlate, BadInputIsRefusedByName) {
+  const CutSphere cut = cutSphere(25.0, 25.0, Eigen::Vector3d::UnitZ(), Eigen::Isometry3d::Identity());
+  const auto refused = [&](const TriMesh& skull, const TriMesh& defect, const PlateOptions& options, const std::string& phrase) {
+    try {
+      makePlate(skull, defect, options);
+      ADD_FAILURE() << "not refused: " << phrase;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(phrase), std::string::npos) << e.what();
+    }
+  };
+  PlateOptions options;
+  options.overlapMm = 0.0;
+  refused(cut.skull, cut.cap, options, "overlap must be more than 0");
+  options = {};
+  options.thicknessMm = 5.0;
+  refused(cut.skull, cut.cap, options, "outside 0.1-3 mm");
+  refused(cut.skull, sphereMesh(Eigen::Vector3d::Zero(), 10.0, 10, 20), {}, "has no border");
+  // Only a 6 mm ring of bone round the defect: a 10 mm overlap runs off it.
+  const CutSphere narrow = cutSphere(25.0, 25.0, Eigen::Vector3d::UnitZ(), Eigen::Isometry3d::Identity());
+  std::vector<bool> ring(std::size_t(narrow.skull.F.rows()));
+  for (Eigen::Index f = 0; f < narrow.skull.F.rows(); ++f) ring[std::size_t(f)] = faceCentroid(narrow.skull, f).normalized().z() > std::cos(31.0 / kRadius);
+  refused(facesWhere(narrow.skull, ring), narrow.cap, {}, "runs off the bone");
+  // A defect 76 mm from its axis across (90.5 mm along the bone) with a 12 mm overlap: the region's
+  // rim, 86.9-88 mm from the axis, is steeper than 75 degrees to it.
+  const CutSphere huge = cutSphere(90.5, 90.5, Eigen::Vector3d::UnitZ(), Eigen::Isometry3d::Identity());
+  options = {};
+  options.overlapMm = 12.0;
+  refused(huge.skull, huge.cap, options, "no height field");
+}
+
+}  // namespace
+}  // namespace calvaria
