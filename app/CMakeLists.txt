@@ -13,6 +13,7 @@ add_executable(calvaria
   cli/defect_command.cpp
   cli/cut_command.cpp
   cli/implant_command.cpp
+  cli/plate_command.cpp
   cli/run_command.cpp
   cli/render_command.cpp
   cli/picture.cpp

@@ -14,6 +14,7 @@ void addNewCommand(CLI::App& app);
 void addDefectCommand(CLI::App& app);
 void addCutCommand(CLI::App& app);
 void addImplantCommand(CLI::App& app);
+void addPlateCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);

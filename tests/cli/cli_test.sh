@@ -353,6 +353,18 @@ defective="$work/demo1/skull_with_defect.stl"
 check "implant" 0 "$calvaria" implant "$defective" --defect-center 350.1,-3.7,525.8 --out "$work/implant.stl" \
   --report "$work/implant.json" && contains "implant report" "$work/implant.json" '"outside_edge"' &&
   check "implant solid" 0 "$calvaria" info "$work/implant.stl" && contains "implant watertight" "$work/out" "watertight       yes"
+# A cranioplasty plate over the same defect: closed, on the bone in the overlap; bad sizes refused.
+check "plate" 0 "$calvaria" plate "$defective" --defect-center 350.1,-3.7,525.8 --out "$work/plate.stl" --report "$work/plate.json" &&
+  contains "plate spline by cross-validation" "$work/out" "(generalised cross-validation)" &&
+  contains "plate report" "$work/plate.json" '"overlap_gap_mm"' &&
+  check "plate solid" 0 "$calvaria" info "$work/plate.stl" && contains "plate watertight" "$work/out" "watertight       yes"
+check "plate overlap 0" 2 "$calvaria" plate "$defective" --overlap 0 --out "$work/refused_plate.stl" &&
+  contains "plate overlap 0" "$work/err" "the overlap must be more than 0 mm"
+check "plate too thick" 2 "$calvaria" plate "$defective" --thickness 5 --out "$work/refused_plate.stl" &&
+  contains "plate too thick" "$work/err" "a thickness of 5 mm is outside 0.1-3 mm"
+check "plate smoothing" 2 "$calvaria" plate "$defective" --smoothing lots --out "$work/refused_plate.stl" &&
+  contains "plate smoothing" "$work/err" "--smoothing: expected gcv or a number"
+[[ ! -e "$work/refused_plate.stl" ]] && passed=$((passed + 1)) || { echo "FAIL a refused plate left a file"; failed=$((failed + 1)); }
 # The sphere template on the same defect: bent onto the bone next to it (the report and the output say
 # by how much at the centre), or with --plain-sphere the fitted sphere alone, another implant;
 # --plain-sphere with the mirror template is refused.

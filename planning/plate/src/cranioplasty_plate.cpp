@@ -61,7 +61,6 @@ struct RegionHeights {
 RegionHeights heightsOver(const std::vector<Eigen::Vector2d>& points, const std::vector<Eigen::Vector2d>& defect, const PlateFrame& frame,
                           const SurfaceIndex& bone, const SurfaceIndex& reconstruction, double above) {
   RegionHeights region;
-  const double steepest = std::cos(kPlateSteepestDegrees * M_PI / 180.0);
   for (const Eigen::Vector2d& q : points) {
     const Eigen::Vector3d start = frame.lift(q, above);
     const bool inDefect = signedDistanceToPolygon(defect, q) < 0.0;
@@ -71,11 +70,6 @@ RegionHeights heightsOver(const std::vector<Eigen::Vector2d>& points, const std:
       const Eigen::Vector3d where = frame.lift(q, 0.0);
       throw Error(fmt::format("plate: the overlap runs off the bone near ({:.1f}, {:.1f}, {:.1f}) mm; give a smaller overlap", where.x(),
                               where.y(), where.z()));
-    }
-    if (hit->normal.dot(frame.axis) < steepest) {
-      throw Error(fmt::format("plate: the region is no height field along its mean normal: the surface at ({:.1f}, {:.1f}, {:.1f}) mm "
-                              "is steeper than {:.0f} degrees to it",
-                              hit->point.x(), hit->point.y(), hit->point.z(), kPlateSteepestDegrees));
     }
     region.heights.push_back(frame.axis.dot(hit->point - frame.origin));
     region.normals.push_back(hit->normal);
@@ -91,7 +85,7 @@ Eigen::Vector3d splineNormal(const ThinPlateSpline& spline, const PlateFrame& fr
 
 }  // namespace
 
-CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, const PlateOptions& options) {
+void checkPlateOptions(const PlateOptions& options) {
   if (!std::isfinite(options.overlapMm) || options.overlapMm <= 0.0) throw Error("plate: the overlap must be more than 0 mm");
   if (!std::isfinite(options.thicknessMm) || options.thicknessMm < 0.1 || options.thicknessMm > 3.0)
     throw Error(fmt::format("plate: a thickness of {} mm is outside 0.1-3 mm", options.thicknessMm));
@@ -99,7 +93,10 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
   if (options.smoothing && (!std::isfinite(*options.smoothing) || *options.smoothing < 0.0))
     throw Error("plate: the smoothing must be 0 or more (or chosen by cross-validation)");
   if (options.fitPoints < 20) throw Error("plate: at least 20 fit points are needed");
+}
 
+CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, const PlateOptions& options) {
+  checkPlateOptions(options);
   CranioplastyPlate plate;
   plate.defectOutline = defectBorder(defectSurface);
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
@@ -159,6 +156,16 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
   for (std::size_t t = 0; t < region.triangles.size(); ++t)
     inside.F.row(Eigen::Index(t)) << region.triangles[t][0], region.triangles[t][2], region.triangles[t][1];
   for (const int v : region.borders.front()) plate.outline.push_back(inside.V.row(v).transpose());
+  // A height field: the spline no steeper than kPlateSteepestDegrees to the axis anywhere (a mesher's
+  // staircase makes single faces steep; the spline's slope is the surface's).
+  const double steepest = std::tan(kPlateSteepestDegrees * M_PI / 180.0);
+  for (std::size_t i = 0; i < region.vertices.size(); ++i)
+    if (spline.gradient(region.vertices[i]).norm() > steepest) {
+      const Eigen::Vector3d p = inside.V.row(Eigen::Index(i)).transpose();
+      throw Error(fmt::format("plate: the region is no height field along its mean normal: the surface at ({:.1f}, {:.1f}, {:.1f}) mm "
+                              "is steeper than {:.0f} degrees to it (a smaller overlap)",
+                              p.x(), p.y(), p.z(), kPlateSteepestDegrees));
+    }
   plate.area = surfaceArea(inside);
 
   // Away from the bone by the thickness: the sheet's outward side faces the bone, so thickening it
@@ -196,10 +203,26 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
     plate.maxCurvature = std::max(plate.maxCurvature, principal.eigenvalues().cwiseAbs().maxCoeff());
   }
   plate.overlapGapMean = gapCount > 0 ? gapSum / gapCount : 0.0;
+  // The bone's slope next to the defect: the least-squares plane through the bone's heights within
+  // 5 mm (a mesher's staircase tilts single faces; the plane is the bone's own tangent).
   for (std::size_t i = 0; i < fitRegion.vertices.size(); ++i) {
-    const double outside = signedDistanceToPolygon(defect, fitRegion.vertices[i]);
+    const Eigen::Vector2d& q = fitRegion.vertices[i];
+    const double outside = signedDistanceToPolygon(defect, q);
     if (!fitHeights.onBone[i] || outside > 3.0) continue;
-    const double cosine = std::clamp(splineNormal(spline, frame, fitRegion.vertices[i]).dot(fitHeights.normals[i]), -1.0, 1.0);
+    Eigen::Matrix3d normalEquations = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d right = Eigen::Vector3d::Zero();
+    int near = 0;
+    for (std::size_t j = 0; j < fitRegion.vertices.size(); ++j) {
+      if (!fitHeights.onBone[j] || (fitRegion.vertices[j] - q).norm() > 5.0) continue;
+      const Eigen::Vector3d row(1.0, fitRegion.vertices[j].x() - q.x(), fitRegion.vertices[j].y() - q.y());
+      normalEquations += row * row.transpose();
+      right += row * fitHeights.heights[j];
+      ++near;
+    }
+    if (near < 4 || std::abs(normalEquations.determinant()) < 1e-9) continue;
+    const Eigen::Vector3d planeFit = normalEquations.ldlt().solve(right);
+    const Eigen::Vector3d boneNormal = (frame.axis - planeFit(1) * frame.u - planeFit(2) * frame.v).normalized();
+    const double cosine = std::clamp(splineNormal(spline, frame, q).dot(boneNormal), -1.0, 1.0);
     plate.borderSlopeChangeDegrees = std::max(plate.borderSlopeChangeDegrees, std::acos(cosine) * 180.0 / M_PI);
   }
   return plate;

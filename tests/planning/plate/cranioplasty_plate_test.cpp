@@ -159,11 +159,11 @@ TEST(CranioplastyPlate, BadInputIsRefusedByName) {
   std::vector<bool> ring(std::size_t(narrow.skull.F.rows()));
   for (Eigen::Index f = 0; f < narrow.skull.F.rows(); ++f) ring[std::size_t(f)] = faceCentroid(narrow.skull, f).normalized().z() > std::cos(31.0 / kRadius);
   refused(facesWhere(narrow.skull, ring), narrow.cap, {}, "runs off the bone");
-  // A defect 76 mm from its axis across (90.5 mm along the bone) with a 12 mm overlap: the region's
-  // rim, 86.9-88 mm from the axis, is steeper than 75 degrees to it.
+  // A defect 76 mm from its axis across (90.5 mm along the bone) with a 13 mm overlap: the region's
+  // rim, 86.9-89 mm from the axis, is steeper than 75 degrees to it (81 at the edge).
   const CutSphere huge = cutSphere(90.5, 90.5, Eigen::Vector3d::UnitZ(), Eigen::Isometry3d::Identity());
   options = {};
-  options.overlapMm = 12.0;
+  options.overlapMm = 13.0;
   refused(huge.skull, huge.cap, options, "no height field");
 }
 

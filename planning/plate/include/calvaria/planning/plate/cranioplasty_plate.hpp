@@ -41,7 +41,9 @@ struct CranioplastyPlate {
   double fitRms = 0.0;              // mm, the spline from the heights it was fitted to
   double overlapGapMean = 0.0, overlapGapMax = 0.0;  // mm, the inside to the bone in the overlap
   double maxCurvature = 0.0;        // 1/mm, the inside's largest normal curvature
-  double borderSlopeChangeDegrees = 0.0;  // the largest angle between the plate and the bone within 3 mm outside the defect
+  // The largest angle between the plate and the bone's tangent plane (fitted within 5 mm) in the 3 mm
+  // of bone outside the defect: how smoothly the plate leaves the bone.
+  double borderSlopeChangeDegrees = 0.0;
   double area = 0.0, volume = 0.0;  // mm² of the inside, mm³
 };
 
@@ -50,5 +52,7 @@ struct CranioplastyPlate {
 // an overlap ≤ 0, a thickness outside 0.1-3 mm, a defect surface without a border, a region that is
 // no height field, an overlap that runs off the bone, a solid that intersects itself.
 CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, const PlateOptions& options = {});
+// The options' part of those refusals, before any work.
+void checkPlateOptions(const PlateOptions& options);
 
 }  // namespace calvaria

@@ -1,0 +1,109 @@
+#include <charconv>
+#include <chrono>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "calvaria/planning/common/error.hpp"
+#include "calvaria/planning/implant/implant_design.hpp"
+#include "calvaria/planning/io/file_io.hpp"
+#include "calvaria/planning/io/mesh_io.hpp"
+#include "calvaria/planning/plate/cranioplasty_plate.hpp"
+#include "commands.hpp"
+#include "point_option.hpp"
+
+namespace calvaria::app {
+namespace {
+
+struct PlateArguments {
+  std::string skull, output, report, centre, smoothing = "gcv";
+  double overlap = kPlateOverlapMm, thickness = kPlateThicknessMm;
+};
+
+// --smoothing: gcv (generalised cross-validation), or mm² on the spline's diagonal.
+std::optional<double> smoothingOf(const std::string& text) {
+  if (text == "gcv") return std::nullopt;
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value) || value < 0.0)
+    throw Error("--smoothing: expected gcv or a number of mm² (0 or more), got '" + text + "'");
+  return value;
+}
+
+void writePlateReport(const std::string& file, const CranioplastyPlate& plate, const std::string& output, double seconds) {
+  const auto point = [](const Eigen::Vector3d& p) { return nlohmann::json::array({p.x(), p.y(), p.z()}); };
+  nlohmann::json report;
+  report["plate"] = output;
+  report["axis"] = point(plate.axis);
+  report["smoothing_mm2"] = plate.smoothing;
+  report["fit_rms_mm"] = plate.fitRms;
+  report["overlap_gap_mm"] = {{"mean", plate.overlapGapMean}, {"max", plate.overlapGapMax}};
+  report["max_curvature_per_mm"] = plate.maxCurvature;
+  report["border_slope_change_degrees"] = plate.borderSlopeChangeDegrees;
+  report["area_mm2"] = plate.area;
+  report["volume_mm3"] = plate.volume;
+  report["seconds"] = seconds;
+  nlohmann::json outline = nlohmann::json::array();
+  for (const Eigen::Vector3d& p : plate.outline) outline.push_back(point(p));
+  report["outline"] = outline;
+  writeFileAtomically(file, report.dump(2) + "\n");
+}
+
+void runPlate(const PlateArguments& arguments, const CLI::App& command) {
+  meshFormatOf(arguments.output);
+  PlateOptions plateOptions;
+  plateOptions.overlapMm = arguments.overlap;
+  plateOptions.thicknessMm = arguments.thickness;
+  plateOptions.smoothing = smoothingOf(arguments.smoothing);
+  checkPlateOptions(plateOptions);
+  ImplantDesignOptions designOptions;
+  if (command.count("--defect-center")) designOptions.defectCentre = parsePoint(arguments.centre, "--defect-center");
+
+  const TriMesh skull = readMesh(arguments.skull);
+  const auto start = std::chrono::steady_clock::now();
+  // The reconstruction across the defect: the implant design's outer surface.
+  const ImplantDesign design = designImplant(skull, designOptions);
+  const auto designed = std::chrono::steady_clock::now();
+  const CranioplastyPlate plate = makePlate(skull, design.solid.outerSurface, plateOptions);
+  const auto end = std::chrono::steady_clock::now();
+  const double seconds = std::chrono::duration<double>(end - start).count();
+  writeMesh(arguments.output, plate.solid);
+  if (!arguments.report.empty()) writePlateReport(arguments.report, plate, arguments.output, seconds);
+
+  const Eigen::Vector3d& c = design.patch.centre;
+  std::printf("defect           centre (%.1f, %.1f, %.1f), border radius up to %.1f mm, spanned by the %s template\n", c.x(), c.y(), c.z(),
+              design.defectRadius, referenceMethodName(design.referenceMethod));
+  std::printf("plate            %s: %lld triangles, %.0f mm² inside, %.0f mm³, %.2f mm thick, %.1f mm overlap\n", arguments.output.c_str(),
+              static_cast<long long>(plate.solid.F.rows()), plate.area, plate.volume, arguments.thickness, arguments.overlap);
+  std::printf("press axis       (%.3f, %.3f, %.3f)\n", plate.axis.x(), plate.axis.y(), plate.axis.z());
+  std::printf("spline           smoothing %.3g mm² (%s), fit rms %.3f mm\n", plate.smoothing,
+              arguments.smoothing == "gcv" ? "generalised cross-validation" : "given", plate.fitRms);
+  std::printf("on the bone      overlap gap mean %.3f mm, max %.3f mm\n", plate.overlapGapMean, plate.overlapGapMax);
+  std::printf("shape            largest curvature %.4f /mm (radius %.0f mm), slope change at the defect %.1f degrees\n", plate.maxCurvature,
+              plate.maxCurvature > 0.0 ? 1.0 / plate.maxCurvature : 0.0, plate.borderSlopeChangeDegrees);
+  std::printf("time             %.2f s after loading (defect and its template %.2f s, plate %.2f s)\n", seconds,
+              std::chrono::duration<double>(designed - start).count(), std::chrono::duration<double>(end - designed).count());
+}
+
+}  // namespace
+
+void addPlateCommand(CLI::App& app) {
+  auto* command = app.add_subcommand("plate", "Design a cranioplasty plate over the defect in a skull");
+  command->footer(
+      "Finds the defect (or takes --defect-center) and spans it as the implant design does, grows its\n"
+      "outline by the overlap onto the sound bone, fits a thin-plate smoothing spline to the bone and the\n"
+      "span (the smoothing by generalised cross-validation unless given), and thickens it away from the\n"
+      "bone into a closed plate. Example:\n"
+      "  calvaria plate defective.stl --out plate.stl --overlap 12 --thickness 0.6 --report plate.json");
+  static PlateArguments arguments;
+  command->add_option("SKULL", arguments.skull, "skull mesh with the defect (.stl, .obj, .ply)")->required();
+  command->add_option("--out", arguments.output, "the plate (.stl, .obj, .ply)")->required();
+  command->add_option("--report", arguments.report, "also write the plate's figures and outline as JSON");
+  command->add_option("--overlap", arguments.overlap, "mm beyond the defect's border onto the bone (default 10)");
+  command->add_option("--thickness", arguments.thickness, "plate thickness in mm, 0.1-3 (default 0.5)");
+  command->add_option("--smoothing", arguments.smoothing, "gcv (default) or mm² on the spline's diagonal (0 interpolates)");
+  command->add_option("--defect-center", arguments.centre, "defect centre X,Y,Z in mm (LPS); found automatically without it");
+  command->callback([command] { runPlate(arguments, *command); });
+}
+
+}  // namespace calvaria::app
