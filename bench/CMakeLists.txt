@@ -24,6 +24,11 @@ target_compile_definitions(implant_accuracy PRIVATE CALVARIA_ASSETS="${PROJECT_S
                            CALVARIA_VTK_MESHER="${CMAKE_CURRENT_SOURCE_DIR}/vtk_mesh_mask.py")
 target_link_libraries(implant_accuracy PRIVATE calvaria::planning calvaria_test_support calvaria_options)
 
+# Not a Google Benchmark: prints the plate accuracy table (see the comment at its top).
+add_executable(plate_accuracy plate_accuracy.cpp)
+target_compile_definitions(plate_accuracy PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+target_link_libraries(plate_accuracy PRIVATE calvaria::planning calvaria_options)
+
 # The renderer's frame times against a plain Lambert renderer (see render_bench.cpp).
 set(spirv_files)
 calvaria_shader(lambert.vert lambert.vert)

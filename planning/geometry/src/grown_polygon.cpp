@@ -65,7 +65,7 @@ GridRegion triangulateGrownPolygon(const std::vector<Eigen::Vector2d>& polygon, 
   std::map<std::pair<int, int>, int> edgeVertex;
   const auto vertexAtNode = [&](int n) {
     const auto [found, added] = nodeVertex.try_emplace(n, int(region.vertices.size()));
-    if (added) region.vertices.push_back(position[std::size_t(n)]);
+    if (added) region.vertices.push_back(position[std::size_t(n)]), region.gridNode.push_back(true);
     return found->second;
   };
   const auto vertexOnEdge = [&](int a, int b) {
@@ -77,6 +77,7 @@ GridRegion triangulateGrownPolygon(const std::vector<Eigen::Vector2d>& polygon, 
     if (added) {
       const double va = value[std::size_t(a)], vb = value[std::size_t(b)];
       region.vertices.push_back(position[std::size_t(a)] + (va / (va - vb)) * (position[std::size_t(b)] - position[std::size_t(a)]));
+      region.gridNode.push_back(false);
     }
     return found->second;
   };

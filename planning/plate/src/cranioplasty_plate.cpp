@@ -18,6 +18,7 @@ namespace calvaria {
 namespace {
 
 constexpr double kFitMarginMm = 4.0;
+constexpr double kPlateOutlierMm = 0.5;  // a height this far off the first spline, and four robust sigmas, is no outer table
 
 // The plane across the region: (u, v) in it, heights along the axis.
 struct PlateFrame {
@@ -53,27 +54,38 @@ Eigen::Vector3d meanNormal(const TriMesh& mesh) {
 // The outer table under a point of the region: the first surface met coming down the axis, the
 // reconstruction inside the defect and the bone outside it.
 struct RegionHeights {
+  std::vector<Eigen::Vector2d> points;  // those with a height
   std::vector<double> heights;
   std::vector<Eigen::Vector3d> normals;
   std::vector<bool> onBone;
 };
 
+// Inside the defect only the reconstruction counts (a ray through the hole meets bone deep below);
+// outside it, whichever of the bone and the reconstruction comes first (the outermost surface, where
+// the reconstruction's edge lies over the rim). A point inside the defect that the reconstruction
+// does not cover is left out; one outside that meets nothing means the overlap leaves the bone.
 RegionHeights heightsOver(const std::vector<Eigen::Vector2d>& points, const std::vector<Eigen::Vector2d>& defect, const PlateFrame& frame,
                           const SurfaceIndex& bone, const SurfaceIndex& reconstruction, double above) {
   RegionHeights region;
   for (const Eigen::Vector2d& q : points) {
     const Eigen::Vector3d start = frame.lift(q, above);
     const bool inDefect = signedDistanceToPolygon(defect, q) < 0.0;
-    std::optional<SurfaceHit> hit = inDefect ? reconstruction.firstHit(start, -frame.axis) : bone.firstHit(start, -frame.axis);
-    if (!hit) hit = inDefect ? bone.firstHit(start, -frame.axis) : reconstruction.firstHit(start, -frame.axis);
-    if (!hit) {
-      const Eigen::Vector3d where = frame.lift(q, 0.0);
-      throw Error(fmt::format("plate: the overlap runs off the bone near ({:.1f}, {:.1f}, {:.1f}) mm; give a smaller overlap", where.x(),
-                              where.y(), where.z()));
+    std::optional<SurfaceHit> hit = reconstruction.firstHit(start, -frame.axis);
+    bool onBone = false;
+    if (!inDefect) {
+      const std::optional<SurfaceHit> boneHit = bone.firstHit(start, -frame.axis);
+      if (boneHit && (!hit || boneHit->distance < hit->distance)) hit = boneHit, onBone = true;
+      if (!hit) {
+        const Eigen::Vector3d where = frame.lift(q, 0.0);
+        throw Error(fmt::format("plate: the overlap runs off the bone near ({:.1f}, {:.1f}, {:.1f}) mm; give a smaller overlap", where.x(),
+                                where.y(), where.z()));
+      }
     }
+    if (!hit) continue;
+    region.points.push_back(q);
     region.heights.push_back(frame.axis.dot(hit->point - frame.origin));
     region.normals.push_back(hit->normal);
-    region.onBone.push_back(!inDefect);
+    region.onBone.push_back(onBone);
   }
   return region;
 }
@@ -125,7 +137,13 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
       }
       fitRegion = triangulateGrownPolygon(defect, options.overlapMm + margin, std::max(std::sqrt(area / double(options.fitPoints)), 0.5));
       try {
-        fitHeights = heightsOver(fitRegion.vertices, defect, frame, bone, reconstruction, above);
+        // The grid's nodes only: the crossings on its edges can lie a hair from a node, and two
+        // heights that close (the bone's and the reconstruction's at the rim) would make an
+        // interpolating spline leap between them.
+        std::vector<Eigen::Vector2d> nodes;
+        for (std::size_t v = 0; v < fitRegion.vertices.size(); ++v)
+          if (fitRegion.gridNode[v]) nodes.push_back(fitRegion.vertices[v]);
+        fitHeights = heightsOver(nodes, defect, frame, bone, reconstruction, above);
         break;
       } catch (const Error&) {
         if (margin == 0.0) throw;
@@ -138,13 +156,37 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
   }
   plate.axis = frame.axis;
 
-  const ThinPlateSpline spline = options.smoothing
-                                     ? ThinPlateSpline(fitRegion.vertices, fitHeights.heights, *options.smoothing, 2 * options.fitPoints)
-                                     : ThinPlateSpline::fittedByCrossValidation(fitRegion.vertices, fitHeights.heights, 2 * options.fitPoints);
+  const auto fit = [&](const RegionHeights& data) {
+    return options.smoothing ? ThinPlateSpline(data.points, data.heights, *options.smoothing, 2 * options.fitPoints)
+                             : ThinPlateSpline::fittedByCrossValidation(data.points, data.heights, 2 * options.fitPoints);
+  };
+  ThinPlateSpline spline = fit(fitHeights);
+  // Heights that are not the outer table (a ray past the rim that met the defect's wall, a fragment)
+  // stand far off the spline: left out, and the spline fitted again without them.
+  {
+    std::vector<double> residuals;
+    for (std::size_t i = 0; i < fitHeights.points.size(); ++i) residuals.push_back(std::abs(spline(fitHeights.points[i]) - fitHeights.heights[i]));
+    std::vector<double> sorted = residuals;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double limit = std::max(kPlateOutlierMm, 4.0 * 1.4826 * sorted[sorted.size() / 2]);
+    RegionHeights kept;
+    for (std::size_t i = 0; i < residuals.size(); ++i) {
+      if (residuals[i] > limit) continue;
+      kept.points.push_back(fitHeights.points[i]);
+      kept.heights.push_back(fitHeights.heights[i]);
+      kept.normals.push_back(fitHeights.normals[i]);
+      kept.onBone.push_back(fitHeights.onBone[i]);
+    }
+    plate.heightsLeftOut = int(residuals.size() - kept.points.size());
+    if (plate.heightsLeftOut > 0) {
+      fitHeights = std::move(kept);
+      spline = fit(fitHeights);
+    }
+  }
   plate.smoothing = spline.smoothing();
   double squared = 0.0;
-  for (std::size_t i = 0; i < fitRegion.vertices.size(); ++i) squared += std::pow(spline(fitRegion.vertices[i]) - fitHeights.heights[i], 2);
-  plate.fitRms = std::sqrt(squared / double(fitRegion.vertices.size()));
+  for (std::size_t i = 0; i < fitHeights.points.size(); ++i) squared += std::pow(spline(fitHeights.points[i]) - fitHeights.heights[i], 2);
+  plate.fitRms = std::sqrt(squared / double(fitHeights.points.size()));
 
   // The inside: the region's grid lifted onto the spline, its faces turned toward the bone.
   const GridRegion region = triangulateGrownPolygon(defect, options.overlapMm, options.gridMm);
@@ -205,16 +247,16 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
   plate.overlapGapMean = gapCount > 0 ? gapSum / gapCount : 0.0;
   // The bone's slope next to the defect: the least-squares plane through the bone's heights within
   // 5 mm (a mesher's staircase tilts single faces; the plane is the bone's own tangent).
-  for (std::size_t i = 0; i < fitRegion.vertices.size(); ++i) {
-    const Eigen::Vector2d& q = fitRegion.vertices[i];
+  for (std::size_t i = 0; i < fitHeights.points.size(); ++i) {
+    const Eigen::Vector2d& q = fitHeights.points[i];
     const double outside = signedDistanceToPolygon(defect, q);
     if (!fitHeights.onBone[i] || outside > 3.0) continue;
     Eigen::Matrix3d normalEquations = Eigen::Matrix3d::Zero();
     Eigen::Vector3d right = Eigen::Vector3d::Zero();
     int near = 0;
-    for (std::size_t j = 0; j < fitRegion.vertices.size(); ++j) {
-      if (!fitHeights.onBone[j] || (fitRegion.vertices[j] - q).norm() > 5.0) continue;
-      const Eigen::Vector3d row(1.0, fitRegion.vertices[j].x() - q.x(), fitRegion.vertices[j].y() - q.y());
+    for (std::size_t j = 0; j < fitHeights.points.size(); ++j) {
+      if (!fitHeights.onBone[j] || (fitHeights.points[j] - q).norm() > 5.0) continue;
+      const Eigen::Vector3d row(1.0, fitHeights.points[j].x() - q.x(), fitHeights.points[j].y() - q.y());
       normalEquations += row * row.transpose();
       right += row * fitHeights.heights[j];
       ++near;

@@ -13,6 +13,7 @@ namespace calvaria {
 
 struct GridRegion {
   std::vector<Eigen::Vector2d> vertices;
+  std::vector<bool> gridNode;              // per vertex: a node of the grid (moved onto the border or not), not a crossing on an edge
   std::vector<Eigen::Vector3i> triangles;  // counter-clockwise
   std::vector<std::vector<int>> borders;   // closed loops of vertex indices, the outer one first, counter-clockwise
 };

@@ -39,6 +39,7 @@ struct CranioplastyPlate {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // the region's mean normal: the press direction
   double smoothing = 0.0;           // as chosen or given, mm²
   double fitRms = 0.0;              // mm, the spline from the heights it was fitted to
+  int heightsLeftOut = 0;           // far off a first fit (past the rim, on the defect's wall): not fitted
   double overlapGapMean = 0.0, overlapGapMax = 0.0;  // mm, the inside to the bone in the overlap
   double maxCurvature = 0.0;        // 1/mm, the inside's largest normal curvature
   // The largest angle between the plate and the bone's tangent plane (fitted within 5 mm) in the 3 mm
