@@ -36,22 +36,26 @@ Eigen::MatrixXd kernelMatrix(const std::vector<Eigen::Vector2d>& centres) {
 // The fit in the basis where the smoothing acts alone: with P = Q [R; 0] and Q2 the columns of Q
 // orthogonal to the affine functions, Q2ᵀ K Q2 = U D Uᵀ. Then for any s the residual z − ẑ is
 // s Q2 U (D + s)⁻¹ b with b = Uᵀ Q2ᵀ z, and tr(I − A) = Σ s / (dᵢ + s): the score of every s costs
-// O(n) once the decomposition (O(n³)) is made.
+// O(n) once the decomposition (O(n³)) is made. Weights enter as W^½ on both sides (K → W^½ K W^½,
+// P → W^½ P, z → W^½ z), which makes the weighted fit the unweighted one; the trace is unchanged.
 struct SmoothingBasis {
   Eigen::MatrixXd q2u;  // Q2 U: n × (n − 3), orthonormal columns
   Eigen::VectorXd d, b;
 
-  SmoothingBasis(const std::vector<Eigen::Vector2d>& centres, const std::vector<double>& heights) {
+  SmoothingBasis(const std::vector<Eigen::Vector2d>& centres, const std::vector<double>& heights, const std::vector<double>& weights) {
     const Eigen::Index n = static_cast<Eigen::Index>(centres.size());
+    const Eigen::VectorXd root = Eigen::Map<const Eigen::VectorXd>(weights.data(), n).cwiseSqrt();
     Eigen::MatrixXd p(n, 3);
     for (Eigen::Index i = 0; i < n; ++i) p.row(i) << 1.0, centres[std::size_t(i)].x(), centres[std::size_t(i)].y();
+    p = root.asDiagonal() * p;
     const Eigen::HouseholderQR<Eigen::MatrixXd> qr(p);
     const Eigen::MatrixXd q = qr.householderQ();
     const Eigen::MatrixXd q2 = q.rightCols(n - 3);
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(q2.transpose() * kernelMatrix(centres) * q2);
+    const Eigen::MatrixXd kernel = root.asDiagonal() * kernelMatrix(centres) * root.asDiagonal();
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(q2.transpose() * kernel * q2);
     q2u = q2 * eigen.eigenvectors();
     d = eigen.eigenvalues();
-    b = q2u.transpose() * Eigen::Map<const Eigen::VectorXd>(heights.data(), n);
+    b = q2u.transpose() * root.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(heights.data(), n));
   }
 
   CrossValidationScore score(double s) const {
@@ -91,8 +95,12 @@ double smoothingByCrossValidation(const SmoothingBasis& basis) {
 }
 
 std::vector<double> pickCentres(const std::vector<Eigen::Vector2d>& points, const std::vector<double>& values, std::size_t maxCentres,
-                                std::size_t minimum, std::vector<Eigen::Vector2d>& centres) {
+                                std::size_t minimum, std::vector<Eigen::Vector2d>& centres, const std::vector<double>& weights,
+                                std::vector<double>& centreWeights) {
   if (points.size() != values.size()) throw Error("thin-plate spline: as many heights as points are needed");
+  if (!weights.empty() && weights.size() != points.size()) throw Error("thin-plate spline: as many weights as points are needed");
+  for (const double w : weights)
+    if (!std::isfinite(w) || w <= 0.0) throw Error("thin-plate spline: a weight is not a positive number");
   if (points.size() < minimum) throw Error("thin-plate spline: at least " + std::to_string(minimum) + " points are needed");
   for (std::size_t i = 0; i < points.size(); ++i)
     if (!points[i].allFinite() || !std::isfinite(values[i])) throw Error("thin-plate spline: a point or height is not finite");
@@ -101,6 +109,7 @@ std::vector<double> pickCentres(const std::vector<Eigen::Vector2d>& points, cons
   for (std::size_t i = 0; i < points.size(); i += stride) {
     centres.push_back(points[i]);
     heights.push_back(values[i]);
+    centreWeights.push_back(weights.empty() ? 1.0 : weights[i]);
   }
   requireSpread(centres);
   return heights;
@@ -109,16 +118,16 @@ std::vector<double> pickCentres(const std::vector<Eigen::Vector2d>& points, cons
 }  // namespace
 
 ThinPlateSpline::ThinPlateSpline(const std::vector<Eigen::Vector2d>& points, const std::vector<double>& values, double smoothing,
-                                 std::size_t maxCentres) {
+                                 std::size_t maxCentres, const std::vector<double>& weights) {
   if (!std::isfinite(smoothing) || smoothing < 0.0) throw Error("thin-plate spline: the smoothing must be 0 or more");
-  fit(pickCentres(points, values, maxCentres, 3, centres_), smoothing);
+  fit(pickCentres(points, values, maxCentres, 3, centres_, weights, centreWeights_), smoothing);
 }
 
 ThinPlateSpline ThinPlateSpline::fittedByCrossValidation(const std::vector<Eigen::Vector2d>& points, const std::vector<double>& values,
-                                                         std::size_t maxCentres) {
+                                                         std::size_t maxCentres, const std::vector<double>& weights) {
   ThinPlateSpline spline;
-  const std::vector<double> heights = pickCentres(points, values, maxCentres, 4, spline.centres_);
-  const SmoothingBasis basis(spline.centres_, heights);
+  const std::vector<double> heights = pickCentres(points, values, maxCentres, 4, spline.centres_, weights, spline.centreWeights_);
+  const SmoothingBasis basis(spline.centres_, heights, spline.centreWeights_);
   const double smoothing = smoothingByCrossValidation(basis);
   spline.fit(heights, smoothing);
   spline.degreesOfFreedom_ = static_cast<double>(spline.centres_.size()) - basis.score(smoothing).residualTrace;
@@ -132,41 +141,45 @@ void ThinPlateSpline::fit(const std::vector<double>& heights, double smoothing) 
   system.topLeftCorner(n, n) = kernelMatrix(centres_);
   for (Eigen::Index i = 0; i < n; ++i) {
     const Eigen::Vector2d& p = centres_[static_cast<std::size_t>(i)];
-    system(i, i) += smoothing;
+    system(i, i) += smoothing / centreWeights_[static_cast<std::size_t>(i)];
     system.block<1, 3>(i, n) << 1.0, p.x(), p.y();
     system.block<3, 1>(n, i) << 1.0, p.x(), p.y();
     right(i) = heights[static_cast<std::size_t>(i)];
   }
-  weights_ = system.partialPivLu().solve(right);
+  coefficients_ = system.partialPivLu().solve(right);
   smoothing_ = smoothing;
-  // z − ẑ = s w at the centres; tr A = n − tr(I − A).
-  residualRms_ = smoothing * std::sqrt(weights_.head(n).squaredNorm() / static_cast<double>(n));
+  // z − ẑ = s W⁻¹ w at the centres; tr A = n − tr(I − A).
+  double squared = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) squared += std::pow(smoothing * coefficients_(i) / centreWeights_[static_cast<std::size_t>(i)], 2);
+  residualRms_ = std::sqrt(squared / static_cast<double>(n));
   degreesOfFreedom_ = smoothing == 0.0 ? static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
 }
 
 double ThinPlateSpline::operator()(const Eigen::Vector2d& q) const {
   const Eigen::Index n = static_cast<Eigen::Index>(centres_.size());
-  double z = weights_(n) + weights_(n + 1) * q.x() + weights_(n + 2) * q.y();
-  for (Eigen::Index i = 0; i < n; ++i) z += weights_(i) * kernel((q - centres_[static_cast<std::size_t>(i)]).norm());
+  double z = coefficients_(n) + coefficients_(n + 1) * q.x() + coefficients_(n + 2) * q.y();
+  for (Eigen::Index i = 0; i < n; ++i) z += coefficients_(i) * kernel((q - centres_[static_cast<std::size_t>(i)]).norm());
   return z;
 }
 
 Eigen::Vector2d ThinPlateSpline::gradient(const Eigen::Vector2d& q) const {
   // d/dx of r² log r = (2 log r + 1) (x − xᵢ).
   const Eigen::Index n = static_cast<Eigen::Index>(centres_.size());
-  Eigen::Vector2d g(weights_(n + 1), weights_(n + 2));
+  Eigen::Vector2d g(coefficients_(n + 1), coefficients_(n + 2));
   for (Eigen::Index i = 0; i < n; ++i) {
     const Eigen::Vector2d offset = q - centres_[static_cast<std::size_t>(i)];
     const double r = offset.norm();
-    if (r > 1e-12) g += weights_(i) * (2.0 * std::log(r) + 1.0) * offset;
+    if (r > 1e-12) g += coefficients_(i) * (2.0 * std::log(r) + 1.0) * offset;
   }
   return g;
 }
 
-CrossValidationScore crossValidationScore(const std::vector<Eigen::Vector2d>& points, const std::vector<double>& values, double smoothing) {
+CrossValidationScore crossValidationScore(const std::vector<Eigen::Vector2d>& points, const std::vector<double>& values, double smoothing,
+                                          const std::vector<double>& weights) {
   std::vector<Eigen::Vector2d> centres;
-  const std::vector<double> heights = pickCentres(points, values, points.size(), 4, centres);
-  return SmoothingBasis(centres, heights).score(smoothing);
+  std::vector<double> centreWeights;
+  const std::vector<double> heights = pickCentres(points, values, points.size(), 4, centres, weights, centreWeights);
+  return SmoothingBasis(centres, heights, centreWeights).score(smoothing);
 }
 
 }  // namespace calvaria

@@ -19,6 +19,12 @@ namespace {
 
 constexpr double kFitMarginMm = 4.0;
 constexpr double kPlateOutlierMm = 0.5;  // a height this far off the first spline, and four robust sigmas, is no outer table
+constexpr double kPlateGrossOutlierMm = 5.0;  // and one this far off the region's quadric, and six sigmas
+constexpr double kPlateMostLeftOut = 0.15;    // more of the heights than this off the surface: no plate
+constexpr double kPlateGrooveMm = 0.1;         // bone this far under the fit is a groove the plate bridges
+constexpr double kPlateGrooveWeight = 1e-3;   // and counts this much: next to nothing
+constexpr double kPlateGrooveSpanMm = 4.0;     // against the bone's plane this far round it
+constexpr int kPlateStiffenings = 12;         // times the smoothing is raised fourfold to meet the tightest bend
 
 // The plane across the region: (u, v) in it, heights along the axis.
 struct PlateFrame {
@@ -90,6 +96,87 @@ RegionHeights heightsOver(const std::vector<Eigen::Vector2d>& points, const std:
   return region;
 }
 
+// The heights of the least-squares quadric h = a + b u + c v + d u² + e u v + f v² through the data,
+// at its points: the region's shape without its detail, to find gross outliers against.
+std::vector<double> quadricThrough(const RegionHeights& data) {
+  const Eigen::Index n = Eigen::Index(data.points.size());
+  Eigen::MatrixXd design(n, 6);
+  Eigen::VectorXd heights(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Eigen::Vector2d& q = data.points[std::size_t(i)];
+    design.row(i) << 1.0, q.x(), q.y(), q.x() * q.x(), q.x() * q.y(), q.y() * q.y();
+    heights(i) = data.heights[std::size_t(i)];
+  }
+  const Eigen::VectorXd fitted = design * design.colPivHouseholderQr().solve(heights);
+  return std::vector<double>(fitted.data(), fitted.data() + n);
+}
+
+// The data without the heights farther from `predicted` than both floorMm and `sigmas` robust
+// standard deviations (1.4826 times the median absolute residual).
+RegionHeights leftOutFarFrom(const RegionHeights& data, const std::vector<double>& predicted, double floorMm, double sigmas) {
+  std::vector<double> residuals;
+  for (std::size_t i = 0; i < data.points.size(); ++i) residuals.push_back(std::abs(predicted[i] - data.heights[i]));
+  std::vector<double> sorted = residuals;
+  std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2), sorted.end());
+  const double limit = std::max(floorMm, sigmas * 1.4826 * sorted[sorted.size() / 2]);
+  RegionHeights kept;
+  for (std::size_t i = 0; i < residuals.size(); ++i) {
+    if (residuals[i] > limit) continue;
+    kept.points.push_back(data.points[i]);
+    kept.heights.push_back(data.heights[i]);
+    kept.normals.push_back(data.normals[i]);
+    kept.onBone.push_back(data.onBone[i]);
+  }
+  return kept;
+}
+
+// The largest principal curvature (1/mm) of the graph z = f(u, v) at the points: the eigenvalues of
+// the second fundamental form (the Hessian over √(1 + |∇f|²)) against the first (I + ∇f ∇fᵀ).
+double largestCurvature(const ThinPlateSpline& spline, const std::vector<Eigen::Vector2d>& points) {
+  double largest = 0.0;
+  for (const Eigen::Vector2d& q : points) {
+    const double h = 0.25;
+    const Eigen::Vector2d g = spline.gradient(q);
+    Eigen::Matrix2d hessian;
+    hessian.col(0) = (spline.gradient(q + Eigen::Vector2d(h, 0)) - spline.gradient(q - Eigen::Vector2d(h, 0))) / (2 * h);
+    hessian.col(1) = (spline.gradient(q + Eigen::Vector2d(0, h)) - spline.gradient(q - Eigen::Vector2d(0, h))) / (2 * h);
+    const Eigen::Matrix2d second = 0.5 * (hessian + hessian.transpose()) / std::sqrt(1.0 + g.squaredNorm());
+    const Eigen::Matrix2d first = Eigen::Matrix2d::Identity() + g * g.transpose();
+    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> principal(second, first);
+    largest = std::max(largest, principal.eigenvalues().cwiseAbs().maxCoeff());
+  }
+  return largest;
+}
+
+// The least-squares plane h = a + b Δu + c Δv through the bone's heights within `radius` of data
+// point `at` (none with fewer than 4 or on a line): the bone's own tangent there, its detail aside.
+std::optional<Eigen::Vector3d> bonePlaneAround(const RegionHeights& data, std::size_t at, double radius) {
+  Eigen::Matrix3d normalEquations = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d right = Eigen::Vector3d::Zero();
+  int near = 0;
+  const Eigen::Vector2d& q = data.points[at];
+  for (std::size_t j = 0; j < data.points.size(); ++j) {
+    if (!data.onBone[j] || (data.points[j] - q).norm() > radius) continue;
+    const Eigen::Vector3d row(1.0, data.points[j].x() - q.x(), data.points[j].y() - q.y());
+    normalEquations += row * row.transpose();
+    right += row * data.heights[j];
+    ++near;
+  }
+  if (near < 4 || std::abs(normalEquations.determinant()) < 1e-9) return std::nullopt;
+  return normalEquations.ldlt().solve(right);
+}
+
+// Per data point: bone lying more than kPlateGrooveMm under the plane through the bone within
+// kPlateGrooveSpanMm of it.
+std::vector<bool> inGrooves(const RegionHeights& data) {
+  std::vector<bool> groove(data.points.size(), false);
+  for (std::size_t i = 0; i < data.points.size(); ++i)
+    if (data.onBone[i])
+      if (const std::optional<Eigen::Vector3d> plane = bonePlaneAround(data, i, kPlateGrooveSpanMm))
+        groove[i] = data.heights[i] < (*plane)(0) - kPlateGrooveMm;
+  return groove;
+}
+
 Eigen::Vector3d splineNormal(const ThinPlateSpline& spline, const PlateFrame& frame, const Eigen::Vector2d& q) {
   const Eigen::Vector2d g = spline.gradient(q);
   return (frame.axis - g.x() * frame.u - g.y() * frame.v).normalized();
@@ -105,6 +192,7 @@ void checkPlateOptions(const PlateOptions& options) {
   if (options.smoothing && (!std::isfinite(*options.smoothing) || *options.smoothing < 0.0))
     throw Error("plate: the smoothing must be 0 or more (or chosen by cross-validation)");
   if (options.fitPoints < 20) throw Error("plate: at least 20 fit points are needed");
+  if (!std::isfinite(options.boneWeight) || options.boneWeight < 1.0) throw Error("plate: the bone's weight must be 1 or more");
 }
 
 CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, const PlateOptions& options) {
@@ -156,32 +244,50 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
   }
   plate.axis = frame.axis;
 
-  const auto fit = [&](const RegionHeights& data) {
-    return options.smoothing ? ThinPlateSpline(data.points, data.heights, *options.smoothing, 2 * options.fitPoints)
-                             : ThinPlateSpline::fittedByCrossValidation(data.points, data.heights, 2 * options.fitPoints);
+  // The smoothing as given or by cross-validation over all heights alike (the data's own roughness);
+  // the fit then weighs the bone above the reconstruction.
+  const auto smoothingFor = [&](const RegionHeights& data) {
+    return options.smoothing ? *options.smoothing
+                             : ThinPlateSpline::fittedByCrossValidation(data.points, data.heights, 2 * options.fitPoints).smoothing();
   };
+  // A plate rests on the bone's crests: bone more than kPlateGrooveMm under the plane through the
+  // bone around it (a vessel groove, a suture, which the bone's weight would press the plate into)
+  // counts next to nothing.
+  const auto fitAt = [&](const RegionHeights& data, double smoothing) {
+    std::vector<double> weights;
+    const std::vector<bool> groove = inGrooves(data);
+    for (std::size_t i = 0; i < data.points.size(); ++i)
+      weights.push_back(!data.onBone[i] ? 1.0 : groove[i] ? kPlateGrooveWeight : options.boneWeight);
+    return ThinPlateSpline(data.points, data.heights, smoothing, 2 * options.fitPoints, weights);
+  };
+  const auto fit = [&](const RegionHeights& data) { return fitAt(data, smoothingFor(data)); };
+  // Heights that are not the outer table (a ray past the rim that met the defect's wall or the
+  // inside of the skull, a fragment) stand far off the surface: the gross ones (centimetres) off a
+  // quadric through all heights, then those off a first spline; the spline fitted again without them.
+  const std::size_t heightsFound = fitHeights.points.size();
+  fitHeights = leftOutFarFrom(fitHeights, quadricThrough(fitHeights), kPlateGrossOutlierMm, 6.0);
   ThinPlateSpline spline = fit(fitHeights);
-  // Heights that are not the outer table (a ray past the rim that met the defect's wall, a fragment)
-  // stand far off the spline: left out, and the spline fitted again without them.
-  {
-    std::vector<double> residuals;
-    for (std::size_t i = 0; i < fitHeights.points.size(); ++i) residuals.push_back(std::abs(spline(fitHeights.points[i]) - fitHeights.heights[i]));
-    std::vector<double> sorted = residuals;
-    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-    const double limit = std::max(kPlateOutlierMm, 4.0 * 1.4826 * sorted[sorted.size() / 2]);
-    RegionHeights kept;
-    for (std::size_t i = 0; i < residuals.size(); ++i) {
-      if (residuals[i] > limit) continue;
-      kept.points.push_back(fitHeights.points[i]);
-      kept.heights.push_back(fitHeights.heights[i]);
-      kept.normals.push_back(fitHeights.normals[i]);
-      kept.onBone.push_back(fitHeights.onBone[i]);
-    }
-    plate.heightsLeftOut = int(residuals.size() - kept.points.size());
-    if (plate.heightsLeftOut > 0) {
-      fitHeights = std::move(kept);
-      spline = fit(fitHeights);
-    }
+  std::vector<double> fitted;
+  for (const Eigen::Vector2d& q : fitHeights.points) fitted.push_back(spline(q));
+  RegionHeights kept = leftOutFarFrom(fitHeights, fitted, kPlateOutlierMm, 4.0);
+  if (kept.points.size() < fitHeights.points.size()) {
+    fitHeights = std::move(kept);
+    spline = fit(fitHeights);
+  }
+  plate.heightsLeftOut = int(heightsFound - fitHeights.points.size());
+  if (double(plate.heightsLeftOut) > kPlateMostLeftOut * double(heightsFound))
+    throw Error(fmt::format("plate: {} of the region's {} heights are off its surface (the overlap crosses the defect's wall or "
+                            "leaves the bone; a smaller overlap)",
+                            plate.heightsLeftOut, heightsFound));
+
+  // The plate bends no tighter than kPlateTightestBendMm (a vessel groove or a step in the mesh
+  // would otherwise be pressed into it, and the die could not be milled): more smoothing until so.
+  const GridRegion region = triangulateGrownPolygon(defect, options.overlapMm, options.gridMm);
+  for (int stiffening = 0; largestCurvature(spline, region.vertices) > 1.0 / kPlateTightestBendMm; ++stiffening) {
+    if (stiffening == kPlateStiffenings)
+      throw Error(fmt::format("plate: the region bends tighter than {} mm radius at any smoothing up to {:.3g} mm² (a smaller overlap)",
+                              kPlateTightestBendMm, spline.smoothing()));
+    spline = fitAt(fitHeights, std::max(4.0 * spline.smoothing(), 0.01));
   }
   plate.smoothing = spline.smoothing();
   double squared = 0.0;
@@ -189,7 +295,6 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
   plate.fitRms = std::sqrt(squared / double(fitHeights.points.size()));
 
   // The inside: the region's grid lifted onto the spline, its faces turned toward the bone.
-  const GridRegion region = triangulateGrownPolygon(defect, options.overlapMm, options.gridMm);
   TriMesh& inside = plate.inside;
   inside.V.resize(Eigen::Index(region.vertices.size()), 3);
   for (std::size_t i = 0; i < region.vertices.size(); ++i)
@@ -232,18 +337,8 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
         ++gapCount;
       }
     }
-    // The principal curvatures of the graph z = f(u, v): the eigenvalues of the second fundamental
-    // form (the Hessian over √(1 + |∇f|²)) against the first (I + ∇f ∇fᵀ).
-    const double h = 0.25;
-    const Eigen::Vector2d g = spline.gradient(q);
-    Eigen::Matrix2d hessian;
-    hessian.col(0) = (spline.gradient(q + Eigen::Vector2d(h, 0)) - spline.gradient(q - Eigen::Vector2d(h, 0))) / (2 * h);
-    hessian.col(1) = (spline.gradient(q + Eigen::Vector2d(0, h)) - spline.gradient(q - Eigen::Vector2d(0, h))) / (2 * h);
-    const Eigen::Matrix2d second = 0.5 * (hessian + hessian.transpose()) / std::sqrt(1.0 + g.squaredNorm());
-    const Eigen::Matrix2d first = Eigen::Matrix2d::Identity() + g * g.transpose();
-    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> principal(second, first);
-    plate.maxCurvature = std::max(plate.maxCurvature, principal.eigenvalues().cwiseAbs().maxCoeff());
   }
+  plate.maxCurvature = largestCurvature(spline, region.vertices);
   plate.overlapGapMean = gapCount > 0 ? gapSum / gapCount : 0.0;
   // The bone's slope next to the defect: the least-squares plane through the bone's heights within
   // 5 mm (a mesher's staircase tilts single faces; the plane is the bone's own tangent).
@@ -251,19 +346,9 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
     const Eigen::Vector2d& q = fitHeights.points[i];
     const double outside = signedDistanceToPolygon(defect, q);
     if (!fitHeights.onBone[i] || outside > 3.0) continue;
-    Eigen::Matrix3d normalEquations = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d right = Eigen::Vector3d::Zero();
-    int near = 0;
-    for (std::size_t j = 0; j < fitHeights.points.size(); ++j) {
-      if (!fitHeights.onBone[j] || (fitHeights.points[j] - q).norm() > 5.0) continue;
-      const Eigen::Vector3d row(1.0, fitHeights.points[j].x() - q.x(), fitHeights.points[j].y() - q.y());
-      normalEquations += row * row.transpose();
-      right += row * fitHeights.heights[j];
-      ++near;
-    }
-    if (near < 4 || std::abs(normalEquations.determinant()) < 1e-9) continue;
-    const Eigen::Vector3d planeFit = normalEquations.ldlt().solve(right);
-    const Eigen::Vector3d boneNormal = (frame.axis - planeFit(1) * frame.u - planeFit(2) * frame.v).normalized();
+    const std::optional<Eigen::Vector3d> planeFit = bonePlaneAround(fitHeights, i, 5.0);
+    if (!planeFit) continue;
+    const Eigen::Vector3d boneNormal = (frame.axis - (*planeFit)(1) * frame.u - (*planeFit)(2) * frame.v).normalized();
     const double cosine = std::clamp(splineNormal(spline, frame, q).dot(boneNormal), -1.0, 1.0);
     plate.borderSlopeChangeDegrees = std::max(plate.borderSlopeChangeDegrees, std::acos(cosine) * 180.0 / M_PI);
   }

@@ -89,6 +89,61 @@ TEST(ThinPlateSpline, CrossValidationScoreIsTheDefinitionsFromTheInfluenceMatrix
   }
 }
 
+// Weighted: V(s) = n ‖W^½ (I − A) z‖² / tr(I − A)², A built the same way with the weights in every fit.
+TEST(ThinPlateSpline, WeightedCrossValidationScoreIsTheDefinitionsFromTheInfluenceMatrix) {
+  const std::vector<Eigen::Vector2d> points = randomPoints(30, 20.0, 8);
+  std::mt19937 random(9);
+  std::normal_distribution<double> noise(0.0, 0.3);
+  std::uniform_real_distribution<double> weight(0.2, 20.0);
+  std::vector<double> heights, weights;
+  for (const Eigen::Vector2d& p : points) heights.push_back(0.02 * p.squaredNorm() + noise(random)), weights.push_back(weight(random));
+  const Eigen::Index n = Eigen::Index(points.size());
+  const Eigen::VectorXd root = Eigen::Map<const Eigen::VectorXd>(weights.data(), n).cwiseSqrt();
+  for (const double s : {0.01, 1.0, 50.0}) {
+    Eigen::MatrixXd influence(n, n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      std::vector<double> unit(points.size(), 0.0);
+      unit[std::size_t(j)] = 1.0;
+      const ThinPlateSpline fit(points, unit, s, 400, weights);
+      for (Eigen::Index i = 0; i < n; ++i) influence(i, j) = fit(points[std::size_t(i)]);
+    }
+    const Eigen::MatrixXd residualMatrix = Eigen::MatrixXd::Identity(n, n) - influence;
+    const Eigen::VectorXd residual = residualMatrix * Eigen::Map<const Eigen::VectorXd>(heights.data(), n);
+    const double trace = residualMatrix.trace();
+    const double expected = double(n) * root.cwiseProduct(residual).squaredNorm() / (trace * trace);
+    const CrossValidationScore score = crossValidationScore(points, heights, s, weights);
+    EXPECT_NEAR(score.residualTrace, trace, 1e-6 * trace) << s;
+    EXPECT_NEAR(score.score, expected, 1e-6 * expected) << s;
+    EXPECT_NEAR(ThinPlateSpline(points, heights, s, 400, weights).residualRms(), std::sqrt(residual.squaredNorm() / double(n)), 1e-8);
+  }
+}
+
+// Heavy heights are followed, light ones smoothed: a cap with a step of 1 mm on its light half (a
+// reconstruction that meets the bone a little low) keeps the heavy half within 0.05 mm, where the
+// same fit without weights leaves it more than twice as far.
+TEST(ThinPlateSpline, HeavyHeightsAreFollowedAndLightOnesSmoothed) {
+  const auto cap = [](const Eigen::Vector2d& p) { return std::sqrt(90.0 * 90.0 - p.squaredNorm()) - 90.0; };
+  const std::vector<Eigen::Vector2d> points = randomPoints(300, 30.0, 10);
+  std::vector<double> heights, weights;
+  for (const Eigen::Vector2d& p : points) {
+    heights.push_back(cap(p) - (p.x() < 0.0 ? 1.0 : 0.0));
+    weights.push_back(p.x() < 0.0 ? 1.0 : 100.0);
+  }
+  const double s = 20.0;
+  const ThinPlateSpline weighted(points, heights, s, 400, weights), plain(points, heights, s, 400);
+  double weightedWorst = 0.0, plainWorst = 0.0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (points[i].x() > 5.0) {
+      weightedWorst = std::max(weightedWorst, std::abs(weighted(points[i]) - heights[i]));
+      plainWorst = std::max(plainWorst, std::abs(plain(points[i]) - heights[i]));
+    }
+  EXPECT_LT(weightedWorst, 0.05);
+  EXPECT_GT(plainWorst, 2.0 * weightedWorst);
+  std::printf("heavy half 5 mm from a 1 mm step: %.3f mm off weighted, %.3f mm plain\n", weightedWorst, plainWorst);
+  EXPECT_THROW(ThinPlateSpline(points, heights, s, 400, std::vector<double>(points.size(), 0.0)), Error);
+  EXPECT_THROW(ThinPlateSpline(points, heights, s, 400, std::vector<double>(3, 1.0)), Error);
+}
+
 // A skull's outer table over a 70 mm region (a sphere of radius 90 mm), sampled at 500 points with
 // 0.3 mm of noise (a mesher's staircase is about that), five seeds: the chosen smoothing's error
 // against the true cap is under half the noise and within 1.5 times the best of 25 smoothings tried

@@ -122,6 +122,39 @@ TEST(CranioplastyPlate, FollowsTheVaultOverRoundAndOvalDefectsInAnyPose) {
   }
 }
 
+// A vessel groove in the overlap (1 mm deep, 1 mm wide, 6 mm out from the defect, all the way round)
+// and a reconstruction that meets the bone 0.4 mm low: the plate bends no tighter than the die's tool
+// radius (it bridges the groove instead of pressing into it), lies on the bone beside the groove, and
+// stays a clean solid.
+TEST(CranioplastyPlate, BridgesAVesselGrooveAndBendsNoTighterThanTheTool) {
+  CutSphere cut = cutSphere(25.0, 25.0, Eigen::Vector3d::UnitZ(), Eigen::Isometry3d::Identity());
+  for (Eigen::Index v = 0; v < cut.skull.V.rows(); ++v) {
+    const Eigen::Vector3d p = cut.skull.V.row(v).transpose();
+    const double along = kRadius * std::acos(std::clamp(p.normalized().z(), -1.0, 1.0));
+    const double depth = 1.0 * std::exp(-std::pow((along - 31.0) / 0.5, 2));
+    cut.skull.V.row(v) = (p.normalized() * (kRadius - depth)).transpose();
+  }
+  for (Eigen::Index v = 0; v < cut.cap.V.rows(); ++v) cut.cap.V.row(v) *= (kRadius - 0.4) / kRadius;
+  const CranioplastyPlate plate = makePlate(cut.skull, cut.cap);
+  EXPECT_LE(plate.maxCurvature, 1.0 / kPlateTightestBendMm + 1e-9);
+  EXPECT_TRUE(isWatertight(plate.solid));
+  EXPECT_EQ(selfIntersectingFacePairs(plate.solid), 0u);
+  // On the bone 2.5 mm and more from the groove's middle (a sheet bent at 3 mm radius needs about
+  // that to come back up 0.2 mm), and 2 mm from the defect's rim: within 0.15 mm.
+  double worst = 0.0, overGroove = 0.0;
+  for (Eigen::Index v = 0; v < plate.inside.V.rows(); ++v) {
+    const Eigen::Vector3d p = plate.inside.V.row(v).transpose();
+    const double along = kRadius * std::acos(std::clamp(p.normalized().z(), -1.0, 1.0));
+    if (along < 27.0) continue;
+    if (std::abs(along - 31.0) < 0.2) overGroove = std::max(overGroove, kRadius - p.norm());
+    if (std::abs(along - 31.0) > 2.5) worst = std::max(worst, std::abs(p.norm() - kRadius));
+  }
+  EXPECT_LT(worst, 0.15);
+  EXPECT_LT(overGroove, 0.3);  // bridged: not pressed to the groove's 1 mm floor
+  std::printf("groove: plate on the bone beside it within %.3f mm, %.3f mm into it (1 mm deep); curvature %.3f/mm; smoothing %.3g\n",
+              worst, overGroove, plate.maxCurvature, plate.smoothing);
+}
+
 TEST(CranioplastyPlate, ThicknessIsTheAskedOne) {
   const CutSphere cut = cutSphere(25.0, 25.0, Eigen::Vector3d::UnitZ(), Eigen::Isometry3d::Identity());
   PlateOptions options;

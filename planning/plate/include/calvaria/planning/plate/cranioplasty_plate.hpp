@@ -20,6 +20,12 @@ inline constexpr double kPlateOverlapMm = 10.0;    // beyond the defect's border
 inline constexpr double kPlateThicknessMm = 0.5;   // the paper's blanks are 0.2-0.7 mm
 inline constexpr double kPlateGridMm = 1.0;        // the spline evaluated on this grid
 inline constexpr std::size_t kPlateFitPoints = 600;  // heights the spline is fitted to, evenly over the region
+// The bone's heights count this many times the reconstruction's in the spline's fit: the bone is
+// measured, the reconstruction a guess, so the plate lies on the bone and the smoothing goes to the defect.
+inline constexpr double kPlateBoneWeight = 100.0;
+// The tightest the plate may bend (mm radius): the die's default ball-end tool (3 mm) must reach every
+// hollow, and a hydroformed sheet does not take a sharper crease.
+inline constexpr double kPlateTightestBendMm = 3.0;
 // The steepest the region may be against its mean normal and stay a height field.
 inline constexpr double kPlateSteepestDegrees = 75.0;
 
@@ -27,6 +33,7 @@ struct PlateOptions {
   double overlapMm = kPlateOverlapMm;
   double thicknessMm = kPlateThicknessMm;
   std::optional<double> smoothing;  // mm² on the spline's diagonal; none: generalised cross-validation
+  double boneWeight = kPlateBoneWeight;
   double gridMm = kPlateGridMm;
   std::size_t fitPoints = kPlateFitPoints;
 };
