@@ -10,7 +10,7 @@
 #   io                              mesh and volume files (DICOM, NIfTI, NRRD, MetaImage), atomic writes, SHA-256
 #   cutting                         plane cuts, cut paths, kerf, sections, osteotomy reports
 #   implant   strip_template        the product families: implants, strip templates,
-#   plate                           cranioplasty plates
+#   plate                           cranioplasty plates and their hydroforming dies
 #   plan                            the Plan document, its products and `calvaria run`
 
 find_package(PkgConfig REQUIRED)
@@ -77,7 +77,7 @@ planning_room(strip_template ROOMS geometry mesh spatial io cutting
   PRIVATE CGAL::CGAL PkgConfig::cairo)
 
 planning_room(plate ROOMS geometry mesh spatial
-  SOURCES src/cranioplasty_plate.cpp)
+  SOURCES src/cranioplasty_plate.cpp src/hydroforming_die.cpp)
 
 planning_room(plan ROOMS geometry mesh spatial volume io cutting implant strip_template plate
   SOURCES src/plan.cpp src/plan_entities.cpp src/plan_products.cpp src/plan_reader.cpp src/plan_references.cpp

@@ -35,6 +35,7 @@ add_executable(planning_tests
   planning/mesh/tri_mesh_test.cpp
   planning/plan/implant_plan_test.cpp
   planning/plate/cranioplasty_plate_test.cpp
+  planning/plate/hydroforming_die_test.cpp
   planning/plan/plan_evaluation_test.cpp
   planning/plan/plan_run_test.cpp
   planning/plan/plan_test.cpp

@@ -1,5 +1,6 @@
 #include "synthetic_meshes.hpp"
 
+#include "calvaria/planning/mesh/mesh_repair.hpp"
 #include "calvaria/planning/mesh/primitive_meshes.hpp"
 
 #include <cmath>
@@ -147,6 +148,23 @@ TriMesh eggSkull() {
   inner.F.col(1).swap(inner.F.col(2));
   appendMesh(skull, inner);
   return skull;
+}
+
+CutSphere sphereWithDefect(double radius, double a, double b, const Eigen::Vector3d& towards, const Eigen::Isometry3d& pose) {
+  TriMesh sphere = sphereMesh(Eigen::Vector3d::Zero(), radius, 180, 360);
+  const Eigen::Vector3d axis = towards.normalized(), across = axis.unitOrthogonal(), other = axis.cross(across);
+  std::vector<bool> inDefect(std::size_t(sphere.F.rows()));
+  for (Eigen::Index f = 0; f < sphere.F.rows(); ++f) {
+    const Eigen::Vector3d c = faceCentroid(sphere, f).normalized();
+    if (c.dot(axis) <= 0.0) continue;
+    const double x = radius * std::atan2(c.dot(across), c.dot(axis)), y = radius * std::atan2(c.dot(other), c.dot(axis));
+    inDefect[std::size_t(f)] = (x * x) / (a * a) + (y * y) / (b * b) < 1.0;
+  }
+  std::vector<bool> bone(inDefect.size());
+  for (std::size_t f = 0; f < bone.size(); ++f) bone[f] = !inDefect[f];
+  CutSphere cut{keptFaces(sphere, bone), keptFaces(sphere, inDefect)};
+  for (TriMesh* mesh : {&cut.skull, &cut.cap}) transformMesh(*mesh, pose.linear(), pose.translation());
+  return cut;
 }
 
 }  // namespace calvaria::testing

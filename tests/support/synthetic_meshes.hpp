@@ -1,6 +1,8 @@
 #pragma once
 // Small meshes made by code, shared by every test and benchmark: each has known, exact properties.
 
+#include <Eigen/Geometry>
+
 #include "calvaria/planning/mesh/tri_mesh.hpp"
 #include "calvaria/planning/volume/volume.hpp"
 
@@ -49,5 +51,14 @@ TriMesh triangleSoup(const TriMesh& mesh);
 // iso-surface at 0 is the sphere of that radius.
 Volume ballVolume(double radius, const Eigen::Vector3d& spacing, const std::array<int, 3>& size,
                   const Eigen::Vector3d& centre);
+
+// A sphere (a vault, 180 by 360 facets) split along an elliptic defect of half-widths a and b (mm along
+// the sphere, about the direction `towards`): the skull keeps the faces outside it, the cap is the
+// defect's own (a reconstruction across it); the whole turned by `pose` and moved to its translation.
+struct CutSphere {
+  TriMesh skull, cap;
+};
+CutSphere sphereWithDefect(double radius, double a, double b, const Eigen::Vector3d& towards,
+                           const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity());
 
 }  // namespace calvaria::testing

@@ -10,61 +10,21 @@
 #include <cstdio>
 
 #include "calvaria/planning/common/error.hpp"
+#include "calvaria/planning/mesh/mesh_repair.hpp"
 #include "calvaria/planning/mesh/mesh_topology.hpp"
 #include "calvaria/planning/mesh/primitive_meshes.hpp"
 #include "calvaria/planning/mesh/self_intersection.hpp"
 #include "calvaria/planning/plate/cranioplasty_plate.hpp"
+#include "synthetic_meshes.hpp"
 
 namespace calvaria {
 namespace {
 
 constexpr double kRadius = 90.0;
+using testing::CutSphere;
 
-// The sphere's faces split by `inDefect` (on the unit direction of their centroid): the skull keeps
-// the others, the reconstruction is the defect's own.
-struct CutSphere {
-  TriMesh skull, cap;
-};
-
-TriMesh facesWhere(const TriMesh& mesh, const std::vector<bool>& keep) {
-  TriMesh part;
-  std::vector<int> index(std::size_t(mesh.V.rows()), -1);
-  std::vector<Eigen::Vector3d> vertices;
-  std::vector<Eigen::Vector3i> faces;
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
-    if (!keep[std::size_t(f)]) continue;
-    Eigen::Vector3i face;
-    for (int k = 0; k < 3; ++k) {
-      int& at = index[std::size_t(mesh.F(f, k))];
-      if (at < 0) at = int(vertices.size()), vertices.push_back(mesh.V.row(mesh.F(f, k)).transpose());
-      face[k] = at;
-    }
-    faces.push_back(face);
-  }
-  part.V.resize(Eigen::Index(vertices.size()), 3);
-  for (std::size_t v = 0; v < vertices.size(); ++v) part.V.row(Eigen::Index(v)) = vertices[v].transpose();
-  part.F.resize(Eigen::Index(faces.size()), 3);
-  for (std::size_t f = 0; f < faces.size(); ++f) part.F.row(Eigen::Index(f)) = faces[f].transpose();
-  return part;
-}
-
-// A defect of half-widths a and b (mm along the sphere, an ellipse about the direction `towards`),
-// the whole turned by `pose` and moved to `centre`.
 CutSphere cutSphere(double a, double b, const Eigen::Vector3d& towards, const Eigen::Isometry3d& pose) {
-  TriMesh sphere = sphereMesh(Eigen::Vector3d::Zero(), kRadius, 180, 360);
-  const Eigen::Vector3d axis = towards.normalized(), across = axis.unitOrthogonal(), other = axis.cross(across);
-  std::vector<bool> inDefect(std::size_t(sphere.F.rows()));
-  for (Eigen::Index f = 0; f < sphere.F.rows(); ++f) {
-    const Eigen::Vector3d c = faceCentroid(sphere, f).normalized();
-    if (c.dot(axis) <= 0.0) continue;
-    const double x = kRadius * std::atan2(c.dot(across), c.dot(axis)), y = kRadius * std::atan2(c.dot(other), c.dot(axis));
-    inDefect[std::size_t(f)] = (x * x) / (a * a) + (y * y) / (b * b) < 1.0;
-  }
-  std::vector<bool> bone(inDefect.size());
-  for (std::size_t f = 0; f < bone.size(); ++f) bone[f] = !inDefect[f];
-  CutSphere cut{facesWhere(sphere, bone), facesWhere(sphere, inDefect)};
-  for (TriMesh* mesh : {&cut.skull, &cut.cap}) transformMesh(*mesh, pose.linear(), pose.translation());
-  return cut;
+  return testing::sphereWithDefect(kRadius, a, b, towards, pose);
 }
 
 struct Case {
@@ -193,7 +153,7 @@ TEST(CranioplastyPlate, BadInputIsRefusedByName) {
   const CutSphere narrow = cutSphere(25.0, 25.0, Eigen::Vector3d::UnitZ(), Eigen::Isometry3d::Identity());
   std::vector<bool> ring(std::size_t(narrow.skull.F.rows()));
   for (Eigen::Index f = 0; f < narrow.skull.F.rows(); ++f) ring[std::size_t(f)] = faceCentroid(narrow.skull, f).normalized().z() > std::cos(31.0 / kRadius);
-  refused(facesWhere(narrow.skull, ring), narrow.cap, {}, "runs off the bone");
+  refused(keptFaces(narrow.skull, ring), narrow.cap, {}, "runs off the bone");
   // A defect 76 mm from its axis across (90.5 mm along the bone) with a 13 mm overlap: the region's
   // rim, 86.9-89 mm from the axis, is steeper than 75 degrees to it (81 at the edge).
   const CutSphere huge = cutSphere(90.5, 90.5, Eigen::Vector3d::UnitZ(), Eigen::Isometry3d::Identity());
