@@ -14,6 +14,7 @@ add_executable(calvaria
   cli/cut_command.cpp
   cli/implant_command.cpp
   cli/plate_command.cpp
+  cli/die_command.cpp
   cli/run_command.cpp
   cli/render_command.cpp
   cli/picture.cpp

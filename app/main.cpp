@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   calvaria::app::addCutCommand(app);
   calvaria::app::addImplantCommand(app);
   calvaria::app::addPlateCommand(app);
+  calvaria::app::addDieCommand(app);
   calvaria::app::addRunCommand(app);
   calvaria::app::addDemoCommand(app);
   calvaria::app::addRenderCommand(app);

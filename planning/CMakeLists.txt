@@ -77,7 +77,8 @@ planning_room(strip_template ROOMS geometry mesh spatial io cutting
   PRIVATE CGAL::CGAL PkgConfig::cairo)
 
 planning_room(plate ROOMS geometry mesh spatial
-  SOURCES src/cranioplasty_plate.cpp src/hydroforming_die.cpp)
+  SOURCES src/cranioplasty_plate.cpp src/hydroforming_die.cpp
+  PRIVATE CGAL::CGAL)
 
 planning_room(plan ROOMS geometry mesh spatial volume io cutting implant strip_template plate
   SOURCES src/plan.cpp src/plan_entities.cpp src/plan_products.cpp src/plan_reader.cpp src/plan_references.cpp

@@ -15,6 +15,7 @@ void addDefectCommand(CLI::App& app);
 void addCutCommand(CLI::App& app);
 void addImplantCommand(CLI::App& app);
 void addPlateCommand(CLI::App& app);
+void addDieCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);

@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/convex_hull_2.h>
+
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/geometry/grown_polygon.hpp"
 #include "calvaria/planning/geometry/thin_plate_spline.hpp"
@@ -20,7 +23,9 @@ constexpr double kSheetCreaseCosine = 0.7071;  // faces meeting at more than 45 
 constexpr std::size_t kDieSplineCentres = 900;  // the sheet's vertices the top's spline passes through
 constexpr double kBlankPathStepMm = 1.0;
 constexpr double kOutlineSlopeRadiusMm = 4.0;
-constexpr int kOutlineSmoothingPasses = 20;
+constexpr double kHullSampleMm = 1.0;
+constexpr double kJoinMm = 3.0;  // the spline hands over to the tangent planes over this much beyond the outline
+constexpr double kHullOffEdgeMm = 0.5;  // a hull point this far outside the plate's outline spans a notch
 constexpr double kTangentBlendMinMm = 1.0, kTangentBlendPerMm = 0.2;  // the tangent planes blend over 1 mm, or a fifth of the way out
 
 void requireInRange(double value, double low, double high, const char* what) {
@@ -79,6 +84,23 @@ struct DieFrame {
   Eigen::Vector3d lift(const Eigen::Vector2d& q, double h) const { return origin + q.x() * u + q.y() * v + h * axis; }
 };
 
+// The convex hull of a closed outline (counter-clockwise), with points added along its edges so that
+// none is longer than `spacing`.
+std::vector<Eigen::Vector2d> sampledConvexHull(const std::vector<Eigen::Vector2d>& outline, double spacing) {
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::vector<Kernel::Point_2> points, hull;
+  for (const Eigen::Vector2d& p : outline) points.emplace_back(p.x(), p.y());
+  CGAL::convex_hull_2(points.begin(), points.end(), std::back_inserter(hull));
+  std::vector<Eigen::Vector2d> sampled;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d a(hull[i].x(), hull[i].y());
+    const Eigen::Vector2d b(hull[(i + 1) % hull.size()].x(), hull[(i + 1) % hull.size()].y());
+    const int steps = std::max(1, int(std::ceil((b - a).norm() / spacing)));
+    for (int k = 0; k < steps; ++k) sampled.push_back(a + (b - a) * (double(k) / steps));
+  }
+  return sampled;
+}
+
 // The die's top as a height over the plane: the plate's spline inside its outline; beyond it, the
 // plane tangent to the plate at the nearest outline point (the plate carried on along its tangent,
 // the extension), less the trench and plus the collar, profiles by the distance from the outline.
@@ -92,8 +114,15 @@ class DieTop {
   double operator()(const Eigen::Vector2d& q) const {
     const double outside = signedDistanceToPolygon(outline_, q);
     if (outside <= 0.0) return spline_(q);
+    static_assert(kJoinMm < kDieExtensionMm);
     const Tangent tangent = tangentAt(q);
     const double t = outside - options_.extensionMm;
+    if (outside < kJoinMm) {
+      // From the spline onto the tangent planes over the first millimetres, without a kink (the two
+      // agree at the outline to hundredths of a millimetre, their slopes to a fraction of a degree).
+      const double w = outside / kJoinMm, blend = w * w * (3.0 - 2.0 * w);
+      return (1.0 - blend) * spline_(q) + blend * tangent.height;
+    }
     if (t <= 0.0) return tangent.height;
     if (t < options_.trenchWidthMm && options_.trenchDepthMm > 0.0) {
       // The circle through the extension's heights at the trench's two rims on the way out through q.
@@ -126,10 +155,12 @@ class DieTop {
       if ((q - b).squaredNorm() < nearestSquared) nearestSquared = (q - b).squaredNorm(), nearest = b;
     }
     const double width = std::max(kTangentBlendMinMm, kTangentBlendPerMm * std::sqrt(nearestSquared));
+    double nearestVertexSquared = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector2d& b : outline_) nearestVertexSquared = std::min(nearestVertexSquared, (q - b).squaredNorm());
     double weightSum = 0.0, height = 0.0;
     Eigen::Vector2d slope = Eigen::Vector2d::Zero();
     for (std::size_t i = 0; i < outline_.size(); ++i) {
-      const double excess = (q - outline_[i]).squaredNorm() - nearestSquared;
+      const double excess = (q - outline_[i]).squaredNorm() - nearestVertexSquared;
       if (excess > 25.0 * width * width) continue;
       const double weight = std::exp(-0.5 * excess / (width * width));
       weightSum += weight;
@@ -261,18 +292,25 @@ HydroformingDie makeDie(const TriMesh& plateSolid, const DieOptions& options) {
   // The height and slope at the outline from the sheet's own vertices there: a quadric through those
   // within kOutlineSlopeRadiusMm (a spline's slope drifts at the edge of its data, a plane's by the
   // curvature, single faces' normals by the border's irregular triangles).
-  // The outline smoothed first: the grid's crossings zigzag by hundredths of a millimetre, and the
-  // way out from a reflex corner of the zigzag would jump, creasing the trench.
-  std::vector<Eigen::Vector2d> outline;
-  for (const Eigen::Vector3d& p : sheet.outline) outline.push_back(frame.flatten(p));
-  for (int pass = 0; pass < kOutlineSmoothingPasses; ++pass) {
-    const std::vector<Eigen::Vector2d> before = outline;
-    for (std::size_t i = 0; i < outline.size(); ++i)
-      outline[i] = 0.25 * (before[(i + before.size() - 1) % before.size()] + 2.0 * before[i] + before[(i + 1) % before.size()]);
-  }
+  // The die's zones are measured from the outline's convex hull: beyond a concave stretch of the
+  // plate's outline the way out from it would jump, and the trench and collar would crease there.
+  // The hull is sampled every millimetre; inside it the spline (across a notch of the outline: the
+  // plate's surface carried on smoothly).
+  std::vector<Eigen::Vector2d> plateOutline;
+  for (const Eigen::Vector3d& p : sheet.outline) plateOutline.push_back(frame.flatten(p));
+  const std::vector<Eigen::Vector2d> outline = sampledConvexHull(plateOutline, kHullSampleMm);
+  // The height and slope there from the sheet's own vertices where the hull runs along the plate's
+  // edge: a quadric through those within kOutlineSlopeRadiusMm (a spline's slope drifts at the edge
+  // of its data, single faces' normals with the border's irregular triangles); across a notch, the
+  // spline's.
   std::vector<Eigen::Vector2d> outlineSlopes;
   std::vector<double> outlineHeights;
   for (const Eigen::Vector2d& b : outline) {
+    if (signedDistanceToPolygon(plateOutline, b) > kHullOffEdgeMm) {
+      outlineHeights.push_back(spline(b));
+      outlineSlopes.push_back(spline.gradient(b));
+      continue;
+    }
     Eigen::Matrix<double, 6, 6> normalEquations = Eigen::Matrix<double, 6, 6>::Zero();
     Eigen::Matrix<double, 6, 1> right = Eigen::Matrix<double, 6, 1>::Zero();
     for (std::size_t i = 0; i < points.size(); ++i) {
