@@ -49,6 +49,7 @@ void writeDieReport(const std::string& file, const HydroformingDie& die, const D
                        {"smallest_hollow_at", point(die.smallestHollowAt)},
                        {"millable", die.millable}};
   report["plate_to_top_max_mm"] = die.plateToTopMaxMm;
+  report["plate_thickness_mm"] = {{"mean", die.plateThicknessMean}, {"sd", die.plateThicknessSd}};
   report["seconds"] = seconds;
   writeFileAtomically(file, report.dump(2) + "\n");
 }
@@ -75,7 +76,8 @@ void runDie(DieArguments& arguments, const CLI::App& command) {
   std::printf("press axis       (%.3f, %.3f, %.3f), the block's bottom square to it\n", die.axis.x(), die.axis.y(), die.axis.z());
   std::printf("top              plate, %.0f mm extension, trench %.1f x %.1f mm, collar %.1f mm over %.0f mm and %.0f mm flat\n", o.extensionMm,
               o.trenchWidthMm, o.trenchDepthMm, o.collarHeightMm, o.collarRampMm, o.collarTopMm);
-  std::printf("plate on top     within %.3f mm\n", die.plateToTopMaxMm);
+  std::printf("plate on top     within %.3f mm; the plate %.3f ± %.3f mm thick along the axis\n", die.plateToTopMaxMm, die.plateThicknessMean,
+              die.plateThicknessSd);
   std::printf("blank            needs %.0f mm across (given %.0f mm)\n", std::ceil(die.neededBlankDiameterMm), o.blankDiameterMm);
   std::printf("3-axis milling   %s with a %.1f mm ball end: steepest top face %.1f degrees, tightest hollow %.2f mm radius\n",
               die.millable ? "millable" : "NOT millable", o.toolRadiusMm, die.steepestTopDegrees, die.smallestHollowRadiusMm);

@@ -42,6 +42,7 @@ void writePlateReport(const std::string& file, const CranioplastyPlate& plate, c
   report["border_slope_change_degrees"] = plate.borderSlopeChangeDegrees;
   report["area_mm2"] = plate.area;
   report["volume_mm3"] = plate.volume;
+  report["thickness_mm"] = {{"mean", plate.thicknessMean}, {"sd", plate.thicknessSd}};
   report["seconds"] = seconds;
   nlohmann::json outline = nlohmann::json::array();
   for (const Eigen::Vector3d& p : plate.outline) outline.push_back(point(p));
@@ -76,6 +77,7 @@ void runPlate(const PlateArguments& arguments, const CLI::App& command) {
   std::printf("plate            %s: %lld triangles, %.0f mm² inside, %.0f mm³, %.2f mm thick, %.1f mm overlap\n", arguments.output.c_str(),
               static_cast<long long>(plate.solid.F.rows()), plate.area, plate.volume, arguments.thickness, arguments.overlap);
   std::printf("press axis       (%.3f, %.3f, %.3f)\n", plate.axis.x(), plate.axis.y(), plate.axis.z());
+  std::printf("thickness        %.3f ± %.3f mm (asked %.2f mm)\n", plate.thicknessMean, plate.thicknessSd, arguments.thickness);
   std::printf("spline           smoothing %.3g mm² (%s), fit rms %.3f mm\n", plate.smoothing,
               arguments.smoothing == "gcv" ? "generalised cross-validation" : "given", plate.fitRms);
   std::printf("on the bone      overlap gap mean %.3f mm, max %.3f mm\n", plate.overlapGapMean, plate.overlapGapMax);

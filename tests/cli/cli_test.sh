@@ -365,6 +365,19 @@ check "plate too thick" 2 "$calvaria" plate "$defective" --thickness 5 --out "$w
 check "plate smoothing" 2 "$calvaria" plate "$defective" --smoothing lots --out "$work/refused_plate.stl" &&
   contains "plate smoothing" "$work/err" "--smoothing: expected gcv or a number"
 [[ ! -e "$work/refused_plate.stl" ]] && passed=$((passed + 1)) || { echo "FAIL a refused plate left a file"; failed=$((failed + 1)); }
+# Its hydroforming die: the 150 mm blank does not cover this plate with its extension and collar (the
+# refusal names the diameter needed); with a larger blank the die is a closed block, millable with the
+# 3 mm ball; a trench deeper than half its width and a mesh that is no plate are refused.
+check "die blank too small" 2 "$calvaria" die "$work/plate.stl" --out "$work/die.stl" &&
+  contains "die blank too small" "$work/err" "the blank must be at least"
+check "die" 0 "$calvaria" die "$work/plate.stl" --blank 220 --out "$work/die.stl" --report "$work/die.json" &&
+  contains "die millable" "$work/out" "millable with a 3.0 mm ball end" && contains "die report" "$work/die.json" '"smallest_hollow_radius_mm"' &&
+  check "die solid" 0 "$calvaria" info "$work/die.stl" && contains "die watertight" "$work/out" "watertight       yes"
+check "die trench overhangs" 2 "$calvaria" die "$work/plate.stl" --blank 220 --trench 2,3 --out "$work/refused_die.stl" &&
+  contains "die trench overhangs" "$work/err" "deeper than half its width is an undercut"
+check "die from no plate" 2 "$calvaria" die "$work/implant.stl" --blank 220 --out "$work/refused_die.stl" &&
+  contains "die from no plate" "$work/err" "implant.stl: die: the plate"
+[[ ! -e "$work/refused_die.stl" ]] && passed=$((passed + 1)) || { echo "FAIL a refused die left a file"; failed=$((failed + 1)); }
 # The sphere template on the same defect: bent onto the bone next to it (the report and the output say
 # by how much at the centre), or with --plain-sphere the fitted sphere alone, another implant;
 # --plain-sphere with the mirror template is refused.

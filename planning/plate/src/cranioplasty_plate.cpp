@@ -321,6 +321,17 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
   if (!isWatertight(plate.solid)) throw Error("plate: the thickened plate is not a closed solid");
   if (selfIntersectingFacePairs(plate.solid) > 0) throw Error("plate: the plate intersects itself (a smaller overlap, or more smoothing)");
   plate.volume = signedVolume(plate.solid);
+  // The thickness: from the outside's vertices (those off the inside) to the inside.
+  {
+    const SurfaceIndex sheet(inside);
+    std::vector<double> thickness;
+    for (Eigen::Index v = 0; v < plate.solid.V.rows(); ++v)
+      if (const std::optional<SurfacePoint> nearest = sheet.closestPoint(plate.solid.V.row(v).transpose(), 2.0 * options.thicknessMm))
+        if (nearest->distance > 0.5 * options.thicknessMm) thickness.push_back(nearest->distance);
+    for (const double t : thickness) plate.thicknessMean += t / double(thickness.size());
+    for (const double t : thickness) plate.thicknessSd += std::pow(t - plate.thicknessMean, 2) / double(thickness.size());
+    plate.thicknessSd = std::sqrt(plate.thicknessSd);
+  }
 
   // How it sits: the inside to the bone in the overlap (1 mm clear of the defect's rim, where the bone
   // turns into the hole), its curvature, and its slope against the bone just outside the defect.

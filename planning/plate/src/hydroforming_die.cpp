@@ -15,6 +15,7 @@
 #include "calvaria/planning/mesh/half_edge_table.hpp"
 #include "calvaria/planning/mesh/mesh_repair.hpp"
 #include "calvaria/planning/mesh/mesh_topology.hpp"
+#include "calvaria/planning/spatial/surface_index.hpp"
 
 namespace calvaria {
 namespace {
@@ -24,6 +25,7 @@ constexpr std::size_t kDieSplineCentres = 900;  // the sheet's vertices the top'
 constexpr double kBlankPathStepMm = 1.0;
 constexpr double kOutlineSlopeRadiusMm = 4.0;
 constexpr double kHullSampleMm = 1.0;
+constexpr double kPlateMostThicknessMm = 3.0;  // the thickest a plate may be (the plate's own limit)
 constexpr double kJoinMm = 3.0;  // the spline hands over to the tangent planes over this much beyond the outline
 constexpr double kHullOffEdgeMm = 0.5;  // a hull point this far outside the plate's outline spans a notch
 constexpr double kTangentBlendMinMm = 1.0, kTangentBlendPerMm = 0.2;  // the tangent planes blend over 1 mm, or a fifth of the way out
@@ -267,6 +269,20 @@ PlateSheet plateSheetOf(const TriMesh& plateSolid) {
   for (Eigen::Index f = 0; f < insideNormals.rows(); ++f)
     if (-insideNormals.row(f).dot(sheet.axis) < 0.05)
       throw Error("die: the plate's inside is no height field along its mean normal (it folds over; it cannot be pressed on one die)");
+  // A plate is thin: from its inside up the axis to its outside, at most kPlateMostThicknessMm.
+  const SurfaceIndex solid(plateSolid);
+  std::vector<double> thickness;
+  for (Eigen::Index v = 0; v < sheet.inside.V.rows(); v += std::max<Eigen::Index>(1, sheet.inside.V.rows() / 400)) {
+    const Eigen::Vector3d p = sheet.inside.V.row(v).transpose();
+    if (const std::optional<SurfaceHit> hit = solid.firstHit(p + 1e-4 * sheet.axis, sheet.axis)) thickness.push_back(hit->distance + 1e-4);
+  }
+  if (thickness.empty()) throw Error("die: the plate has no outside over its inside");
+  for (const double t : thickness) sheet.thicknessMean += t / double(thickness.size());
+  for (const double t : thickness) sheet.thicknessSd += std::pow(t - sheet.thicknessMean, 2) / double(thickness.size());
+  sheet.thicknessSd = std::sqrt(sheet.thicknessSd);
+  if (sheet.thicknessMean > kPlateMostThicknessMm)
+    throw Error(fmt::format("die: the mesh is no plate: it is {:.1f} mm thick on average (a plate is at most {} mm)", sheet.thicknessMean,
+                            kPlateMostThicknessMm));
   const std::vector<std::vector<int>> loops = boundaryLoops(sheet.inside);
   if (loops.size() != 1) throw Error(fmt::format("die: the plate's inside has {} borders (one is needed: a plate without holes)", loops.size()));
   sheet.outlineVertices = loops.front();
@@ -343,6 +359,8 @@ HydroformingDie makeDie(const TriMesh& plateSolid, const DieOptions& options) {
 
   HydroformingDie die;
   die.axis = frame.axis;
+  die.plateThicknessMean = sheet.thicknessMean;
+  die.plateThicknessSd = sheet.thicknessSd;
   const double reach = options.extensionMm + options.trenchWidthMm + options.collarRampMm + options.collarTopMm;
   const GridRegion region = triangulateGrownPolygon(outline, reach, options.gridMm);
   std::vector<double> topHeights;

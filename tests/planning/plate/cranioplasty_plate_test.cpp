@@ -130,6 +130,8 @@ TEST(CranioplastyPlate, ThicknessIsTheAskedOne) {
     }
   }
   EXPECT_EQ(outside, plate.inside.V.rows());
+  EXPECT_NEAR(plate.thicknessMean, 0.7, 0.01);
+  EXPECT_LT(plate.thicknessSd, 0.01);
 }
 
 TEST(CranioplastyPlate, BadInputIsRefusedByName) {

@@ -52,6 +52,10 @@ TEST(HydroformingDie, CarriesThePlateThenExtensionTrenchAndCollar) {
     EXPECT_EQ(selfIntersectingFacePairs(die.solid), 0u);
     EXPECT_NEAR(die.axis.dot(plate.axis), 1.0, 0.01);
     EXPECT_LT(die.plateToTopMaxMm, 0.02);
+    // The plate's thickness along the axis: 0.5 mm where the plate is square to it, more where it
+    // slopes (1/cos of the slope: up to 1.2 times at the border here).
+    EXPECT_GT(die.plateThicknessMean, 0.5);
+    EXPECT_LT(die.plateThicknessMean, 0.55);
     EXPECT_TRUE(die.millable);
     EXPECT_LT(die.steepestTopDegrees, 80.0);
     // The hollows: the trench's floor (3.25 mm on the level, wider where the extension slopes) and
@@ -137,6 +141,14 @@ TEST(HydroformingDie, BadInputIsRefusedByName) {
   refused(plate.solid, options, "outside 0-60 mm");
   refused(plate.inside, {}, "not a closed solid");
   refused(testing::uvSphere(30.0), {}, "not a thin sheet");
+  // An implant-like shell 4 mm thick: no plate.
+  PlateOptions thick;
+  thick.thicknessMm = 3.0;
+  const TriMesh slab = makePlate(cut.skull, cut.cap, thick).solid;
+  TriMesh thicker = slab;
+  for (Eigen::Index v = 0; v < thicker.V.rows(); ++v)
+    if (thicker.V.row(v).norm() > kRadius + 1.5) thicker.V.row(v) *= (kRadius + 4.0) / thicker.V.row(v).norm();
+  refused(thicker, {}, "the mesh is no plate");
 }
 
 }  // namespace

@@ -53,6 +53,7 @@ struct CranioplastyPlate {
   // of bone outside the defect: how smoothly the plate leaves the bone.
   double borderSlopeChangeDegrees = 0.0;
   double area = 0.0, volume = 0.0;  // mm² of the inside, mm³
+  double thicknessMean = 0.0, thicknessSd = 0.0;  // mm, the outside's vertices to the inside
 };
 
 // `skull`: the skull with the defect (outward). `defectSurface`: the outer surface across the defect,

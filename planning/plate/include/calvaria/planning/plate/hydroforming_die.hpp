@@ -44,8 +44,10 @@ struct PlateSheet {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   std::vector<Eigen::Vector3d> outline;  // closed, in order
   std::vector<int> outlineVertices;      // the outline's vertices in `inside`
+  double thicknessMean = 0.0, thicknessSd = 0.0;  // mm, from the inside up the axis to the outside
 };
-// Throws Error where the solid is not one closed thin sheet that is a height field along its axis.
+// Throws Error where the solid is not one closed thin sheet (at most 3 mm) that is a height field along
+// its axis.
 PlateSheet plateSheetOf(const TriMesh& plateSolid);
 
 struct HydroformingDie {
@@ -61,6 +63,7 @@ struct HydroformingDie {
   Eigen::Vector3d smallestHollowAt = Eigen::Vector3d::Zero();
   bool millable = false;
   double plateToTopMaxMm = 0.0;  // the plate's inside to the die's top: how exactly it carries the plate
+  double plateThicknessMean = 0.0, plateThicknessSd = 0.0;  // mm, the plate's, along the axis
 };
 
 // Throws Error naming the problem: options out of range, a plate that is no sheet, a blank smaller than
