@@ -4,8 +4,11 @@
 // defect (the removed piece's outer faces) to the plate's inside, one way (mean, 95th percentile,
 // max; mm) beside the same for the implant's outside the plate is fitted to; the gap of the inside to
 // the bone in the overlap (mean, max); the slope change at the defect (degrees); the smoothing GCV
-// chose; the plate's time after the implant design (s). The paper's mark: membrane to design
-// 0.438 ± 0.339 mm.
+// chose; the plate's thickness (mean ± sd against the 0.5 mm asked); the plate's time after the
+// implant design (s). Then its hydroforming die (defaults, the blank let grow to 300 mm to report the
+// diameter needed): the blank it needs (mm), the tightest hollow against the 3 mm ball (mm), and its
+// time (s). The paper's marks: membrane to design 0.438 ± 0.339 mm; 45 minutes for the plate, 5 for
+// the die.
 //
 //   build/release/bench/plate_accuracy [SITE]
 #include <algorithm>
@@ -20,6 +23,7 @@
 #include "calvaria/planning/implant/solid_comparison.hpp"
 #include "calvaria/planning/mesh/surface_sampling.hpp"
 #include "calvaria/planning/plate/cranioplasty_plate.hpp"
+#include "calvaria/planning/plate/hydroforming_die.hpp"
 #include "calvaria/planning/spatial/surface_index.hpp"
 #include "ct_skull.hpp"
 
@@ -69,8 +73,8 @@ int main(int argc, char** argv) {
                                    {"right fronto-orbital", Eigen::Vector3d(-0.45, -0.9, -0.05).normalized()},
                                    {"occipital midline", Eigen::Vector3d(0.0, 1.0, 0.15).normalized()},
                                    {"bifrontal midline", Eigen::Vector3d(0.0, -0.8, 0.6).normalized()}};
-  std::printf("\n%-21s %3s | %-17s | %-17s | %-11s %6s %8s %6s\n", "defect", "r", "plate mean/95/max", "implant mean/95/max",
-              "gap mean/max", "slope", "smooth", "time");
+  std::printf("\n%-21s %3s | %-17s | %-17s | %-11s %6s %8s %-11s %5s | %-5s %6s %5s\n", "defect", "r", "plate mean/95/max", "implant mean/95/max",
+              "gap mean/max", "slope", "smooth", "thickness", "time", "blank", "hollow", "time");
   std::printf("(left out: heights far off the first fit)\n");
   for (const Site& site : sites) {
     if (std::string(site.name).find(only) == std::string::npos) continue;
@@ -89,9 +93,19 @@ int main(int argc, char** argv) {
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const TriMesh truth = outerFacesAlong(defect.piece, design.patch);
         const OneWay toPlate = oneWayDistance(truth, plate.inside), toImplant = oneWayDistance(truth, design.solid.outerSurface);
-        std::printf("%-21s %3.0f | %5.2f %5.2f %5.2f | %5.2f %5.2f %5.2f | %5.3f %5.3f %6.1f %8.3g %6.2f  left out %d\n", site.name, radius,
+        std::printf("%-21s %3.0f | %5.2f %5.2f %5.2f | %5.2f %5.2f %5.2f | %5.3f %5.3f %6.1f %8.3g %5.3f±%5.3f %5.2f | ", site.name, radius,
                     toPlate.mean, toPlate.p95, toPlate.max, toImplant.mean, toImplant.p95, toImplant.max, plate.overlapGapMean,
-                    plate.overlapGapMax, plate.borderSlopeChangeDegrees, plate.smoothing, seconds, plate.heightsLeftOut);
+                    plate.overlapGapMax, plate.borderSlopeChangeDegrees, plate.smoothing, plate.thicknessMean, plate.thicknessSd, seconds);
+        try {
+          DieOptions dieOptions;
+          dieOptions.blankDiameterMm = 300.0;
+          const auto dieStart = std::chrono::steady_clock::now();
+          const HydroformingDie die = makeDie(plate.solid, dieOptions);
+          const double dieSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - dieStart).count();
+          std::printf("%5.0f %6.2f %5.2f  left out %d\n", die.neededBlankDiameterMm, die.smallestHollowRadiusMm, dieSeconds, plate.heightsLeftOut);
+        } catch (const Error& error) {
+          std::printf("die failed: %s\n", error.what());
+        }
       } catch (const Error& error) {
         std::printf("%-21s %3.0f failed: %s\n", site.name, radius, error.what());
       }

@@ -77,7 +77,7 @@ planning_room(strip_template ROOMS geometry mesh spatial io cutting
   PRIVATE CGAL::CGAL PkgConfig::cairo)
 
 planning_room(plate ROOMS geometry mesh spatial
-  SOURCES src/cranioplasty_plate.cpp src/hydroforming_die.cpp
+  SOURCES src/cranioplasty_plate.cpp src/hydroforming_die.cpp src/plate_report_object.cpp
   PRIVATE CGAL::CGAL)
 
 planning_room(plan ROOMS geometry mesh spatial volume io cutting implant strip_template plate
@@ -85,7 +85,7 @@ planning_room(plan ROOMS geometry mesh spatial volume io cutting implant strip_t
           src/plan_writer.cpp src/plan_evaluation.cpp src/plan_run.cpp src/osteotomy_cuts.cpp src/segment_template.cpp src/implant_plan.cpp src/plan_from_scan.cpp
           src/products/clean_mesh_product.cpp src/products/mesh_from_volume_product.cpp
           src/products/defect_product.cpp src/products/implant_product.cpp src/products/osteotomy_product.cpp
-          src/products/strip_template_product.cpp)
+          src/products/strip_template_product.cpp src/products/plate_product.cpp)
 
 # The whole core, for the layers above it.
 add_library(planning INTERFACE)

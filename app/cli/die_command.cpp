@@ -8,6 +8,7 @@
 #include "calvaria/planning/io/file_io.hpp"
 #include "calvaria/planning/io/mesh_io.hpp"
 #include "calvaria/planning/plate/hydroforming_die.hpp"
+#include "calvaria/planning/plate/plate_report_object.hpp"
 #include "commands.hpp"
 
 namespace calvaria::app {
@@ -30,26 +31,11 @@ void readTrench(const std::string& text, DieOptions& options) {
 }
 
 void writeDieReport(const std::string& file, const HydroformingDie& die, const DieArguments& arguments, double seconds) {
-  const auto point = [](const Eigen::Vector3d& p) { return nlohmann::json::array({p.x(), p.y(), p.z()}); };
-  const DieOptions& o = arguments.options;
-  nlohmann::json report;
+  nlohmann::ordered_json report;
   report["die"] = arguments.output;
   report["plate"] = arguments.plate;
-  report["press_axis"] = point(die.axis);
-  report["extension_mm"] = o.extensionMm;
-  report["trench_mm"] = {{"width", o.trenchWidthMm}, {"depth", o.trenchDepthMm}};
-  report["collar_mm"] = {{"height", o.collarHeightMm}, {"ramp", o.collarRampMm}, {"top", o.collarTopMm}};
-  report["base_mm"] = o.baseMm;
-  report["blank_mm"] = {{"given", o.blankDiameterMm}, {"needed", die.neededBlankDiameterMm}};
-  report["footprint_diameter_mm"] = die.footprintDiameterMm;
-  report["height_mm"] = die.heightMm;
-  report["milling"] = {{"tool_radius_mm", o.toolRadiusMm},
-                       {"steepest_top_degrees", die.steepestTopDegrees},
-                       {"smallest_hollow_radius_mm", die.smallestHollowRadiusMm},
-                       {"smallest_hollow_at", point(die.smallestHollowAt)},
-                       {"millable", die.millable}};
-  report["plate_to_top_max_mm"] = die.plateToTopMaxMm;
-  report["plate_thickness_mm"] = {{"mean", die.plateThicknessMean}, {"sd", die.plateThicknessSd}};
+  const nlohmann::ordered_json figures = dieReportObject(die, arguments.options);
+  for (const auto& [key, value] : figures.items()) report[key] = value;
   report["seconds"] = seconds;
   writeFileAtomically(file, report.dump(2) + "\n");
 }

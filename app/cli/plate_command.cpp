@@ -9,6 +9,7 @@
 #include "calvaria/planning/io/file_io.hpp"
 #include "calvaria/planning/io/mesh_io.hpp"
 #include "calvaria/planning/plate/cranioplasty_plate.hpp"
+#include "calvaria/planning/plate/plate_report_object.hpp"
 #include "commands.hpp"
 #include "point_option.hpp"
 
@@ -30,23 +31,13 @@ std::optional<double> smoothingOf(const std::string& text) {
   return value;
 }
 
-void writePlateReport(const std::string& file, const CranioplastyPlate& plate, const std::string& output, double seconds) {
-  const auto point = [](const Eigen::Vector3d& p) { return nlohmann::json::array({p.x(), p.y(), p.z()}); };
-  nlohmann::json report;
+void writePlateReport(const std::string& file, const CranioplastyPlate& plate, const PlateOptions& options, const std::string& output,
+                      double seconds) {
+  nlohmann::ordered_json report;
   report["plate"] = output;
-  report["axis"] = point(plate.axis);
-  report["smoothing_mm2"] = plate.smoothing;
-  report["fit_rms_mm"] = plate.fitRms;
-  report["overlap_gap_mm"] = {{"mean", plate.overlapGapMean}, {"max", plate.overlapGapMax}};
-  report["max_curvature_per_mm"] = plate.maxCurvature;
-  report["border_slope_change_degrees"] = plate.borderSlopeChangeDegrees;
-  report["area_mm2"] = plate.area;
-  report["volume_mm3"] = plate.volume;
-  report["thickness_mm"] = {{"mean", plate.thicknessMean}, {"sd", plate.thicknessSd}};
+  const nlohmann::ordered_json figures = plateReportObject(plate, options);
+  for (const auto& [key, value] : figures.items()) report[key] = value;
   report["seconds"] = seconds;
-  nlohmann::json outline = nlohmann::json::array();
-  for (const Eigen::Vector3d& p : plate.outline) outline.push_back(point(p));
-  report["outline"] = outline;
   writeFileAtomically(file, report.dump(2) + "\n");
 }
 
@@ -69,7 +60,7 @@ void runPlate(const PlateArguments& arguments, const CLI::App& command) {
   const auto end = std::chrono::steady_clock::now();
   const double seconds = std::chrono::duration<double>(end - start).count();
   writeMesh(arguments.output, plate.solid);
-  if (!arguments.report.empty()) writePlateReport(arguments.report, plate, arguments.output, seconds);
+  if (!arguments.report.empty()) writePlateReport(arguments.report, plate, plateOptions, arguments.output, seconds);
 
   const Eigen::Vector3d& c = design.patch.centre;
   std::printf("defect           centre (%.1f, %.1f, %.1f), border radius up to %.1f mm, spanned by the %s template\n", c.x(), c.y(), c.z(),

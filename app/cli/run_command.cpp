@@ -54,7 +54,8 @@ void addDemoCommand(CLI::App& app) {
   auto* command = app.add_subcommand("demo", "Run the bundled demo plan on the bundled skull data");
   command->footer(
       "Runs assets/plans/demo.plan.json, draws the skull with its defect and the implant from the left, from\n"
-      "above and from the front into pictures/ beside the products; then runs assets/plans/osteotomy.plan.json\n"
+      "above and from the front into pictures/ beside the products, the cranioplasty plate over the same\n"
+      "defect from the left, and the plate's hydroforming die; then runs assets/plans/osteotomy.plan.json\n"
       "(the skull cut by two planes, its frontal bone advanced) into osteotomy/ and draws it from the left; then\n"
       "assets/plans/templates.plan.json (frontal and occipital bone moved, a strip cutting template for each, as\n"
       "1:1 PDF, SVG and STL) into templates/, drawn before and after the segments are moved.");
@@ -64,15 +65,28 @@ void addDemoCommand(CLI::App& app) {
     const std::filesystem::path planFile = assetFolder() / "plans" / "demo.plan.json";
     runAndReport(planFile, output, false);
     const render::Scene scene = interaction::planScene(loadPlan(planFile), planFile, output);
+    // The implant and the plate are two ways to close the same defect: each drawn on the skull alone.
+    const auto without = [&](const std::string& name) {
+      render::Scene part = scene;
+      std::erase_if(part.meshes, [&](const render::SceneMesh& mesh) { return mesh.name == name; });
+      return part;
+    };
     PictureWriter pictures;
-    for (const auto view : {render::AnatomicalView::Left, render::AnatomicalView::Superior, render::AnatomicalView::Anterior}) {
-      const std::filesystem::path picture =
-          std::filesystem::path(output) / "pictures" / ("implant_" + std::string(render::anatomicalViewName(view)) + ".png");
+    const auto draw = [&](const render::Scene& drawn, render::AnatomicalView view, const std::string& stem) {
+      const std::filesystem::path picture = std::filesystem::path(output) / "pictures" / (stem + "_" + std::string(render::anatomicalViewName(view)) + ".png");
       PictureOptions options;
       options.view = view;
-      pictures.write(scene, options, picture);
+      pictures.write(drawn, options, picture);
       std::printf("  %s\n", picture.string().c_str());
-    }
+    };
+    for (const auto view : {render::AnatomicalView::Left, render::AnatomicalView::Superior, render::AnatomicalView::Anterior})
+      draw(without("plate.stl"), view, "implant");
+    draw(without("implant.stl"), render::AnatomicalView::Left, "plate");
+    // The die on its own, the plate on it.
+    render::Scene die;
+    die.meshes.push_back(interaction::meshFileObject(std::filesystem::path(output) / "die.stl", interaction::kBoneColour));
+    die.meshes.push_back(interaction::meshFileObject(std::filesystem::path(output) / "plate.stl", interaction::kPlateColour));
+    draw(die, render::AnatomicalView::Left, "die");
     const std::filesystem::path osteotomyPlan = assetFolder() / "plans" / "osteotomy.plan.json";
     const std::filesystem::path osteotomyFolder = std::filesystem::path(output) / "osteotomy";
     runAndReport(osteotomyPlan, osteotomyFolder.string(), false);

@@ -89,6 +89,13 @@ render::Scene planScene(const Plan& plan, const std::filesystem::path& planFile,
       scene.meshes.push_back(std::move(object));
       continue;
     }
+    if (const auto* plate = std::get_if<PlateProduct>(&product)) {
+      render::SceneMesh object = meshFileObject(madeFile(productsFolder / plate->file, planFile, productsFolder), kPlateColour);
+      object.opacity = kPlateOpacity;
+      scene.meshes.push_back(std::move(object));
+      continue;
+    }
+    if (std::holds_alternative<DieProduct>(product)) continue;
     const bool implant = std::holds_alternative<ImplantProduct>(product);
     const bool surface = std::holds_alternative<MeshFromVolumeProduct>(product) || std::holds_alternative<CleanMeshProduct>(product);
     if (surface && !firstSurface) firstSurface = &product;

@@ -195,7 +195,9 @@ cat >"$work/occiput/plan.json" <<JSON
  "entities": [{"type": "implant_design", "id": "implant-design-1", "skull": "occipital-defect", "template": "auto"}],
  "products": [{"type": "defect", "id": "occipital-defect", "input": "ct-skull", "file": "defective.stl", "piece_file": "piece.stl",
                "center": [311.0, 58.0, 485.0], "radius_mm": 20, "shape": "cylinder", "depth_mm": 30},
-              {"type": "implant", "id": "implant", "design": "implant-design-1", "file": "implant.stl", "compare_with": "occipital-defect"}]}
+              {"type": "implant", "id": "implant", "design": "implant-design-1", "file": "implant.stl", "compare_with": "occipital-defect"},
+              {"type": "plate", "id": "plate", "design": "implant-design-1", "file": "plate.stl"},
+              {"type": "die", "id": "die", "plate": "plate", "file": "die.stl", "blank_diameter_mm": 220}]}
 JSON
 check "occipital midline implant found" 0 "$calvaria" run "$work/occiput/plan.json" --out "$work/occiput/out" &&
   contains "occipital defect found as an opening" "$work/occiput/out/report.json" '"found_by": "opening"'
@@ -203,6 +205,14 @@ occiput() { sed -n '/"accuracy"/,$p' "$work/occiput/out/report.json" | grep -m1 
 within "occipital implant mean deviation" "$(occiput mean)" "<=" 1.0
 within "occipital implant HD95" "$(occiput hd95)" "<=" 2.0
 within "occipital implant Dice" "$(occiput dice_voxel_0_5_mm)" ">=" 0.85
+# The plan's plate over the same defect and its die, as `calvaria run` makes them: both closed, the
+# die millable; a die that names no plate before it is refused.
+contains "plan plate reported" "$work/occiput/out/report.json" '"type": "plate"' &&
+  contains "plan die reported" "$work/occiput/out/report.json" '"millable": true' &&
+  check "plan die solid" 0 "$calvaria" info "$work/occiput/out/die.stl" && contains "plan die watertight" "$work/out" "watertight       yes"
+sed 's/"plate": "plate", "file": "die.stl"/"plate": "implant", "file": "die.stl"/' "$work/occiput/plan.json" >"$work/occiput/bad_die.plan.json"
+check "plan die without a plate" 2 "$calvaria" run "$work/occiput/bad_die.plan.json" --out "$work/occiput/bad" &&
+  contains "plan die without a plate" "$work/err" 'names no plate product listed before this one'
 # The whole CT skull has no defect: its thin temporal bone, lost by the segmentation on both sides,
 # and its ears are openings off the midline, and are not taken for one.
 check "implant on the intact ct skull" 2 "$calvaria" implant "$work/occiput/skull_from_ct.stl" --out "$work/occiput/none.stl" &&
@@ -212,7 +222,7 @@ check "implant on the intact ct skull" 2 "$calvaria" implant "$work/occiput/skul
 # render: the demo's skull with its defect and its implant, as a PNG of the size asked for, the same
 # bytes every time; a bad size, a missing product or another format is bad input.
 check "render" 0 "$calvaria" render "$assets/plans/demo.plan.json" --products "$work/demo1" --view left --size 320x240 \
-  --out "$work/left.png" && contains "render" "$work/out" "320x240, left view, 2 meshes"
+  --out "$work/left.png" && contains "render" "$work/out" "320x240, left view, 3 meshes"
 contains "render png size" <(od -An -tx1 -j12 -N12 "$work/left.png" | tr -d ' \n'; echo) "4948445200000140000000f0"
 check "render again" 0 "$calvaria" render "$assets/plans/demo.plan.json" --products "$work/demo1" --view left --size 320x240 \
   --out "$work/left2.png" && { if cmp -s "$work/left.png" "$work/left2.png"; then passed=$((passed + 1)); else
@@ -376,7 +386,7 @@ check "die" 0 "$calvaria" die "$work/plate.stl" --blank 220 --out "$work/die.stl
 check "die trench overhangs" 2 "$calvaria" die "$work/plate.stl" --blank 220 --trench 2,3 --out "$work/refused_die.stl" &&
   contains "die trench overhangs" "$work/err" "deeper than half its width is an undercut"
 check "die from no plate" 2 "$calvaria" die "$work/implant.stl" --blank 220 --out "$work/refused_die.stl" &&
-  contains "die from no plate" "$work/err" "implant.stl: die: the plate"
+  contains "die from no plate" "$work/err" "implant.stl: die: the mesh is no plate"
 [[ ! -e "$work/refused_die.stl" ]] && passed=$((passed + 1)) || { echo "FAIL a refused die left a file"; failed=$((failed + 1)); }
 # The sphere template on the same defect: bent onto the bone next to it (the report and the output say
 # by how much at the centre), or with --plain-sphere the fitted sphere alone, another implant;

@@ -25,12 +25,31 @@ TemplateFiles templateFiles(const StripTemplateProduct& product) {
   return {product.file, stem + ".svg", stem + ".stl"};
 }
 
+PlateOptions plateOptionsOf(const PlateProduct& product) {
+  PlateOptions options;
+  options.overlapMm = product.overlapMm;
+  options.thicknessMm = product.thicknessMm;
+  options.smoothing = product.smoothing;
+  return options;
+}
+
+DieOptions dieOptionsOf(const DieProduct& product) {
+  DieOptions options;
+  options.extensionMm = product.extensionMm;
+  options.trenchWidthMm = product.trenchWidthMm;
+  options.trenchDepthMm = product.trenchDepthMm;
+  options.collarHeightMm = product.collarHeightMm;
+  options.toolRadiusMm = product.toolRadiusMm;
+  options.blankDiameterMm = product.blankDiameterMm;
+  return options;
+}
+
 const std::string& productId(const Product& product) {
   return std::visit([](const auto& p) -> const std::string& { return p.id; }, product);
 }
 std::string productType(const Product& product) {
-  static const char* const names[] = {"clean_mesh", "mesh_from_volume", "defect", "implant", "osteotomy", "strip_template"};
-  static_assert(std::variant_size_v<Product> == 6, "name every product type");
+  static const char* const names[] = {"clean_mesh", "mesh_from_volume", "defect", "implant", "osteotomy", "strip_template", "plate", "die"};
+  static_assert(std::variant_size_v<Product> == 8, "name every product type");
   return names[product.index()];
 }
 

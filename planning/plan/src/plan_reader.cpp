@@ -434,6 +434,41 @@ Product readProduct(const Json& json, const std::string& path, const std::filesy
     r.finish();
     return product;
   }
+  if (type == "plate") {
+    PlateProduct product;
+    product.id = r.string("id");
+    product.design = r.string("design");
+    product.file = outputFileName(r, product.id + ".stl");
+    product.overlapMm = r.number("overlap_mm", product.overlapMm);
+    product.thicknessMm = r.number("thickness_mm", product.thicknessMm);
+    if (r.has("smoothing_mm2")) product.smoothing = r.number("smoothing_mm2");
+    try {
+      checkPlateOptions(plateOptionsOf(product));
+    } catch (const Error& error) {
+      r.fail(r.at("id"), error.what());
+    }
+    r.finish();
+    return product;
+  }
+  if (type == "die") {
+    DieProduct product;
+    product.id = r.string("id");
+    product.plate = r.string("plate");
+    product.file = outputFileName(r, product.id + ".stl");
+    product.extensionMm = r.number("extension_mm", product.extensionMm);
+    product.trenchWidthMm = r.number("trench_width_mm", product.trenchWidthMm);
+    product.trenchDepthMm = r.number("trench_depth_mm", product.trenchDepthMm);
+    product.collarHeightMm = r.number("collar_height_mm", product.collarHeightMm);
+    product.toolRadiusMm = r.number("tool_radius_mm", product.toolRadiusMm);
+    product.blankDiameterMm = r.number("blank_diameter_mm", product.blankDiameterMm);
+    try {
+      checkDieOptions(dieOptionsOf(product));
+    } catch (const Error& error) {
+      r.fail(r.at("id"), error.what());
+    }
+    r.finish();
+    return product;
+  }
   r.fail(r.at("type"), "unknown product type \"" + type + "\"");
 }
 

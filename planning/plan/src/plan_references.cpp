@@ -78,6 +78,18 @@ void checkPlanReferences(const Plan& plan, const std::filesystem::path& file) {
           throw PlanError(file, where + ".compare_with", "names no defect product listed before this one: \"" + p->compareWith + "\"");
       }
     }
+    if (const auto* p = std::get_if<PlateProduct>(&product)) {
+      const Entity* entity = plan.findEntity(p->design);
+      if (!entity || !std::holds_alternative<ImplantDesignEntity>(*entity))
+        throw PlanError(file, where + ".design", "names no implant_design entity of this plan: \"" + p->design + "\"");
+      requireMesh(std::get<ImplantDesignEntity>(*entity).skull, "entity " + p->design + ".skull (used by " + where + ")");
+    }
+    if (const auto* p = std::get_if<DieProduct>(&product)) {
+      const bool plateBefore = std::any_of(plan.products.begin(), plan.products.begin() + static_cast<std::ptrdiff_t>(i), [&](const Product& earlier) {
+        return productId(earlier) == p->plate && std::holds_alternative<PlateProduct>(earlier);
+      });
+      if (!plateBefore) throw PlanError(file, where + ".plate", "names no plate product listed before this one: \"" + p->plate + "\"");
+    }
     if (const auto* p = std::get_if<StripTemplateProduct>(&product)) {
       const Entity* entity = plan.findEntity(p->design);
       if (!entity || !std::holds_alternative<StripTemplateEntity>(*entity))
@@ -112,9 +124,10 @@ void checkPlanReferences(const Plan& plan, const std::filesystem::path& file) {
     }
     for (const auto& [key, name] : productOutputFiles(product))
       if (!outputs.insert(name).second) throw PlanError(file, where + "." + key, "another product already writes \"" + name + "\"");
-    // An implant or a template is not bone to build on; an osteotomy makes several meshes, not one.
+    // An implant, a template, a plate or a die is not bone to build on; an osteotomy makes several meshes, not one.
     if (!std::holds_alternative<ImplantProduct>(product) && !std::holds_alternative<OsteotomyProduct>(product) &&
-        !std::holds_alternative<StripTemplateProduct>(product))
+        !std::holds_alternative<StripTemplateProduct>(product) && !std::holds_alternative<PlateProduct>(product) &&
+        !std::holds_alternative<DieProduct>(product))
       meshesSoFar.insert(productId(product));
   }
   for (std::size_t i = 0; i < plan.entities.size(); ++i)

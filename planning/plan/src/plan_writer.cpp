@@ -117,10 +117,31 @@ Json productJson(const Product& product) {
     j["paper"] = paperSizeName(p->paper);
     return j;
   }
+  if (const auto* p = std::get_if<PlateProduct>(&product)) {
+    j["design"] = p->design;
+    j["file"] = p->file;
+    j["overlap_mm"] = p->overlapMm;
+    j["thickness_mm"] = p->thicknessMm;
+    if (p->smoothing) j["smoothing_mm2"] = *p->smoothing;
+    return j;
+  }
+  if (const auto* p = std::get_if<DieProduct>(&product)) {
+    j["plate"] = p->plate;
+    j["file"] = p->file;
+    j["extension_mm"] = p->extensionMm;
+    j["trench_width_mm"] = p->trenchWidthMm;
+    j["trench_depth_mm"] = p->trenchDepthMm;
+    j["collar_height_mm"] = p->collarHeightMm;
+    j["tool_radius_mm"] = p->toolRadiusMm;
+    j["blank_diameter_mm"] = p->blankDiameterMm;
+    return j;
+  }
   std::visit(
       [&](const auto& p) {
         using Type = std::decay_t<decltype(p)>;
-        if constexpr (!std::is_same_v<Type, ImplantProduct> && !std::is_same_v<Type, StripTemplateProduct>) j["input"] = p.input;
+        if constexpr (!std::is_same_v<Type, ImplantProduct> && !std::is_same_v<Type, StripTemplateProduct> &&
+                      !std::is_same_v<Type, PlateProduct> && !std::is_same_v<Type, DieProduct>)
+          j["input"] = p.input;
         j["file"] = p.file;
       },
       product);

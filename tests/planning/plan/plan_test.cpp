@@ -26,7 +26,7 @@ TEST(Plan, DemoPlanLoads) {
   const Plan plan = loadPlan(kDemoPlan);
   EXPECT_EQ(plan.id, "demo-skull");
   EXPECT_EQ(plan.inputs.size(), 3u);
-  EXPECT_EQ(plan.products.size(), 5u);
+  EXPECT_EQ(plan.products.size(), 7u);
   ASSERT_TRUE(plan.inputs[0].sha256.has_value());
   EXPECT_TRUE(std::holds_alternative<MeshFromVolumeProduct>(plan.products[2]));
   EXPECT_EQ(std::get<MeshFromVolumeProduct>(plan.products[2]).iso, 0.5);  // given in the plan
@@ -37,6 +37,11 @@ TEST(Plan, DemoPlanLoads) {
   const Entity* design = plan.findEntity(std::get<ImplantProduct>(plan.products[4]).design);
   ASSERT_NE(design, nullptr);
   EXPECT_EQ(std::get<ImplantDesignEntity>(*design).skull, "skull-with-defect");
+  // A plate over the same defect, and its die.
+  ASSERT_TRUE(std::holds_alternative<PlateProduct>(plan.products[5]));
+  EXPECT_EQ(std::get<PlateProduct>(plan.products[5]).design, "implant-design-1");
+  ASSERT_TRUE(std::holds_alternative<DieProduct>(plan.products[6]));
+  EXPECT_EQ(std::get<DieProduct>(plan.products[6]).plate, "plate");
 }
 
 TEST(Plan, ErrorsNameTheFieldAtFault) {
@@ -104,6 +109,31 @@ TEST(Plan, ErrorsNameTheFieldAtFault) {
             "plan.json: products[1].template: names no strip_template entity of this plan: \"b\"");
   EXPECT_EQ(planErrorOf(minimalPlan(entities(R"({"type": "strip_template", "id": "t", "segment": "c", "main_points": [[0, 0, 0], [1, 0, 0]]})"), osteotomy + ", " + printout)),
             "plan.json: entity t.segment: names no bone_segment entity of this plan: \"c\"");
+}
+
+// Plates span an implant_design's defect; dies are pressed from a plate listed before them; their
+// sizes are refused as the core refuses them. Both read back to the same bytes.
+TEST(Plan, PlatesAndDiesAreCheckedAndReadBack) {
+  const std::string design = R"(, "entities": [{"type": "implant_design", "id": "d", "skull": "m"}])";
+  const std::string plate = R"({"type": "plate", "id": "pl", "design": "d", "overlap_mm": 12, "thickness_mm": 0.6, "smoothing_mm2": 2.5})";
+  const std::string die = R"({"type": "die", "id": "di", "plate": "pl", "extension_mm": 12, "trench_width_mm": 7, "trench_depth_mm": 2.5, "blank_diameter_mm": 200})";
+  const Plan plan = parsePlan(minimalPlan(design, plate + ", " + die), "plan.json");
+  const auto& readPlate = std::get<PlateProduct>(plan.products[0]);
+  EXPECT_EQ(readPlate.file, "pl.stl");
+  EXPECT_EQ(readPlate.overlapMm, 12.0);
+  EXPECT_EQ(readPlate.smoothing, 2.5);
+  const auto& readDie = std::get<DieProduct>(plan.products[1]);
+  EXPECT_EQ(readDie.plate, "pl");
+  EXPECT_EQ(readDie.trenchDepthMm, 2.5);
+  EXPECT_EQ(readDie.collarHeightMm, kDieCollarHeightMm);
+  EXPECT_EQ(formatPlan(parsePlan(formatPlan(plan), "saved.json")), formatPlan(plan));
+  EXPECT_EQ(planErrorOf(minimalPlan(design, R"({"type": "plate", "id": "pl", "design": "x"})")),
+            "plan.json: products[0].design: names no implant_design entity of this plan: \"x\"");
+  EXPECT_EQ(planErrorOf(minimalPlan(design, R"({"type": "plate", "id": "pl", "design": "d", "thickness_mm": 4})")),
+            "plan.json: products[0].id: plate: a thickness of 4 mm is outside 0.1-3 mm");
+  EXPECT_EQ(planErrorOf(minimalPlan(design, die + ", " + plate)), "plan.json: products[0].plate: names no plate product listed before this one: \"pl\"");
+  EXPECT_EQ(planErrorOf(minimalPlan(design, plate + R"(, {"type": "die", "id": "di", "plate": "pl", "trench_width_mm": 2, "trench_depth_mm": 3})")),
+            "plan.json: products[1].id: die: a trench 3 mm deep must be at least 6 mm wide (deeper than half its width is an undercut)");
 }
 
 TEST(Plan, NewerVersionIsRefusedWithAClearMessage) {

@@ -22,6 +22,10 @@ inline constexpr std::array<glm::vec3, 6> kSegmentColours{{{0.89f, 0.85f, 0.76f}
                                                           {0.85f, 0.85f, 0.55f}}};
 
 inline constexpr glm::vec3 kTemplateColour{0.30f, 0.62f, 0.78f};
+// A titanium cranioplasty plate, drawn see-through over the skull so that the bone under its
+// overlap shows.
+inline constexpr glm::vec3 kPlateColour{0.72f, 0.74f, 0.80f};
+inline constexpr float kPlateOpacity = 0.7f;
 // The aluminium foil a strip template is copied onto (template paper): drawn this far out from
 // the bone, so that it lies on it instead of flickering through it.
 inline constexpr double kTemplateFoilMm = 0.3;
@@ -31,8 +35,9 @@ inline constexpr double kTemplateFoilMm = 0.3;
 enum class SegmentPlacement { Planned, AsCut };
 
 // Without `productsFolder`: the plan's mesh inputs, as bone. With it: what `calvaria run` made there
-// (the skull with its defect as bone, each implant in the implant colour, each segment of an
-// osteotomy in its own tint, each strip template on its segment). Throws FileError for a
+// (the skull with its defect as bone, each implant in the implant colour, each plate see-through
+// over it, each segment of an osteotomy in its own tint, each strip template on its segment; a
+// hydroforming die is no part of the patient and is not shown). Throws FileError for a
 // product that is not made yet, naming it and how to make it.
 render::Scene planScene(const Plan& plan, const std::filesystem::path& planFile, const std::filesystem::path& productsFolder = {},
                 SegmentPlacement placement = SegmentPlacement::Planned);

@@ -37,6 +37,10 @@ ReportJson makeOsteotomy(const OsteotomyProduct& product, const ProductContext& 
 // Writes the PDF, SVG and STL of a strip_template entity's template.
 ReportJson makeStripTemplate(const StripTemplateProduct& product, const ProductContext& context);
 
+// The plate over an implant design's defect, and the die from a plate written earlier in the run.
+ReportJson makePlate(const PlateProduct& product, const ProductContext& context);
+ReportJson makeDie(const DieProduct& product, const ProductContext& context);
+
 // The figures of a mesh as they appear in every report.
 ReportJson statisticsJson(const MeshStatistics& stats);
 

@@ -11,6 +11,8 @@
 #include <variant>
 #include <vector>
 
+#include "calvaria/planning/plate/cranioplasty_plate.hpp"
+#include "calvaria/planning/plate/hydroforming_die.hpp"
 #include "calvaria/planning/strip_template/paper_size.hpp"
 
 namespace calvaria {
@@ -84,6 +86,32 @@ struct StripTemplateProduct {
   PaperSize paper = PaperSize::A4;
 };
 
+// The cranioplasty plate over the defect of an implant_design entity's skull (cranioplasty_plate.hpp):
+// the design's outer surface spans the defect, the plate overlaps the bone round it.
+struct PlateProduct {
+  std::string id;
+  std::string design;  // id of an implant_design entity
+  std::string file;
+  double overlapMm = kPlateOverlapMm;
+  double thicknessMm = kPlateThicknessMm;
+  std::optional<double> smoothing;  // mm²; absent: generalised cross-validation
+};
+
+// The hydroforming die of an earlier plate product (hydroforming_die.hpp).
+struct DieProduct {
+  std::string id;
+  std::string plate;  // id of a plate product listed before this one
+  std::string file;
+  double extensionMm = kDieExtensionMm;
+  double trenchWidthMm = kDieTrenchWidthMm, trenchDepthMm = kDieTrenchDepthMm;
+  double collarHeightMm = kDieCollarHeightMm;
+  double toolRadiusMm = kDieToolRadiusMm;
+  double blankDiameterMm = kDieBlankDiameterMm;
+};
+
+PlateOptions plateOptionsOf(const PlateProduct& product);
+DieOptions dieOptionsOf(const DieProduct& product);
+
 struct TemplateFiles {
   std::string pdf, svg, stl;
 };
@@ -92,7 +120,8 @@ TemplateFiles templateFiles(const StripTemplateProduct& product);
 // The file of an osteotomy's n-th segment (n from 1).
 std::string segmentFileName(const OsteotomyProduct& product, std::size_t n);
 
-using Product = std::variant<CleanMeshProduct, MeshFromVolumeProduct, DefectProduct, ImplantProduct, OsteotomyProduct, StripTemplateProduct>;
+using Product = std::variant<CleanMeshProduct, MeshFromVolumeProduct, DefectProduct, ImplantProduct, OsteotomyProduct, StripTemplateProduct,
+                             PlateProduct, DieProduct>;
 
 // The files a product writes into the run's folder, each with the field of the plan that names it
 // (an osteotomy's numbered segments are not listed: they follow from its `file`).

@@ -1,0 +1,35 @@
+#include "calvaria/planning/io/mesh_io.hpp"
+#include "calvaria/planning/plate/plate_report_object.hpp"
+#include "product_makers.hpp"
+
+namespace calvaria::detail {
+
+ReportJson makePlate(const PlateProduct& product, const ProductContext& context) {
+  const auto& entity = std::get<ImplantDesignEntity>(*context.plan.findEntity(product.design));
+  const ImplantDesign& design = *context.evaluation.implant(context.plan, entity);
+  if (context.progress) context.progress(0.6);
+  const TriMesh& skull = sourceMesh(entity.skull, context);
+  const CranioplastyPlate plate = makePlate(skull, design.solid.outerSurface, plateOptionsOf(product));
+  writeMesh(context.outputFolder / product.file, plate.solid);
+  ReportJson entry;
+  entry["design"] = entity.id;
+  const ReportJson figures = plateReportObject(plate, plateOptionsOf(product));
+  for (const auto& [key, value] : figures.items()) entry[key] = value;
+  return entry;
+}
+
+// From the plate's file as this run wrote it: the die is made from what goes to the press, as
+// `calvaria die` makes it.
+ReportJson makeDie(const DieProduct& product, const ProductContext& context) {
+  const auto& plateProduct = std::get<PlateProduct>(*context.plan.findProduct(product.plate));
+  const TriMesh plate = readMesh(context.outputFolder / plateProduct.file);
+  const HydroformingDie die = calvaria::makeDie(plate, dieOptionsOf(product));
+  writeMesh(context.outputFolder / product.file, die.solid);
+  ReportJson entry;
+  entry["plate"] = product.plate;
+  const ReportJson figures = dieReportObject(die, dieOptionsOf(product));
+  for (const auto& [key, value] : figures.items()) entry[key] = value;
+  return entry;
+}
+
+}  // namespace calvaria::detail
