@@ -9,7 +9,9 @@
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/geometry/grown_polygon.hpp"
 #include "calvaria/planning/geometry/thin_plate_spline.hpp"
+#include "calvaria/planning/mesh/mesh_boolean.hpp"
 #include "calvaria/planning/mesh/mesh_topology.hpp"
+#include "calvaria/planning/mesh/primitive_meshes.hpp"
 #include "calvaria/planning/mesh/self_intersection.hpp"
 #include "calvaria/planning/mesh/shell_thickening.hpp"
 #include "calvaria/planning/spatial/surface_index.hpp"
@@ -182,6 +184,14 @@ Eigen::Vector3d splineNormal(const ThinPlateSpline& spline, const PlateFrame& fr
   return (frame.axis - g.x() * frame.u - g.y() * frame.v).normalized();
 }
 
+// The solid less a cylinder through each hole (32 sides, reaching past both faces).
+TriMesh drilled(const TriMesh& solid, const std::vector<PlateHole>& holes, double thickness) {
+  TriMesh cylinders;
+  for (const PlateHole& hole : holes)
+    appendMesh(cylinders, cylinderMesh(hole.centre + 0.5 * thickness * hole.axis, hole.axis, 0.5 * hole.diameterMm, thickness + 1.0, 32));
+  return meshDifference(solid, cylinders);
+}
+
 }  // namespace
 
 void checkPlateOptions(const PlateOptions& options) {
@@ -192,6 +202,15 @@ void checkPlateOptions(const PlateOptions& options) {
   if (options.smoothing && (!std::isfinite(*options.smoothing) || *options.smoothing < 0.0))
     throw Error("plate: the smoothing must be 0 or more (or chosen by cross-validation)");
   if (options.fitPoints < 20) throw Error("plate: at least 20 fit points are needed");
+  if (options.screwSpacingMm && (!std::isfinite(*options.screwSpacingMm) || *options.screwSpacingMm < 5.0))
+    throw Error("plate: screw holes must be at least 5 mm apart");
+  if (!std::isfinite(options.screwDiameterMm) || options.screwDiameterMm < 0.5 || options.screwDiameterMm > 0.8 * options.overlapMm)
+    throw Error(fmt::format("plate: a screw hole of {} mm is outside 0.5 mm to 0.8 of the overlap", options.screwDiameterMm));
+  if (options.perforationSpacingMm && (!std::isfinite(*options.perforationSpacingMm) || *options.perforationSpacingMm < 3.0))
+    throw Error("plate: perforations must be at least 3 mm apart");
+  if (!std::isfinite(options.perforationDiameterMm) || options.perforationDiameterMm < 0.3 ||
+      (options.perforationSpacingMm && options.perforationDiameterMm > 0.5 * *options.perforationSpacingMm))
+    throw Error("plate: a perforation must be 0.3 mm or more across and at most half its spacing");
   if (!std::isfinite(options.boneWeight) || options.boneWeight < 1.0) throw Error("plate: the bone's weight must be 1 or more");
 }
 
@@ -362,6 +381,39 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
     const Eigen::Vector3d boneNormal = (frame.axis - (*planeFit)(1) * frame.u - (*planeFit)(2) * frame.v).normalized();
     const double cosine = std::clamp(splineNormal(spline, frame, q).dot(boneNormal), -1.0, 1.0);
     plate.borderSlopeChangeDegrees = std::max(plate.borderSlopeChangeDegrees, std::acos(cosine) * 180.0 / M_PI);
+  }
+  // Holes, cut through the solid along the plate's normal: screws along the middle of the overlap,
+  // perforations on a grid over the defect (clear of its border by their own spacing's half).
+  const auto holeAt = [&](const Eigen::Vector2d& q, double diameter) {
+    return PlateHole{frame.lift(q, spline(q)), splineNormal(spline, frame, q), diameter};
+  };
+  if (options.screwSpacingMm) {
+    const GridRegion middle = triangulateGrownPolygon(defect, 0.5 * options.overlapMm, options.gridMm);
+    const std::vector<int>& loop = middle.borders.front();
+    double along = 0.0, next = 0.0;
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      const Eigen::Vector2d a = middle.vertices[std::size_t(loop[k])], b = middle.vertices[std::size_t(loop[(k + 1) % loop.size()])];
+      const double length = (b - a).norm();
+      for (; next < along + length; next += *options.screwSpacingMm) plate.screwHoles.push_back(holeAt(a + (b - a) * ((next - along) / length), options.screwDiameterMm));
+      along += length;
+    }
+    // The last one too near the first along the loop: dropped.
+    if (plate.screwHoles.size() > 1 && along - (next - *options.screwSpacingMm) < 0.5 * *options.screwSpacingMm) plate.screwHoles.pop_back();
+  }
+  if (options.perforationSpacingMm) {
+    const double step = *options.perforationSpacingMm;
+    Eigen::Vector2d low = defect.front(), high = defect.front();
+    for (const Eigen::Vector2d& q : defect) low = low.cwiseMin(q), high = high.cwiseMax(q);
+    for (double x = std::floor(low.x() / step) * step; x <= high.x(); x += step)
+      for (double y = std::floor(low.y() / step) * step; y <= high.y(); y += step)
+        if (signedDistanceToPolygon(defect, Eigen::Vector2d(x, y)) < -0.5 * step)
+          plate.perforations.push_back(holeAt(Eigen::Vector2d(x, y), options.perforationDiameterMm));
+  }
+  if (!plate.screwHoles.empty() || !plate.perforations.empty()) {
+    std::vector<PlateHole> holes = plate.screwHoles;
+    holes.insert(holes.end(), plate.perforations.begin(), plate.perforations.end());
+    plate.solid = drilled(plate.solid, holes, options.thicknessMm);
+    plate.volume = signedVolume(plate.solid);
   }
   return plate;
 }

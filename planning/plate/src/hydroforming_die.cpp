@@ -283,10 +283,16 @@ PlateSheet plateSheetOf(const TriMesh& plateSolid) {
   if (sheet.thicknessMean > kPlateMostThicknessMm)
     throw Error(fmt::format("die: the mesh is no plate: it is {:.1f} mm thick on average (a plate is at most {} mm)", sheet.thicknessMean,
                             kPlateMostThicknessMm));
+  // The outline: the longest border (the others are screw holes and perforations).
   const std::vector<std::vector<int>> loops = boundaryLoops(sheet.inside);
-  if (loops.size() != 1) throw Error(fmt::format("die: the plate's inside has {} borders (one is needed: a plate without holes)", loops.size()));
-  sheet.outlineVertices = loops.front();
-  for (const int v : loops.front()) sheet.outline.push_back(sheet.inside.V.row(v).transpose());
+  if (loops.empty()) throw Error("die: the plate's inside has no border");
+  const auto length = [&](const std::vector<int>& loop) {
+    double sum = 0.0;
+    for (std::size_t k = 0; k < loop.size(); ++k) sum += (sheet.inside.V.row(loop[(k + 1) % loop.size()]) - sheet.inside.V.row(loop[k])).norm();
+    return sum;
+  };
+  sheet.outlineVertices = *std::max_element(loops.begin(), loops.end(), [&](const auto& a, const auto& b) { return length(a) < length(b); });
+  for (const int v : sheet.outlineVertices) sheet.outline.push_back(sheet.inside.V.row(v).transpose());
   return sheet;
 }
 

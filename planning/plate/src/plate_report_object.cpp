@@ -21,6 +21,13 @@ nlohmann::ordered_json plateReportObject(const CranioplastyPlate& plate, const P
   report["border_slope_change_degrees"] = plate.borderSlopeChangeDegrees;
   report["area_mm2"] = plate.area;
   report["volume_mm3"] = plate.volume;
+  const auto holes = [&](const std::vector<PlateHole>& list) {
+    nlohmann::ordered_json all = nlohmann::ordered_json::array();
+    for (const PlateHole& hole : list) all.push_back({{"centre", point(hole.centre)}, {"axis", point(hole.axis)}, {"diameter_mm", hole.diameterMm}});
+    return all;
+  };
+  report["screw_holes"] = holes(plate.screwHoles);
+  report["perforations"] = holes(plate.perforations);
   nlohmann::ordered_json outline = nlohmann::ordered_json::array();
   for (const Eigen::Vector3d& p : plate.outline) outline.push_back(point(p));
   report["outline"] = outline;

@@ -15,6 +15,7 @@
 #include "calvaria/planning/mesh/primitive_meshes.hpp"
 #include "calvaria/planning/mesh/self_intersection.hpp"
 #include "calvaria/planning/plate/cranioplasty_plate.hpp"
+#include "calvaria/planning/plate/hydroforming_die.hpp"
 #include "synthetic_meshes.hpp"
 
 namespace calvaria {
@@ -113,6 +114,46 @@ TEST(CranioplastyPlate, BridgesAVesselGrooveAndBendsNoTighterThanTheTool) {
   EXPECT_LT(overGroove, 0.3);  // bridged: not pressed to the groove's 1 mm floor
   std::printf("groove: plate on the bone beside it within %.3f mm, %.3f mm into it (1 mm deep); curvature %.3f/mm; smoothing %.3g\n",
               worst, overGroove, plate.maxCurvature, plate.smoothing);
+}
+
+// Screw holes every 15 mm along the middle of the overlap and perforations every 8 mm over the
+// defect: each a round hole through the solid (its volume less by the holes' cylinders), the solid
+// still closed and clean, each screw hole on the bone 5 mm beyond the defect, each perforation over
+// the defect; the die is still made from the drilled plate.
+TEST(CranioplastyPlate, ScrewHolesAndPerforationsAreCutThrough) {
+  const CutSphere cut = cutSphere(25.0, 25.0, Eigen::Vector3d::UnitZ(), Eigen::Isometry3d::Identity());
+  PlateOptions options;
+  options.screwSpacingMm = 15.0;
+  options.perforationSpacingMm = 8.0;
+  const CranioplastyPlate whole = makePlate(cut.skull, cut.cap);
+  const CranioplastyPlate plate = makePlate(cut.skull, cut.cap, options);
+  // The loop 5 mm beyond the defect (30 mm along the sphere, about 186 mm round): 12 holes.
+  EXPECT_GE(plate.screwHoles.size(), 11u);
+  EXPECT_LE(plate.screwHoles.size(), 13u);
+  for (const PlateHole& hole : plate.screwHoles) {
+    const double along = kRadius * std::acos(std::clamp(hole.centre.normalized().z(), -1.0, 1.0));
+    EXPECT_NEAR(along, 30.0, 0.6);
+    EXPECT_NEAR(hole.axis.dot(hole.centre.normalized()), 1.0, 1e-3);  // square to the plate
+    EXPECT_NEAR(hole.diameterMm, kPlateScrewDiameterMm, 1e-12);
+  }
+  // Perforations on an 8 mm grid at least 4 mm inside the 25 mm defect: 21 mm round the top, about 21.
+  EXPECT_GE(plate.perforations.size(), 15u);
+  for (const PlateHole& hole : plate.perforations) EXPECT_LT(kRadius * std::acos(std::clamp(hole.centre.normalized().z(), -1.0, 1.0)), 21.5);
+  EXPECT_TRUE(isWatertight(plate.solid));
+  EXPECT_EQ(selfIntersectingFacePairs(plate.solid), 0u);
+  double removed = 0.0;
+  for (const PlateHole& hole : plate.screwHoles) removed += M_PI * std::pow(0.5 * hole.diameterMm, 2) * kPlateThicknessMm;
+  for (const PlateHole& hole : plate.perforations) removed += M_PI * std::pow(0.5 * hole.diameterMm, 2) * kPlateThicknessMm;
+  EXPECT_NEAR(whole.volume - plate.volume, removed, 0.05 * removed);
+  DieOptions dieOptions;
+  dieOptions.blankDiameterMm = 200.0;
+  const HydroformingDie die = makeDie(plate.solid, dieOptions);
+  EXPECT_TRUE(isWatertight(die.solid));
+  std::printf("%zu screw holes, %zu perforations, %.1f mm3 removed (%.1f by the cylinders)\n", plate.screwHoles.size(), plate.perforations.size(),
+              whole.volume - plate.volume, removed);
+  PlateOptions bad;
+  bad.screwSpacingMm = 2.0;
+  EXPECT_THROW(makePlate(cut.skull, cut.cap, bad), Error);
 }
 
 TEST(CranioplastyPlate, ThicknessIsTheAskedOne) {

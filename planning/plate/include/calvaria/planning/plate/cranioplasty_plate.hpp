@@ -19,7 +19,9 @@ namespace calvaria {
 inline constexpr double kPlateOverlapMm = 10.0;    // beyond the defect's border onto sound bone
 inline constexpr double kPlateThicknessMm = 0.5;   // the paper's blanks are 0.2-0.7 mm
 inline constexpr double kPlateGridMm = 1.0;        // the spline evaluated on this grid
-inline constexpr std::size_t kPlateFitPoints = 600;  // heights the spline is fitted to, evenly over the region
+inline constexpr std::size_t kPlateFitPoints = 600;
+inline constexpr double kPlateScrewDiameterMm = 1.6;        // for the 1.5 mm cranial screws
+inline constexpr double kPlatePerforationDiameterMm = 1.5;  // for the cerebrospinal fluid  // heights the spline is fitted to, evenly over the region
 // The bone's heights count this many times the reconstruction's in the spline's fit: the bone is
 // measured, the reconstruction a guess, so the plate lies on the bone and the smoothing goes to the defect.
 inline constexpr double kPlateBoneWeight = 100.0;
@@ -34,8 +36,20 @@ struct PlateOptions {
   double thicknessMm = kPlateThicknessMm;
   std::optional<double> smoothing;  // mm² on the spline's diagonal; none: generalised cross-validation
   double boneWeight = kPlateBoneWeight;
+  // Screw holes proposed along the middle of the overlap, this far apart (none: no holes), and a
+  // grid of perforations over the defect at this spacing (none: none).
+  std::optional<double> screwSpacingMm;
+  double screwDiameterMm = kPlateScrewDiameterMm;
+  std::optional<double> perforationSpacingMm;
+  double perforationDiameterMm = kPlatePerforationDiameterMm;
   double gridMm = kPlateGridMm;
   std::size_t fitPoints = kPlateFitPoints;
+};
+
+// A hole cut through the plate along its normal: its middle on the inside.
+struct PlateHole {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero(), axis = Eigen::Vector3d::UnitZ();
+  double diameterMm = 0.0;
 };
 
 struct CranioplastyPlate {
@@ -54,6 +68,7 @@ struct CranioplastyPlate {
   double borderSlopeChangeDegrees = 0.0;
   double area = 0.0, volume = 0.0;  // mm² of the inside, mm³
   double thicknessMean = 0.0, thicknessSd = 0.0;  // mm, the outside's vertices to the inside
+  std::vector<PlateHole> screwHoles, perforations;  // cut through `solid` (not through `inside`)
 };
 
 // `skull`: the skull with the defect (outward). `defectSurface`: the outer surface across the defect,
