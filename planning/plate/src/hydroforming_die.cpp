@@ -220,12 +220,13 @@ class DieTop {
 // The top's largest concave curvature at q (1/mm; a hollow bends up toward the tool): the second
 // fundamental form of the graph against the first, by central differences.
 double hollowCurvature(const DieTop& top, const Eigen::Vector2d& q, double h) {
-  const double centre = top(q);
+  // Each height once: the top walks the whole outline for every one.
   const Eigen::Vector2d x(h, 0.0), y(0.0, h);
-  const Eigen::Vector2d g((top(q + x) - top(q - x)) / (2 * h), (top(q + y) - top(q - y)) / (2 * h));
+  const double centre = top(q), east = top(q + x), west = top(q - x), north = top(q + y), south = top(q - y);
+  const Eigen::Vector2d g((east - west) / (2 * h), (north - south) / (2 * h));
   Eigen::Matrix2d hessian;
-  hessian(0, 0) = (top(q + x) - 2 * centre + top(q - x)) / (h * h);
-  hessian(1, 1) = (top(q + y) - 2 * centre + top(q - y)) / (h * h);
+  hessian(0, 0) = (east - 2 * centre + west) / (h * h);
+  hessian(1, 1) = (north - 2 * centre + south) / (h * h);
   hessian(0, 1) = hessian(1, 0) = (top(q + x + y) - top(q + x - y) - top(q - x + y) + top(q - x - y)) / (4 * h * h);
   const Eigen::Matrix2d second = hessian / std::sqrt(1.0 + g.squaredNorm());
   const Eigen::Matrix2d first = Eigen::Matrix2d::Identity() + g * g.transpose();
