@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -88,8 +89,23 @@ int main(int argc, char** argv) {
         ImplantDesignOptions options;
         options.defectCentre = spec.centre;
         const ImplantDesign design = designImplant(defect.defective, options);
-        const auto start = std::chrono::steady_clock::now();
-        const CranioplastyPlate plate = makePlate(defect.defective, design.solid.outerSurface);
+        // Where the overlap runs off the bone, narrowed toward that side as a surgeon would (5 mm),
+        // up to three sides; the narrowed sides are printed after the row.
+        PlateOptions plateOptions;
+        std::string narrowed;
+        std::optional<CranioplastyPlate> made;
+        auto start = std::chrono::steady_clock::now();
+        while (!made) {
+          try {
+            start = std::chrono::steady_clock::now();
+            made = makePlate(defect.defective, design.solid.outerSurface, plateOptions);
+          } catch (const PlateOverlapOffBone& offBone) {
+            if (plateOptions.sideOverlaps.size() == 3) throw;
+            plateOptions.sideOverlaps.push_back({offBone.side(), 5.0});
+            narrowed += std::string(narrowed.empty() ? "" : ", ") + patientSideName(offBone.side()) + " 5 mm";
+          }
+        }
+        const CranioplastyPlate& plate = *made;
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const TriMesh truth = outerFacesAlong(defect.piece, design.patch);
         const OneWay toPlate = oneWayDistance(truth, plate.inside), toImplant = oneWayDistance(truth, design.solid.outerSurface);
@@ -102,7 +118,8 @@ int main(int argc, char** argv) {
           const auto dieStart = std::chrono::steady_clock::now();
           const HydroformingDie die = makeDie(plate.solid, dieOptions);
           const double dieSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - dieStart).count();
-          std::printf("%5.0f %6.2f %5.2f  left out %d\n", die.neededBlankDiameterMm, die.smallestHollowRadiusMm, dieSeconds, plate.heightsLeftOut);
+          std::printf("%5.0f %6.2f %5.2f  left out %d%s%s\n", die.neededBlankDiameterMm, die.smallestHollowRadiusMm, dieSeconds, plate.heightsLeftOut,
+                      narrowed.empty() ? "" : ", overlap toward ", narrowed.c_str());
         } catch (const Error& error) {
           std::printf("die failed: %s\n", error.what());
         }

@@ -42,7 +42,7 @@ planning_room(geometry ROOMS common
 
 planning_room(mesh ROOMS common
   SOURCES src/tri_mesh.cpp src/mesh_topology.cpp src/mesh_repair.cpp src/mesh_simplify.cpp src/mesh_boolean.cpp
-          src/primitive_meshes.cpp src/surface_sampling.cpp src/self_intersection.cpp src/shell_thickening.cpp
+          src/short_edge_collapse.cpp src/primitive_meshes.cpp src/surface_sampling.cpp src/self_intersection.cpp src/shell_thickening.cpp
           src/cgal_surface_mesh.cpp
   PRIVATE CGAL::CGAL)
 
@@ -76,8 +76,9 @@ planning_room(strip_template ROOMS geometry mesh spatial io cutting
           src/template_positioning.cpp src/template_printout.cpp
   PRIVATE CGAL::CGAL PkgConfig::cairo)
 
-planning_room(plate ROOMS geometry mesh spatial
-  SOURCES src/cranioplasty_plate.cpp src/hydroforming_die.cpp src/plate_report_object.cpp
+planning_room(plate ROOMS geometry mesh spatial io
+  SOURCES src/cranioplasty_plate.cpp src/hydroforming_die.cpp src/plate_report_object.cpp src/plate_drawing.cpp
+          src/plate_drawing_files.cpp
   PRIVATE CGAL::CGAL)
 
 planning_room(plan ROOMS geometry mesh spatial volume io cutting implant strip_template plate
@@ -94,7 +95,7 @@ add_library(calvaria::planning ALIAS planning)
 
 # GCC 12 reports false -Wmaybe-uninitialized positives inside CGAL's filtered predicates and Boost.Geometry.
 set_source_files_properties(mesh/src/mesh_boolean.cpp mesh/src/mesh_simplify.cpp mesh/src/cgal_surface_mesh.cpp
-                            mesh/src/self_intersection.cpp implant/src/marker_triangulation.cpp
+                            mesh/src/short_edge_collapse.cpp mesh/src/self_intersection.cpp implant/src/marker_triangulation.cpp
                             strip_template/src/template_mesh.cpp strip_template/src/template_unfolding.cpp
                             PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 # The exact geometry (CGAL's corefinement and self-intersection tests, the cut paths' kerf) is

@@ -32,10 +32,12 @@ add_executable(planning_tests
   planning/mesh/mesh_repair_test.cpp
   planning/mesh/mesh_simplify_test.cpp
   planning/mesh/mesh_topology_test.cpp
+  planning/mesh/short_edge_collapse_test.cpp
   planning/mesh/tri_mesh_test.cpp
   planning/plan/implant_plan_test.cpp
   planning/plate/cranioplasty_plate_test.cpp
   planning/plate/hydroforming_die_test.cpp
+  planning/plate/plate_drawing_test.cpp
   planning/plan/plan_evaluation_test.cpp
   planning/plan/plan_run_test.cpp
   planning/plan/plan_test.cpp

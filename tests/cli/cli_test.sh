@@ -206,8 +206,10 @@ within "occipital implant mean deviation" "$(occiput mean)" "<=" 1.0
 within "occipital implant HD95" "$(occiput hd95)" "<=" 2.0
 within "occipital implant Dice" "$(occiput dice_voxel_0_5_mm)" ">=" 0.85
 # The plan's plate over the same defect and its die, as `calvaria run` makes them: both closed, the
-# die millable; a die that names no plate before it is refused.
+# die millable, the plate's cutting outline beside it; a die that names no plate before it is refused.
 contains "plan plate reported" "$work/occiput/out/report.json" '"type": "plate"' &&
+  contains "plan plate outline reported" "$work/occiput/out/report.json" '"plate_outline.dxf"' &&
+  check "plan plate outline written" 0 test -s "$work/occiput/out/plate_outline.svg" &&
   contains "plan die reported" "$work/occiput/out/report.json" '"millable": true' &&
   check "plan die solid" 0 "$calvaria" info "$work/occiput/out/die.stl" && contains "plan die watertight" "$work/out" "watertight       yes"
 sed 's/"plate": "plate", "file": "die.stl"/"plate": "implant", "file": "die.stl"/' "$work/occiput/plan.json" >"$work/occiput/bad_die.plan.json"
@@ -374,6 +376,33 @@ check "plate too thick" 2 "$calvaria" plate "$defective" --thickness 5 --out "$w
   contains "plate too thick" "$work/err" "a thickness of 5 mm is outside 0.1-3 mm"
 check "plate smoothing" 2 "$calvaria" plate "$defective" --smoothing lots --out "$work/refused_plate.stl" &&
   contains "plate smoothing" "$work/err" "--smoothing: expected gcv or a number"
+# With screw holes every 12 mm round the overlap and perforations every 5 mm over the defect: still
+# closed once written as STL's floats, the holes counted and reported. Its cutting outline as DXF,
+# read by ezdxf (another program): no errors in its audit, one closed outline on CUT, one closed
+# loop on HOLES per hole in the report; as SVG with one path per loop.
+check "plate with holes" 0 "$calvaria" plate "$defective" --defect-center 350.1,-3.7,525.8 --screw-holes 12 --perforations 5 \
+  --out "$work/drilled_plate.stl" --report "$work/drilled_plate.json" --outline "$work/outline.dxf" --outline "$work/outline.svg" &&
+  contains "plate holes printed" "$work/out" "screw holes of 1.6 mm" &&
+  contains "plate holes reported" "$work/drilled_plate.json" '"diameter_mm": 1.5' &&
+  check "drilled plate solid" 0 "$calvaria" info "$work/drilled_plate.stl" && contains "drilled plate watertight" "$work/out" "watertight       yes" &&
+  check "outline dxf read by ezdxf" 0 /usr/bin/python3 -c '
+import json, sys, ezdxf
+doc = ezdxf.readfile(sys.argv[1])
+report = json.load(open(sys.argv[2]))
+holes = len(report["screw_holes"]) + len(report["perforations"])
+loops = {layer: [e for e in doc.modelspace().query("POLYLINE") if e.dxf.layer == layer] for layer in ("CUT", "HOLES")}
+assert len(doc.audit().errors) == 0, "audit errors"
+assert len(loops["CUT"]) == 1 and len(loops["HOLES"]) == holes > 0, (len(loops["CUT"]), len(loops["HOLES"]), holes)
+assert all(e.is_closed for e in loops["CUT"] + loops["HOLES"]), "an open loop"
+print(holes, "holes")' "$work/outline.dxf" "$work/drilled_plate.json" &&
+  { paths=$(grep -c '<path id="' "$work/outline.svg"); loops=$(($(grep -o '"diameter_mm"' "$work/drilled_plate.json" | wc -l) + 1))
+    if [[ "$paths" == "$loops" ]]; then passed=$((passed + 1)); else echo "FAIL the outline svg has $paths paths for $loops loops"; failed=$((failed + 1)); fi; }
+check "plate overlap side" 2 "$calvaria" plate "$defective" --overlap-side lower=4 --out "$work/refused_plate.stl" &&
+  contains "plate overlap side" "$work/err" "--overlap-side: expected SIDE=MM with SIDE left, right"
+check "plate outline format" 2 "$calvaria" plate "$defective" --outline "$work/outline.pdf" --out "$work/refused_plate.stl" &&
+  contains "plate outline format" "$work/err" "the cutting outline is written as .svg or .dxf"
+check "plate screw holes too close" 2 "$calvaria" plate "$defective" --screw-holes 3 --out "$work/refused_plate.stl" &&
+  contains "plate screw holes too close" "$work/err" "screw holes must be at least 5 mm apart"
 [[ ! -e "$work/refused_plate.stl" ]] && passed=$((passed + 1)) || { echo "FAIL a refused plate left a file"; failed=$((failed + 1)); }
 # Its hydroforming die: the 150 mm blank does not cover this plate with its extension and collar (the
 # refusal names the diameter needed); with a larger blank the die is a closed block, millable with the

@@ -24,16 +24,24 @@ double signedDistanceToPolygon(const std::vector<Eigen::Vector2d>& polygon, cons
 }
 
 GridRegion triangulateGrownPolygon(const std::vector<Eigen::Vector2d>& polygon, double distance, double gridMm) {
+  if (!std::isfinite(distance) || distance < 0.0) throw Error("grown polygon: the distance must be 0 or more");
+  return triangulateGrownPolygon(polygon, [distance](const Eigen::Vector2d&) { return distance; }, distance, gridMm);
+}
+
+GridRegion triangulateGrownPolygon(const std::vector<Eigen::Vector2d>& polygon, const std::function<double(const Eigen::Vector2d&)>& distanceAt,
+                                   double largest, double gridMm) {
   if (polygon.size() < 3) throw Error("grown polygon: at least 3 points are needed");
   for (const Eigen::Vector2d& p : polygon)
     if (!p.allFinite()) throw Error("grown polygon: a point is not finite");
-  if (!std::isfinite(distance) || distance < 0.0) throw Error("grown polygon: the distance must be 0 or more");
+  if (!std::isfinite(largest) || largest < 0.0) throw Error("grown polygon: the largest distance must be 0 or more");
+  // Beyond the grown border, ≤ 0 inside.
+  const auto valueAt = [&](const Eigen::Vector2d& q) { return signedDistanceToPolygon(polygon, q) - distanceAt(q); };
   if (!std::isfinite(gridMm) || gridMm <= 0.0) throw Error("grown polygon: the grid step must be more than 0");
   Eigen::Vector2d low = polygon.front(), high = polygon.front();
   for (const Eigen::Vector2d& p : polygon) low = low.cwiseMin(p), high = high.cwiseMax(p);
   // A margin of two squares beyond the grown region: every border crosses inner squares.
-  low -= Eigen::Vector2d::Constant(distance + 2.0 * gridMm);
-  high += Eigen::Vector2d::Constant(distance + 2.0 * gridMm);
+  low -= Eigen::Vector2d::Constant(largest + 2.0 * gridMm);
+  high += Eigen::Vector2d::Constant(largest + 2.0 * gridMm);
   const int nx = int(std::ceil((high.x() - low.x()) / gridMm)), ny = int(std::ceil((high.y() - low.y()) / gridMm));
   if (double(nx) * double(ny) > 16e6) throw Error("grown polygon: the grid would have more than 16 million squares");
 
@@ -46,13 +54,13 @@ GridRegion triangulateGrownPolygon(const std::vector<Eigen::Vector2d>& polygon, 
   for (int j = 0; j <= ny; ++j)
     for (int i = 0; i <= nx; ++i) {
       const Eigen::Vector2d q = low + gridMm * Eigen::Vector2d(i, j);
-      double v = signedDistanceToPolygon(polygon, q) - distance;
+      double v = valueAt(q);
       Eigen::Vector2d at = q;
       if (std::abs(v) < 0.05 * gridMm) {
-        // Along the distance's gradient to where it is the distance.
+        // Along the value's gradient to where it is 0.
         const double e = 0.01 * gridMm;
-        const Eigen::Vector2d gradient(signedDistanceToPolygon(polygon, q + Eigen::Vector2d(e, 0)) - signedDistanceToPolygon(polygon, q - Eigen::Vector2d(e, 0)),
-                                       signedDistanceToPolygon(polygon, q + Eigen::Vector2d(0, e)) - signedDistanceToPolygon(polygon, q - Eigen::Vector2d(0, e)));
+        const Eigen::Vector2d gradient(valueAt(q + Eigen::Vector2d(e, 0)) - valueAt(q - Eigen::Vector2d(e, 0)),
+                                       valueAt(q + Eigen::Vector2d(0, e)) - valueAt(q - Eigen::Vector2d(0, e)));
         if (gradient.squaredNorm() > 1e-12) at = q - v * gradient * (2.0 * e) / gradient.squaredNorm();
         v = 0.0;
       }

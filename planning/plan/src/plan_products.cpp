@@ -17,6 +17,10 @@ std::vector<std::pair<std::string, std::string>> productOutputFiles(const Produc
     const TemplateFiles files = templateFiles(*strips);
     return {{"file", files.pdf}, {"file (its SVG)", files.svg}, {"file (its STL)", files.stl}};
   }
+  if (const auto* plate = std::get_if<PlateProduct>(&product)) {
+    const PlateFiles files = plateFiles(*plate);
+    return {{"file", files.solid}, {"file (its outline as SVG)", files.outlineSvg}, {"file (its outline as DXF)", files.outlineDxf}};
+  }
   return {{"file", std::visit([](const auto& p) { return p.file; }, product)}};
 }
 
@@ -25,11 +29,21 @@ TemplateFiles templateFiles(const StripTemplateProduct& product) {
   return {product.file, stem + ".svg", stem + ".stl"};
 }
 
+PlateFiles plateFiles(const PlateProduct& product) {
+  const std::string stem = std::filesystem::path(product.file).stem().string();
+  return {product.file, stem + "_outline.svg", stem + "_outline.dxf"};
+}
+
 PlateOptions plateOptionsOf(const PlateProduct& product) {
   PlateOptions options;
   options.overlapMm = product.overlapMm;
+  options.sideOverlaps = product.sideOverlaps;
   options.thicknessMm = product.thicknessMm;
   options.smoothing = product.smoothing;
+  options.screwSpacingMm = product.screwSpacingMm;
+  options.screwDiameterMm = product.screwDiameterMm;
+  options.perforationSpacingMm = product.perforationSpacingMm;
+  options.perforationDiameterMm = product.perforationDiameterMm;
   return options;
 }
 

@@ -440,8 +440,21 @@ Product readProduct(const Json& json, const std::string& path, const std::filesy
     product.design = r.string("design");
     product.file = outputFileName(r, product.id + ".stl");
     product.overlapMm = r.number("overlap_mm", product.overlapMm);
+    if (r.has("overlap_by_side_mm")) {
+      const Json& given = r.field("overlap_by_side_mm");
+      ObjectReader sides(given, r.at("overlap_by_side_mm"), file);
+      for (const auto& [name, value] : given.items())
+        if (!patientSideNamed(name)) sides.fail(sides.at(name), "expected left, right, anterior, posterior, superior or inferior");
+      for (const PatientSide side : kPatientSides)
+        if (sides.has(patientSideName(side))) product.sideOverlaps.push_back({side, sides.number(patientSideName(side))});
+      sides.finish();
+    }
     product.thicknessMm = r.number("thickness_mm", product.thicknessMm);
     if (r.has("smoothing_mm2")) product.smoothing = r.number("smoothing_mm2");
+    if (r.has("screw_spacing_mm")) product.screwSpacingMm = r.number("screw_spacing_mm");
+    product.screwDiameterMm = r.number("screw_diameter_mm", product.screwDiameterMm);
+    if (r.has("perforation_spacing_mm")) product.perforationSpacingMm = r.number("perforation_spacing_mm");
+    product.perforationDiameterMm = r.number("perforation_diameter_mm", product.perforationDiameterMm);
     try {
       checkPlateOptions(plateOptionsOf(product));
     } catch (const Error& error) {

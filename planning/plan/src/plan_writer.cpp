@@ -121,8 +121,18 @@ Json productJson(const Product& product) {
     j["design"] = p->design;
     j["file"] = p->file;
     j["overlap_mm"] = p->overlapMm;
+    if (!p->sideOverlaps.empty()) {
+      Json sides = Json::object();
+      for (const SideOverlap& side : p->sideOverlaps) sides[patientSideName(side.side)] = side.mm;
+      j["overlap_by_side_mm"] = sides;
+    }
     j["thickness_mm"] = p->thicknessMm;
     if (p->smoothing) j["smoothing_mm2"] = *p->smoothing;
+    if (p->screwSpacingMm) j["screw_spacing_mm"] = *p->screwSpacingMm;
+    if (p->screwSpacingMm || p->screwDiameterMm != kPlateScrewDiameterMm) j["screw_diameter_mm"] = p->screwDiameterMm;
+    if (p->perforationSpacingMm) j["perforation_spacing_mm"] = *p->perforationSpacingMm;
+    if (p->perforationSpacingMm || p->perforationDiameterMm != kPlatePerforationDiameterMm)
+      j["perforation_diameter_mm"] = p->perforationDiameterMm;
     return j;
   }
   if (const auto* p = std::get_if<DieProduct>(&product)) {

@@ -14,6 +14,7 @@
 #include "calvaria/planning/mesh/primitive_meshes.hpp"
 #include "calvaria/planning/mesh/self_intersection.hpp"
 #include "calvaria/planning/mesh/shell_thickening.hpp"
+#include "calvaria/planning/mesh/short_edge_collapse.hpp"
 #include "calvaria/planning/spatial/surface_index.hpp"
 
 namespace calvaria {
@@ -68,6 +69,19 @@ struct RegionHeights {
   std::vector<bool> onBone;
 };
 
+// The patient's side that faces the region's point q (the frame's origin the defect's centre) most
+// squarely: the largest (d · ŝ)|s| of SideOverlap's blend.
+PatientSide sideFacing(const PlateFrame& frame, const Eigen::Vector2d& q) {
+  PatientSide best = PatientSide::Superior;
+  double most = -1.0;
+  for (const PatientSide side : kPatientSides) {
+    const Eigen::Vector3d direction = patientDirection(side);
+    const double along = q.normalized().dot(Eigen::Vector2d(frame.u.dot(direction), frame.v.dot(direction)));
+    if (along > most) most = along, best = side;
+  }
+  return best;
+}
+
 // Inside the defect only the reconstruction counts (a ray through the hole meets bone deep below);
 // outside it, whichever of the bone and the reconstruction comes first (the outermost surface, where
 // the reconstruction's edge lies over the rim). A point inside the defect that the reconstruction
@@ -85,8 +99,11 @@ RegionHeights heightsOver(const std::vector<Eigen::Vector2d>& points, const std:
       if (boneHit && (!hit || boneHit->distance < hit->distance)) hit = boneHit, onBone = true;
       if (!hit) {
         const Eigen::Vector3d where = frame.lift(q, 0.0);
-        throw Error(fmt::format("plate: the overlap runs off the bone near ({:.1f}, {:.1f}, {:.1f}) mm; give a smaller overlap", where.x(),
-                                where.y(), where.z()));
+        const PatientSide side = sideFacing(frame, q);
+        throw PlateOverlapOffBone(fmt::format("plate: the overlap runs off the bone toward {} near ({:.1f}, {:.1f}, {:.1f}) mm; give a smaller "
+                                              "overlap there (--overlap-side {}=MM)",
+                                              patientSideName(side), where.x(), where.y(), where.z(), patientSideName(side)),
+                                  side, where);
       }
     }
     if (!hit) continue;
@@ -184,18 +201,69 @@ Eigen::Vector3d splineNormal(const ThinPlateSpline& spline, const PlateFrame& fr
   return (frame.axis - g.x() * frame.u - g.y() * frame.v).normalized();
 }
 
-// The solid less a cylinder through each hole (32 sides, reaching past both faces).
+// The overlap at a point of the region, seen from the defect's centre (SideOverlap's blend).
+class OverlapRound {
+ public:
+  OverlapRound(const PlateOptions& options, const PlateFrame& frame, const Eigen::Vector2d& centre) : centre_(centre), overlap_(options.overlapMm) {
+    for (const PatientSide side : kPatientSides) {
+      const Eigen::Vector3d direction = patientDirection(side);
+      const Eigen::Vector2d onPlane(frame.u.dot(direction), frame.v.dot(direction));
+      double mm = options.overlapMm;
+      for (const SideOverlap& given : options.sideOverlaps)
+        if (given.side == side) mm = given.mm;
+      if (onPlane.norm() > 1e-6) sides_.push_back({onPlane, mm});
+    }
+  }
+  double operator()(const Eigen::Vector2d& q) const {
+    const Eigen::Vector2d d = q - centre_;
+    if (d.norm() < 1e-9) return overlap_;
+    double weights = 0.0, sum = 0.0;
+    for (const auto& [onPlane, mm] : sides_) {
+      const double along = std::max(0.0, d.normalized().dot(onPlane));  // (d · ŝ) |s|
+      weights += along * along;
+      sum += along * along * mm;
+    }
+    return weights > 0.0 ? sum / weights : overlap_;
+  }
+
+ private:
+  Eigen::Vector2d centre_;
+  double overlap_;
+  std::vector<std::pair<Eigen::Vector2d, double>> sides_;
+};
+
+// The solid less a cylinder through each hole (32 sides, reaching past both faces), without the
+// slivers where the cut's corners fall a hair from the grid's (they would not survive STL's floats).
 TriMesh drilled(const TriMesh& solid, const std::vector<PlateHole>& holes, double thickness) {
   TriMesh cylinders;
   for (const PlateHole& hole : holes)
     appendMesh(cylinders, cylinderMesh(hole.centre + 0.5 * thickness * hole.axis, hole.axis, 0.5 * hole.diameterMm, thickness + 1.0, 32));
-  return meshDifference(solid, cylinders);
+  return withoutShortEdges(meshDifference(solid, cylinders));
 }
 
 }  // namespace
 
+double smallestOverlap(const PlateOptions& options) {
+  double smallest = options.overlapMm;
+  for (const SideOverlap& side : options.sideOverlaps) smallest = std::min(smallest, side.mm);
+  return smallest;
+}
+
+double largestOverlap(const PlateOptions& options) {
+  double largest = options.overlapMm;
+  for (const SideOverlap& side : options.sideOverlaps) largest = std::max(largest, side.mm);
+  return largest;
+}
+
 void checkPlateOptions(const PlateOptions& options) {
   if (!std::isfinite(options.overlapMm) || options.overlapMm <= 0.0) throw Error("plate: the overlap must be more than 0 mm");
+  for (std::size_t i = 0; i < options.sideOverlaps.size(); ++i) {
+    const SideOverlap& side = options.sideOverlaps[i];
+    if (!std::isfinite(side.mm) || side.mm <= 0.0)
+      throw Error(fmt::format("plate: the overlap toward {} must be more than 0 mm", patientSideName(side.side)));
+    for (std::size_t j = 0; j < i; ++j)
+      if (options.sideOverlaps[j].side == side.side) throw Error(fmt::format("plate: the overlap toward {} is given twice", patientSideName(side.side)));
+  }
   if (!std::isfinite(options.thicknessMm) || options.thicknessMm < 0.1 || options.thicknessMm > 3.0)
     throw Error(fmt::format("plate: a thickness of {} mm is outside 0.1-3 mm", options.thicknessMm));
   if (!std::isfinite(options.gridMm) || options.gridMm < 0.1 || options.gridMm > 5.0) throw Error("plate: the grid must be 0.1-5 mm");
@@ -204,8 +272,10 @@ void checkPlateOptions(const PlateOptions& options) {
   if (options.fitPoints < 20) throw Error("plate: at least 20 fit points are needed");
   if (options.screwSpacingMm && (!std::isfinite(*options.screwSpacingMm) || *options.screwSpacingMm < 5.0))
     throw Error("plate: screw holes must be at least 5 mm apart");
-  if (!std::isfinite(options.screwDiameterMm) || options.screwDiameterMm < 0.5 || options.screwDiameterMm > 0.8 * options.overlapMm)
+  if (!std::isfinite(options.screwDiameterMm) || options.screwDiameterMm < 0.5 || options.screwDiameterMm > 0.8 * smallestOverlap(options))
     throw Error(fmt::format("plate: a screw hole of {} mm is outside 0.5 mm to 0.8 of the overlap", options.screwDiameterMm));
+  if (options.screwSpacingMm && options.screwDiameterMm > 0.5 * *options.screwSpacingMm)
+    throw Error("plate: a screw hole must be at most half its spacing across");
   if (options.perforationSpacingMm && (!std::isfinite(*options.perforationSpacingMm) || *options.perforationSpacingMm < 3.0))
     throw Error("plate: perforations must be at least 3 mm apart");
   if (!std::isfinite(options.perforationDiameterMm) || options.perforationDiameterMm < 0.3 ||
@@ -235,14 +305,16 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
     // The fit points: a grid over the region grown kFitMarginMm more (a spline bends at the edge of
     // its data: the plate's edge stays inside it), at the spacing that gives about fitPoints of them;
     // without the margin where it would run off the bone.
+    const OverlapRound overlap(options, frame, Eigen::Vector2d::Zero());  // the frame's origin is the defect's centre
     for (const double margin : {kFitMarginMm, 0.0}) {
-      const GridRegion rough = triangulateGrownPolygon(defect, options.overlapMm + margin, 4.0);
+      const auto grown = [&](const Eigen::Vector2d& q) { return overlap(q) + margin; };
+      const GridRegion rough = triangulateGrownPolygon(defect, grown, largestOverlap(options) + margin, 4.0);
       double area = 0.0;
       for (const Eigen::Vector3i& t : rough.triangles) {
         const Eigen::Vector2d a = rough.vertices[std::size_t(t[0])], b = rough.vertices[std::size_t(t[1])], c = rough.vertices[std::size_t(t[2])];
         area += 0.5 * std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
       }
-      fitRegion = triangulateGrownPolygon(defect, options.overlapMm + margin, std::max(std::sqrt(area / double(options.fitPoints)), 0.5));
+      fitRegion = triangulateGrownPolygon(defect, grown, largestOverlap(options) + margin, std::max(std::sqrt(area / double(options.fitPoints)), 0.5));
       try {
         // The grid's nodes only: the crossings on its edges can lie a hair from a node, and two
         // heights that close (the bone's and the reconstruction's at the rim) would make an
@@ -301,7 +373,8 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
 
   // The plate bends no tighter than kPlateTightestBendMm (a vessel groove or a step in the mesh
   // would otherwise be pressed into it, and the die could not be milled): more smoothing until so.
-  const GridRegion region = triangulateGrownPolygon(defect, options.overlapMm, options.gridMm);
+  const OverlapRound overlap(options, frame, Eigen::Vector2d::Zero());
+  const GridRegion region = triangulateGrownPolygon(defect, overlap, largestOverlap(options), options.gridMm);
   for (int stiffening = 0; largestCurvature(spline, region.vertices) > 1.0 / kPlateTightestBendMm; ++stiffening) {
     if (stiffening == kPlateStiffenings)
       throw Error(fmt::format("plate: the region bends tighter than {} mm radius at any smoothing up to {:.3g} mm² (a smaller overlap)",
@@ -388,7 +461,8 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
     return PlateHole{frame.lift(q, spline(q)), splineNormal(spline, frame, q), diameter};
   };
   if (options.screwSpacingMm) {
-    const GridRegion middle = triangulateGrownPolygon(defect, 0.5 * options.overlapMm, options.gridMm);
+    const GridRegion middle =
+        triangulateGrownPolygon(defect, [&](const Eigen::Vector2d& q) { return 0.5 * overlap(q); }, 0.5 * largestOverlap(options), options.gridMm);
     const std::vector<int>& loop = middle.borders.front();
     double along = 0.0, next = 0.0;
     for (std::size_t k = 0; k < loop.size(); ++k) {
@@ -413,6 +487,7 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
     std::vector<PlateHole> holes = plate.screwHoles;
     holes.insert(holes.end(), plate.perforations.begin(), plate.perforations.end());
     plate.solid = drilled(plate.solid, holes, options.thicknessMm);
+    if (!isWatertight(plate.solid)) throw Error("plate: the drilled plate is not a closed solid");
     plate.volume = signedVolume(plate.solid);
   }
   return plate;

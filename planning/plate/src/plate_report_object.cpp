@@ -10,6 +10,11 @@ nlohmann::ordered_json point(const Eigen::Vector3d& p) { return nlohmann::ordere
 nlohmann::ordered_json plateReportObject(const CranioplastyPlate& plate, const PlateOptions& options) {
   nlohmann::ordered_json report;
   report["overlap_mm"] = options.overlapMm;
+  if (!options.sideOverlaps.empty()) {
+    nlohmann::ordered_json sides = nlohmann::ordered_json::object();
+    for (const SideOverlap& side : options.sideOverlaps) sides[patientSideName(side.side)] = side.mm;
+    report["overlap_by_side_mm"] = sides;
+  }
   report["thickness_mm"] = {{"asked", options.thicknessMm}, {"mean", plate.thicknessMean}, {"sd", plate.thicknessSd}};
   report["press_axis"] = point(plate.axis);
   report["smoothing_mm2"] = plate.smoothing;
@@ -31,6 +36,17 @@ nlohmann::ordered_json plateReportObject(const CranioplastyPlate& plate, const P
   nlohmann::ordered_json outline = nlohmann::ordered_json::array();
   for (const Eigen::Vector3d& p : plate.outline) outline.push_back(point(p));
   report["outline"] = outline;
+  return report;
+}
+
+nlohmann::ordered_json drawingReportObject(const PlateDrawing& drawing, const std::vector<std::string>& files) {
+  nlohmann::ordered_json report;
+  report["files"] = files;
+  report["seen_down"] = "the press axis, from outside";
+  report["origin"] = point(drawing.origin);
+  report["right"] = point(drawing.right);
+  report["up"] = point(drawing.up);
+  report["size_mm"] = nlohmann::ordered_json::array({drawing.high.x() - drawing.low.x(), drawing.high.y() - drawing.low.y()});
   return report;
 }
 

@@ -65,6 +65,19 @@ TEST(GrownPolygon, AConcavePolygonsAreaIsTheCountOfPointsWithinTheDistance) {
   expectOneSheet(region);
 }
 
+// A distance that varies round the polygon (a plate's overlap smaller toward one side): a point at
+// the origin grown by 5 mm + 3 mm cos θ is the curve r = 5 + 3 cos θ; every border vertex on it, the
+// area its ∫ r²/2 dθ = π (25 + 9/2).
+TEST(GrownPolygon, AVaryingDistanceGivesTheCurveItDescribes) {
+  const std::vector<Eigen::Vector2d> dot{{-0.001, -0.001}, {0.001, -0.001}, {0.0, 0.001}};
+  const auto distance = [](const Eigen::Vector2d& q) { return q.norm() < 1e-9 ? 5.0 : 5.0 + 3.0 * q.x() / q.norm(); };
+  const GridRegion region = triangulateGrownPolygon(dot, distance, 8.0, 0.25);
+  expectOneSheet(region);
+  ASSERT_EQ(region.borders.size(), 1u);
+  for (const int v : region.borders.front()) EXPECT_NEAR(region.vertices[std::size_t(v)].norm(), distance(region.vertices[std::size_t(v)]), 0.01);
+  EXPECT_NEAR(areaOf(region), M_PI * (25.0 + 4.5), 0.01 * M_PI * 29.5);
+}
+
 TEST(GrownPolygon, BadInputIsRefused) {
   EXPECT_THROW(triangulateGrownPolygon({{0, 0}, {1, 0}}, 1.0, 0.5), Error);
   EXPECT_THROW(triangulateGrownPolygon({{0, 0}, {1, 0}, {0, 1}}, -1.0, 0.5), Error);

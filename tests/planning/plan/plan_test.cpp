@@ -115,13 +115,21 @@ TEST(Plan, ErrorsNameTheFieldAtFault) {
 // sizes are refused as the core refuses them. Both read back to the same bytes.
 TEST(Plan, PlatesAndDiesAreCheckedAndReadBack) {
   const std::string design = R"(, "entities": [{"type": "implant_design", "id": "d", "skull": "m"}])";
-  const std::string plate = R"({"type": "plate", "id": "pl", "design": "d", "overlap_mm": 12, "thickness_mm": 0.6, "smoothing_mm2": 2.5})";
+  const std::string plate =
+      R"({"type": "plate", "id": "pl", "design": "d", "overlap_mm": 12, "thickness_mm": 0.6, "smoothing_mm2": 2.5, "screw_spacing_mm": 10, "perforation_spacing_mm": 6, "perforation_diameter_mm": 2, "overlap_by_side_mm": {"inferior": 5, "anterior": 6}})";
   const std::string die = R"({"type": "die", "id": "di", "plate": "pl", "extension_mm": 12, "trench_width_mm": 7, "trench_depth_mm": 2.5, "blank_diameter_mm": 200})";
   const Plan plan = parsePlan(minimalPlan(design, plate + ", " + die), "plan.json");
   const auto& readPlate = std::get<PlateProduct>(plan.products[0]);
   EXPECT_EQ(readPlate.file, "pl.stl");
   EXPECT_EQ(readPlate.overlapMm, 12.0);
   EXPECT_EQ(readPlate.smoothing, 2.5);
+  EXPECT_EQ(plateOptionsOf(readPlate).screwSpacingMm, 10.0);
+  EXPECT_EQ(plateOptionsOf(readPlate).screwDiameterMm, kPlateScrewDiameterMm);
+  EXPECT_EQ(plateOptionsOf(readPlate).perforationSpacingMm, 6.0);
+  EXPECT_EQ(plateOptionsOf(readPlate).perforationDiameterMm, 2.0);
+  ASSERT_EQ(readPlate.sideOverlaps.size(), 2u);  // in the patient's sides' order
+  EXPECT_EQ(readPlate.sideOverlaps[0].side, PatientSide::Anterior);
+  EXPECT_EQ(readPlate.sideOverlaps[1].mm, 5.0);
   const auto& readDie = std::get<DieProduct>(plan.products[1]);
   EXPECT_EQ(readDie.plate, "pl");
   EXPECT_EQ(readDie.trenchDepthMm, 2.5);
@@ -131,6 +139,14 @@ TEST(Plan, PlatesAndDiesAreCheckedAndReadBack) {
             "plan.json: products[0].design: names no implant_design entity of this plan: \"x\"");
   EXPECT_EQ(planErrorOf(minimalPlan(design, R"({"type": "plate", "id": "pl", "design": "d", "thickness_mm": 4})")),
             "plan.json: products[0].id: plate: a thickness of 4 mm is outside 0.1-3 mm");
+  EXPECT_EQ(planErrorOf(minimalPlan(design, R"({"type": "plate", "id": "pl", "design": "d", "overlap_by_side_mm": {"lower": 5}})")),
+            "plan.json: products[0].overlap_by_side_mm.lower: expected left, right, anterior, posterior, superior or inferior");
+  EXPECT_EQ(planErrorOf(minimalPlan(design, R"({"type": "plate", "id": "pl", "design": "d", "overlap_by_side_mm": {"inferior": 0}})")),
+            "plan.json: products[0].id: plate: the overlap toward inferior must be more than 0 mm");
+  EXPECT_EQ(planErrorOf(minimalPlan(design, R"({"type": "plate", "id": "pl", "design": "d", "screw_spacing_mm": 3})")),
+            "plan.json: products[0].id: plate: screw holes must be at least 5 mm apart");
+  EXPECT_EQ(planErrorOf(minimalPlan(design, R"({"type": "plate", "id": "pl", "design": "d", "perforation_spacing_mm": 4, "perforation_diameter_mm": 3})")),
+            "plan.json: products[0].id: plate: a perforation must be 0.3 mm or more across and at most half its spacing");
   EXPECT_EQ(planErrorOf(minimalPlan(design, die + ", " + plate)), "plan.json: products[0].plate: names no plate product listed before this one: \"pl\"");
   EXPECT_EQ(planErrorOf(minimalPlan(design, plate + R"(, {"type": "die", "id": "di", "plate": "pl", "trench_width_mm": 2, "trench_depth_mm": 3})")),
             "plan.json: products[1].id: die: a trench 3 mm deep must be at least 6 mm wide (deeper than half its width is an undercut)");

@@ -156,6 +156,66 @@ TEST(CranioplastyPlate, ScrewHolesAndPerforationsAreCutThrough) {
   EXPECT_THROW(makePlate(cut.skull, cut.cap, bad), Error);
 }
 
+// The overlap 4 mm toward anterior (on the vault's top the drawing's up), 10 mm elsewhere: the
+// outline 4 mm beyond the defect in front, 10 mm behind and at the sides, blending between; screw
+// holes follow the middle of it. Two overlaps for one side are refused.
+TEST(CranioplastyPlate, AnOverlapGivenForOneSideNarrowsItThere) {
+  const CutSphere cut = cutSphere(25.0, 25.0, Eigen::Vector3d::UnitZ(), Eigen::Isometry3d::Identity());
+  PlateOptions options;
+  options.sideOverlaps = {{PatientSide::Anterior, 4.0}};
+  options.screwSpacingMm = 10.0;
+  options.screwDiameterMm = 1.6;
+  const CranioplastyPlate plate = makePlate(cut.skull, cut.cap, options);
+  // Along the sphere from the defect's rim (25 mm from the top, as the cut's faces lie, within 1 mm).
+  const auto beyondRim = [](const Eigen::Vector3d& p) { return kRadius * std::acos(std::clamp(p.normalized().z(), -1.0, 1.0)) - 25.0; };
+  double front = 0.0, back = 0.0, side = 0.0;
+  for (const Eigen::Vector3d& p : plate.outline) {
+    const Eigen::Vector2d d = Eigen::Vector2d(p.x(), p.y()).normalized();
+    if (d.dot(-Eigen::Vector2d::UnitY()) > 0.99) front = std::max(front, beyondRim(p));
+    if (d.dot(Eigen::Vector2d::UnitY()) > 0.99) back = std::max(back, beyondRim(p));
+    if (std::abs(d.x()) > 0.99) side = std::max(side, beyondRim(p));
+  }
+  EXPECT_NEAR(front, 4.0, 1.0);
+  EXPECT_NEAR(back, 10.0, 1.0);
+  EXPECT_NEAR(side, 10.0, 1.0);
+  EXPECT_GT(back - front, 5.5);
+  for (const PlateHole& hole : plate.screwHoles) {
+    const Eigen::Vector2d d = Eigen::Vector2d(hole.centre.x(), hole.centre.y()).normalized();
+    if (d.dot(-Eigen::Vector2d::UnitY()) > 0.99) {
+      EXPECT_NEAR(beyondRim(hole.centre), 2.0, 1.0);
+    }
+  }
+  EXPECT_TRUE(isWatertight(plate.solid));
+  PlateOptions twice = options;
+  twice.sideOverlaps.push_back({PatientSide::Anterior, 6.0});
+  EXPECT_THROW(makePlate(cut.skull, cut.cap, twice), Error);
+  PlateOptions tooNarrowForTheScrews = options;
+  tooNarrowForTheScrews.sideOverlaps = {{PatientSide::Anterior, 1.5}};
+  EXPECT_THROW(checkPlateOptions(tooNarrowForTheScrews), Error);
+}
+
+// The bone ends 5 mm in front of the defect (as over an orbit): the 10 mm overlap runs off it there,
+// and the refusal names the side (anterior, the vault's -y); with the overlap 3 mm toward anterior
+// the plate is made, on the bone.
+TEST(CranioplastyPlate, AnOverlapOffTheBoneNamesTheSideToNarrow) {
+  const CutSphere cut = cutSphere(25.0, 25.0, Eigen::Vector3d::UnitZ(), Eigen::Isometry3d::Identity());
+  std::vector<bool> kept(std::size_t(cut.skull.F.rows()));
+  for (Eigen::Index f = 0; f < cut.skull.F.rows(); ++f) kept[std::size_t(f)] = faceCentroid(cut.skull, f).y() > -30.0;
+  const TriMesh skull = keptFaces(cut.skull, kept);
+  try {
+    makePlate(skull, cut.cap);
+    ADD_FAILURE() << "the overlap off the bone was not refused";
+  } catch (const PlateOverlapOffBone& offBone) {
+    EXPECT_EQ(offBone.side(), PatientSide::Anterior) << offBone.what();
+    EXPECT_LT(offBone.where().y(), -29.0);
+    EXPECT_NE(std::string(offBone.what()).find("toward anterior"), std::string::npos) << offBone.what();
+  }
+  PlateOptions options;
+  options.sideOverlaps = {{PatientSide::Anterior, 3.0}};
+  const CranioplastyPlate plate = makePlate(skull, cut.cap, options);
+  EXPECT_LT(plate.overlapGapMax, 0.05);
+}
+
 TEST(CranioplastyPlate, ThicknessIsTheAskedOne) {
   const CutSphere cut = cutSphere(25.0, 25.0, Eigen::Vector3d::UnitZ(), Eigen::Isometry3d::Identity());
   PlateOptions options;

@@ -1,4 +1,5 @@
 #include "calvaria/planning/io/mesh_io.hpp"
+#include "calvaria/planning/plate/plate_drawing.hpp"
 #include "calvaria/planning/plate/plate_report_object.hpp"
 #include "product_makers.hpp"
 
@@ -11,10 +12,15 @@ ReportJson makePlate(const PlateProduct& product, const ProductContext& context)
   const TriMesh& skull = sourceMesh(entity.skull, context);
   const CranioplastyPlate plate = makePlate(skull, design.solid.outerSurface, plateOptionsOf(product));
   writeMesh(context.outputFolder / product.file, plate.solid);
+  const PlateFiles files = plateFiles(product);
+  const PlateDrawing drawing = plateDrawing(plate);
+  writePlateDrawingSvg(drawing, context.plan.id + " " + product.id, context.outputFolder / files.outlineSvg);
+  writePlateDrawingDxf(drawing, context.plan.id + " " + product.id, context.outputFolder / files.outlineDxf);
   ReportJson entry;
   entry["design"] = entity.id;
   const ReportJson figures = plateReportObject(plate, plateOptionsOf(product));
   for (const auto& [key, value] : figures.items()) entry[key] = value;
+  entry["cutting_outline"] = drawingReportObject(drawing, {files.outlineSvg, files.outlineDxf});
   return entry;
 }
 

@@ -7,6 +7,7 @@
 // onto sound bone, and the plate is a height field over this triangulation.
 
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 namespace calvaria {
@@ -22,6 +23,11 @@ struct GridRegion {
 // points. `distance` ≥ 0, `gridMm` > 0. Throws Error for a bad polygon or grid, or a grid of more than
 // 16 million squares.
 GridRegion triangulateGrownPolygon(const std::vector<Eigen::Vector2d>& polygon, double distance, double gridMm);
+
+// The same grown by a distance that varies round the polygon: `distanceAt(q)` for the points q about
+// to be taken in or left out (a smooth function of where q lies, 0 to `largest`, which bounds it).
+GridRegion triangulateGrownPolygon(const std::vector<Eigen::Vector2d>& polygon, const std::function<double(const Eigen::Vector2d&)>& distanceAt,
+                                   double largest, double gridMm);
 
 // The signed distance from `q` to the polygon's border: negative inside.
 double signedDistanceToPolygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& q);

@@ -93,8 +93,11 @@ struct PlateProduct {
   std::string design;  // id of an implant_design entity
   std::string file;
   double overlapMm = kPlateOverlapMm;
+  std::vector<SideOverlap> sideOverlaps;  // in the patient's sides' order
   double thicknessMm = kPlateThicknessMm;
   std::optional<double> smoothing;  // mm²; absent: generalised cross-validation
+  std::optional<double> screwSpacingMm, perforationSpacingMm;  // absent: no screw holes, no perforations
+  double screwDiameterMm = kPlateScrewDiameterMm, perforationDiameterMm = kPlatePerforationDiameterMm;
 };
 
 // The hydroforming die of an earlier plate product (hydroforming_die.hpp).
@@ -116,6 +119,12 @@ struct TemplateFiles {
   std::string pdf, svg, stl;
 };
 TemplateFiles templateFiles(const StripTemplateProduct& product);
+
+// A plate's solid is `file`; its cutting outline (plate_drawing.hpp) has the stem and "_outline".
+struct PlateFiles {
+  std::string solid, outlineSvg, outlineDxf;
+};
+PlateFiles plateFiles(const PlateProduct& product);
 
 // The file of an osteotomy's n-th segment (n from 1).
 std::string segmentFileName(const OsteotomyProduct& product, std::size_t n);

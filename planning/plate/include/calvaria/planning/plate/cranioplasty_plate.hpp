@@ -10,8 +10,11 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <string>
 #include <vector>
 
+#include "calvaria/planning/common/error.hpp"
+#include "calvaria/planning/common/patient_side.hpp"
 #include "calvaria/planning/mesh/tri_mesh.hpp"
 
 namespace calvaria {
@@ -31,8 +34,19 @@ inline constexpr double kPlateTightestBendMm = 3.0;
 // The steepest the region may be against its mean normal and stay a height field.
 inline constexpr double kPlateSteepestDegrees = 75.0;
 
+// The overlap toward one of the patient's sides instead of the plate's own (over the orbit, toward a
+// suture, where the bone is thin). Round the defect the overlaps blend: at a point of the border
+// seen from the defect's centre in direction d (on the plane across the press axis), each side s
+// weighs (d · ŝ)² |s|² where d points its way (ŝ its direction on the plane, |s| how much of it lies
+// there), the sides not given taking the plate's overlap.
+struct SideOverlap {
+  PatientSide side = PatientSide::Superior;
+  double mm = kPlateOverlapMm;
+};
+
 struct PlateOptions {
   double overlapMm = kPlateOverlapMm;
+  std::vector<SideOverlap> sideOverlaps;  // each side at most once
   double thicknessMm = kPlateThicknessMm;
   std::optional<double> smoothing;  // mm² on the spline's diagonal; none: generalised cross-validation
   double boneWeight = kPlateBoneWeight;
@@ -71,6 +85,19 @@ struct CranioplastyPlate {
   std::vector<PlateHole> screwHoles, perforations;  // cut through `solid` (not through `inside`)
 };
 
+// The overlap leaves the bone (over the orbit, past the skull's edge): where, and the patient's side
+// that faces that stretch of the border, so that the overlap can be narrowed there.
+class PlateOverlapOffBone : public Error {
+ public:
+  PlateOverlapOffBone(const std::string& message, PatientSide side, const Eigen::Vector3d& where) : Error(message), side_(side), where_(where) {}
+  PatientSide side() const { return side_; }
+  const Eigen::Vector3d& where() const { return where_; }
+
+ private:
+  PatientSide side_;
+  Eigen::Vector3d where_;
+};
+
 // `skull`: the skull with the defect (outward). `defectSurface`: the outer surface across the defect,
 // open, its border on the defect's rim (an implant's outer surface). Throws Error naming the problem:
 // an overlap ≤ 0, a thickness outside 0.1-3 mm, a defect surface without a border, a region that is
@@ -78,5 +105,8 @@ struct CranioplastyPlate {
 CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, const PlateOptions& options = {});
 // The options' part of those refusals, before any work.
 void checkPlateOptions(const PlateOptions& options);
+// The smallest and the largest overlap the options give anywhere round a defect.
+double smallestOverlap(const PlateOptions& options);
+double largestOverlap(const PlateOptions& options);
 
 }  // namespace calvaria
