@@ -25,9 +25,10 @@ target_compile_definitions(implant_accuracy PRIVATE CALVARIA_ASSETS="${PROJECT_S
 target_link_libraries(implant_accuracy PRIVATE calvaria::planning calvaria_test_support calvaria_options)
 
 # Not a Google Benchmark: prints the plate accuracy table (see the comment at its top).
-add_executable(plate_accuracy plate_accuracy.cpp)
-target_compile_definitions(plate_accuracy PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
-target_link_libraries(plate_accuracy PRIVATE calvaria::planning calvaria_options)
+add_executable(plate_accuracy plate_accuracy.cpp plate_varied.cpp)
+target_compile_definitions(plate_accuracy PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets"
+                           CALVARIA_VTK_MESHER="${CMAKE_CURRENT_SOURCE_DIR}/vtk_mesh_mask.py")
+target_link_libraries(plate_accuracy PRIVATE calvaria::planning calvaria_test_support calvaria_options)
 
 # The renderer's frame times against a plain Lambert renderer (see render_bench.cpp).
 set(spirv_files)

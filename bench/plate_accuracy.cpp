@@ -11,6 +11,7 @@
 // the die.
 //
 //   build/release/bench/plate_accuracy [SITE]
+//   build/release/bench/plate_accuracy --set varied [COUNT] [WORD]   (plate_varied.cpp)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -27,30 +28,14 @@
 #include "calvaria/planning/plate/hydroforming_die.hpp"
 #include "calvaria/planning/spatial/surface_index.hpp"
 #include "ct_skull.hpp"
+#include "one_way_distance.hpp"
 
 namespace {
 
 using namespace calvaria;
 
-struct OneWay {
-  double mean = 0.0, p95 = 0.0, max = 0.0;
-};
-
-// From points spread over `from` to the nearest point of `to`.
-OneWay oneWayDistance(const TriMesh& from, const TriMesh& to) {
-  const SurfaceIndex target(to);
-  const Eigen::MatrixX3d points = sampleSurface(from, 5000);
-  std::vector<double> distances;
-  for (Eigen::Index i = 0; i < points.rows(); ++i)
-    if (const std::optional<SurfacePoint> nearest = target.closestPoint(points.row(i).transpose())) distances.push_back(nearest->distance);
-  OneWay result;
-  if (distances.empty()) return result;
-  for (const double d : distances) result.mean += d / double(distances.size());
-  std::sort(distances.begin(), distances.end());
-  result.p95 = distances[std::size_t(0.95 * double(distances.size() - 1))];
-  result.max = distances.back();
-  return result;
-}
+using bench::OneWay;
+using bench::oneWayDistance;
 
 Eigen::Vector3d outerSurfaceToward(const SurfaceIndex& skull, const Eigen::Vector3d& direction) {
   const BoundingBox box = boundingBox(skull.mesh());
@@ -61,7 +46,10 @@ Eigen::Vector3d outerSurfaceToward(const SurfaceIndex& skull, const Eigen::Vecto
 
 }  // namespace
 
+int runVariedPlates(int argc, char** argv);  // plate_varied.cpp
+
 int main(int argc, char** argv) {
+  if (argc > 2 && std::string(argv[1]) == "--set" && std::string(argv[2]) == "varied") return runVariedPlates(argc - 3, argv + 3);
   const std::string only = argc > 1 ? argv[1] : "";
   std::printf("meshing Skull.nrrd as the demo does (smoothing 1 mm, largest piece, 300k triangles)...\n");
   const TriMesh skull = bench::ctSkull(300000);

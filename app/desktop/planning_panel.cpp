@@ -144,6 +144,34 @@ void drawFlatPattern(const FlatPattern& pattern) {
   ImGui::Dummy(ImVec2(width, scale * float(size.y()) + 4.0f));
 }
 
+// A closed cut path as the outline of one of the plan's plates (or back to the overlap's).
+void drawPlateOutlineChoice(EditingControls& controls, interaction::EditingSession& session, const CutPathEntity& path) {
+  for (const Product& product : session.history().plan().products) {
+    const auto* plate = std::get_if<PlateProduct>(&product);
+    if (!plate) continue;
+    ImGui::PushID(plate->id.c_str());
+    const std::string plateId = plate->id, pathId = path.id;
+    if (plate->outline == path.id) {
+      ImGui::Text("the outline of plate %s", plate->id.c_str());
+      ImGui::SameLine();
+      if (ImGui::Button("use the overlap instead")) {
+        session.history().apply(plateId + " by its overlap", [&](Plan& edited) {
+          for (Product& p : edited.products)
+            if (auto* p2 = std::get_if<PlateProduct>(&p); p2 && p2->id == plateId) p2->outline.clear();
+        });
+        controls.say(plateId + " follows its overlap again");
+      }
+    } else if (ImGui::Button(("make it the outline of plate " + plate->id).c_str())) {
+      session.history().apply(pathId + " outlines " + plateId, [&](Plan& edited) {
+        for (Product& p : edited.products)
+          if (auto* p2 = std::get_if<PlateProduct>(&p); p2 && p2->id == plateId) p2->outline = pathId, p2->sideOverlaps.clear();
+      });
+      controls.say(pathId + " is the outline of " + plateId);
+    }
+    ImGui::PopID();
+  }
+}
+
 void drawTemplateProperties(interaction::EditingSession& session, const StripTemplateEntity& strips) {
   ImGui::Text("%s on %s: %zu main points, %zu vertical strips", strips.id.c_str(), strips.segment.c_str(), strips.mainPoints.size(),
               strips.crossPoints.size());
@@ -200,12 +228,22 @@ void drawProperties(EditingControls& controls, interaction::EditingSession& sess
       controls.say(session.cutAlong(path->id)        ? "cut along " + path->id
                    : !session.cutProblem().empty() ? "not cut: " + session.cutProblem()
                                                    : path->id + " is cut already");
+    if (path->closed) drawPlateOutlineChoice(controls, session, *path);
   } else if (const auto* measurement = std::get_if<MeasurementEntity>(entity)) {
     ImGui::Text("%s: %s", measurement->id.c_str(), interaction::measurementText(*measurement, plan).c_str());
   } else if (const auto* design = std::get_if<ImplantDesignEntity>(entity)) {
     const auto marker = std::find_if(design->markers.begin(), design->markers.end(), [&](const ImplantMarker& m) { return m.id == selected.marker; });
     if (marker == design->markers.end()) {
       ImGui::Text("%s: %zu markers", design->id.c_str(), design->markers.size());
+      const bool hasPlate = std::any_of(plan.products.begin(), plan.products.end(), [&](const Product& product) {
+        const auto* plate = std::get_if<PlateProduct>(&product);
+        return plate && plate->design == design->id;
+      });
+      if (hasPlate && ImGui::Button("propose the plate's outline")) {
+        EditCommands commands;
+        commands.proposePlateOutline = true;
+        controls.apply(commands);
+      }
       return;
     }
     ImGui::Text("%s: %s marker (%s) at (%.1f, %.1f, %.1f) mm", marker->id.c_str(), markerKindName(marker->kind), markerSideName(marker->side),

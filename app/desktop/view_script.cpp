@@ -37,10 +37,11 @@ ViewScript::ViewScript(const std::filesystem::path& file) {
         event.scroll = value.get<double>();
       else if (key == "keys" && value.is_string())
         event.keys = value.get<std::string>();
-      else if (key == "command" && value.is_string() && (value == "undo" || value == "redo" || value == "save" || value == "wait_for_implant"))
+      else if (key == "command" && value.is_string() && (value == "undo" || value == "redo" || value == "save" || value == "wait_for_implant" ||
+                                                         value == "propose_plate_outline"))
         event.command = value.get<std::string>();
       else
-        throw Error(where + "." + key + ": not understood (cursor [x, y], left true/false, scroll N, drop [paths], keys \"…\", command undo/redo/save/wait_for_implant)");
+        throw Error(where + "." + key + ": not understood (cursor [x, y], left true/false, scroll N, drop [paths], keys \"…\", command undo/redo/save/wait_for_implant/propose_plate_outline)");
     }
     if (!events_.empty() && event.frame < events_.back().frame) throw Error(where + ": frames must not go backwards");
     events_.push_back(std::move(event));
@@ -61,6 +62,7 @@ render::WindowInput ViewScript::input(int frame, EditCommands& commands) {
     commands.redo |= event.command == "redo";
     commands.save |= event.command == "save";
     commands.waitForImplant |= event.command == "wait_for_implant";
+    commands.proposePlateOutline |= event.command == "propose_plate_outline";
   }
   input.cursorX = cursorX_, input.cursorY = cursorY_;
   input.left = left_;

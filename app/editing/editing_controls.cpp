@@ -132,6 +132,14 @@ void EditingControls::apply(const EditCommands& commands) {
     session_.scene();  // asks for the design of the plan as it is now
     session_.waitForPreview();
   }
+  if (commands.proposePlateOutline) {
+    if (const std::optional<std::string> path = session_.proposePlateOutline()) {
+      session_.select(*path);
+      message_ = "the plate's outline is " + *path;
+    } else {
+      message_ = "no plate outline: " + session_.plateProblem();
+    }
+  }
   if (std::string notice = session_.takeNotice(); !notice.empty()) message_ = std::move(notice);
 }
 

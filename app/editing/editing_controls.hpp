@@ -28,6 +28,7 @@ namespace calvaria::app {
 struct EditCommands {
   bool undo = false, redo = false, save = false;
   bool waitForImplant = false;  // scripts only: wait for the implant preview
+  bool proposePlateOutline = false;  // the plate's outline as a closed cut path (EditingSession::proposePlateOutline)
 };
 
 class EditingControls {

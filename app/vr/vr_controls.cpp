@@ -212,6 +212,10 @@ void VrControls::drawMenu() {
   if (ImGui::Button("Save", ImVec2(95.0f, 30.0f))) commands.save = true;
   ImGui::SameLine();
   if (ImGui::Button("Reset view", ImVec2(95.0f, 30.0f))) resetView_ = true;
+  const std::vector<Product>& products = history.plan().products;
+  if (std::any_of(products.begin(), products.end(), [](const Product& p) { return std::holds_alternative<PlateProduct>(p); }) &&
+      ImGui::Button("Plate outline", ImVec2(200.0f, 30.0f)))
+    commands.proposePlateOutline = true;
   if (!grab_.holding()) controls_.apply(commands);
   // Parameters: the grip's snapping; and what is shown.
   bool snapping = snap_;

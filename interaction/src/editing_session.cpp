@@ -16,6 +16,8 @@
 #include "calvaria/planning/plan/implant_plan.hpp"
 #include "calvaria/planning/plan/osteotomy_cuts.hpp"
 #include "calvaria/planning/plan/plan_file.hpp"
+#include "calvaria/planning/plate/cranioplasty_plate.hpp"
+#include "calvaria/planning/spatial/surface_index.hpp"
 
 namespace calvaria::interaction {
 namespace {
@@ -348,6 +350,65 @@ bool EditingSession::takeProposedMarkers() {
     if (ImplantDesignEntity* edited = entityNamed<ImplantDesignEntity>(plan, previewDesignOf_)) recordDesign(*edited, *previewDesign_, plan);
   });
   return true;
+}
+
+std::optional<std::string> EditingSession::proposePlateOutline() {
+  const Plan& plan = history_.plan();
+  const auto plate = std::find_if(plan.products.begin(), plan.products.end(), [&](const Product& product) {
+    const auto* p = std::get_if<PlateProduct>(&product);
+    return p && p->design == previewDesignOf_;
+  });
+  const Entity* entity = plan.findEntity(previewDesignOf_);
+  if (!previewDesign_ || !entity) {
+    plateProblem_ = "no implant design shown yet (the plate spans its defect)";
+    return std::nullopt;
+  }
+  if (plate == plan.products.end()) {
+    plateProblem_ = "the plan has no plate product over " + previewDesignOf_;
+    return std::nullopt;
+  }
+  const PlateProduct& product = std::get<PlateProduct>(*plate);
+  const auto skull = inputMeshes_.find(std::get<ImplantDesignEntity>(*entity).skull);
+  if (skull == inputMeshes_.end()) {
+    plateProblem_ = "the design's skull is not a mesh input of the plan";
+    return std::nullopt;
+  }
+  std::vector<Eigen::Vector3d> points;
+  try {
+    const CranioplastyPlate made = makePlate(*skull->second, previewDesign_->solid.outerSurface, plateOptionsOf(product));
+    // Evenly round the outline, about kProposedOutlineSpacingMm apart (the closing step as long as
+    // the others), each put on the bone it lies on (within the plate's gap).
+    const SurfaceIndex bone(*skull->second);
+    const std::size_t n = made.outline.size();
+    double length = 0.0;
+    for (std::size_t k = 0; k < n; ++k) length += (made.outline[(k + 1) % n] - made.outline[k]).norm();
+    const int count = std::max(3, int(std::lround(length / kProposedOutlineSpacingMm)));
+    const double step = length / count;
+    double along = 0.0;  // at the start of edge k
+    for (std::size_t k = 0, taken = 0; k < n && int(taken) < count; ++k) {
+      const Eigen::Vector3d a = made.outline[k], b = made.outline[(k + 1) % n];
+      const double edge = (b - a).norm();
+      for (; int(taken) < count && double(taken) * step < along + edge; ++taken) {
+        const Eigen::Vector3d p = a + (b - a) * ((double(taken) * step - along) / std::max(edge, 1e-12));
+        const std::optional<SurfacePoint> onBone = bone.closestPoint(p, kPlateOutlineOnBoneMm);
+        points.push_back(onBone ? onBone->point : p);
+      }
+      along += edge;
+    }
+  } catch (const Error& error) {
+    plateProblem_ = error.what();
+    return std::nullopt;
+  }
+  std::string id;
+  const std::string plateId = product.id;
+  history_.apply("propose the outline of " + plateId, [&](Plan& edited) {
+    id = edited.newEntityId("cut-path");
+    edited.entities.push_back(CutPathEntity{id, "outline of " + plateId, points, true});
+    for (Product& p : edited.products)
+      if (auto* outlined = std::get_if<PlateProduct>(&p); outlined && outlined->id == plateId) outlined->outline = id, outlined->sideOverlaps.clear();
+  });
+  plateProblem_.clear();
+  return id;
 }
 
 void EditingSession::waitForPreview() {

@@ -353,6 +353,15 @@ if command -v xvfb-run >/dev/null; then
     golden "$work/preview.png" view_implant_preview.png &&
     { markers=$(tr -d ' \n' <"$work/flap/preview.plan.json" | grep -o '"kind":"[a-z]*","side":"[a-z]*"' | wc -l)
       if ((markers > 100)); then passed=$((passed + 1)); else echo "FAIL the proposed markers were not taken into the plan ($markers)"; failed=$((failed + 1)); fi; }
+  # The plate's outline proposed in the window (the script's command, as the design panel's button
+  # and the headset's menu give it): a closed cut path on the bone, the plan's plate made from it.
+  printf '{"calvaria_plan": 1, "id": "outline", "title": "Outline", "date": "2026-12-18", "next_entity_number": 2, "inputs": [{"id": "skull", "kind": "mesh", "path": "skull_with_defect.stl"}], "entities": [{"type": "implant_design", "id": "implant-design-1", "skull": "skull", "defect_center": [350.1, -3.7, 525.8]}], "products": [{"type": "plate", "id": "plate", "design": "implant-design-1", "file": "plate.stl"}]}\n' >"$work/flap/outline.plan.json"
+  echo '{"events": [{"frame": 2, "command": "wait_for_implant"}, {"frame": 3, "command": "propose_plate_outline"}, {"frame": 4, "command": "save"}]}' >"$work/outline_script.json"
+  check "view proposes the plate outline" 0 "${viewer[@]}" "$work/flap/outline.plan.json" --size 640x480 --hide-panel \
+    --script "$work/outline_script.json" --screenshot "$work/outline.png" &&
+    contains "the plate's outline in the plan" "$work/flap/outline.plan.json" '"outline": "cut-path-2"' &&
+    check "plate from the drawn outline" 0 "$calvaria" run "$work/flap/outline.plan.json" --out "$work/flap/outlined" &&
+    contains "plate made from the outline" "$work/flap/outlined/report.json" '"outline_from": "cut-path-2"'
 else
   echo "FAIL xvfb-run is missing (scripts/install-deps.sh installs xvfb)"; failed=$((failed + 1))
 fi

@@ -12,6 +12,7 @@
 #include "calvaria/planning/io/mesh_io.hpp"
 #include "calvaria/planning/mesh/mesh_topology.hpp"
 #include "calvaria/planning/plan/plan_file.hpp"
+#include "calvaria/planning/plate/cranioplasty_plate.hpp"
 #include "calvaria/planning/spatial/surface_index.hpp"
 #include "synthetic_meshes.hpp"
 
@@ -153,6 +154,78 @@ TEST(ImplantPreview, AnEditingSessionShowsTheDesignSeeThroughWithItsTemplateInTh
     ASSERT_NE(shownNow, session.scene().meshes.end());
     EXPECT_NE(shownNow->mesh, before);
   }
+  fs::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace calvaria::interaction
+
+// The plate's outline proposed from the design shown: a closed cut path on the egg's bone, a point
+// every 5 mm round the defect, made the plate product's outline in one step; the plate made from it
+// follows it, its overlap about the product's 8 mm. Without a plate product nothing is proposed.
+namespace calvaria::interaction {
+namespace {
+
+TEST(ImplantPreview, AnEditingSessionProposesThePlatesOutlineAsACutPath) {
+  const fs::path folder = fs::temp_directory_path() / "calvaria_plate_outline_test";
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  writeMesh(folder / "egg_with_defect.stl", *defectiveEgg());
+  Plan plan;
+  plan.id = "outline";
+  plan.date = "2026-12-18";
+  plan.inputs = {{"skull", InputKind::Mesh, "egg_with_defect.stl", std::nullopt}};
+  ImplantDesignEntity design;
+  design.id = "implant-design-1";
+  design.skull = "skull";
+  design.defectCentre = kDefectCentre;
+  plan.entities.push_back(design);
+  plan.nextEntityNumber = 2;
+  savePlan(plan, folder / "no_plate.plan.json");
+  {
+    EditingSession session(folder / "no_plate.plan.json", loadPlan(folder / "no_plate.plan.json"));
+    session.waitForPreview();
+    EXPECT_FALSE(session.proposePlateOutline());
+    EXPECT_NE(session.plateProblem().find("no plate product"), std::string::npos) << session.plateProblem();
+  }
+  PlateProduct plate;
+  plate.id = "plate";
+  plate.design = "implant-design-1";
+  plate.file = "plate.stl";
+  plate.overlapMm = 8.0;
+  plate.sideOverlaps = {{PatientSide::Superior, 6.0}};
+  plan.products.push_back(plate);
+  savePlan(plan, folder / "plate.plan.json");
+  EditingSession session(folder / "plate.plan.json", loadPlan(folder / "plate.plan.json"));
+  session.waitForPreview();
+  const std::size_t steps = session.history().stepNames().size();
+  const std::optional<std::string> id = session.proposePlateOutline();
+  ASSERT_TRUE(id) << session.plateProblem();
+  EXPECT_EQ(session.history().stepNames().size(), steps + 1);
+  const Plan& edited = session.history().plan();
+  const auto& path = std::get<CutPathEntity>(*edited.findEntity(*id));
+  EXPECT_TRUE(path.closed);
+  const auto& outlined = std::get<PlateProduct>(edited.products.front());
+  EXPECT_EQ(outlined.outline, *id);
+  EXPECT_TRUE(outlined.sideOverlaps.empty());  // the outline sets the overlap now
+  const SurfaceIndex bone(*defectiveEgg());
+  ASSERT_GT(path.points.size(), 20u);
+  for (std::size_t k = 0; k < path.points.size(); ++k) {
+    EXPECT_LT(bone.closestPoint(path.points[k])->distance, 0.05);
+    EXPECT_LT((path.points[(k + 1) % path.points.size()] - path.points[k]).norm(), kProposedOutlineSpacingMm + 0.5);
+  }
+  // The plate from the proposed outline: its border on it, its overlap between the 6 and 8 mm asked.
+  ImplantDesignOptions options;
+  options.defectCentre = kDefectCentre;
+  const ImplantDesign shown = designImplant(*defectiveEgg(), options);
+  PlateOptions fromOutline;
+  fromOutline.outline = path.points;
+  const CranioplastyPlate made = makePlate(*defectiveEgg(), shown.solid.outerSurface, fromOutline);
+  EXPECT_GT(made.overlapMinMm, 5.0);
+  EXPECT_LT(made.overlapMaxMm, 9.0);
+  ASSERT_TRUE(session.history().undo());
+  EXPECT_FALSE(session.history().plan().findEntity(*id));
+  EXPECT_TRUE(std::get<PlateProduct>(session.history().plan().products.front()).outline.empty());
   fs::remove_all(folder);
 }
 

@@ -439,6 +439,7 @@ Product readProduct(const Json& json, const std::string& path, const std::filesy
     product.id = r.string("id");
     product.design = r.string("design");
     product.file = outputFileName(r, product.id + ".stl");
+    product.outline = r.string("outline", "");
     product.overlapMm = r.number("overlap_mm", product.overlapMm);
     if (r.has("overlap_by_side_mm")) {
       const Json& given = r.field("overlap_by_side_mm");

@@ -83,6 +83,15 @@ void checkPlanReferences(const Plan& plan, const std::filesystem::path& file) {
       if (!entity || !std::holds_alternative<ImplantDesignEntity>(*entity))
         throw PlanError(file, where + ".design", "names no implant_design entity of this plan: \"" + p->design + "\"");
       requireMesh(std::get<ImplantDesignEntity>(*entity).skull, "entity " + p->design + ".skull (used by " + where + ")");
+      if (!p->outline.empty()) {
+        const Entity* path = plan.findEntity(p->outline);
+        if (!path || !std::holds_alternative<CutPathEntity>(*path))
+          throw PlanError(file, where + ".outline", "names no cut_path entity of this plan: \"" + p->outline + "\"");
+        if (!std::get<CutPathEntity>(*path).closed)
+          throw PlanError(file, where + ".outline", "the cut_path \"" + p->outline + "\" is open; a plate's outline is a closed curve round the defect");
+        if (!p->sideOverlaps.empty())
+          throw PlanError(file, where + ".overlap_by_side_mm", "is not read with an outline (the outline sets the overlap)");
+      }
     }
     if (const auto* p = std::get_if<DieProduct>(&product)) {
       const bool plateBefore = std::any_of(plan.products.begin(), plan.products.begin() + static_cast<std::ptrdiff_t>(i), [&](const Product& earlier) {

@@ -123,6 +123,11 @@ RunResult runPlan(const Plan& plan, const std::filesystem::path& planFile, const
             result.files.push_back(outputFolder / files.svg);
             result.files.push_back(outputFolder / files.stl);
           }
+          if constexpr (std::is_same_v<Type, PlateProduct>) {
+            const PlateFiles files = plateFiles(p);
+            result.files.push_back(outputFolder / files.outlineSvg);
+            result.files.push_back(outputFolder / files.outlineDxf);
+          }
         },
         product);
     if (options.progress) options.progress(id, 1.0);

@@ -120,6 +120,7 @@ Json productJson(const Product& product) {
   if (const auto* p = std::get_if<PlateProduct>(&product)) {
     j["design"] = p->design;
     j["file"] = p->file;
+    if (!p->outline.empty()) j["outline"] = p->outline;
     j["overlap_mm"] = p->overlapMm;
     if (!p->sideOverlaps.empty()) {
       Json sides = Json::object();

@@ -5,6 +5,9 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
+#include <memory>
 
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/geometry/grown_polygon.hpp"
@@ -232,6 +235,46 @@ class OverlapRound {
   std::vector<std::pair<Eigen::Vector2d, double>> sides_;
 };
 
+// How far the region reaches beyond the defect at each of the plane's points q (the distance the
+// defect's outline is grown by there), and at most: the options' overlaps blended round the defect,
+// or as far as the given outline.
+struct RegionReach {
+  std::function<double(const Eigen::Vector2d&)> at;
+  double largest = 0.0;
+};
+
+bool segmentsCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& d) {
+  const auto side = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
+    return (q - p).x() * (r - p).y() - (q - p).y() * (r - p).x();
+  };
+  return side(a, b, c) * side(a, b, d) < 0.0 && side(c, d, a) * side(c, d, b) < 0.0;
+}
+
+RegionReach regionReach(const PlateOptions& options, const PlateFrame& frame, const std::vector<Eigen::Vector2d>& defect) {
+  if (options.outline.empty()) {
+    const auto round = std::make_shared<OverlapRound>(options, frame, Eigen::Vector2d::Zero());  // the frame's origin is the defect's centre
+    return {[round](const Eigen::Vector2d& q) { return (*round)(q); }, largestOverlap(options)};
+  }
+  std::vector<Eigen::Vector2d> outline;
+  for (const Eigen::Vector3d& p : options.outline) outline.push_back(frame.flatten(p));
+  for (std::size_t i = 0; i < outline.size(); ++i)
+    for (std::size_t j = i + 2; j < outline.size(); ++j)
+      if ((i > 0 || j + 1 < outline.size()) && segmentsCross(outline[i], outline[i + 1], outline[j], outline[(j + 1) % outline.size()]))
+        throw Error(fmt::format("plate: the outline crosses itself between its points {} and {}", i + 1, j + 1));
+  for (const Eigen::Vector2d& q : defect)
+    if (signedDistanceToPolygon(outline, q) > -0.5) {
+      const Eigen::Vector3d where = frame.lift(q, 0.0);
+      throw Error(fmt::format("plate: the outline does not enclose the defect near ({:.1f}, {:.1f}, {:.1f}) mm (it must run on the bone round it)",
+                              where.x(), where.y(), where.z()));
+    }
+  double largest = 0.0;
+  for (const Eigen::Vector2d& q : outline) largest = std::max(largest, signedDistanceToPolygon(defect, q));
+  // Grown by this, the defect's outline becomes the given one: its value, the distance beyond the
+  // grown border, is the distance beyond the outline.
+  return {[defect, outline](const Eigen::Vector2d& q) { return signedDistanceToPolygon(defect, q) - signedDistanceToPolygon(outline, q); },
+          largest + 1.0};
+}
+
 // The solid less a cylinder through each hole (32 sides, reaching past both faces), without the
 // slivers where the cut's corners fall a hair from the grid's (they would not survive STL's floats).
 TriMesh drilled(const TriMesh& solid, const std::vector<PlateHole>& holes, double thickness) {
@@ -281,6 +324,12 @@ void checkPlateOptions(const PlateOptions& options) {
   if (!std::isfinite(options.perforationDiameterMm) || options.perforationDiameterMm < 0.3 ||
       (options.perforationSpacingMm && options.perforationDiameterMm > 0.5 * *options.perforationSpacingMm))
     throw Error("plate: a perforation must be 0.3 mm or more across and at most half its spacing");
+  if (!options.outline.empty()) {
+    if (options.outline.size() < 3) throw Error("plate: an outline needs at least 3 points");
+    for (const Eigen::Vector3d& p : options.outline)
+      if (!p.allFinite()) throw Error("plate: an outline point is not finite");
+    if (!options.sideOverlaps.empty()) throw Error("plate: an outline and overlaps by side cannot be given together (the outline sets the overlap)");
+  }
   if (!std::isfinite(options.boneWeight) || options.boneWeight < 1.0) throw Error("plate: the bone's weight must be 1 or more");
 }
 
@@ -291,6 +340,12 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   for (const Eigen::Vector3d& p : plate.defectOutline) centre += p / double(plate.defectOutline.size());
   const SurfaceIndex bone(skull), reconstruction(defectSurface);
+  for (std::size_t i = 0; i < options.outline.size(); ++i)
+    if (!bone.closestPoint(options.outline[i], kPlateOutlineOnBoneMm)) {
+      const Eigen::Vector3d& p = options.outline[i];
+      throw Error(fmt::format("plate: outline point {} ({:.1f}, {:.1f}, {:.1f}) is off the bone (more than {} mm from it)", i + 1, p.x(), p.y(), p.z(),
+                              kPlateOutlineOnBoneMm));
+    }
   const BoundingBox box = boundingBox(skull);
   const double above = (box.max - box.min).norm() + 10.0;  // a start above everything along any axis
 
@@ -305,16 +360,16 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
     // The fit points: a grid over the region grown kFitMarginMm more (a spline bends at the edge of
     // its data: the plate's edge stays inside it), at the spacing that gives about fitPoints of them;
     // without the margin where it would run off the bone.
-    const OverlapRound overlap(options, frame, Eigen::Vector2d::Zero());  // the frame's origin is the defect's centre
+    const RegionReach reach = regionReach(options, frame, defect);
     for (const double margin : {kFitMarginMm, 0.0}) {
-      const auto grown = [&](const Eigen::Vector2d& q) { return overlap(q) + margin; };
-      const GridRegion rough = triangulateGrownPolygon(defect, grown, largestOverlap(options) + margin, 4.0);
+      const auto grown = [&](const Eigen::Vector2d& q) { return reach.at(q) + margin; };
+      const GridRegion rough = triangulateGrownPolygon(defect, grown, reach.largest + margin, 4.0);
       double area = 0.0;
       for (const Eigen::Vector3i& t : rough.triangles) {
         const Eigen::Vector2d a = rough.vertices[std::size_t(t[0])], b = rough.vertices[std::size_t(t[1])], c = rough.vertices[std::size_t(t[2])];
         area += 0.5 * std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
       }
-      fitRegion = triangulateGrownPolygon(defect, grown, largestOverlap(options) + margin, std::max(std::sqrt(area / double(options.fitPoints)), 0.5));
+      fitRegion = triangulateGrownPolygon(defect, grown, reach.largest + margin, std::max(std::sqrt(area / double(options.fitPoints)), 0.5));
       try {
         // The grid's nodes only: the crossings on its edges can lie a hair from a node, and two
         // heights that close (the bone's and the reconstruction's at the rim) would make an
@@ -373,8 +428,17 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
 
   // The plate bends no tighter than kPlateTightestBendMm (a vessel groove or a step in the mesh
   // would otherwise be pressed into it, and the die could not be milled): more smoothing until so.
-  const OverlapRound overlap(options, frame, Eigen::Vector2d::Zero());
-  const GridRegion region = triangulateGrownPolygon(defect, overlap, largestOverlap(options), options.gridMm);
+  const RegionReach reach = regionReach(options, frame, defect);
+  const GridRegion region = triangulateGrownPolygon(defect, reach.at, reach.largest, options.gridMm);
+  // The overlap as made: how far the outline lies beyond the defect, round it.
+  plate.overlapMinMm = std::numeric_limits<double>::infinity();
+  for (const int v : region.borders.front()) {
+    const double beyond = signedDistanceToPolygon(defect, region.vertices[std::size_t(v)]);
+    plate.overlapMinMm = std::min(plate.overlapMinMm, beyond), plate.overlapMaxMm = std::max(plate.overlapMaxMm, beyond);
+  }
+  if (options.screwSpacingMm && options.screwDiameterMm > 0.8 * plate.overlapMinMm)
+    throw Error(fmt::format("plate: a screw hole of {} mm does not fit the overlap where it is {:.1f} mm wide", options.screwDiameterMm,
+                            plate.overlapMinMm));
   for (int stiffening = 0; largestCurvature(spline, region.vertices) > 1.0 / kPlateTightestBendMm; ++stiffening) {
     if (stiffening == kPlateStiffenings)
       throw Error(fmt::format("plate: the region bends tighter than {} mm radius at any smoothing up to {:.3g} mm² (a smaller overlap)",
@@ -462,7 +526,7 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
   };
   if (options.screwSpacingMm) {
     const GridRegion middle =
-        triangulateGrownPolygon(defect, [&](const Eigen::Vector2d& q) { return 0.5 * overlap(q); }, 0.5 * largestOverlap(options), options.gridMm);
+        triangulateGrownPolygon(defect, [&](const Eigen::Vector2d& q) { return 0.5 * reach.at(q); }, 0.5 * reach.largest, options.gridMm);
     const std::vector<int>& loop = middle.borders.front();
     double along = 0.0, next = 0.0;
     for (std::size_t k = 0; k < loop.size(); ++k) {

@@ -9,7 +9,8 @@ nlohmann::ordered_json point(const Eigen::Vector3d& p) { return nlohmann::ordere
 
 nlohmann::ordered_json plateReportObject(const CranioplastyPlate& plate, const PlateOptions& options) {
   nlohmann::ordered_json report;
-  report["overlap_mm"] = options.overlapMm;
+  report["overlap_mm"] = options.outline.empty() ? nlohmann::ordered_json(options.overlapMm) : nlohmann::ordered_json("as the outline");
+  report["overlap_made_mm"] = {{"min", plate.overlapMinMm}, {"max", plate.overlapMaxMm}};
   if (!options.sideOverlaps.empty()) {
     nlohmann::ordered_json sides = nlohmann::ordered_json::object();
     for (const SideOverlap& side : options.sideOverlaps) sides[patientSideName(side.side)] = side.mm;

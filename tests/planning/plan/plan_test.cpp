@@ -139,6 +139,16 @@ TEST(Plan, PlatesAndDiesAreCheckedAndReadBack) {
             "plan.json: products[0].design: names no implant_design entity of this plan: \"x\"");
   EXPECT_EQ(planErrorOf(minimalPlan(design, R"({"type": "plate", "id": "pl", "design": "d", "thickness_mm": 4})")),
             "plan.json: products[0].id: plate: a thickness of 4 mm is outside 0.1-3 mm");
+  const std::string paths =
+      R"(, "entities": [{"type": "implant_design", "id": "d", "skull": "m"}, {"type": "cut_path", "id": "open", "points": [[0, 0, 0], [1, 0, 0]]},
+                        {"type": "cut_path", "id": "round", "points": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "closed": true}])";
+  const Plan outlined = parsePlan(minimalPlan(paths, R"({"type": "plate", "id": "pl", "design": "d", "outline": "round"})"), "plan.json");
+  EXPECT_EQ(std::get<PlateProduct>(outlined.products[0]).outline, "round");
+  EXPECT_EQ(formatPlan(parsePlan(formatPlan(outlined), "saved.json")), formatPlan(outlined));
+  EXPECT_EQ(planErrorOf(minimalPlan(paths, R"({"type": "plate", "id": "pl", "design": "d", "outline": "open"})")),
+            "plan.json: products[0].outline: the cut_path \"open\" is open; a plate's outline is a closed curve round the defect");
+  EXPECT_EQ(planErrorOf(minimalPlan(paths, R"({"type": "plate", "id": "pl", "design": "d", "outline": "d"})")),
+            "plan.json: products[0].outline: names no cut_path entity of this plan: \"d\"");
   EXPECT_EQ(planErrorOf(minimalPlan(design, R"({"type": "plate", "id": "pl", "design": "d", "overlap_by_side_mm": {"lower": 5}})")),
             "plan.json: products[0].overlap_by_side_mm.lower: expected left, right, anterior, posterior, superior or inferior");
   EXPECT_EQ(planErrorOf(minimalPlan(design, R"({"type": "plate", "id": "pl", "design": "d", "overlap_by_side_mm": {"inferior": 0}})")),

@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "calvaria/planning/common/error.hpp"
+#include "calvaria/planning/geometry/grown_polygon.hpp"
 #include "calvaria/planning/mesh/mesh_repair.hpp"
 #include "calvaria/planning/mesh/mesh_topology.hpp"
 #include "calvaria/planning/mesh/primitive_meshes.hpp"
@@ -214,6 +215,50 @@ TEST(CranioplastyPlate, AnOverlapOffTheBoneNamesTheSideToNarrow) {
   options.sideOverlaps = {{PatientSide::Anterior, 3.0}};
   const CranioplastyPlate plate = makePlate(skull, cut.cap, options);
   EXPECT_LT(plate.overlapGapMax, 0.05);
+}
+
+// An outline drawn on the bone round the 25 mm defect, 33 mm from the top along the bone toward the
+// sides and 38 mm toward front and back (an oval, 36 points): the plate's border is that curve seen
+// down the press axis, the overlap made 8-13 mm. An outline point off the bone, one inside the defect
+// and one that crosses itself are refused by name.
+TEST(CranioplastyPlate, AGivenOutlineBoundsThePlate) {
+  const CutSphere cut = cutSphere(25.0, 25.0, Eigen::Vector3d::UnitZ(), Eigen::Isometry3d::Identity());
+  const auto onSphere = [](double alongX, double alongY, double angle) {
+    const double along = std::hypot(alongX * std::cos(angle), alongY * std::sin(angle));
+    const Eigen::Vector2d towards(alongX * std::cos(angle), alongY * std::sin(angle));
+    const Eigen::Vector2d unit = towards / towards.norm();
+    return Eigen::Vector3d(kRadius * std::sin(along / kRadius) * unit.x(), kRadius * std::sin(along / kRadius) * unit.y(),
+                           kRadius * std::cos(along / kRadius));
+  };
+  PlateOptions options;
+  for (int k = 0; k < 36; ++k) options.outline.push_back(onSphere(33.0, 38.0, 2.0 * M_PI * k / 36.0));
+  const CranioplastyPlate plate = makePlate(cut.skull, cut.cap, options);
+  // Every border point on the polygon of the given points, seen down the axis (z).
+  std::vector<Eigen::Vector2d> given;
+  for (const Eigen::Vector3d& p : options.outline) given.emplace_back(p.x(), p.y());
+  for (const Eigen::Vector3d& p : plate.outline) EXPECT_NEAR(signedDistanceToPolygon(given, Eigen::Vector2d(p.x(), p.y())), 0.0, 0.05);
+  EXPECT_NEAR(plate.overlapMinMm, 33.0 - 25.0, 1.2);
+  EXPECT_NEAR(plate.overlapMaxMm, 38.0 - 25.0, 1.2);
+  EXPECT_LT(plate.overlapGapMax, 0.05);
+  EXPECT_TRUE(isWatertight(plate.solid));
+
+  const auto refused = [&](const PlateOptions& bad, const std::string& phrase) {
+    try {
+      makePlate(cut.skull, cut.cap, bad);
+      ADD_FAILURE() << "not refused: " << phrase;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(phrase), std::string::npos) << e.what();
+    }
+  };
+  PlateOptions off = options;
+  off.outline[5] *= 1.05;  // 4.5 mm above the bone
+  refused(off, "outline point 6");
+  PlateOptions across;  // the points on the bone, but from 60° round to 300° only: the chord crosses the defect
+  for (int k = 6; k <= 30; ++k) across.outline.push_back(onSphere(33.0, 38.0, 2.0 * M_PI * k / 36.0));
+  refused(across, "does not enclose the defect");
+  PlateOptions crossed = options;
+  std::swap(crossed.outline[3], crossed.outline[20]);
+  refused(crossed, "crosses itself");
 }
 
 TEST(CranioplastyPlate, ThicknessIsTheAskedOne) {

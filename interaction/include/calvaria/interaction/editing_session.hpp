@@ -34,6 +34,8 @@ inline constexpr ObjectId kTemplateObject = ~ObjectId(0) - 1;
 // `calvaria new`): its first mesh_from_volume product; null when the plan has a mesh input or none.
 const MeshFromVolumeProduct* scanSurfaceOf(const Plan& plan);
 
+inline constexpr double kProposedOutlineSpacingMm = 5.0;
+
 class EditingSession {
  public:
   // Reads the mesh inputs (or, for a plan from a scan, meshes its scanSurfaceOf) and cuts the
@@ -78,6 +80,13 @@ class EditingSession {
   // defect centre and symmetry plane it used, as one step: a design that proposed its own markers
   // then has markers to move one by one. False when no design is shown or its design has markers.
   bool takeProposedMarkers();
+  // The outline of the plan's plate over the design last shown, as the plate's defaults draw it (the
+  // defect grown by its overlap), as a closed cut path on the bone with a point every
+  // kProposedOutlineSpacingMm, made that plate product's outline: a curve to move point by point.
+  // One step. The new path's id, or nullopt (plateProblem() says why: no plate product over the
+  // design shown, no design shown yet, the plate refused).
+  std::optional<std::string> proposePlateOutline();
+  const std::string& plateProblem() const { return plateProblem_; }
 
   // What the session did on its own since it was last asked (a change undone because the bone
   // could not be cut after it), for the status bar; empty when nothing.
@@ -145,6 +154,7 @@ class EditingSession {
   std::uint64_t shownRevision_ = 0;
   std::vector<CutOf> builtCuts_;  // what the segments shown were cut by
   std::string cutProblem_;
+  std::string plateProblem_;
   std::map<std::string, std::shared_ptr<const TriMesh>> inputMeshes_;  // read once
   std::unique_ptr<ImplantPreview> preview_;  // made for the first design
   std::optional<ImplantDesignEntity> previewAsked_;  // the design last asked for, as the plan had it

@@ -10,7 +10,9 @@ ReportJson makePlate(const PlateProduct& product, const ProductContext& context)
   const ImplantDesign& design = *context.evaluation.implant(context.plan, entity);
   if (context.progress) context.progress(0.6);
   const TriMesh& skull = sourceMesh(entity.skull, context);
-  const CranioplastyPlate plate = makePlate(skull, design.solid.outerSurface, plateOptionsOf(product));
+  PlateOptions options = plateOptionsOf(product);
+  if (!product.outline.empty()) options.outline = std::get<CutPathEntity>(*context.plan.findEntity(product.outline)).points;
+  const CranioplastyPlate plate = makePlate(skull, design.solid.outerSurface, options);
   writeMesh(context.outputFolder / product.file, plate.solid);
   const PlateFiles files = plateFiles(product);
   const PlateDrawing drawing = plateDrawing(plate);
@@ -18,7 +20,8 @@ ReportJson makePlate(const PlateProduct& product, const ProductContext& context)
   writePlateDrawingDxf(drawing, context.plan.id + " " + product.id, context.outputFolder / files.outlineDxf);
   ReportJson entry;
   entry["design"] = entity.id;
-  const ReportJson figures = plateReportObject(plate, plateOptionsOf(product));
+  if (!product.outline.empty()) entry["outline_from"] = product.outline;
+  const ReportJson figures = plateReportObject(plate, options);
   for (const auto& [key, value] : figures.items()) entry[key] = value;
   entry["cutting_outline"] = drawingReportObject(drawing, {files.outlineSvg, files.outlineDxf});
   return entry;

@@ -90,7 +90,8 @@ struct StripTemplateProduct {
 // the design's outer surface spans the defect, the plate overlaps the bone round it.
 struct PlateProduct {
   std::string id;
-  std::string design;  // id of an implant_design entity
+  std::string design;   // id of an implant_design entity
+  std::string outline;  // id of a closed cut_path entity round the defect; none: the defect's grown by the overlap
   std::string file;
   double overlapMm = kPlateOverlapMm;
   std::vector<SideOverlap> sideOverlaps;  // in the patient's sides' order

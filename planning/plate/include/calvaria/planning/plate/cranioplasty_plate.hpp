@@ -31,6 +31,8 @@ inline constexpr double kPlateBoneWeight = 100.0;
 // The tightest the plate may bend (mm radius): the die's default ball-end tool (3 mm) must reach every
 // hollow, and a hydroformed sheet does not take a sharper crease.
 inline constexpr double kPlateTightestBendMm = 3.0;
+// A given outline's points lie on the bone: within this of its surface.
+inline constexpr double kPlateOutlineOnBoneMm = 2.0;
 // The steepest the region may be against its mean normal and stay a height field.
 inline constexpr double kPlateSteepestDegrees = 75.0;
 
@@ -47,6 +49,9 @@ struct SideOverlap {
 struct PlateOptions {
   double overlapMm = kPlateOverlapMm;
   std::vector<SideOverlap> sideOverlaps;  // each side at most once
+  // The plate's outline drawn on the bone round the defect (closed, its last point not repeating the
+  // first), instead of the defect's grown by the overlap; seen down the press axis it bounds the plate.
+  std::vector<Eigen::Vector3d> outline;
   double thicknessMm = kPlateThicknessMm;
   std::optional<double> smoothing;  // mm² on the spline's diagonal; none: generalised cross-validation
   double boneWeight = kPlateBoneWeight;
@@ -75,6 +80,7 @@ struct CranioplastyPlate {
   double smoothing = 0.0;           // as chosen or given, mm²
   double fitRms = 0.0;              // mm, the spline from the heights it was fitted to
   int heightsLeftOut = 0;           // far off a first fit (past the rim, on the defect's wall): not fitted
+  double overlapMinMm = 0.0, overlapMaxMm = 0.0;     // how far the outline lies beyond the defect, round it (on the plane)
   double overlapGapMean = 0.0, overlapGapMax = 0.0;  // mm, the inside to the bone in the overlap
   double maxCurvature = 0.0;        // 1/mm, the inside's largest normal curvature
   // The largest angle between the plate and the bone's tangent plane (fitted within 5 mm) in the 3 mm
@@ -100,8 +106,9 @@ class PlateOverlapOffBone : public Error {
 
 // `skull`: the skull with the defect (outward). `defectSurface`: the outer surface across the defect,
 // open, its border on the defect's rim (an implant's outer surface). Throws Error naming the problem:
-// an overlap ≤ 0, a thickness outside 0.1-3 mm, a defect surface without a border, a region that is
-// no height field, an overlap that runs off the bone, a solid that intersects itself.
+// an overlap ≤ 0, a thickness outside 0.1-3 mm, an outline off the bone, crossing itself or not round
+// the defect, a defect surface without a border, a region that is no height field, an overlap that
+// runs off the bone, a solid that intersects itself.
 CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, const PlateOptions& options = {});
 // The options' part of those refusals, before any work.
 void checkPlateOptions(const PlateOptions& options);
