@@ -129,6 +129,65 @@ TEST(CutPathTool, ClicksAlongTheBoneMakeAPathAndAClickOnTheFirstClosesIt) {
   EXPECT_EQ(history.plan().entities.size(), 1u);
 }
 
+// A closed path of twelve points on the sphere (a plate's outline), edited with the same tool: a
+// press on a point and a drag move it along the bone (one step), a press without moving makes none,
+// Shift+click beside a stretch puts a point there, Ctrl+click deletes one (a closed path keeps its
+// last three); undo takes each back.
+TEST(CutPathTool, APathsPointsAreDraggedDeletedAndAdded) {
+  PlanHistory history(emptyPlan());
+  SceneIndex index;
+  index.addMesh(kSkull, std::make_shared<const SurfaceIndex>(sphereMesh(Eigen::Vector3d::Zero(), 50.0, 64, 128)), layer::kBone);
+  ToolContext context{history, index, {}, {}, {}, {}};
+  const double r = std::sqrt(50.0 * 50.0 - 900.0);
+  const auto onCircle = [&](double degrees, double z = 30.0) {
+    const double a = degrees * EIGEN_PI / 180.0, across = std::sqrt(50.0 * 50.0 - z * z);
+    return Eigen::Vector3d(across * std::cos(a), across * std::sin(a), z);
+  };
+  history.apply("outlines", [&](Plan& plan) {
+    std::vector<Eigen::Vector3d> twelve, three;
+    for (int k = 0; k < 12; ++k) twelve.push_back(onCircle(30.0 * k));
+    for (int k = 0; k < 3; ++k) three.push_back(onCircle(120.0 * k, -30.0));
+    plan.entities.push_back(CutPathEntity{"cut-path-1", "", twelve, true});
+    plan.entities.push_back(CutPathEntity{"cut-path-2", "", three, true});
+  });
+  const auto points = [&](const char* id) { return std::get<CutPathEntity>(*history.plan().findEntity(id)).points; };
+  const auto press = [&](const Eigen::Vector3d& at, std::uint32_t modifiers = 0) {
+    return pointer(PointerAction::Press, 3.0 * at, -at, modifiers);
+  };
+  CutPathTool tool;
+  // Point 4 (90°) dragged up to z = 35, grabbed 1.5 mm beside it.
+  tool.handle(press(onCircle(90.0 + 1.5 / r * 180.0 / EIGEN_PI)), context);
+  ASSERT_TRUE(tool.dragging());
+  tool.handle(pointer(PointerAction::Drag, 3.0 * onCircle(90.0, 32.0), -onCircle(90.0, 32.0)), context);
+  tool.handle(pointer(PointerAction::Drag, 3.0 * onCircle(90.0, 35.0), -onCircle(90.0, 35.0)), context);
+  tool.handle(pointer(PointerAction::Release, 3.0 * onCircle(90.0, 35.0), -onCircle(90.0, 35.0)), context);
+  EXPECT_FALSE(tool.dragging());
+  EXPECT_NEAR((points("cut-path-1")[3] - onCircle(90.0, 35.0)).norm(), 0.0, 0.3);  // on the faceted sphere
+  EXPECT_EQ(history.stepNames().back(), "move point 4 of cut-path-1");
+  EXPECT_TRUE(tool.points().empty());  // no new path begun
+  // A press on a point without moving it: no step.
+  const std::size_t steps = history.stepNames().size();
+  tool.handle(press(onCircle(180.0)), context);
+  tool.handle(pointer(PointerAction::Release, 3.0 * onCircle(180.0), -onCircle(180.0)), context);
+  EXPECT_EQ(history.stepNames().size(), steps);
+  // Shift+click half way between points 7 (180°) and 8 (210°): a new eighth point there.
+  tool.handle(press(onCircle(195.0), modifier::kShift), context);
+  ASSERT_EQ(points("cut-path-1").size(), 13u);
+  EXPECT_NEAR((points("cut-path-1")[7] - onCircle(195.0)).norm(), 0.0, 0.3);
+  // Ctrl+click deletes it again; the three-point path keeps its points.
+  tool.handle(press(onCircle(195.0), modifier::kControl), context);
+  EXPECT_EQ(points("cut-path-1").size(), 12u);
+  tool.handle(press(onCircle(120.0, -30.0), modifier::kControl), context);
+  EXPECT_EQ(points("cut-path-2").size(), 3u);
+  EXPECT_NE(tool.status().find("keeps its last 3 points"), std::string::npos) << tool.status();
+  EXPECT_TRUE(history.undo());  // the deletion
+  EXPECT_EQ(points("cut-path-1").size(), 13u);
+  EXPECT_TRUE(history.undo());  // the added point
+  EXPECT_TRUE(history.undo());  // the move
+  EXPECT_EQ(points("cut-path-1").size(), 12u);
+  EXPECT_NEAR((points("cut-path-1")[3] - onCircle(90.0)).norm(), 0.0, 1e-9);
+}
+
 // Markers of the plan's implant design on a sphere: a click places one of the tool's kind, a drag
 // moves it along the surface (one step, the id kept), a click on it without moving makes no step,
 // Ctrl+click deletes it; undo brings it back. The markers are balls of the index, as the session
