@@ -29,6 +29,7 @@
 #include "calvaria/planning/spatial/surface_index.hpp"
 #include "ct_skull.hpp"
 #include "one_way_distance.hpp"
+#include "plate_narrowing.hpp"
 
 namespace {
 
@@ -77,22 +78,12 @@ int main(int argc, char** argv) {
         ImplantDesignOptions options;
         options.defectCentre = spec.centre;
         const ImplantDesign design = designImplant(defect.defective, options);
-        // Where the overlap runs off the bone, narrowed toward that side as a surgeon would (5 mm),
-        // up to three sides; the narrowed sides are printed after the row.
+        // Where the overlap runs off the bone, narrowed toward that side as a surgeon would; the
+        // narrowed sides are printed after the row.
         PlateOptions plateOptions;
         std::string narrowed;
-        std::optional<CranioplastyPlate> made;
-        auto start = std::chrono::steady_clock::now();
-        while (!made) {
-          try {
-            start = std::chrono::steady_clock::now();
-            made = makePlate(defect.defective, design.solid.outerSurface, plateOptions);
-          } catch (const PlateOverlapOffBone& offBone) {
-            if (plateOptions.sideOverlaps.size() == 3) throw;
-            plateOptions.sideOverlaps.push_back({offBone.side(), 5.0});
-            narrowed += std::string(narrowed.empty() ? "" : ", ") + patientSideName(offBone.side()) + " 5 mm";
-          }
-        }
+        const auto start = std::chrono::steady_clock::now();
+        const std::optional<CranioplastyPlate> made = bench::plateNarrowedWhereOffBone(defect.defective, design.solid.outerSurface, plateOptions, narrowed);
         const CranioplastyPlate& plate = *made;
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const TriMesh truth = outerFacesAlong(defect.piece, design.patch);

@@ -6,7 +6,7 @@
 // Each defect is spanned by the implant design given the centre it was cut at (finding defects is
 // the implant bench's figure), and a plate is made over it with the defaults (10 mm overlap, 0.5 mm,
 // the smoothing by cross-validation); where the overlap runs off the bone it is narrowed to 5 mm
-// toward that side, as a surgeon would, up to three sides (noted). Columns: the removed bone's outer
+// toward that side, as a surgeon would (again: halved, to 2.5 mm), up to three sides (noted). Columns: the removed bone's outer
 // surface to the plate's inside (mean, 95th percentile; mm, one way: the plate also covers the overlap), the gap of the inside to the
 // bone in the overlap (mean, max), the slope change at the defect (degrees), the plate's time after
 // the design (s), and its die (the blank let grow to 300 mm): the blank needed (mm), the tightest
@@ -28,6 +28,7 @@
 #include "calvaria/planning/plate/cranioplasty_plate.hpp"
 #include "calvaria/planning/plate/hydroforming_die.hpp"
 #include "one_way_distance.hpp"
+#include "plate_narrowing.hpp"
 #include "varied_defects.hpp"
 
 namespace {
@@ -106,19 +107,10 @@ int runVariedPlates(int argc, char** argv) {
       given.defectCentre = made.centre;
       const ImplantDesign design = designImplant(made.defective, given);
       PlateOptions options;
-      std::optional<CranioplastyPlate> plate;
-      auto start = std::chrono::steady_clock::now();
-      while (!plate) {
-        try {
-          start = std::chrono::steady_clock::now();
-          plate = makePlate(made.defective, design.solid.outerSurface, options);
-        } catch (const PlateOverlapOffBone& offBone) {
-          if (options.sideOverlaps.size() == 3) throw;
-          options.sideOverlaps.push_back({offBone.side(), 5.0});
-          notes += fmt::format("narrowed toward {}; ", patientSideName(offBone.side()));
-          o.narrowed = true;
-        }
-      }
+      std::string narrowed;
+      const auto start = std::chrono::steady_clock::now();
+      const std::optional<CranioplastyPlate> plate = bench::plateNarrowedWhereOffBone(made.defective, design.solid.outerSurface, options, narrowed);
+      if (!narrowed.empty()) notes += "overlap toward " + narrowed + "; ", o.narrowed = true;
       o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       o.made = true;
       const bench::OneWay toPlate = bench::oneWayDistance(outerFacesAlong(made.piece, design.patch), plate->inside);

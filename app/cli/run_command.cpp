@@ -1,14 +1,19 @@
 #include <spdlog/spdlog.h>
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
 #include "asset_location.hpp"
 #include "calvaria/interaction/plan_scene.hpp"
+#include "calvaria/interaction/slice_scene.hpp"
 #include "calvaria/planning/plan/plan_file.hpp"
 #include "calvaria/planning/plan/plan_run.hpp"
 #include "commands.hpp"
 #include "picture.hpp"
+#include "slice_picture.hpp"
 #include "terminal_progress.hpp"
 
 namespace calvaria::app {
@@ -55,7 +60,8 @@ void addDemoCommand(CLI::App& app) {
   command->footer(
       "Runs assets/plans/demo.plan.json, draws the skull with its defect and the implant from the left, from\n"
       "above and from the front into pictures/ beside the products, the cranioplasty plate over the same\n"
-      "defect from the left, and the plate's hydroforming die; then runs assets/plans/osteotomy.plan.json\n"
+      "defect from the left and its section on the coronal slice through the defect, and the plate's\n"
+      "hydroforming die; then runs assets/plans/osteotomy.plan.json\n"
       "(the skull cut by two planes, its frontal bone advanced) into osteotomy/ and draws it from the left; then\n"
       "assets/plans/templates.plan.json (frontal and occipital bone moved, a strip cutting template for each, as\n"
       "1:1 PDF, SVG and STL) into templates/, drawn before and after the segments are moved.");
@@ -82,6 +88,19 @@ void addDemoCommand(CLI::App& app) {
     for (const auto view : {render::AnatomicalView::Left, render::AnatomicalView::Superior, render::AnatomicalView::Anterior})
       draw(without("plate.stl"), view, "implant");
     draw(without("implant.stl"), render::AnatomicalView::Left, "plate");
+    // The plate's and the implant's sections on the coronal slice of the plan's volume (the
+    // segmentation the skull was meshed from, its bone still there) through the defect's centre.
+    {
+      const Plan demo = loadPlan(planFile);
+      const auto defect = std::find_if(demo.products.begin(), demo.products.end(), [](const Product& p) { return std::holds_alternative<DefectProduct>(p); });
+      const std::vector<std::string> inputs{planFile.string()};
+      const Volume volume = sliceVolume(inputs, "");
+      const double y = defect == demo.products.end() ? 0.0 : std::get<DefectProduct>(*defect).centre.y();
+      const SlicePlane plane = parseSlice(fmt::format("coronal:{}", y), volume, inputs);
+      const std::filesystem::path picture = std::filesystem::path(output) / "pictures" / "plate_coronal.png";
+      pictures.write(sliceScene(scene, volume, plane, parseWindow("", volume)), interaction::sliceCamera(plane, 4.0f / 3.0f), 1200, 900, picture);
+      std::printf("  %s\n", picture.string().c_str());
+    }
     // The die on its own, the plate on it.
     render::Scene die;
     die.meshes.push_back(interaction::meshFileObject(std::filesystem::path(output) / "die.stl", interaction::kBoneColour));

@@ -157,6 +157,8 @@ check "demo" 0 "$calvaria" demo --out "$work/demo1" && contains "demo" "$work/ou
       echo "FAIL demo is not deterministic"; failed=$((failed + 1)); fi; }
 contains "demo skull from ct is watertight" "$work/demo1/report.json" '"watertight": true'
 contains "demo implant is measured" "$work/demo1/report.json" '"dice_voxel_0_5_mm"'
+check "demo plate section picture" 0 test -s "$work/demo1/pictures/plate_coronal.png"
+check "demo plate outline" 0 test -s "$work/demo1/plate_outline.dxf"
 # The demo's implant against the bone its 30 mm craniectomy removed from the real CT skull: outer
 # surface within 1.0 mm on average and 2.0 mm at the 95th percentile, Dice at least 0.85.
 figure() {  # figure KEY: the number after "KEY": in the demo implant's accuracy block
