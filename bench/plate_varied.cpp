@@ -1,7 +1,7 @@
 // bench/plate_accuracy --set varied: plates (and their dies) over the varied defects of
 // tests/support/varied_defects.hpp, one row per case, then a table per axis and overall.
 //
-//   plate_accuracy --set varied [COUNT] [WORD]
+//   plate_accuracy --set varied [COUNT] [WORD] [--keep FOLDER]
 //
 // Each defect is spanned by the implant design given the centre it was cut at (finding defects is
 // the implant bench's figure), and a plate is made over it with the defaults (10 mm overlap, 0.5 mm,
@@ -10,12 +10,14 @@
 // surface to the plate's inside (mean, 95th percentile; mm, one way: the plate also covers the overlap), the gap of the inside to the
 // bone in the overlap (mean, max), the slope change at the defect (degrees), the plate's time after
 // the design (s), and its die (the blank let grow to 300 mm): the blank needed (mm), the tightest
-// hollow (mm), millable with the 3 mm ball. A refused plate counts as a miss.
+// hollow (mm), millable with the 3 mm ball. A refused plate counts as a miss. --keep writes each
+// case's skull (STL) and the centre it was cut at (caseNN_centre.txt, for --defect-center) into FOLDER.
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <optional>
@@ -25,6 +27,8 @@
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/implant/implant_design.hpp"
 #include "calvaria/planning/implant/solid_comparison.hpp"
+#include "calvaria/planning/io/file_io.hpp"
+#include "calvaria/planning/io/mesh_io.hpp"
 #include "calvaria/planning/plate/cranioplasty_plate.hpp"
 #include "calvaria/planning/plate/hydroforming_die.hpp"
 #include "one_way_distance.hpp"
@@ -81,10 +85,17 @@ void printTable(const std::string& axis, const std::vector<PlateOutcome>& outcom
 int runVariedPlates(int argc, char** argv) {
   int count = 48;
   std::string only;
+  std::optional<std::filesystem::path> keep;
   for (int i = 0; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (!arg.empty() && std::all_of(arg.begin(), arg.end(), ::isdigit)) count = std::stoi(arg);
-    else only = arg;
+    if (arg == "--keep" && i + 1 < argc) {
+      keep = argv[++i];
+      std::filesystem::create_directories(*keep);
+    } else if (!arg.empty() && std::all_of(arg.begin(), arg.end(), ::isdigit)) {
+      count = std::stoi(arg);
+    } else {
+      only = arg;
+    }
   }
   const std::filesystem::path scratch = std::filesystem::temp_directory_path() / "calvaria-varied-defects";
   testing::VariedDefectMaker maker(CALVARIA_ASSETS, CALVARIA_VTK_MESHER, scratch);
@@ -100,6 +111,11 @@ int runVariedPlates(int argc, char** argv) {
     } catch (const Error& error) {
       std::printf("%-58s cannot cut: %s\n", item.label().c_str(), error.what());
       continue;
+    }
+    if (keep) {
+      writeMesh(*keep / fmt::format("case{:02}_skull.stl", item.index), made.defective);
+      writeFileAtomically(*keep / fmt::format("case{:02}_centre.txt", item.index),
+                          fmt::format("{:.3f},{:.3f},{:.3f}\n", made.centre.x(), made.centre.y(), made.centre.z()));
     }
     std::string notes;
     try {
