@@ -33,6 +33,7 @@
 #include "calvaria/planning/plate/hydroforming_die.hpp"
 #include "one_way_distance.hpp"
 #include "plate_narrowing.hpp"
+#include "varied_arguments.hpp"
 #include "varied_defects.hpp"
 
 namespace {
@@ -46,12 +47,7 @@ struct PlateOutcome {
   double mean = 0.0, hd95 = 0.0, gapMean = 0.0, gapMax = 0.0, slope = 0.0, seconds = 0.0, blank = 0.0, hollow = 0.0;
 };
 
-double median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
+using bench::median;
 
 double highest(const std::vector<double>& values) { return values.empty() ? 0.0 : *std::max_element(values.begin(), values.end()); }
 
@@ -83,20 +79,7 @@ void printTable(const std::string& axis, const std::vector<PlateOutcome>& outcom
 }  // namespace
 
 int runVariedPlates(int argc, char** argv) {
-  int count = 48;
-  std::string only;
-  std::optional<std::filesystem::path> keep;
-  for (int i = 0; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--keep" && i + 1 < argc) {
-      keep = argv[++i];
-      std::filesystem::create_directories(*keep);
-    } else if (!arg.empty() && std::all_of(arg.begin(), arg.end(), ::isdigit)) {
-      count = std::stoi(arg);
-    } else {
-      only = arg;
-    }
-  }
+  const auto [count, only, keep] = bench::variedArguments(argc, argv);
   const std::filesystem::path scratch = std::filesystem::temp_directory_path() / "calvaria-varied-defects";
   testing::VariedDefectMaker maker(CALVARIA_ASSETS, CALVARIA_VTK_MESHER, scratch);
   std::vector<PlateOutcome> outcomes;

@@ -26,6 +26,7 @@
 #include "calvaria/planning/implant/implant_design.hpp"
 #include "calvaria/planning/implant/solid_comparison.hpp"
 #include "calvaria/planning/io/mesh_io.hpp"
+#include "varied_arguments.hpp"
 #include "varied_defects.hpp"
 
 namespace {
@@ -49,12 +50,7 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-double median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
+using bench::median;
 
 void printTable(const std::string& axis, const std::vector<Outcome>& outcomes, const std::function<std::string(const Outcome&)>& keyOf) {
   std::map<std::string, std::vector<const Outcome*>> groups;
@@ -86,20 +82,7 @@ void printTable(const std::string& axis, const std::vector<Outcome>& outcomes, c
 }  // namespace
 
 int runVariedSet(int argc, char** argv) {
-  int count = 48;
-  std::string only;
-  std::optional<std::filesystem::path> keep;
-  for (int i = 0; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--keep" && i + 1 < argc) {
-      keep = argv[++i];
-      std::filesystem::create_directories(*keep);
-    } else if (!arg.empty() && std::all_of(arg.begin(), arg.end(), ::isdigit)) {
-      count = std::stoi(arg);
-    } else {
-      only = arg;
-    }
-  }
+  const auto [count, only, keep] = bench::variedArguments(argc, argv);
   const std::filesystem::path scratch = std::filesystem::temp_directory_path() / "calvaria-varied-defects";
   testing::VariedDefectMaker maker(CALVARIA_ASSETS, CALVARIA_VTK_MESHER, scratch);
   std::vector<Outcome> outcomes;

@@ -33,6 +33,24 @@ std::shared_ptr<const TriMesh> defectiveEgg() {
   return skull;
 }
 
+// A fresh folder with the egg skull and a plan of it with one implant design (centre given).
+Plan eggDesignPlan(const fs::path& folder, const std::string& id) {
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  writeMesh(folder / "egg_with_defect.stl", *defectiveEgg());
+  Plan plan;
+  plan.id = id;
+  plan.date = "2026-12-14";
+  plan.inputs = {{"skull", InputKind::Mesh, "egg_with_defect.stl", std::nullopt}};
+  ImplantDesignEntity design;
+  design.id = "implant-design-1";
+  design.skull = "skull";
+  design.defectCentre = kDefectCentre;
+  plan.entities.push_back(design);
+  plan.nextEntityNumber = 2;
+  return plan;
+}
+
 TEST(ImplantPreview, AMovedMarkerGivesANewDesignOnTheTemplateAlreadyFitted) {
   ImplantPreview preview;
   ImplantDesignOptions options;
@@ -85,19 +103,7 @@ TEST(ImplantPreview, AMarkerOffEverySurfaceIsAProblemNotACrash) {
 
 TEST(ImplantPreview, AnEditingSessionShowsTheDesignSeeThroughWithItsTemplateInTheIndex) {
   const fs::path folder = fs::temp_directory_path() / "calvaria_implant_preview_test";
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  writeMesh(folder / "egg_with_defect.stl", *defectiveEgg());
-  Plan plan;
-  plan.id = "preview";
-  plan.date = "2026-12-14";
-  plan.inputs = {{"skull", InputKind::Mesh, "egg_with_defect.stl", std::nullopt}};
-  ImplantDesignEntity design;
-  design.id = "implant-design-1";
-  design.skull = "skull";
-  design.defectCentre = kDefectCentre;
-  plan.entities.push_back(design);
-  plan.nextEntityNumber = 2;
+  Plan plan = eggDesignPlan(folder, "preview");
   savePlan(plan, folder / "preview.plan.json");
   {
     EditingSession session(folder / "preview.plan.json", loadPlan(folder / "preview.plan.json"));
@@ -168,19 +174,7 @@ namespace {
 
 TEST(ImplantPreview, AnEditingSessionProposesThePlatesOutlineAsACutPath) {
   const fs::path folder = fs::temp_directory_path() / "calvaria_plate_outline_test";
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  writeMesh(folder / "egg_with_defect.stl", *defectiveEgg());
-  Plan plan;
-  plan.id = "outline";
-  plan.date = "2026-12-18";
-  plan.inputs = {{"skull", InputKind::Mesh, "egg_with_defect.stl", std::nullopt}};
-  ImplantDesignEntity design;
-  design.id = "implant-design-1";
-  design.skull = "skull";
-  design.defectCentre = kDefectCentre;
-  plan.entities.push_back(design);
-  plan.nextEntityNumber = 2;
+  Plan plan = eggDesignPlan(folder, "outline");
   savePlan(plan, folder / "no_plate.plan.json");
   {
     EditingSession session(folder / "no_plate.plan.json", loadPlan(folder / "no_plate.plan.json"));
