@@ -31,6 +31,7 @@ constexpr double kPlateGrooveMm = 0.1;         // bone this far under the fit is
 constexpr double kPlateGrooveWeight = 1e-3;   // and counts this much: next to nothing
 constexpr double kPlateGrooveSpanMm = 4.0;     // against the bone's plane this far round it
 constexpr int kPlateStiffenings = 12;         // times the smoothing is raised fourfold to meet the tightest bend
+constexpr int kPlateUncrossings = 3;          // and again, at most, where the thickened solid crosses itself
 
 // The plane across the region: (u, v) in it, heights along the axis.
 struct PlateFrame {
@@ -445,37 +446,41 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
                               kPlateTightestBendMm, spline.smoothing()));
     spline = fitAt(fitHeights, std::max(4.0 * spline.smoothing(), 0.01));
   }
-  plate.smoothing = spline.smoothing();
-  double squared = 0.0;
-  for (std::size_t i = 0; i < fitHeights.points.size(); ++i) squared += std::pow(spline(fitHeights.points[i]) - fitHeights.heights[i], 2);
-  plate.fitRms = std::sqrt(squared / double(fitHeights.points.size()));
-
-  // The inside: the region's grid lifted onto the spline, its faces turned toward the bone.
-  TriMesh& inside = plate.inside;
-  inside.V.resize(Eigen::Index(region.vertices.size()), 3);
-  for (std::size_t i = 0; i < region.vertices.size(); ++i)
-    inside.V.row(Eigen::Index(i)) = frame.lift(region.vertices[i], spline(region.vertices[i])).transpose();
-  inside.F.resize(Eigen::Index(region.triangles.size()), 3);
-  for (std::size_t t = 0; t < region.triangles.size(); ++t)
-    inside.F.row(Eigen::Index(t)) << region.triangles[t][0], region.triangles[t][2], region.triangles[t][1];
-  for (const int v : region.borders.front()) plate.outline.push_back(inside.V.row(v).transpose());
   // A height field: the spline no steeper than kPlateSteepestDegrees to the axis anywhere (a mesher's
   // staircase makes single faces steep; the spline's slope is the surface's).
   const double steepest = std::tan(kPlateSteepestDegrees * M_PI / 180.0);
   for (std::size_t i = 0; i < region.vertices.size(); ++i)
     if (spline.gradient(region.vertices[i]).norm() > steepest) {
-      const Eigen::Vector3d p = inside.V.row(Eigen::Index(i)).transpose();
+      const Eigen::Vector3d p = frame.lift(region.vertices[i], spline(region.vertices[i]));
       throw Error(fmt::format("plate: the region is no height field along its mean normal: the surface at ({:.1f}, {:.1f}, {:.1f}) mm "
                               "is steeper than {:.0f} degrees to it (a smaller overlap)",
                               p.x(), p.y(), p.z(), kPlateSteepestDegrees));
     }
+  // The inside: the region's grid lifted onto the spline, its faces turned toward the bone; thickened
+  // away from the bone into the solid. Where the solid crosses itself (a tight spot of the border on a
+  // stair-stepped mesh: a few faces) the spline is stiffened as for the bend, up to kPlateUncrossings times.
+  TriMesh& inside = plate.inside;
+  for (int uncrossing = 0;; ++uncrossing) {
+    inside.V.resize(Eigen::Index(region.vertices.size()), 3);
+    for (std::size_t i = 0; i < region.vertices.size(); ++i)
+      inside.V.row(Eigen::Index(i)) = frame.lift(region.vertices[i], spline(region.vertices[i])).transpose();
+    inside.F.resize(Eigen::Index(region.triangles.size()), 3);
+    for (std::size_t t = 0; t < region.triangles.size(); ++t)
+      inside.F.row(Eigen::Index(t)) << region.triangles[t][0], region.triangles[t][2], region.triangles[t][1];
+    // Away from the bone by the thickness: the sheet's outward side faces the bone, so thickening it
+    // "inward" moves the copy out of the head, and the solid is oriented as it should be.
+    plate.solid = thickenInward(inside, options.thicknessMm);
+    if (!isWatertight(plate.solid)) throw Error("plate: the thickened plate is not a closed solid");
+    if (selfIntersectingFacePairs(plate.solid) == 0) break;
+    if (uncrossing == kPlateUncrossings) throw Error("plate: the plate intersects itself (a smaller overlap, or more smoothing)");
+    spline = fitAt(fitHeights, std::max(4.0 * spline.smoothing(), 0.01));
+  }
+  plate.smoothing = spline.smoothing();
+  double squared = 0.0;
+  for (std::size_t i = 0; i < fitHeights.points.size(); ++i) squared += std::pow(spline(fitHeights.points[i]) - fitHeights.heights[i], 2);
+  plate.fitRms = std::sqrt(squared / double(fitHeights.points.size()));
+  for (const int v : region.borders.front()) plate.outline.push_back(inside.V.row(v).transpose());
   plate.area = surfaceArea(inside);
-
-  // Away from the bone by the thickness: the sheet's outward side faces the bone, so thickening it
-  // "inward" moves the copy out of the head, and the solid is oriented as it should be.
-  plate.solid = thickenInward(inside, options.thicknessMm);
-  if (!isWatertight(plate.solid)) throw Error("plate: the thickened plate is not a closed solid");
-  if (selfIntersectingFacePairs(plate.solid) > 0) throw Error("plate: the plate intersects itself (a smaller overlap, or more smoothing)");
   plate.volume = signedVolume(plate.solid);
   // The thickness: from the outside's vertices (those off the inside) to the inside.
   {
