@@ -49,12 +49,12 @@ SideOverlap sideOverlapOf(const std::string& text) {
 }
 
 void writePlateReport(const std::string& file, const CranioplastyPlate& plate, const PlateOptions& options, const std::string& output,
-                      const std::vector<std::string>& outlines, double seconds) {
+                      const std::optional<PlateDrawing>& drawing, const std::vector<std::string>& outlines, double seconds) {
   nlohmann::ordered_json report;
   report["plate"] = output;
   const nlohmann::ordered_json figures = plateReportObject(plate, options);
   for (const auto& [key, value] : figures.items()) report[key] = value;
-  if (!outlines.empty()) report["cutting_outline"] = drawingReportObject(plateDrawing(plate), outlines);
+  if (drawing) report["cutting_outline"] = drawingReportObject(*drawing, outlines);
   report["seconds"] = seconds;
   writeFileAtomically(file, report.dump(2) + "\n");
 }
@@ -86,14 +86,15 @@ void runPlate(const PlateArguments& arguments, const CLI::App& command) {
   const auto end = std::chrono::steady_clock::now();
   const double seconds = std::chrono::duration<double>(end - start).count();
   writeMesh(arguments.output, plate.solid);
+  std::optional<PlateDrawing> drawing;
   if (!arguments.outlines.empty()) {
-    const PlateDrawing drawing = plateDrawing(plate);
+    drawing = plateDrawing(plate);
     const std::string title = std::filesystem::path(arguments.output).filename().string();
     for (const std::string& outline : arguments.outlines)
-      if (std::filesystem::path(outline).extension() == ".svg") writePlateDrawingSvg(drawing, title, outline);
-      else writePlateDrawingDxf(drawing, title, outline);
+      if (std::filesystem::path(outline).extension() == ".svg") writePlateDrawingSvg(*drawing, title, outline);
+      else writePlateDrawingDxf(*drawing, title, outline);
   }
-  if (!arguments.report.empty()) writePlateReport(arguments.report, plate, plateOptions, arguments.output, arguments.outlines, seconds);
+  if (!arguments.report.empty()) writePlateReport(arguments.report, plate, plateOptions, arguments.output, drawing, arguments.outlines, seconds);
 
   const Eigen::Vector3d& c = design.patch.centre;
   std::printf("defect           centre (%.1f, %.1f, %.1f), border radius up to %.1f mm, spanned by the %s template\n", c.x(), c.y(), c.z(),

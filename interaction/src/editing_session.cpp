@@ -12,6 +12,7 @@
 #include "calvaria/interaction/render_interop.hpp"
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/cutting/plane_section.hpp"
+#include "calvaria/planning/geometry/polyline.hpp"
 #include "calvaria/planning/io/mesh_io.hpp"
 #include "calvaria/planning/plan/implant_plan.hpp"
 #include "calvaria/planning/plan/osteotomy_cuts.hpp"
@@ -379,21 +380,14 @@ std::optional<std::string> EditingSession::proposePlateOutline() {
     // Evenly round the outline, about kProposedOutlineSpacingMm apart (the closing step as long as
     // the others), each put on the bone it lies on (within the plate's gap).
     const SurfaceIndex bone(*skull->second);
-    const std::size_t n = made.outline.size();
-    double length = 0.0;
-    for (std::size_t k = 0; k < n; ++k) length += (made.outline[(k + 1) % n] - made.outline[k]).norm();
+    std::vector<Eigen::Vector3d> loop = made.outline;
+    loop.push_back(loop.front());
+    const double length = polylineLength(loop);
     const int count = std::max(3, int(std::lround(length / kProposedOutlineSpacingMm)));
-    const double step = length / count;
-    double along = 0.0;  // at the start of edge k
-    for (std::size_t k = 0, taken = 0; k < n && int(taken) < count; ++k) {
-      const Eigen::Vector3d a = made.outline[k], b = made.outline[(k + 1) % n];
-      const double edge = (b - a).norm();
-      for (; int(taken) < count && double(taken) * step < along + edge; ++taken) {
-        const Eigen::Vector3d p = a + (b - a) * ((double(taken) * step - along) / std::max(edge, 1e-12));
-        const std::optional<SurfacePoint> onBone = bone.closestPoint(p, kPlateOutlineOnBoneMm);
-        points.push_back(onBone ? onBone->point : p);
-      }
-      along += edge;
+    for (int k = 0; k < count; ++k) {
+      const Eigen::Vector3d p = pointAtArcLength(loop, length * k / count);
+      const std::optional<SurfacePoint> onBone = bone.closestPoint(p, kPlateOutlineOnBoneMm);
+      points.push_back(onBone ? onBone->point : p);
     }
   } catch (const Error& error) {
     plateProblem_ = error.what();

@@ -355,13 +355,14 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
   std::vector<Eigen::Vector2d> defect;
   GridRegion fitRegion;
   RegionHeights fitHeights;
+  RegionReach reach;  // in the frame of the last pass, the plate's
   for (int pass = 0; pass < 2; ++pass) {
     defect.clear();
     for (const Eigen::Vector3d& p : plate.defectOutline) defect.push_back(frame.flatten(p));
     // The fit points: a grid over the region grown kFitMarginMm more (a spline bends at the edge of
     // its data: the plate's edge stays inside it), at the spacing that gives about fitPoints of them;
     // without the margin where it would run off the bone.
-    const RegionReach reach = regionReach(options, frame, defect);
+    reach = regionReach(options, frame, defect);
     for (const double margin : {kFitMarginMm, 0.0}) {
       const auto grown = [&](const Eigen::Vector2d& q) { return reach.at(q) + margin; };
       const GridRegion rough = triangulateGrownPolygon(defect, grown, reach.largest + margin, 4.0);
@@ -429,7 +430,6 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
 
   // The plate bends no tighter than kPlateTightestBendMm (a vessel groove or a step in the mesh
   // would otherwise be pressed into it, and the die could not be milled): more smoothing until so.
-  const RegionReach reach = regionReach(options, frame, defect);
   const GridRegion region = triangulateGrownPolygon(defect, reach.at, reach.largest, options.gridMm);
   // The overlap as made: how far the outline lies beyond the defect, round it.
   plate.overlapMinMm = std::numeric_limits<double>::infinity();
