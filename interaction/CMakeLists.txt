@@ -16,9 +16,12 @@ add_library(interaction
   src/cut_path_tool.cpp
   src/template_tool.cpp
   src/marker_tool.cpp
+  src/screw_tool.cpp
   src/measure_tool.cpp
   src/move_segment_tool.cpp
   src/implant_preview.cpp
+  src/plate_preview.cpp
+  src/plate_parameters.cpp
   src/segment_drag.cpp
   src/editing_session.cpp
 )

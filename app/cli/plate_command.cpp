@@ -23,6 +23,7 @@ struct PlateArguments {
   std::string skull, output, report, centre, smoothing = "gcv";
   std::vector<std::string> outlines;      // .svg or .dxf
   std::vector<std::string> sideOverlaps;  // SIDE=MM
+  std::vector<std::string> screwsAt;      // X,Y,Z
   double overlap = kPlateOverlapMm, thickness = kPlateThicknessMm;
   double screwSpacing = 0.0, screwDiameter = kPlateScrewDiameterMm, perforationSpacing = 0.0, perforationDiameter = kPlatePerforationDiameterMm;
 };
@@ -70,6 +71,7 @@ void runPlate(const PlateArguments& arguments, const CLI::App& command) {
   plateOptions.thicknessMm = arguments.thickness;
   plateOptions.smoothing = smoothingOf(arguments.smoothing);
   if (command.count("--screw-holes")) plateOptions.screwSpacingMm = arguments.screwSpacing;
+  for (const std::string& at : arguments.screwsAt) plateOptions.screwPositions.push_back(parsePoint(at, "--screw-at"));
   plateOptions.screwDiameterMm = arguments.screwDiameter;
   if (command.count("--perforations")) plateOptions.perforationSpacingMm = arguments.perforationSpacing;
   plateOptions.perforationDiameterMm = arguments.perforationDiameter;
@@ -139,6 +141,7 @@ void addPlateCommand(CLI::App& app) {
   command->add_option("--thickness", arguments.thickness, "plate thickness in mm, 0.1-3 (default 0.5)");
   command->add_option("--smoothing", arguments.smoothing, "gcv (default) or mm² on the spline's diagonal (0 interpolates)");
   command->add_option("--screw-holes", arguments.screwSpacing, "screw holes every MM along the middle of the overlap (5 or more)");
+  command->add_option("--screw-at", arguments.screwsAt, "a screw hole at X,Y,Z in mm (LPS) on the bone of the overlap (repeatable; not with --screw-holes)");
   command->add_option("--screw-diameter", arguments.screwDiameter, "screw hole diameter in mm (default 1.6)");
   command->add_option("--perforations", arguments.perforationSpacing, "CSF perforations on a grid over the defect, MM apart (3 or more)");
   command->add_option("--perforation-diameter", arguments.perforationDiameter, "perforation diameter in mm (default 1.5)");

@@ -7,6 +7,7 @@
 #include <array>
 
 #include "calvaria/interaction/measure_tool.hpp"
+#include "calvaria/interaction/plate_parameters.hpp"
 #include "calvaria/interaction/render_interop.hpp"
 #include "tool_keys.hpp"
 
@@ -199,6 +200,54 @@ void drawTemplateProperties(interaction::EditingSession& session, const StripTem
   drawFlatPattern(*view->pattern);
 }
 
+// A plate product's parameters: the plate over the design shown follows them in the background,
+// see-through over the bone. One undo step per drag of a slider, per click of a box.
+void drawPlateParameters(EditingControls& controls, interaction::EditingSession& session, const PlateProduct& plate) {
+  interaction::PlanHistory& history = session.history();
+  const std::string id = plate.id;
+  ImGui::PushID(id.c_str());
+  ImGui::Text("%s over %s", id.c_str(), plate.design.c_str());
+  for (const interaction::PlateParameter parameter : interaction::kPlateParameters) {
+    const interaction::PlateParameterRange& range = interaction::plateParameterRange(parameter);
+    std::string words = range.name;
+    std::replace(words.begin(), words.end(), '_', ' ');
+    const std::string step = fmt::format("{} of {}", words, id);
+    const auto set = [&](std::optional<double> mm) {
+      return [&, mm](Plan& edited) {
+        if (PlateProduct* p = interaction::plateNamed(edited, id)) interaction::setPlateParameter(*p, parameter, mm);
+      };
+    };
+    if (!interaction::plateParameterApplies(plate, parameter)) {
+      ImGui::TextDisabled("%s: set by its outline, %s", words.c_str(), plate.outline.c_str());
+      continue;
+    }
+    const std::optional<double> value = interaction::plateParameter(plate, parameter);
+    if (range.canBeOff) {
+      bool on = value.has_value();
+      ImGui::PushID(range.name);
+      if (ImGui::Checkbox("##on", &on)) history.apply(step, set(on ? std::optional(range.whenTurnedOn) : std::nullopt));
+      ImGui::PopID();
+      ImGui::SameLine();
+      const bool picked = parameter == interaction::PlateParameter::ScrewSpacing && !plate.screwPositions.empty();
+      if (!on && picked) ImGui::Text("%zu screw holes picked (h moves them)", plate.screwPositions.size());
+      else if (!on) ImGui::TextDisabled("no %s", words.c_str());
+      if (!on) continue;
+    }
+    float mm = static_cast<float>(value.value_or(range.whenTurnedOn));
+    if (ImGui::SliderFloat(range.label, &mm, static_cast<float>(range.lowest), static_cast<float>(range.highest), range.step < 1.0 ? "%.2f" : "%.1f")) {
+      if (!history.dragging()) history.begin(step);
+      history.update(set(static_cast<double>(mm)));
+    }
+    if (ImGui::IsItemDeactivatedAfterEdit() && history.dragging()) history.commit();
+    if (parameter == interaction::PlateParameter::ScrewSpacing && ImGui::Button("take the proposed screw holes, to move them one by one")) {
+      EditCommands commands;
+      commands.takeProposedScrews = true;
+      controls.apply(commands);
+    }
+  }
+  ImGui::PopID();
+}
+
 void drawProperties(EditingControls& controls, interaction::EditingSession& session, PlanningPanelState& state) {
   interaction::ToolContext& context = session.toolContext();
   const interaction::Selection selected = context.selection;
@@ -310,6 +359,9 @@ void drawPlanningPanel(EditingControls& controls, interaction::EditingSession& s
       ImGui::TextWrapped("%s", session.previewStatus().c_str());
       if (ImGui::Button("take the proposed markers (u)")) controls.choose('u');
     }
+    for (const Product& product : session.history().plan().products)
+      if (const auto* plate = std::get_if<PlateProduct>(&product)) drawPlateParameters(controls, session, *plate);
+    if (!session.plateStatus().empty()) ImGui::TextWrapped("%s", session.plateStatus().c_str());
   }
   ImGui::End();
 }

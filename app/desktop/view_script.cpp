@@ -37,11 +37,21 @@ ViewScript::ViewScript(const std::filesystem::path& file) {
         event.scroll = value.get<double>();
       else if (key == "keys" && value.is_string())
         event.keys = value.get<std::string>();
-      else if (key == "command" && value.is_string() && (value == "undo" || value == "redo" || value == "save" || value == "wait_for_implant" ||
-                                                         value == "propose_plate_outline"))
+      else if (key == "command" && value.is_string() &&
+               (value == "undo" || value == "redo" || value == "save" || value == "wait_for_implant" || value == "wait_for_plate" ||
+                value == "propose_plate_outline" || value == "take_proposed_screws"))
         event.command = value.get<std::string>();
+      else if (key == "plate" && value.is_object())
+        for (const auto& [name, mm] : value.items()) {
+          const std::optional<interaction::PlateParameter> parameter = interaction::plateParameterNamed(name);
+          if (!parameter || !(mm.is_number() || mm.is_null()))
+            throw Error(where + ".plate." + name + ": not understood (overlap, thickness, screw_spacing, perforation_spacing: mm, or null for none)");
+          event.plateChanges.push_back({*parameter, 0, mm.is_null() ? std::nullopt : std::optional(mm.get<double>())});
+        }
       else
-        throw Error(where + "." + key + ": not understood (cursor [x, y], left true/false, scroll N, drop [paths], keys \"…\", command undo/redo/save/wait_for_implant/propose_plate_outline)");
+        throw Error(where + "." + key +
+                    ": not understood (cursor [x, y], left true/false, scroll N, drop [paths], keys \"…\", plate {name: mm}, command "
+                    "undo/redo/save/wait_for_implant/wait_for_plate/propose_plate_outline/take_proposed_screws)");
     }
     if (!events_.empty() && event.frame < events_.back().frame) throw Error(where + ": frames must not go backwards");
     events_.push_back(std::move(event));
@@ -62,7 +72,10 @@ render::WindowInput ViewScript::input(int frame, EditCommands& commands) {
     commands.redo |= event.command == "redo";
     commands.save |= event.command == "save";
     commands.waitForImplant |= event.command == "wait_for_implant";
+    commands.waitForPlate |= event.command == "wait_for_plate";
     commands.proposePlateOutline |= event.command == "propose_plate_outline";
+    commands.takeProposedScrews |= event.command == "take_proposed_screws";
+    commands.plateChanges.insert(commands.plateChanges.end(), event.plateChanges.begin(), event.plateChanges.end());
   }
   input.cursorX = cursorX_, input.cursorY = cursorY_;
   input.left = left_;

@@ -7,9 +7,11 @@
 //               {"frame": 6, "command": "save"}]}
 // Each event sets that frame's input: the cursor (pixels from the top-left), whether the left button
 // is held (kept until an event changes it), wheel steps ("scroll": 3, this frame only), files dropped
-// on the window ("drop": ["case.plan.json"]), characters typed, and "undo", "redo", "save" or
-// "wait_for_implant" (the frame waits until the implant preview of the plan as it is now is done, so
-// that a screenshot shows it whatever the machine's speed).
+// on the window ("drop": ["case.plan.json"]), characters typed, the plate's parameters set ("plate":
+// {"overlap": 12, "screw_spacing": null}, plate_parameters.hpp's names, null turning holes off), and
+// "undo", "redo", "save", "propose_plate_outline", "take_proposed_screws", "wait_for_implant" or "wait_for_plate" (the frame
+// waits until the implant or the plate preview of the plan as it is now is done, so that a
+// screenshot shows it whatever the machine's speed).
 
 #include <filesystem>
 #include <vector>
@@ -35,6 +37,7 @@ class ViewScript {
     double scroll = 0.0;  // wheel steps this frame, up positive
     std::vector<std::string> dropped;  // files and folders dropped on the window this frame
     std::string keys, command;
+    std::vector<PlateChange> plateChanges;
   };
   std::vector<Event> events_;
   double cursorX_ = 0.0, cursorY_ = 0.0;

@@ -1,5 +1,7 @@
 #include "editing_controls.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 #include <imgui.h>
 
@@ -64,6 +66,9 @@ void EditingControls::choose(char key) {
       break;
     case 'w':
       switchTo(std::make_unique<interaction::TemplateTool>());
+      break;
+    case 'h':
+      switchTo(std::make_unique<interaction::ScrewTool>());
       break;
     case 'x':
     case 'y':
@@ -132,6 +137,13 @@ void EditingControls::apply(const EditCommands& commands) {
     session_.scene();  // asks for the design of the plan as it is now
     session_.waitForPreview();
   }
+  for (const PlateChange& change : commands.plateChanges) changePlate(change);
+  if (commands.waitForPlate) {
+    session_.scene();  // asks for the plate of the plan as it is now
+    session_.waitForPlate();
+  }
+  if (commands.takeProposedScrews)
+    message_ = session_.takeProposedScrews() ? "the proposed screw holes are the plate's now: move them with h" : session_.plateProblem();
   if (commands.proposePlateOutline) {
     if (const std::optional<std::string> path = session_.proposePlateOutline()) {
       session_.select(*path);
@@ -141,6 +153,29 @@ void EditingControls::apply(const EditCommands& commands) {
     }
   }
   if (std::string notice = session_.takeNotice(); !notice.empty()) message_ = std::move(notice);
+}
+
+void EditingControls::changePlate(const PlateChange& change) {
+  interaction::PlanHistory& history = session_.history();
+  const PlateProduct* plate = interaction::plateOver(history.plan());
+  if (!plate) {
+    message_ = "the plan has no plate";
+    return;
+  }
+  const interaction::PlateParameterRange& range = interaction::plateParameterRange(change.parameter);
+  std::string words = range.name;
+  std::replace(words.begin(), words.end(), '_', ' ');
+  if (!interaction::plateParameterApplies(*plate, change.parameter)) {
+    message_ = fmt::format("the {} of {} is set by its outline, {}", words, plate->id, plate->outline);
+    return;
+  }
+  const std::optional<double> mm = change.steps != 0 ? interaction::steppedPlateParameter(*plate, change.parameter, change.steps) : change.mm;
+  const std::string id = plate->id;
+  history.apply(fmt::format("{} of {}", words, id), [&](Plan& edited) {
+    if (PlateProduct* p = interaction::plateNamed(edited, id)) interaction::setPlateParameter(*p, change.parameter, mm);
+  });
+  const std::optional<double> now = interaction::plateParameter(*interaction::plateOver(history.plan()), change.parameter);
+  message_ = now ? fmt::format("{}: {} {:.{}f} mm", id, words, *now, range.step < 1.0 ? 2 : 0) : fmt::format("{}: no {}", id, words);
 }
 
 void EditingControls::sizeGizmoFor(const render::CameraView& camera) {
@@ -198,7 +233,7 @@ void EditingControls::addToolOverlays(render::Scene& scene) const {
 
 std::string EditingControls::statusLine() const {
   const std::string toolStatus = tool_ ? tool_->statusLine(session_.toolContext())
-                                        : "n navigate, v select, m move segment, c/p cutting plane, t adjust it, l cut path, k cut, w strip template, e/s markers, d/a/g measure";
+                                        : "n navigate, v select, m move segment, c/p cutting plane, t adjust it, l cut path, k cut, w strip template, e/s markers, h screw holes, d/a/g measure";
   const std::string& notSaved = session_.history().autosaveProblem();
   return fmt::format("[{}] {}  |  {}  |  {}{}", activeTool(), toolStatus, underPointer_.empty() ? "-" : underPointer_, message_,
                      notSaved.empty() ? "" : "  |  NOT AUTOSAVED: " + notSaved);

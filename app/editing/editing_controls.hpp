@@ -9,7 +9,9 @@
 // undo, redo and save, and a status bar saying what the tool wants and what is under the pointer.
 
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "calvaria/interaction/adjust_plane_tool.hpp"
 #include "calvaria/interaction/cut_path_tool.hpp"
@@ -18,6 +20,8 @@
 #include "calvaria/interaction/marker_tool.hpp"
 #include "calvaria/interaction/measure_tool.hpp"
 #include "calvaria/interaction/move_segment_tool.hpp"
+#include "calvaria/interaction/plate_parameters.hpp"
+#include "calvaria/interaction/screw_tool.hpp"
 #include "calvaria/interaction/select_tool.hpp"
 #include "calvaria/interaction/template_tool.hpp"
 #include "calvaria/renderer/desktop_window.hpp"
@@ -25,10 +29,21 @@
 namespace calvaria::app {
 
 // What this frame asks of the plan besides pointer and keys (Ctrl+Z, Ctrl+Shift+Z or Ctrl+Y, Ctrl+S).
+// A parameter of the plan's first plate product changed: by steps of its range (the headset's
+// buttons) or to a value (scripts); one undo step each.
+struct PlateChange {
+  interaction::PlateParameter parameter = interaction::PlateParameter::Overlap;
+  int steps = 0;
+  std::optional<double> mm;  // instead of the steps; none with no steps: off
+};
+
 struct EditCommands {
   bool undo = false, redo = false, save = false;
   bool waitForImplant = false;  // scripts only: wait for the implant preview
+  bool waitForPlate = false;    // scripts only: wait for the plate preview
   bool proposePlateOutline = false;  // the plate's outline as a closed cut path (EditingSession::proposePlateOutline)
+  bool takeProposedScrews = false;   // the plate's proposed screw holes, to move one by one (EditingSession::takeProposedScrews)
+  std::vector<PlateChange> plateChanges;
 };
 
 class EditingControls {
@@ -63,6 +78,7 @@ class EditingControls {
 
  private:
   std::optional<render::Gizmo> toolGizmo() const;
+  void changePlate(const PlateChange& change);
 
   interaction::EditingSession& session_;
   std::unique_ptr<interaction::Tool> tool_;  // null: navigate

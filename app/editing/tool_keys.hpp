@@ -15,7 +15,7 @@ struct ToolKey {
   std::string_view tool;     // the name the tool it makes active reports (to show it pressed); empty for an action
 };
 
-inline constexpr std::array<ToolKey, 17> kToolKeys{{
+inline constexpr std::array<ToolKey, 18> kToolKeys{{
     {'n', "navigate (n)", "Navigate", "navigate"},
     {'v', "select (v)", "Select", "select"},
     {'m', "move segment (m)", "Move", "move segment"},
@@ -28,6 +28,7 @@ inline constexpr std::array<ToolKey, 17> kToolKeys{{
     {'e', "edge markers (e)", "Edge markers", "markers"},
     {'s', "surface markers (s)", "Surface markers", "markers"},
     {'i', "outside/inside (i)", "Inside/outside", ""},
+    {'h', "screw holes (h)", "Screw holes", "screw holes"},  // the plate's, picked one by one
     {'d', "distance (d)", "Distance", "measure"},
     {'a', "angle (a)", "Angle", "measure"},
     {'g', "to reference (g)", "To landmark", "measure"},

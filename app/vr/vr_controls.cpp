@@ -20,6 +20,10 @@ constexpr float kSnapPulse = 0.35f, kContactPulse = 0.15f;
 constexpr std::int64_t kPulseNanoseconds = 15'000'000;
 constexpr float kThumbstickDeadZone = 0.2f, kThumbstickDegreesPerSecond = 90.0f;
 constexpr float kSliceReachMetres = 0.015f;  // how near a slice's plane a grip takes it
+// The plate's parameters on the menu (plate_parameters.hpp's order): the words before the value, and
+// when it is off.
+constexpr const char* kPlateMenuWords[4][2] = {
+    {"overlap", ""}, {"thickness", ""}, {"screws every", "no screw holes"}, {"perforations every", "no perforations"}};
 
 int index(xr::Hand hand) { return static_cast<int>(hand); }
 
@@ -212,10 +216,39 @@ void VrControls::drawMenu() {
   if (ImGui::Button("Save", ImVec2(95.0f, 30.0f))) commands.save = true;
   ImGui::SameLine();
   if (ImGui::Button("Reset view", ImVec2(95.0f, 30.0f))) resetView_ = true;
-  const std::vector<Product>& products = history.plan().products;
-  if (std::any_of(products.begin(), products.end(), [](const Product& p) { return std::holds_alternative<PlateProduct>(p); }) &&
-      ImGui::Button("Plate outline", ImVec2(200.0f, 30.0f)))
-    commands.proposePlateOutline = true;
+  // The plan's first plate: its outline proposed, its proposed screw holes taken to move one by one,
+  // its parameters a step at a time (the plate follows in the background); what the plate preview
+  // says under them.
+  if (const PlateProduct* plate = interaction::plateOver(history.plan())) {
+    ImGui::Separator();
+    ImGui::Text("Plate %s", plate->id.c_str());
+    ImGui::SameLine(210.0f);
+    if (ImGui::Button("Plate outline", ImVec2(100.0f, 24.0f))) commands.proposePlateOutline = true;
+    ImGui::SameLine();
+    if (ImGui::Button("Take screws", ImVec2(95.0f, 24.0f))) commands.takeProposedScrews = true;
+    int column = 0;
+    for (const interaction::PlateParameter parameter : interaction::kPlateParameters) {
+      if (column++ % 2 == 1) ImGui::SameLine(210.0f);
+      const interaction::PlateParameterRange& range = interaction::plateParameterRange(parameter);
+      ImGui::PushID(range.name);
+      const bool applies = interaction::plateParameterApplies(*plate, parameter);
+      ImGui::BeginDisabled(!applies);
+      // Arrows, not "-" and "+": a glyph one pixel high can fall between the menu texture's texels.
+      if (ImGui::ArrowButton("less", ImGuiDir_Left)) commands.plateChanges.push_back({parameter, -1, std::nullopt});
+      ImGui::SameLine();
+      if (ImGui::ArrowButton("more", ImGuiDir_Right)) commands.plateChanges.push_back({parameter, +1, std::nullopt});
+      ImGui::EndDisabled();
+      ImGui::SameLine();
+      const std::optional<double> mm = interaction::plateParameter(*plate, parameter);
+      if (!applies) ImGui::TextUnformatted("overlap: outline");
+      else if (!mm && parameter == interaction::PlateParameter::ScrewSpacing && !plate->screwPositions.empty())
+        ImGui::Text("%zu screws picked", plate->screwPositions.size());
+      else if (!mm) ImGui::TextUnformatted(kPlateMenuWords[static_cast<int>(parameter)][1]);
+      else ImGui::Text("%s %.*f mm", kPlateMenuWords[static_cast<int>(parameter)][0], range.step < 1.0 ? 2 : 0, *mm);
+      ImGui::PopID();
+    }
+    ImGui::TextWrapped("%s", session_.plateStatus().c_str());
+  }
   if (!grab_.holding()) controls_.apply(commands);
   // Parameters: the grip's snapping; and what is shown.
   bool snapping = snap_;

@@ -26,6 +26,7 @@ namespace calvaria::app {
 // The menu panel: its pixels, and its size on the hand.
 inline constexpr float kMenuWidthPixels = 420.0f, kMenuHeightPixels = 380.0f;
 inline constexpr float kMenuCtRowsPixels = 60.0f;  // the CT slices' rows, added below when the plan has a CT
+inline constexpr float kMenuPlateRowsPixels = 150.0f;  // the plate's rows, added when the plan has a plate
 inline constexpr float kMenuMetresPerPixel = 0.0005f;  // 21 cm x 19 cm
 
 struct HapticPulse {
@@ -39,7 +40,9 @@ class VrControls {
   // `ct`: the plan's CT slices, shown as planes in the room and grabbed there (none: no CT).
   VrControls(interaction::EditingSession& session, EditingControls& controls, CtSlices* ct = nullptr);
 
-  float menuHeightPixels() const { return kMenuHeightPixels + (ct_ ? kMenuCtRowsPixels : 0.0f); }
+  float menuHeightPixels() const {
+    return kMenuHeightPixels + (ct_ ? kMenuCtRowsPixels : 0.0f) + (interaction::plateOver(session_.history().plan()) ? kMenuPlateRowsPixels : 0.0f);
+  }
 
   // This frame's hands (in the room) acting on the plan, which `stageFromPlan` places in the room
   // (world in hand changes it). `eye` sizes the gizmo. Call between ImGui::NewFrame and Render,

@@ -176,6 +176,7 @@ void VrSession::frame() {
       bareHands_->locate(headset.roomSpace(), frame.displayTime);
       bareHands_->standIn(held);
     }
+    if (vr_) ImGui::GetIO().DisplaySize = ImVec2(kMenuWidthPixels, vr_->menuHeightPixels());  // the plan's rows come and go
     ImGui::NewFrame();
     if (vr_) {
       vr_->update(held, *stageFromPlan_, xr::eyeView(frame.stageFromEye[0], frame.fov[0], *stageFromPlan_));

@@ -9,6 +9,7 @@
 #include "calvaria/scene/camera.hpp"
 #include "calvaria/interaction/measure_tool.hpp"
 #include "calvaria/interaction/plan_scene.hpp"
+#include "calvaria/interaction/plate_parameters.hpp"
 #include "calvaria/interaction/render_interop.hpp"
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/cutting/plane_section.hpp"
@@ -71,6 +72,8 @@ void EditingSession::rebuild() {
   for (const CutOf& cut : cuts) held.emplace(cut.osteotomy, cut.cuts);
   evaluation_.holdCuts(std::move(held));
   for (const ShownBone& shown : shown_) index_.remove(shown.object);
+  for (auto [kept, slot] : {std::pair(&previewMesh_, &previewSceneMesh_), std::pair(&plateMesh_, &plateSceneMesh_)})
+    if (*kept && *slot && **slot < scene_.meshes.size()) **kept = scene_.meshes[**slot];
   scene_.meshes.clear();
   shown_.clear();
   planeCurves_.clear();
@@ -128,10 +131,12 @@ void EditingSession::rebuild() {
       if (entity == selected.entity) selected.object = object;
     if (selected.object == 0) selected = {};
   }
-  if (previewMesh_) {
-    previewSceneMesh_ = scene_.meshes.size();
-    scene_.meshes.push_back(*previewMesh_);
-  }
+  // The previews after the bone, as the panel left them.
+  for (auto [kept, slot] : {std::pair(&previewMesh_, &previewSceneMesh_), std::pair(&plateMesh_, &plateSceneMesh_)})
+    if (*kept) {
+      *slot = scene_.meshes.size();
+      scene_.meshes.push_back(**kept);
+    }
   builtCuts_ = std::move(cuts);
   syncWithPlan();
 }
@@ -226,6 +231,7 @@ void EditingSession::syncWithPlan() {
   showMarkers();
   showMeasurements();
   askForPreview();
+  askForPlate();
   shownRevision_ = history_.revision();
 }
 
@@ -325,22 +331,88 @@ void EditingSession::showPreview(std::optional<PreviewResult> result) {
   shown.name = "implant (preview)";
   shown.mesh = interaction::meshData(design.solid.mesh);
   shown.colour = interaction::kImplantColour;
-  shown.opacity = previewMesh_ ? previewMesh_->opacity : 0.6f;
-  shown.visible = previewMesh_ ? previewMesh_->visible : true;
+  shown.opacity = 0.6f;
   shown.closed = true;
-  if (previewSceneMesh_ && *previewSceneMesh_ < scene_.meshes.size()) {
-    shown.opacity = scene_.meshes[*previewSceneMesh_].opacity;  // as the panel left it
-    shown.visible = scene_.meshes[*previewSceneMesh_].visible;
-    scene_.meshes[*previewSceneMesh_] = shown;
-  } else {
-    previewSceneMesh_ = scene_.meshes.size();
-    scene_.meshes.push_back(shown);
-  }
-  previewMesh_ = std::move(shown);
+  showInSlot(std::move(shown), previewSceneMesh_);
+  previewMesh_ = scene_.meshes[*previewSceneMesh_];
   previewDesign_ = design;
   previewDesignOf_ = previewRequestOf_;
+  previewDesignRequest_ = result->request;
+  previewOuterSurface_ = std::make_shared<const TriMesh>(design.solid.outerSurface);
   // The template in the index, so that surface markers go onto it inside the defect.
   index_.addMesh(kTemplateObject, std::make_shared<const SurfaceIndex>(design.referenceMesh), layer::kTemplate);
+  askForPlate();
+}
+
+void EditingSession::showInSlot(render::SceneMesh shown, std::optional<std::size_t>& slot) {
+  if (slot && *slot < scene_.meshes.size()) {
+    shown.opacity = scene_.meshes[*slot].opacity;  // as the panel left it
+    shown.visible = scene_.meshes[*slot].visible;
+    scene_.meshes[*slot] = std::move(shown);
+  } else {
+    slot = scene_.meshes.size();
+    scene_.meshes.push_back(std::move(shown));
+  }
+}
+
+void EditingSession::askForPlate() {
+  const Plan& plan = history_.plan();
+  const PlateProduct* plate = plateOver(plan, previewDesignOf_);
+  if (!plate || !previewDesign_) {
+    plateStatus_ = plate ? fmt::format("{} waits for the implant design it spans", plate->id) : "";
+    if (!plate && plateSceneMesh_ && *plateSceneMesh_ < scene_.meshes.size()) scene_.meshes[*plateSceneMesh_].visible = false;
+    if (!plate) shownPlate_.reset(), plateAsked_.reset();
+    return;
+  }
+  const auto* design = std::get_if<ImplantDesignEntity>(plan.findEntity(previewDesignOf_));
+  const auto skull = design ? inputMeshes_.find(design->skull) : inputMeshes_.end();
+  if (skull == inputMeshes_.end()) {
+    plateStatus_ = fmt::format("no plate preview: the skull of {} is not a mesh input of the plan", previewDesignOf_);
+    return;
+  }
+  const PlateOptions options = plateOptionsOf(*plate, plan);
+  PlateAsked asked{*plate, options.outline, previewDesignRequest_};
+  if (plateAsked_ && *plateAsked_ == asked) return;
+  if (!platePreview_) platePreview_ = std::make_unique<PlatePreview>();
+  plateAsked_ = std::move(asked);
+  plateRequest_ = platePreview_->request(skull->second, previewOuterSurface_, options);
+  plateStatus_ = fmt::format("making {}", plate->id);
+}
+
+void EditingSession::showPlate(std::optional<PlatePreviewResult> result) {
+  if (!result) return;
+  plateShown_ = result->request;
+  const std::string id = plateAsked_ ? plateAsked_->product.id : "the plate";
+  const char* again = platePreview_->busy() ? " (making it again)" : "";
+  if (!result->plate) {
+    plateStatus_ = fmt::format("{} not made: {}{}", id, result->problem, again);
+    // A refused plate is not the plate of the plan as it is: the last one made is hidden.
+    if (plateSceneMesh_ && *plateSceneMesh_ < scene_.meshes.size()) scene_.meshes[*plateSceneMesh_].visible = false;
+    shownPlate_.reset();
+    return;
+  }
+  const CranioplastyPlate& plate = *result->plate;
+  plateStatus_ = fmt::format("{} made in {:.1f} s: overlap {:.1f}-{:.1f} mm, {:.2f} mm thick, {:.2f} mm (max {:.2f}) off the bone in the overlap, "
+                             "{} screw holes, {} perforations{}",
+                             id, result->seconds, plate.overlapMinMm, plate.overlapMaxMm, plate.thicknessMean, plate.overlapGapMean, plate.overlapGapMax,
+                             plate.screwHoles.size(), plate.perforations.size(), again);
+  render::SceneMesh shown;
+  shown.name = "plate (preview)";
+  shown.mesh = interaction::meshData(plate.solid);
+  shown.colour = interaction::kPlateColour;
+  shown.opacity = interaction::kPlateOpacity;
+  shown.closed = true;
+  const bool wasHidden = plateMesh_ && !shownPlate_;  // by a refusal, or by the plate's product going
+  showInSlot(std::move(shown), plateSceneMesh_);
+  if (wasHidden) scene_.meshes[*plateSceneMesh_].visible = true;
+  plateMesh_ = scene_.meshes[*plateSceneMesh_];
+  shownPlate_ = std::move(result->plate);
+}
+
+void EditingSession::waitForPlate() {
+  waitForPreview();
+  askForPlate();
+  if (platePreview_ && plateRequest_ > plateShown_) showPlate(platePreview_->waitFor(plateRequest_));
 }
 
 bool EditingSession::takeProposedMarkers() {
@@ -405,6 +477,28 @@ std::optional<std::string> EditingSession::proposePlateOutline() {
   return id;
 }
 
+bool EditingSession::takeProposedScrews() {
+  const PlateProduct* plate = plateOver(history_.plan(), previewDesignOf_);
+  if (!plate || !plate->screwSpacingMm || !shownPlate_ || shownPlate_->screwHoles.empty()) {
+    plateProblem_ = "no proposed screw holes to take: give the plate a screw spacing, and wait for it";
+    return false;
+  }
+  // Each on the bone under it (the hole's middle lies on the plate's inside, within its gap).
+  const auto design = std::get_if<ImplantDesignEntity>(history_.plan().findEntity(previewDesignOf_));
+  const SurfaceIndex bone(*inputMeshes_.at(design->skull));
+  std::vector<Eigen::Vector3d> points;
+  for (const PlateHole& hole : shownPlate_->screwHoles) {
+    const std::optional<SurfacePoint> onBone = bone.closestPoint(hole.centre, 2.0);
+    points.push_back(onBone ? onBone->point : hole.centre);
+  }
+  const std::string id = plate->id;
+  history_.apply("take the proposed screw holes of " + id, [&](Plan& edited) {
+    if (PlateProduct* p = plateNamed(edited, id)) p->screwSpacingMm.reset(), p->screwPositions = points;
+  });
+  plateProblem_.clear();
+  return true;
+}
+
 void EditingSession::waitForPreview() {
   // A frame may have shown it already.
   if (preview_ && previewRequest_ > previewShown_) showPreview(preview_->waitFor(previewRequest_));
@@ -424,6 +518,11 @@ void EditingSession::showMarkers() {
         spheres.push_back({marker.position, kMarkerRadiusMm});
         refs.push_back({design->id, marker.id});
       }
+  // The plates' screw holes picked one by one (the screw tool finds them by the bone under them).
+  for (const Product& product : history_.plan().products)
+    if (const auto* plate = std::get_if<PlateProduct>(&product))
+      for (const Eigen::Vector3d& p : plate->screwPositions)
+        scene_.markers.push_back({interaction::toGlm(p), interaction::kScrewColour, static_cast<float>(0.5 * plate->screwDiameterMm + 0.3)});
   context_.markersOfObject.clear();
   if (spheres.empty()) {
     if (index_.contains(kMarkersObject)) index_.remove(kMarkersObject);
@@ -579,6 +678,7 @@ render::Scene& EditingSession::scene() {
     }
   }
   if (preview_) showPreview(preview_->take());
+  if (platePreview_) showPlate(platePreview_->take());
   showSelection();
   return scene_;
 }

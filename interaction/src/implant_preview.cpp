@@ -2,73 +2,21 @@
 
 #include <chrono>
 #include <exception>
+#include <optional>
 #include <utility>
 
 namespace calvaria::interaction {
 
-ImplantPreview::ImplantPreview() : worker_([this] { work(); }) {}
+ImplantPreview::ImplantPreview() : worker_([this](const Request& request) { return design(request); }) {}
 
-ImplantPreview::~ImplantPreview() {
-  {
-    const std::lock_guard lock(mutex_);
-    stopping_ = true;
-    pending_.reset();
-  }
-  changed_.notify_all();
-  worker_.join();
-}
+ImplantPreview::~ImplantPreview() = default;
 
 std::uint64_t ImplantPreview::request(std::shared_ptr<const TriMesh> skull, const ImplantDesignOptions& options, const ReferenceKey& referenceKey) {
-  std::uint64_t number = 0;
-  {
-    const std::lock_guard lock(mutex_);
-    number = ++requested_;
-    pending_ = Request{number, std::move(skull), options, referenceKey, std::chrono::steady_clock::now()};
-  }
-  changed_.notify_all();
-  return number;
-}
-
-std::optional<PreviewResult> ImplantPreview::take() {
-  const std::lock_guard lock(mutex_);
-  return std::exchange(finished_, std::nullopt);
-}
-
-PreviewResult ImplantPreview::waitFor(std::uint64_t number) {
-  std::unique_lock lock(mutex_);
-  changed_.wait(lock, [&] { return finished_ && finished_->request >= number; });
-  return *std::exchange(finished_, std::nullopt);
-}
-
-bool ImplantPreview::busy() const {
-  const std::lock_guard lock(mutex_);
-  return working_ || pending_.has_value();
-}
-
-void ImplantPreview::work() {
-  for (;;) {
-    Request next;
-    {
-      std::unique_lock lock(mutex_);
-      changed_.wait(lock, [&] { return stopping_ || pending_.has_value(); });
-      if (stopping_) return;
-      next = std::move(*pending_);
-      pending_.reset();
-      working_ = true;
-    }
-    PreviewResult result = design(next);
-    {
-      const std::lock_guard lock(mutex_);
-      finished_ = std::move(result);
-      working_ = false;
-    }
-    changed_.notify_all();
-  }
+  return worker_.request(Request{std::move(skull), options, referenceKey, std::chrono::steady_clock::now()});
 }
 
 PreviewResult ImplantPreview::design(const Request& request) {
   PreviewResult result;
-  result.request = request.number;
   try {
     ImplantDesignOptions options = request.options;
     const bool reuse = fitted_ && fitted_->key == request.referenceKey;

@@ -364,6 +364,18 @@ if command -v xvfb-run >/dev/null; then
     contains "the plate's outline in the plan" "$work/flap/outline.plan.json" '"outline": "cut-path-2"' &&
     check "plate from the drawn outline" 0 "$calvaria" run "$work/flap/outline.plan.json" --out "$work/flap/outlined" &&
     contains "plate made from the outline" "$work/flap/outlined/report.json" '"outline_from": "cut-path-2"'
+  # The plate's parameters changed in the window (as the panel's sliders and the headset's buttons
+  # change them): the plate made again in the background with them, its proposed screw holes taken
+  # into the plan one by one, and the plan saved with them.
+  printf '{"calvaria_plan": 1, "id": "parameters", "title": "Parameters", "date": "2026-12-21", "next_entity_number": 2, "inputs": [{"id": "skull", "kind": "mesh", "path": "skull_with_defect.stl"}], "entities": [{"type": "implant_design", "id": "implant-design-1", "skull": "skull", "defect_center": [350.1, -3.7, 525.8]}], "products": [{"type": "plate", "id": "plate", "design": "implant-design-1", "file": "plate.stl"}]}\n' >"$work/flap/parameters.plan.json"
+  echo '{"events": [{"frame": 2, "command": "wait_for_implant"}, {"frame": 3, "plate": {"overlap": 12, "thickness": 0.7, "screw_spacing": 15}}, {"frame": 4, "command": "wait_for_plate"}, {"frame": 5, "command": "take_proposed_screws"}, {"frame": 6, "command": "wait_for_plate"}, {"frame": 7, "command": "save"}]}' >"$work/parameters_script.json"
+  check "view changes the plate's parameters" 0 "${viewer[@]}" "$work/flap/parameters.plan.json" --size 900x700 --view superior \
+    --script "$work/parameters_script.json" --screenshot "$work/plate_parameters.png" &&
+    contains "the plate's overlap saved" "$work/flap/parameters.plan.json" '"overlap_mm": 12.0' &&
+    contains "the plate's thickness saved" "$work/flap/parameters.plan.json" '"thickness_mm": 0.7' &&
+    contains "the screw holes picked one by one" "$work/flap/parameters.plan.json" '"screw_positions": [' &&
+    check "plate with the picked screw holes" 0 "$calvaria" run "$work/flap/parameters.plan.json" --out "$work/flap/parameters" &&
+    contains "the picked screw holes drilled" "$work/flap/parameters/report.json" '"diameter_mm": 1.6'
 else
   echo "FAIL xvfb-run is missing (scripts/install-deps.sh installs xvfb)"; failed=$((failed + 1))
 fi

@@ -1,4 +1,4 @@
-// The implant preview, headless, on the egg-shaped skull with a 22 mm defect on its left side:
+// The implant and plate previews, headless, on the egg-shaped skull with a 22 mm defect on its left side:
 // designs come back from the background thread, a newer request overtakes an older one, a moved
 // marker gives a new design on the template already fitted, and an editing session shows the
 // design see-through with its template in the index for surface markers. Tolerances in mm.
@@ -7,6 +7,8 @@
 #include "calvaria/interaction/editing_session.hpp"
 #include "calvaria/interaction/implant_preview.hpp"
 #include "calvaria/interaction/marker_tool.hpp"
+#include "calvaria/interaction/plan_scene.hpp"
+#include "calvaria/interaction/plate_parameters.hpp"
 #include "calvaria/planning/implant/defect.hpp"
 #include "calvaria/planning/io/file_io.hpp"
 #include "calvaria/planning/io/mesh_io.hpp"
@@ -220,6 +222,108 @@ TEST(ImplantPreview, AnEditingSessionProposesThePlatesOutlineAsACutPath) {
   ASSERT_TRUE(session.history().undo());
   EXPECT_FALSE(session.history().plan().findEntity(*id));
   EXPECT_TRUE(std::get<PlateProduct>(session.history().plan().products.front()).outline.empty());
+  fs::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace calvaria::interaction
+
+// The plate preview in an editing session: the plan's plate over the design shown is made in the
+// background and drawn see-through; a change of its parameters (as the panel's sliders and the
+// headset's buttons make it) gives a new plate that follows them; its proposed screw holes, taken
+// into the plan, are drilled where they were; a refused plate is hidden and says why, and an undo
+// brings the plate back. Tolerances in mm.
+namespace calvaria::interaction {
+namespace {
+
+TEST(PlateParameters, StepsStayInTheirRangeAndHolesTurnOnAndOff) {
+  PlateProduct plate;
+  EXPECT_DOUBLE_EQ(*steppedPlateParameter(plate, PlateParameter::Thickness, 1), kPlateThicknessMm + 0.1);
+  EXPECT_DOUBLE_EQ(*steppedPlateParameter(plate, PlateParameter::Overlap, -100), plateParameterRange(PlateParameter::Overlap).lowest);
+  EXPECT_DOUBLE_EQ(*steppedPlateParameter(plate, PlateParameter::ScrewSpacing, 1), plateParameterRange(PlateParameter::ScrewSpacing).whenTurnedOn);
+  EXPECT_FALSE(steppedPlateParameter(plate, PlateParameter::ScrewSpacing, -1));
+  plate.screwSpacingMm = plateParameterRange(PlateParameter::ScrewSpacing).lowest;
+  EXPECT_FALSE(steppedPlateParameter(plate, PlateParameter::ScrewSpacing, -1));  // below the lowest: off
+  setPlateParameter(plate, PlateParameter::Thickness, 9.0);
+  EXPECT_DOUBLE_EQ(plate.thicknessMm, plateParameterRange(PlateParameter::Thickness).highest);
+  setPlateParameter(plate, PlateParameter::Overlap, std::nullopt);  // the overlap cannot be off
+  EXPECT_DOUBLE_EQ(plate.overlapMm, kPlateOverlapMm);
+  EXPECT_EQ(plateParameterNamed("perforation_spacing"), PlateParameter::PerforationSpacing);
+  EXPECT_FALSE(plateParameterNamed("overlap_mm"));
+  plate.outline = "cut-path-2";
+  EXPECT_FALSE(plateParameterApplies(plate, PlateParameter::Overlap));
+  EXPECT_TRUE(plateParameterApplies(plate, PlateParameter::Thickness));
+}
+
+TEST(PlatePreview, AnEditingSessionShowsThePlateAndFollowsItsParameters) {
+  const fs::path folder = fs::temp_directory_path() / "calvaria_plate_preview_test";
+  Plan plan = eggDesignPlan(folder, "plate-preview");
+  PlateProduct product;
+  product.id = "plate";
+  product.design = "implant-design-1";
+  product.file = "plate.stl";
+  product.overlapMm = 8.0;
+  product.screwDiameterMm = 3.0;
+  plan.products.push_back(product);
+  savePlan(plan, folder / "plate.plan.json");
+  EditingSession session(folder / "plate.plan.json", loadPlan(folder / "plate.plan.json"));
+  const auto plateMesh = [&]() -> const render::SceneMesh* {
+    for (const render::SceneMesh& mesh : session.scene().meshes)
+      if (mesh.name == "plate (preview)") return &mesh;
+    return nullptr;
+  };
+  session.waitForPlate();
+  ASSERT_TRUE(session.shownPlate()) << session.plateStatus();
+  EXPECT_NE(session.plateStatus().find("plate made in"), std::string::npos) << session.plateStatus();
+  const CranioplastyPlate& first = *session.shownPlate();
+  EXPECT_GT(first.overlapMinMm, 7.0);
+  EXPECT_LT(first.overlapMaxMm, 9.0);
+  EXPECT_TRUE(first.screwHoles.empty());
+  ASSERT_TRUE(plateMesh());
+  EXPECT_TRUE(plateMesh()->visible);
+  EXPECT_FLOAT_EQ(plateMesh()->opacity, kPlateOpacity);
+
+  // Wider, thicker, with screw holes: one step, and the plate made again follows it.
+  session.history().apply("plate parameters", [](Plan& edited) {
+    PlateProduct& plate = *plateNamed(edited, "plate");
+    setPlateParameter(plate, PlateParameter::Overlap, 12.0);
+    setPlateParameter(plate, PlateParameter::Thickness, 0.8);
+    setPlateParameter(plate, PlateParameter::ScrewSpacing, 12.0);
+  });
+  session.waitForPlate();
+  ASSERT_TRUE(session.shownPlate()) << session.plateStatus();
+  const CranioplastyPlate& wider = *session.shownPlate();
+  EXPECT_GT(wider.overlapMinMm, 11.0);
+  EXPECT_LT(wider.overlapMaxMm, 13.0);
+  EXPECT_NEAR(wider.thicknessMean, 0.8, 0.05);
+  EXPECT_GE(wider.screwHoles.size(), 8u);
+  EXPECT_NE(session.plateStatus().find(std::to_string(wider.screwHoles.size()) + " screw holes"), std::string::npos) << session.plateStatus();
+
+  // The proposed holes taken into the plan, to be moved one by one: the same holes, drawn as balls.
+  const std::size_t proposed = wider.screwHoles.size();
+  ASSERT_TRUE(session.takeProposedScrews()) << session.plateProblem();
+  const auto& taken = std::get<PlateProduct>(session.history().plan().products.front());
+  EXPECT_FALSE(taken.screwSpacingMm);
+  EXPECT_EQ(taken.screwPositions.size(), proposed);
+  session.waitForPlate();
+  ASSERT_TRUE(session.shownPlate()) << session.plateStatus();
+  EXPECT_EQ(session.shownPlate()->screwHoles.size(), proposed);
+  std::size_t balls = 0;
+  for (const auto& marker : session.scene().markers) balls += marker.colour == kScrewColour;
+  EXPECT_EQ(balls, proposed);
+
+  // A 3 mm screw hole does not fit a 3 mm overlap: refused, said, and the plate hidden.
+  session.history().apply("narrow", [](Plan& edited) { setPlateParameter(*plateNamed(edited, "plate"), PlateParameter::Overlap, 3.0); });
+  session.waitForPlate();
+  EXPECT_FALSE(session.shownPlate());
+  EXPECT_NE(session.plateStatus().find("plate not made: plate: a screw hole"), std::string::npos) << session.plateStatus();
+  ASSERT_TRUE(plateMesh());
+  EXPECT_FALSE(plateMesh()->visible);
+  ASSERT_TRUE(session.history().undo());
+  session.waitForPlate();
+  ASSERT_TRUE(session.shownPlate()) << session.plateStatus();
+  EXPECT_GT(session.shownPlate()->overlapMinMm, 11.0);
+  EXPECT_TRUE(plateMesh()->visible);
   fs::remove_all(folder);
 }
 

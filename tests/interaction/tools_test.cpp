@@ -11,6 +11,7 @@
 #include "calvaria/interaction/measure_tool.hpp"
 #include "calvaria/interaction/move_segment_tool.hpp"
 #include "calvaria/interaction/plan_history.hpp"
+#include "calvaria/interaction/screw_tool.hpp"
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/io/file_io.hpp"
 #include "calvaria/planning/mesh/primitive_meshes.hpp"
@@ -248,6 +249,60 @@ TEST(MarkerTool, PlacesDragsAlongTheSurfaceAndDeletesMarkers) {
   ASSERT_TRUE(history.undo());
   ASSERT_EQ(markers().size(), 1u);
   EXPECT_NEAR((markers()[0].position - lower).norm(), 0.0, 0.3);
+}
+
+// The plate's screw holes picked on a sphere of radius 50: a click puts one on the bone (dropping
+// the spacing the plate had), a press on it drags it along the bone, Ctrl+click deletes it; each
+// one step, and a click on a hole without moving it none. Without a plate nothing is added.
+TEST(ScrewTool, PicksDragsAndDeletesThePlatesScrewHoles) {
+  Plan plan = emptyPlan();
+  PlanHistory bare(plan);
+  SceneIndex index;
+  index.addMesh(kSkull, std::make_shared<const SurfaceIndex>(sphereMesh(Eigen::Vector3d::Zero(), 50.0, 64, 128)), layer::kBone);
+  ScrewTool tool;
+  const Eigen::Vector3d top(0.0, 0.0, 50.0), above = top + Eigen::Vector3d(0, 0, 100);
+  {
+    ToolContext context{bare, index, {}, {}, {}, {}};
+    tool.handle(click(above, top), context);
+    EXPECT_EQ(tool.status(), "the plan has no plate to put screw holes in");
+  }
+  PlateProduct product;
+  product.id = "plate-1";
+  product.design = "implant-design-1";
+  product.file = "plate.stl";
+  product.screwSpacingMm = 12.0;
+  plan.products.push_back(product);
+  PlanHistory history(plan);
+  ToolContext context{history, index, {}, {}, {}, {}};
+  const auto holes = [&] { return std::get<PlateProduct>(history.plan().products[0]).screwPositions; };
+  tool.handle(click(above, top), context);
+  ASSERT_EQ(holes().size(), 1u);
+  EXPECT_NEAR(holes()[0].z(), 50.0, 0.1);
+  EXPECT_FALSE(std::get<PlateProduct>(history.plan().products[0]).screwSpacingMm);  // picked ones instead
+  EXPECT_NE(tool.status().find("proposed along the overlap are gone"), std::string::npos) << tool.status();
+  // A second one 20° down toward +y, then the first dragged 30° toward +x.
+  const Eigen::Vector3d side(0.0, 50.0 * std::sin(EIGEN_PI / 9), 50.0 * std::cos(EIGEN_PI / 9));
+  tool.handle(click(3.0 * side, side), context);
+  ASSERT_EQ(holes().size(), 2u);
+  const Eigen::Vector3d lower(50.0 * std::sin(EIGEN_PI / 6), 0.0, 50.0 * std::cos(EIGEN_PI / 6));
+  tool.handle(pointer(PointerAction::Press, above, top - above), context);
+  EXPECT_TRUE(tool.dragging());
+  tool.handle(pointer(PointerAction::Drag, 3.0 * lower, -lower), context);
+  tool.handle(pointer(PointerAction::Release, 3.0 * lower, -lower), context);
+  ASSERT_EQ(holes().size(), 2u);
+  EXPECT_NEAR((holes()[0] - lower).norm(), 0.0, 0.3);
+  EXPECT_NEAR((holes()[1] - side).norm(), 0.0, 0.3);
+  EXPECT_EQ(history.stepNames().size(), 4u);  // opened, add, add, move
+  tool.handle(pointer(PointerAction::Press, 3.0 * lower, -lower), context);
+  tool.handle(pointer(PointerAction::Release, 3.0 * lower, -lower), context);
+  EXPECT_EQ(history.stepNames().size(), 4u);
+  PointerEvent remove = pointer(PointerAction::Press, 3.0 * side, -side);
+  remove.modifiers = modifier::kControl;
+  tool.handle(remove, context);
+  ASSERT_EQ(holes().size(), 1u);
+  EXPECT_NEAR((holes()[0] - lower).norm(), 0.0, 0.3);
+  ASSERT_TRUE(history.undo());
+  EXPECT_EQ(holes().size(), 2u);
 }
 
 // Measurements on a sphere of radius 50: two clicks at the poles of a quarter circle give 70.71 mm

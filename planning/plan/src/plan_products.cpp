@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "calvaria/planning/plan/plan.hpp"
 #include "calvaria/planning/plan/plan_products.hpp"
 
 namespace calvaria {
@@ -41,9 +42,18 @@ PlateOptions plateOptionsOf(const PlateProduct& product) {
   options.thicknessMm = product.thicknessMm;
   options.smoothing = product.smoothing;
   options.screwSpacingMm = product.screwSpacingMm;
+  options.screwPositions = product.screwPositions;
   options.screwDiameterMm = product.screwDiameterMm;
   options.perforationSpacingMm = product.perforationSpacingMm;
   options.perforationDiameterMm = product.perforationDiameterMm;
+  return options;
+}
+
+PlateOptions plateOptionsOf(const PlateProduct& product, const Plan& plan) {
+  PlateOptions options = plateOptionsOf(product);
+  if (!product.outline.empty())
+    if (const Entity* path = plan.findEntity(product.outline))
+      if (const auto* curve = std::get_if<CutPathEntity>(path)) options.outline = curve->points;
   return options;
 }
 

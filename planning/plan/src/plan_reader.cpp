@@ -453,6 +453,7 @@ Product readProduct(const Json& json, const std::string& path, const std::filesy
     product.thicknessMm = r.number("thickness_mm", product.thicknessMm);
     if (r.has("smoothing_mm2")) product.smoothing = r.number("smoothing_mm2");
     if (r.has("screw_spacing_mm")) product.screwSpacingMm = r.number("screw_spacing_mm");
+    if (r.has("screw_positions")) product.screwPositions = readPoints(r, "screw_positions");
     product.screwDiameterMm = r.number("screw_diameter_mm", product.screwDiameterMm);
     if (r.has("perforation_spacing_mm")) product.perforationSpacingMm = r.number("perforation_spacing_mm");
     product.perforationDiameterMm = r.number("perforation_diameter_mm", product.perforationDiameterMm);

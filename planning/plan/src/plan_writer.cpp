@@ -13,6 +13,11 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 Json pointJson(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
+Json pointsJson(const std::vector<Eigen::Vector3d>& points) {
+  Json list = Json::array();
+  for (const Eigen::Vector3d& p : points) list.push_back(pointJson(p));
+  return list;
+}
 
 Json entityJson(const Entity& entity) {
   if (const auto* point = std::get_if<ReferencePoint>(&entity))
@@ -27,9 +32,7 @@ Json entityJson(const Entity& entity) {
   if (const auto* path = std::get_if<CutPathEntity>(&entity)) {
     Json j{{"type", "cut_path"}, {"id", path->id}};
     if (!path->name.empty()) j["name"] = path->name;
-    Json points = Json::array();
-    for (const Eigen::Vector3d& p : path->points) points.push_back(pointJson(p));
-    j["points"] = points;
+    j["points"] = pointsJson(path->points);
     j["closed"] = path->closed;
     return j;
   }
@@ -37,9 +40,7 @@ Json entityJson(const Entity& entity) {
     Json j{{"type", "measurement"}, {"id", measurement->id}};
     if (!measurement->name.empty()) j["name"] = measurement->name;
     j["kind"] = measurement->kind == MeasurementKind::Distance ? "distance" : measurement->kind == MeasurementKind::Angle ? "angle" : "to_reference";
-    Json points = Json::array();
-    for (const Eigen::Vector3d& p : measurement->points) points.push_back(pointJson(p));
-    j["points"] = points;
+    j["points"] = pointsJson(measurement->points);
     if (measurement->kind == MeasurementKind::ToReference) j["reference"] = measurement->reference;
     return j;
   }
@@ -58,11 +59,6 @@ Json entityJson(const Entity& entity) {
     Json j{{"type", "strip_template"}, {"id", strips->id}};
     if (!strips->name.empty()) j["name"] = strips->name;
     j["segment"] = strips->segment;
-    const auto pointsJson = [](const std::vector<Eigen::Vector3d>& points) {
-      Json list = Json::array();
-      for (const Eigen::Vector3d& p : points) list.push_back(pointJson(p));
-      return list;
-    };
     j["main_points"] = pointsJson(strips->mainPoints);
     j["cross_points"] = pointsJson(strips->crossPoints);
     if (strips->stripWidthMm) j["strip_width_mm"] = *strips->stripWidthMm;
@@ -130,7 +126,8 @@ Json productJson(const Product& product) {
     j["thickness_mm"] = p->thicknessMm;
     if (p->smoothing) j["smoothing_mm2"] = *p->smoothing;
     if (p->screwSpacingMm) j["screw_spacing_mm"] = *p->screwSpacingMm;
-    if (p->screwSpacingMm || p->screwDiameterMm != kPlateScrewDiameterMm) j["screw_diameter_mm"] = p->screwDiameterMm;
+    if (!p->screwPositions.empty()) j["screw_positions"] = pointsJson(p->screwPositions);
+    if (p->screwSpacingMm || !p->screwPositions.empty() || p->screwDiameterMm != kPlateScrewDiameterMm) j["screw_diameter_mm"] = p->screwDiameterMm;
     if (p->perforationSpacingMm) j["perforation_spacing_mm"] = *p->perforationSpacingMm;
     if (p->perforationSpacingMm || p->perforationDiameterMm != kPlatePerforationDiameterMm)
       j["perforation_diameter_mm"] = p->perforationDiameterMm;

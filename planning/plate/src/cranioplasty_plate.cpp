@@ -318,6 +318,10 @@ void checkPlateOptions(const PlateOptions& options) {
     throw Error("plate: screw holes must be at least 5 mm apart");
   if (!std::isfinite(options.screwDiameterMm) || options.screwDiameterMm < 0.5 || options.screwDiameterMm > 0.8 * smallestOverlap(options))
     throw Error(fmt::format("plate: a screw hole of {} mm is outside 0.5 mm to 0.8 of the overlap", options.screwDiameterMm));
+  for (const Eigen::Vector3d& p : options.screwPositions)
+    if (!p.allFinite()) throw Error("plate: a screw position is not finite");
+  if (options.screwSpacingMm && !options.screwPositions.empty())
+    throw Error("plate: screw holes picked one by one and a screw spacing cannot be given together");
   if (options.screwSpacingMm && options.screwDiameterMm > 0.5 * *options.screwSpacingMm)
     throw Error("plate: a screw hole must be at most half its spacing across");
   if (options.perforationSpacingMm && (!std::isfinite(*options.perforationSpacingMm) || *options.perforationSpacingMm < 3.0))
@@ -437,7 +441,7 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
     const double beyond = signedDistanceToPolygon(defect, region.vertices[std::size_t(v)]);
     plate.overlapMinMm = std::min(plate.overlapMinMm, beyond), plate.overlapMaxMm = std::max(plate.overlapMaxMm, beyond);
   }
-  if (options.screwSpacingMm && options.screwDiameterMm > 0.8 * plate.overlapMinMm)
+  if ((options.screwSpacingMm || !options.screwPositions.empty()) && options.screwDiameterMm > 0.8 * plate.overlapMinMm)
     throw Error(fmt::format("plate: a screw hole of {} mm does not fit the overlap where it is {:.1f} mm wide", options.screwDiameterMm,
                             plate.overlapMinMm));
   for (int stiffening = 0; largestCurvature(spline, region.vertices) > 1.0 / kPlateTightestBendMm; ++stiffening) {
@@ -542,6 +546,21 @@ CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, 
     }
     // The last one too near the first along the loop: dropped.
     if (plate.screwHoles.size() > 1 && along - (next - *options.screwSpacingMm) < 0.5 * *options.screwSpacingMm) plate.screwHoles.pop_back();
+  }
+  // Picked ones: on the overlap, clear of the defect's border, the plate's and each other.
+  const double clear = 0.5 * options.screwDiameterMm + kPlateScrewClearanceMm;
+  for (std::size_t k = 0; k < options.screwPositions.size(); ++k) {
+    const Eigen::Vector3d& p = options.screwPositions[k];
+    const Eigen::Vector2d q = frame.flatten(p);
+    const double beyond = signedDistanceToPolygon(defect, q);
+    if (beyond < clear || beyond > reach.at(q) - clear)
+      throw Error(fmt::format("plate: screw hole {} at ({:.1f}, {:.1f}, {:.1f}) mm is not on the overlap (it must lie on the bone between the "
+                              "defect's border and the plate's, {:.1f} mm clear of both)",
+                              k + 1, p.x(), p.y(), p.z(), clear));
+    for (std::size_t j = 0; j < k; ++j)
+      if ((frame.flatten(options.screwPositions[j]) - q).norm() < 2.0 * clear)
+        throw Error(fmt::format("plate: screw holes {} and {} are closer than {:.1f} mm", j + 1, k + 1, 2.0 * clear));
+    plate.screwHoles.push_back(holeAt(q, options.screwDiameterMm));
   }
   if (options.perforationSpacingMm) {
     const double step = *options.perforationSpacingMm;

@@ -155,6 +155,15 @@ TEST(Plan, PlatesAndDiesAreCheckedAndReadBack) {
             "plan.json: products[0].id: plate: the overlap toward inferior must be more than 0 mm");
   EXPECT_EQ(planErrorOf(minimalPlan(design, R"({"type": "plate", "id": "pl", "design": "d", "screw_spacing_mm": 3})")),
             "plan.json: products[0].id: plate: screw holes must be at least 5 mm apart");
+  // Screw holes picked one by one: read back as given, not with a spacing beside them.
+  const Plan picked = parsePlan(minimalPlan(design, R"({"type": "plate", "id": "pl", "design": "d", "screw_positions": [[1, 2, 3], [4, 5, 6.5]]})"), "plan.json");
+  ASSERT_EQ(std::get<PlateProduct>(picked.products[0]).screwPositions.size(), 2u);
+  EXPECT_EQ(plateOptionsOf(std::get<PlateProduct>(picked.products[0])).screwPositions[1], Eigen::Vector3d(4, 5, 6.5));
+  EXPECT_EQ(formatPlan(parsePlan(formatPlan(picked), "saved.json")), formatPlan(picked));
+  EXPECT_EQ(planErrorOf(minimalPlan(design, R"({"type": "plate", "id": "pl", "design": "d", "screw_spacing_mm": 10, "screw_positions": [[1, 2, 3]]})")),
+            "plan.json: products[0].id: plate: screw holes picked one by one and a screw spacing cannot be given together");
+  EXPECT_EQ(planErrorOf(minimalPlan(design, R"({"type": "plate", "id": "pl", "design": "d", "screw_positions": [[1, 2]]})")),
+            "plan.json: products[0].screw_positions[0]: expected a list of 3 numbers [x, y, z] in mm");
   EXPECT_EQ(planErrorOf(minimalPlan(design, R"({"type": "plate", "id": "pl", "design": "d", "perforation_spacing_mm": 4, "perforation_diameter_mm": 3})")),
             "plan.json: products[0].id: plate: a perforation must be 0.3 mm or more across and at most half its spacing");
   EXPECT_EQ(planErrorOf(minimalPlan(design, die + ", " + plate)), "plan.json: products[0].plate: names no plate product listed before this one: \"pl\"");

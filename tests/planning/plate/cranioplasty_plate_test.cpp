@@ -157,6 +157,47 @@ TEST(CranioplastyPlate, ScrewHolesAndPerforationsAreCutThrough) {
   EXPECT_THROW(makePlate(cut.skull, cut.cap, bad), Error);
 }
 
+// Screw holes picked one by one, on the bone of the overlap: drilled where they were picked, square
+// to the plate; one over the defect, one beyond the plate's border, two on top of each other and a
+// spacing given beside them are refused by name.
+TEST(CranioplastyPlate, ScrewHolesPickedOneByOneAreDrilledWhereTheyWerePicked) {
+  const CutSphere cut = cutSphere(25.0, 25.0, Eigen::Vector3d::UnitZ(), Eigen::Isometry3d::Identity());
+  // On the bone 31 mm along the sphere from the defect's middle (6 mm beyond its 25 mm border), at
+  // three bearings.
+  const auto onBone = [](double alongMm, double bearingDegrees) {
+    const double polar = alongMm / kRadius, bearing = bearingDegrees * M_PI / 180.0;
+    return Eigen::Vector3d(kRadius * std::sin(polar) * std::cos(bearing), kRadius * std::sin(polar) * std::sin(bearing), kRadius * std::cos(polar));
+  };
+  PlateOptions options;
+  options.screwPositions = {onBone(31.0, 0.0), onBone(31.0, 120.0), onBone(31.0, 240.0)};
+  const CranioplastyPlate plate = makePlate(cut.skull, cut.cap, options);
+  ASSERT_EQ(plate.screwHoles.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const PlateHole& hole = plate.screwHoles[k];
+    // Seen down the press axis (z), the hole is where it was picked; its middle on the plate's inside.
+    EXPECT_LT((hole.centre - options.screwPositions[k]).head<2>().norm(), 0.05) << k;
+    EXPECT_NEAR(hole.centre.norm(), kRadius, 0.15) << k;
+    EXPECT_NEAR(hole.axis.dot(hole.centre.normalized()), 1.0, 1e-3) << k;
+  }
+  EXPECT_TRUE(isWatertight(plate.solid));
+  EXPECT_EQ(selfIntersectingFacePairs(plate.solid), 0u);
+  const auto refusedWith = [&](const std::vector<Eigen::Vector3d>& positions, const std::string& phrase, bool withSpacing = false) {
+    PlateOptions bad;
+    bad.screwPositions = positions;
+    if (withSpacing) bad.screwSpacingMm = 12.0;
+    try {
+      makePlate(cut.skull, cut.cap, bad);
+      ADD_FAILURE() << "not refused: " << phrase;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(phrase), std::string::npos) << e.what();
+    }
+  };
+  refusedWith({onBone(31.0, 0.0), onBone(20.0, 90.0)}, "screw hole 2 at");           // over the defect
+  refusedWith({onBone(34.8, 0.0)}, "is not on the overlap");                          // beyond the 10 mm overlap's border less its clearance
+  refusedWith({onBone(31.0, 0.0), onBone(31.0, 1.0)}, "screw holes 1 and 2 are closer");  // 1.6 mm apart
+  refusedWith({onBone(31.0, 0.0)}, "cannot be given together", true);
+}
+
 // The overlap 4 mm toward anterior (on the vault's top the drawing's up), 10 mm elsewhere: the
 // outline 4 mm beyond the defect in front, 10 mm behind and at the sides, blending between; screw
 // holes follow the middle of it. Two overlaps for one side are refused.

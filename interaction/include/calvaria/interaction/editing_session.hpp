@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "calvaria/interaction/implant_preview.hpp"
+#include "calvaria/interaction/plate_preview.hpp"
 #include "calvaria/scene/scene.hpp"
 #include "calvaria/interaction/tool.hpp"
 #include "calvaria/planning/plan/plan_evaluation.hpp"
@@ -87,6 +88,20 @@ class EditingSession {
   // design shown, no design shown yet, the plate refused).
   std::optional<std::string> proposePlateOutline();
   const std::string& plateProblem() const { return plateProblem_; }
+  // The plate of the plan's first plate product over the design shown, made again in the background
+  // whenever its parameters, its outline or the design change, and drawn see-through over the bone
+  // when done: what it is doing, how the last plate went (its time, overlap, gap, holes) or why it
+  // could not be made; empty when the plan has no plate over the design shown.
+  const std::string& plateStatus() const { return plateStatus_; }
+  // The plate shown; nullopt when none is (none asked for, or the last one asked for was refused).
+  const std::optional<CranioplastyPlate>& shownPlate() const { return shownPlate_; }
+  // Blocks until the plate the plan asks for as it is now is done and shown (tests, scripts).
+  void waitForPlate();
+  // The screw holes of the plate shown, proposed every N mm along its overlap, into its plate
+  // product as holes picked one by one (each on the bone under it), its spacing dropped: one step,
+  // after which the screw tool moves them one by one. False (plateProblem() says why) when the plate
+  // shown has no proposed holes.
+  bool takeProposedScrews();
 
   // What the session did on its own since it was last asked (a change undone because the bone
   // could not be cut after it), for the status bar; empty when nothing.
@@ -126,6 +141,11 @@ class EditingSession {
   void showSelection();
   void askForPreview();
   void showPreview(std::optional<PreviewResult> result);
+  void askForPlate();
+  void showPlate(std::optional<PlatePreviewResult> result);
+  // Puts `shown` into the scene at `slot` (appended the first time), keeping the visibility and
+  // opacity the panel gave the one it replaces.
+  void showInSlot(render::SceneMesh shown, std::optional<std::size_t>& slot);
   void rebuild();  // the bone and its segments, from the plan's osteotomies
   // What the segments depend on: each osteotomy's input and its planes, paths and kerf.
   struct CutOf {
@@ -165,6 +185,22 @@ class EditingSession {
   std::string previewDesignOf_;                 // its implant_design entity
   std::string previewRequestOf_;                // the entity of the design asked for last
   std::optional<std::size_t> previewSceneMesh_;
+  std::uint64_t previewDesignRequest_ = 0;      // the request previewDesign_ answered
+  std::shared_ptr<const TriMesh> previewOuterSurface_;  // its outer surface across the defect, for the plate
+  // What the plate shown depends on: the product, its outline's points, the design it spans.
+  struct PlateAsked {
+    PlateProduct product;
+    std::vector<Eigen::Vector3d> outline;
+    std::uint64_t design = 0;
+    bool operator==(const PlateAsked&) const = default;
+  };
+  std::unique_ptr<PlatePreview> platePreview_;
+  std::optional<PlateAsked> plateAsked_;
+  std::string plateStatus_;
+  std::uint64_t plateRequest_ = 0, plateShown_ = 0;
+  std::optional<render::SceneMesh> plateMesh_;
+  std::optional<std::size_t> plateSceneMesh_;
+  std::optional<CranioplastyPlate> shownPlate_;
 };
 
 }  // namespace calvaria::interaction

@@ -1,21 +1,19 @@
 #pragma once
 // The implant of a design made again whenever its markers or parameters change, in a background
-// thread, so that dragging a marker never waits for it: requests that come faster than designs
-// are made are dropped but for the newest, and the session shows the newest design finished. The
+// thread (NewestOnlyWorker), so that dragging a marker never waits for it: the session shows the
+// newest design finished. The
 // reference surface (mirrored skull, fitted sphere) does not depend on the markers, so it is fitted
 // once per reference key and reused with the defect as located then, and the skull's index is built
 // once per skull: a marker drag costs the markers' smoothing, triangulation and the solid, not a new
 // fit or search.
 
 #include <chrono>
-#include <condition_variable>
 #include <cstdint>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 
+#include "calvaria/interaction/newest_only_worker.hpp"
 #include "calvaria/planning/implant/implant_design.hpp"
 
 namespace calvaria::interaction {
@@ -44,21 +42,18 @@ class ImplantPreview {
  public:
   ImplantPreview();
   ~ImplantPreview();  // finishes the design under way, drops the rest
-  ImplantPreview(const ImplantPreview&) = delete;
-  ImplantPreview& operator=(const ImplantPreview&) = delete;
 
   // Asks for the design of `skull` with `options`. Requests with the same `referenceKey` share one
   // fitted reference. Returns the request's number.
   std::uint64_t request(std::shared_ptr<const TriMesh> skull, const ImplantDesignOptions& options, const ReferenceKey& referenceKey);
   // The newest result finished since the last take(); nullopt when none.
-  std::optional<PreviewResult> take();
+  std::optional<PreviewResult> take() { return worker_.take(); }
   // Blocks until request `number` (or a later one) is finished, and takes its result.
-  PreviewResult waitFor(std::uint64_t number);
-  bool busy() const;
+  PreviewResult waitFor(std::uint64_t number) { return worker_.waitFor(number); }
+  bool busy() const { return worker_.busy(); }
 
  private:
   struct Request {
-    std::uint64_t number = 0;
     std::shared_ptr<const TriMesh> skull;
     ImplantDesignOptions options;
     ReferenceKey referenceKey;
@@ -73,19 +68,12 @@ class ImplantPreview {
     std::string reason;
     LocatedDefect located;  // the defect as located with it: not searched for again either
   };
-  void work();
   PreviewResult design(const Request& request);
 
-  mutable std::mutex mutex_;
-  std::condition_variable changed_;
-  std::optional<Request> pending_;
-  std::optional<PreviewResult> finished_;
-  std::uint64_t requested_ = 0;
-  bool working_ = false, stopping_ = false;
   std::optional<FittedReference> fitted_;  // the worker's own, as is the skull's index
   std::shared_ptr<const TriMesh> indexedSkull_;
   std::unique_ptr<SurfaceIndex> skullIndex_;
-  std::thread worker_;
+  NewestOnlyWorker<Request, PreviewResult> worker_;  // last: it uses the members above
 };
 
 }  // namespace calvaria::interaction

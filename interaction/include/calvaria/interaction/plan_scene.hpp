@@ -26,6 +26,8 @@ inline constexpr glm::vec3 kTemplateColour{0.30f, 0.62f, 0.78f};
 // overlap shows.
 inline constexpr glm::vec3 kPlateColour{0.72f, 0.74f, 0.80f};
 inline constexpr float kPlateOpacity = 0.7f;
+// A screw hole of the plate picked in the viewer: a dark ball, seen against the bone and through the plate.
+inline constexpr glm::vec3 kScrewColour{0.20f, 0.24f, 0.32f};
 // The aluminium foil a strip template is copied onto (template paper): drawn this far out from
 // the bone, so that it lies on it instead of flickering through it.
 inline constexpr double kTemplateFoilMm = 0.3;

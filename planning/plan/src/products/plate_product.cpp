@@ -10,8 +10,7 @@ ReportJson makePlate(const PlateProduct& product, const ProductContext& context)
   const ImplantDesign& design = *context.evaluation.implant(context.plan, entity);
   if (context.progress) context.progress(0.6);
   const TriMesh& skull = sourceMesh(entity.skull, context);
-  PlateOptions options = plateOptionsOf(product);
-  if (!product.outline.empty()) options.outline = std::get<CutPathEntity>(*context.plan.findEntity(product.outline)).points;
+  const PlateOptions options = plateOptionsOf(product, context.plan);
   const CranioplastyPlate plate = makePlate(skull, design.solid.outerSurface, options);
   writeMesh(context.outputFolder / product.file, plate.solid);
   const PlateFiles files = plateFiles(product);

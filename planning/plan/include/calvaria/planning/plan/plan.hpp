@@ -53,4 +53,8 @@ struct Plan {
 // Where an input's file is, given the plan file that names it.
 std::filesystem::path resolveInputPath(const std::filesystem::path& planFile, const PlanInput& input);
 
+// A plate product's options with the points of its outline, the closed cut_path it names (none when
+// it names none, or no such path).
+PlateOptions plateOptionsOf(const PlateProduct& product, const Plan& plan);
+
 }  // namespace calvaria

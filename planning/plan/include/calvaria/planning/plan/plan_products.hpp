@@ -98,7 +98,9 @@ struct PlateProduct {
   double thicknessMm = kPlateThicknessMm;
   std::optional<double> smoothing;  // mm²; absent: generalised cross-validation
   std::optional<double> screwSpacingMm, perforationSpacingMm;  // absent: no screw holes, no perforations
+  std::vector<Eigen::Vector3d> screwPositions;                 // picked one by one, instead of the spacing
   double screwDiameterMm = kPlateScrewDiameterMm, perforationDiameterMm = kPlatePerforationDiameterMm;
+  bool operator==(const PlateProduct&) const = default;
 };
 
 // The hydroforming die of an earlier plate product (hydroforming_die.hpp).

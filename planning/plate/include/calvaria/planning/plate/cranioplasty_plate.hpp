@@ -22,9 +22,9 @@ namespace calvaria {
 inline constexpr double kPlateOverlapMm = 10.0;    // beyond the defect's border onto sound bone
 inline constexpr double kPlateThicknessMm = 0.5;   // the paper's blanks are 0.2-0.7 mm
 inline constexpr double kPlateGridMm = 1.0;        // the spline evaluated on this grid
-inline constexpr std::size_t kPlateFitPoints = 600;
+inline constexpr std::size_t kPlateFitPoints = 600;  // heights the spline is fitted to, evenly over the region
 inline constexpr double kPlateScrewDiameterMm = 1.6;        // for the 1.5 mm cranial screws
-inline constexpr double kPlatePerforationDiameterMm = 1.5;  // for the cerebrospinal fluid  // heights the spline is fitted to, evenly over the region
+inline constexpr double kPlatePerforationDiameterMm = 1.5;  // for the cerebrospinal fluid
 // The bone's heights count this many times the reconstruction's in the spline's fit: the bone is
 // measured, the reconstruction a guess, so the plate lies on the bone and the smoothing goes to the defect.
 inline constexpr double kPlateBoneWeight = 100.0;
@@ -33,6 +33,9 @@ inline constexpr double kPlateBoneWeight = 100.0;
 inline constexpr double kPlateTightestBendMm = 3.0;
 // A given outline's points lie on the bone: within this of its surface.
 inline constexpr double kPlateOutlineOnBoneMm = 2.0;
+// A screw hole picked by the surgeon stays this far (mm) beyond its own rim from the defect's border
+// and the plate's, and from the next hole.
+inline constexpr double kPlateScrewClearanceMm = 0.5;
 // The steepest the region may be against its mean normal and stay a height field.
 inline constexpr double kPlateSteepestDegrees = 75.0;
 
@@ -44,6 +47,7 @@ inline constexpr double kPlateSteepestDegrees = 75.0;
 struct SideOverlap {
   PatientSide side = PatientSide::Superior;
   double mm = kPlateOverlapMm;
+  bool operator==(const SideOverlap&) const = default;
 };
 
 struct PlateOptions {
@@ -55,9 +59,11 @@ struct PlateOptions {
   double thicknessMm = kPlateThicknessMm;
   std::optional<double> smoothing;  // mm² on the spline's diagonal; none: generalised cross-validation
   double boneWeight = kPlateBoneWeight;
-  // Screw holes proposed along the middle of the overlap, this far apart (none: no holes), and a
-  // grid of perforations over the defect at this spacing (none: none).
+  // Screw holes proposed along the middle of the overlap, this far apart (none: no holes), or where
+  // the surgeon picked them (points on the bone of the overlap; not with the spacing), and a grid of
+  // perforations over the defect at this spacing (none: none).
   std::optional<double> screwSpacingMm;
+  std::vector<Eigen::Vector3d> screwPositions;
   double screwDiameterMm = kPlateScrewDiameterMm;
   std::optional<double> perforationSpacingMm;
   double perforationDiameterMm = kPlatePerforationDiameterMm;
@@ -107,7 +113,7 @@ class PlateOverlapOffBone : public Error {
 // `skull`: the skull with the defect (outward). `defectSurface`: the outer surface across the defect,
 // open, its border on the defect's rim (an implant's outer surface). Throws Error naming the problem:
 // an overlap ≤ 0, a thickness outside 0.1-3 mm, an outline off the bone, crossing itself or not round
-// the defect, a defect surface without a border, a region that is no height field, an overlap that
+// the defect, a screw hole picked off the overlap, a defect surface without a border, a region that is no height field, an overlap that
 // runs off the bone, a solid that intersects itself.
 CranioplastyPlate makePlate(const TriMesh& skull, const TriMesh& defectSurface, const PlateOptions& options = {});
 // The options' part of those refusals, before any work.
