@@ -229,7 +229,7 @@ void drawPlateParameters(EditingControls& controls, interaction::EditingSession&
       ImGui::PopID();
       ImGui::SameLine();
       const bool picked = parameter == interaction::PlateParameter::ScrewSpacing && !plate.screwPositions.empty();
-      if (!on && picked) ImGui::Text("%zu screw holes picked (h moves them)", plate.screwPositions.size());
+      if (!on && picked) ImGui::Text("%zu screw holes picked (b moves them)", plate.screwPositions.size());
       else if (!on) ImGui::TextDisabled("no %s", words.c_str());
       if (!on) continue;
     }

@@ -67,7 +67,7 @@ void EditingControls::choose(char key) {
     case 'w':
       switchTo(std::make_unique<interaction::TemplateTool>());
       break;
-    case 'h':
+    case 'b':
       switchTo(std::make_unique<interaction::ScrewTool>());
       break;
     case 'x':
@@ -143,7 +143,7 @@ void EditingControls::apply(const EditCommands& commands) {
     session_.waitForPlate();
   }
   if (commands.takeProposedScrews)
-    message_ = session_.takeProposedScrews() ? "the proposed screw holes are the plate's now: move them with h" : session_.plateProblem();
+    message_ = session_.takeProposedScrews() ? "the proposed screw holes are the plate's now: move them with b" : session_.plateProblem();
   if (commands.proposePlateOutline) {
     if (const std::optional<std::string> path = session_.proposePlateOutline()) {
       session_.select(*path);
@@ -233,7 +233,7 @@ void EditingControls::addToolOverlays(render::Scene& scene) const {
 
 std::string EditingControls::statusLine() const {
   const std::string toolStatus = tool_ ? tool_->statusLine(session_.toolContext())
-                                        : "n navigate, v select, m move segment, c/p cutting plane, t adjust it, l cut path, k cut, w strip template, e/s markers, h screw holes, d/a/g measure";
+                                        : "n navigate, v select, m move segment, c/p cutting plane, t adjust it, l cut path, k cut, w strip template, e/s markers, b screw holes, d/a/g measure";
   const std::string& notSaved = session_.history().autosaveProblem();
   return fmt::format("[{}] {}  |  {}  |  {}{}", activeTool(), toolStatus, underPointer_.empty() ? "-" : underPointer_, message_,
                      notSaved.empty() ? "" : "  |  NOT AUTOSAVED: " + notSaved);

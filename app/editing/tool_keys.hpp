@@ -28,7 +28,7 @@ inline constexpr std::array<ToolKey, 18> kToolKeys{{
     {'e', "edge markers (e)", "Edge markers", "markers"},
     {'s', "surface markers (s)", "Surface markers", "markers"},
     {'i', "outside/inside (i)", "Inside/outside", ""},
-    {'h', "screw holes (h)", "Screw holes", "screw holes"},  // the plate's, picked one by one
+    {'b', "screw holes (b)", "Screw holes", "screw holes"},  // the plate's, picked one by one (h hides the panel)
     {'d', "distance (d)", "Distance", "measure"},
     {'a', "angle (a)", "Angle", "measure"},
     {'g', "to reference (g)", "To landmark", "measure"},
