@@ -206,6 +206,7 @@ void drawPlateParameters(EditingControls& controls, interaction::EditingSession&
   interaction::PlanHistory& history = session.history();
   const std::string id = plate.id;
   ImGui::PushID(id.c_str());
+  ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);  // room for the sliders' labels beside them
   ImGui::Text("%s over %s", id.c_str(), plate.design.c_str());
   for (const interaction::PlateParameter parameter : interaction::kPlateParameters) {
     const interaction::PlateParameterRange& range = interaction::plateParameterRange(parameter);
@@ -239,12 +240,13 @@ void drawPlateParameters(EditingControls& controls, interaction::EditingSession&
       history.update(set(static_cast<double>(mm)));
     }
     if (ImGui::IsItemDeactivatedAfterEdit() && history.dragging()) history.commit();
-    if (parameter == interaction::PlateParameter::ScrewSpacing && ImGui::Button("take the proposed screw holes, to move them one by one")) {
+    if (parameter == interaction::PlateParameter::ScrewSpacing && ImGui::Button("take the proposed screw holes (to move them)")) {
       EditCommands commands;
       commands.takeProposedScrews = true;
       controls.apply(commands);
     }
   }
+  ImGui::PopItemWidth();
   ImGui::PopID();
 }
 
