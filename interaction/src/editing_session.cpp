@@ -382,7 +382,8 @@ void EditingSession::askForPlate() {
 void EditingSession::showPlate(std::optional<PlatePreviewResult> result) {
   if (!result) return;
   plateShown_ = result->request;
-  const std::string id = plateAsked_ ? plateAsked_->product.id : "the plate";
+  if (!plateAsked_) return;  // the plate's product has gone since it was asked for
+  const std::string id = plateAsked_->product.id;
   const char* again = platePreview_->busy() ? " (making it again)" : "";
   if (!result->plate) {
     plateStatus_ = fmt::format("{} not made: {}{}", id, result->problem, again);
@@ -485,6 +486,10 @@ bool EditingSession::takeProposedScrews() {
   }
   // Each on the bone under it (the hole's middle lies on the plate's inside, within its gap).
   const auto design = std::get_if<ImplantDesignEntity>(history_.plan().findEntity(previewDesignOf_));
+  if (!design || !inputMeshes_.contains(design->skull)) {
+    plateProblem_ = "the design the plate spans is gone, or its skull is not a mesh input of the plan";
+    return false;
+  }
   const SurfaceIndex bone(*inputMeshes_.at(design->skull));
   std::vector<Eigen::Vector3d> points;
   for (const PlateHole& hole : shownPlate_->screwHoles) {
