@@ -210,16 +210,14 @@ void drawPlateParameters(EditingControls& controls, interaction::EditingSession&
   ImGui::Text("%s over %s", id.c_str(), plate.design.c_str());
   for (const interaction::PlateParameter parameter : interaction::kPlateParameters) {
     const interaction::PlateParameterRange& range = interaction::plateParameterRange(parameter);
-    std::string words = range.name;
-    std::replace(words.begin(), words.end(), '_', ' ');
-    const std::string step = fmt::format("{} of {}", words, id);
+    const std::string step = fmt::format("{} of {}", range.words, id);
     const auto set = [&](std::optional<double> mm) {
       return [&, mm](Plan& edited) {
         if (PlateProduct* p = interaction::plateNamed(edited, id)) interaction::setPlateParameter(*p, parameter, mm);
       };
     };
     if (!interaction::plateParameterApplies(plate, parameter)) {
-      ImGui::TextDisabled("%s: set by its outline, %s", words.c_str(), plate.outline.c_str());
+      ImGui::TextDisabled("%s: set by its outline, %s", range.words, plate.outline.c_str());
       continue;
     }
     const std::optional<double> value = interaction::plateParameter(plate, parameter);
@@ -231,7 +229,7 @@ void drawPlateParameters(EditingControls& controls, interaction::EditingSession&
       ImGui::SameLine();
       const bool picked = parameter == interaction::PlateParameter::ScrewSpacing && !plate.screwPositions.empty();
       if (!on && picked) ImGui::Text("%zu screw holes picked (b moves them)", plate.screwPositions.size());
-      else if (!on) ImGui::TextDisabled("no %s", words.c_str());
+      else if (!on) ImGui::TextDisabled("%s", range.offWords);
       if (!on) continue;
     }
     float mm = static_cast<float>(value.value_or(range.whenTurnedOn));

@@ -1,7 +1,5 @@
 #include "editing_controls.hpp"
 
-#include <algorithm>
-
 #include <fmt/format.h>
 #include <imgui.h>
 
@@ -163,19 +161,17 @@ void EditingControls::changePlate(const PlateChange& change) {
     return;
   }
   const interaction::PlateParameterRange& range = interaction::plateParameterRange(change.parameter);
-  std::string words = range.name;
-  std::replace(words.begin(), words.end(), '_', ' ');
   if (!interaction::plateParameterApplies(*plate, change.parameter)) {
-    message_ = fmt::format("the {} of {} is set by its outline, {}", words, plate->id, plate->outline);
+    message_ = fmt::format("the {} of {} is set by its outline, {}", range.words, plate->id, plate->outline);
     return;
   }
   const std::optional<double> mm = change.steps != 0 ? interaction::steppedPlateParameter(*plate, change.parameter, change.steps) : change.mm;
   const std::string id = plate->id;
-  history.apply(fmt::format("{} of {}", words, id), [&](Plan& edited) {
+  history.apply(fmt::format("{} of {}", range.words, id), [&](Plan& edited) {
     if (PlateProduct* p = interaction::plateNamed(edited, id)) interaction::setPlateParameter(*p, change.parameter, mm);
   });
   const std::optional<double> now = interaction::plateParameter(*interaction::plateOver(history.plan()), change.parameter);
-  message_ = now ? fmt::format("{}: {} {:.{}f} mm", id, words, *now, range.step < 1.0 ? 2 : 0) : fmt::format("{}: no {}", id, words);
+  message_ = now ? fmt::format("{}: {} {:.{}f} mm", id, range.words, *now, range.decimals) : fmt::format("{}: {}", id, range.offWords);
 }
 
 void EditingControls::sizeGizmoFor(const render::CameraView& camera) {

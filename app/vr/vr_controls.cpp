@@ -20,10 +20,9 @@ constexpr float kSnapPulse = 0.35f, kContactPulse = 0.15f;
 constexpr std::int64_t kPulseNanoseconds = 15'000'000;
 constexpr float kThumbstickDeadZone = 0.2f, kThumbstickDegreesPerSecond = 90.0f;
 constexpr float kSliceReachMetres = 0.015f;  // how near a slice's plane a grip takes it
-// The plate's parameters on the menu (plate_parameters.hpp's order): the words before the value, and
-// when it is off.
-constexpr const char* kPlateMenuWords[4][2] = {
-    {"overlap", ""}, {"thickness", ""}, {"screws every", "no screw holes"}, {"perforations every", "no perforations"}};
+// The plate's parameters on the menu (plate_parameters.hpp's order): the words before the value,
+// shorter than the panel's labels.
+constexpr const char* kPlateMenuWords[4] = {"overlap", "thickness", "screws every", "perforations every"};
 
 int index(xr::Hand hand) { return static_cast<int>(hand); }
 
@@ -243,8 +242,8 @@ void VrControls::drawMenu() {
       if (!applies) ImGui::TextUnformatted("overlap: outline");
       else if (!mm && parameter == interaction::PlateParameter::ScrewSpacing && !plate->screwPositions.empty())
         ImGui::Text("%zu screws picked", plate->screwPositions.size());
-      else if (!mm) ImGui::TextUnformatted(kPlateMenuWords[static_cast<int>(parameter)][1]);
-      else ImGui::Text("%s %.*f mm", kPlateMenuWords[static_cast<int>(parameter)][0], range.step < 1.0 ? 2 : 0, *mm);
+      else if (!mm) ImGui::TextUnformatted(range.offWords);
+      else ImGui::Text("%s %.*f mm", kPlateMenuWords[static_cast<int>(parameter)], range.decimals, *mm);
       ImGui::PopID();
     }
     ImGui::TextWrapped("%s", session_.plateStatus().c_str());

@@ -9,10 +9,10 @@ const PlateParameterRange& plateParameterRange(PlateParameter parameter) {
   // The thickness as checkPlateOptions allows it (the paper's blanks are 0.2-0.7 mm); screws no
   // closer than 5 mm, perforations than 3 mm, as it refuses.
   static const PlateParameterRange ranges[] = {
-      {"overlap (mm)", "overlap", 2.0, 30.0, 1.0, false, kPlateOverlapMm},
-      {"thickness (mm)", "thickness", 0.1, 3.0, 0.1, false, kPlateThicknessMm},
-      {"screw holes every (mm)", "screw_spacing", 5.0, 40.0, 1.0, true, 15.0},
-      {"perforations every (mm)", "perforation_spacing", 3.0, 20.0, 1.0, true, 6.0},
+      {"overlap (mm)", "overlap", "overlap", "", 0, 2.0, 30.0, 1.0, false, kPlateOverlapMm},
+      {"thickness (mm)", "thickness", "thickness", "", 2, 0.1, 3.0, 0.1, false, kPlateThicknessMm},
+      {"screw holes every (mm)", "screw_spacing", "screw spacing", "no screw holes", 0, 5.0, 40.0, 1.0, true, 15.0},
+      {"perforations every (mm)", "perforation_spacing", "perforation spacing", "no perforations", 0, 3.0, 20.0, 1.0, true, 6.0},
   };
   return ranges[static_cast<int>(parameter)];
 }

@@ -1,9 +1,8 @@
 #pragma once
 // The implant of a design made again whenever its markers or parameters change, in a background
 // thread (NewestOnlyWorker), so that dragging a marker never waits for it: the session shows the
-// newest design finished. The
-// reference surface (mirrored skull, fitted sphere) does not depend on the markers, so it is fitted
-// once per reference key and reused with the defect as located then, and the skull's index is built
+// newest design finished. The reference surface (mirrored skull, fitted sphere) does not depend on
+// the markers, so it is fitted once per reference key and reused with the defect as located then, and the skull's index is built
 // once per skull: a marker drag costs the markers' smoothing, triangulation and the solid, not a new
 // fit or search.
 

@@ -15,8 +15,11 @@ inline constexpr PlateParameter kPlateParameters[] = {PlateParameter::Overlap, P
                                                       PlateParameter::PerforationSpacing};
 
 struct PlateParameterRange {
-  const char* label;  // "overlap (mm)"
-  const char* name;   // "overlap", as step names and scripts say it
+  const char* label;     // "overlap (mm)", beside a slider
+  const char* name;      // "screw_spacing", as scripts say it
+  const char* words;     // "screw spacing", as undo steps and messages say it
+  const char* offWords;  // "no screw holes" (empty for one that cannot be off)
+  int decimals;          // shown with its unit
   double lowest, highest, step;
   bool canBeOff;        // screw holes and perforations
   double whenTurnedOn;  // the value a parameter that was off takes
