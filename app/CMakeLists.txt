@@ -15,6 +15,7 @@ add_executable(calvaria
   cli/implant_command.cpp
   cli/plate_command.cpp
   cli/die_command.cpp
+  cli/compare_command.cpp
   cli/run_command.cpp
   cli/render_command.cpp
   cli/picture.cpp

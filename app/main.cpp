@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   calvaria::app::addImplantCommand(app);
   calvaria::app::addPlateCommand(app);
   calvaria::app::addDieCommand(app);
+  calvaria::app::addCompareCommand(app);
   calvaria::app::addRunCommand(app);
   calvaria::app::addDemoCommand(app);
   calvaria::app::addRenderCommand(app);

@@ -22,6 +22,7 @@ add_library(interaction
   src/implant_preview.cpp
   src/plate_preview.cpp
   src/plate_parameters.cpp
+  src/deviation_scene.cpp
   src/segment_drag.cpp
   src/editing_session.cpp
 )

@@ -11,6 +11,7 @@
 #   cutting                         plane cuts, cut paths, kerf, sections, osteotomy reports
 #   implant   strip_template        the product families: implants, strip templates,
 #   plate                           cranioplasty plates and their hydroforming dies
+#   compare                         deviation analysis: thinning, ICP, closest-point statistics, their pages
 #   plan                            the Plan document, its products and `calvaria run`
 
 find_package(PkgConfig REQUIRED)
@@ -55,7 +56,7 @@ planning_room(volume ROOMS mesh
 
 planning_room(io ROOMS mesh volume
   SOURCES src/file_io.cpp src/sha256.cpp src/mesh_io.cpp src/stl_io.cpp src/obj_io.cpp src/ply_io.cpp
-          src/nrrd_io.cpp src/metaimage_io.cpp src/nifti_io.cpp src/dicom_series.cpp src/volume_io.cpp
+          src/nrrd_io.cpp src/metaimage_io.cpp src/nifti_io.cpp src/dicom_series.cpp src/volume_io.cpp src/number_table.cpp
           src/segmentation_nrrd.cpp
   PRIVATE Teem::teem ZLIB::ZLIB OpenSSL::Crypto gdcmMSFF Nifti::nifti2)
 
@@ -81,6 +82,11 @@ planning_room(plate ROOMS geometry mesh spatial io
           src/plate_drawing_files.cpp
   PRIVATE CGAL::CGAL)
 
+planning_room(compare ROOMS geometry mesh spatial io
+  SOURCES src/rigid_motion.cpp src/grid_thinning.cpp src/surface_distance.cpp src/landmark_alignment.cpp src/icp_alignment.cpp
+          src/deviation_statistics.cpp src/surface_comparison.cpp src/comparison_report.cpp src/comparison_page.cpp
+  PRIVATE PkgConfig::cairo Threads::Threads)
+
 planning_room(plan ROOMS geometry mesh spatial volume io cutting implant strip_template plate
   SOURCES src/plan.cpp src/plan_entities.cpp src/plan_products.cpp src/plan_reader.cpp src/plan_references.cpp
           src/plan_writer.cpp src/plan_evaluation.cpp src/plan_run.cpp src/osteotomy_cuts.cpp src/segment_template.cpp src/implant_plan.cpp src/plan_from_scan.cpp
@@ -90,7 +96,7 @@ planning_room(plan ROOMS geometry mesh spatial volume io cutting implant strip_t
 
 # The whole core, for the layers above it.
 add_library(planning INTERFACE)
-target_link_libraries(planning INTERFACE planning_plan)
+target_link_libraries(planning INTERFACE planning_plan planning_compare)
 add_library(calvaria::planning ALIAS planning)
 
 # GCC 12 reports false -Wmaybe-uninitialized positives inside CGAL's filtered predicates and Boost.Geometry.

@@ -5,7 +5,6 @@ pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(imgui REQUIRED IMPORTED_TARGET imgui)
 find_package(glfw3 3.3 REQUIRED)
 add_library(renderer
-  src/colour_map.cpp
   src/desktop_window.cpp
   src/gpu_context.cpp
   src/gpu_resources.cpp

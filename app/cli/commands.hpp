@@ -16,6 +16,7 @@ void addCutCommand(CLI::App& app);
 void addImplantCommand(CLI::App& app);
 void addPlateCommand(CLI::App& app);
 void addDieCommand(CLI::App& app);
+void addCompareCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);

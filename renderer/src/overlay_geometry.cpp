@@ -8,7 +8,7 @@
 #include <numbers>
 #include <string>
 
-#include "calvaria/renderer/colour_map.hpp"
+#include "calvaria/scene/colour_map.hpp"
 
 namespace calvaria::render {
 namespace {

@@ -43,6 +43,12 @@ Bounds sceneBounds(const Scene& scene) {
       high = glm::max(high, world);
     }
   }
+  // A point cloud drawn as balls has no mesh; markers on a mesh lie on it and leave its bounds be.
+  if (low.x > high.x)
+    for (const Marker& marker : scene.markers) {
+      low = glm::min(low, marker.position - glm::vec3(marker.radius));
+      high = glm::max(high, marker.position + glm::vec3(marker.radius));
+    }
   if (low.x > high.x) return {};  // nothing visible
   return {low, high};
 }

@@ -13,7 +13,7 @@
 
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/mesh/surface_sampling.hpp"
-#include "percentile.hpp"
+#include "calvaria/planning/common/percentile.hpp"
 #include "calvaria/planning/common/union_find.hpp"
 #include "calvaria/planning/spatial/point_index.hpp"
 

@@ -11,7 +11,7 @@
 #include "bone_tables.hpp"
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/implant/marker_proposal.hpp"
-#include "percentile.hpp"
+#include "calvaria/planning/common/percentile.hpp"
 
 namespace calvaria {
 namespace {

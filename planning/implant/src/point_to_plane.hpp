@@ -1,5 +1,6 @@
 #pragma once
-// Internal: one linearised point-to-plane ICP step, shared by the symmetry plane and reference fits.
+// Internal: one trimmed point-to-plane ICP step onto sampled points, shared by the symmetry plane and
+// reference fits.
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -11,33 +12,10 @@
 #include <utility>
 #include <vector>
 
+#include "calvaria/planning/geometry/point_to_plane_step.hpp"
 #include "calvaria/planning/spatial/point_index.hpp"
 
 namespace calvaria::detail {
-
-// The rigid motion (R, t) that best moves `from` onto the tangent planes of its partners, to first
-// order in the rotation (point-to-plane ICP): it slides along symmetric surfaces instead of sticking.
-inline std::pair<Eigen::Matrix3d, Eigen::Vector3d> pointToPlaneStep(const Eigen::MatrixX3d& from, const Eigen::MatrixX3d& to,
-                                                             const Eigen::MatrixX3d& normals) {
-  const Eigen::RowVector3d centre = from.colwise().mean();  // solve about the centroid for conditioning
-  Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
-  Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
-  for (Eigen::Index i = 0; i < from.rows(); ++i) {
-    const Eigen::Vector3d p = (from.row(i) - centre).transpose(), q = (to.row(i) - centre).transpose();
-    const Eigen::Vector3d n = normals.row(i).transpose();
-    Eigen::Matrix<double, 6, 1> J;
-    J << p.cross(n), n;
-    H += J * J.transpose();
-    g += J * n.dot(q - p);
-  }
-  const Eigen::Matrix<double, 6, 1> x = H.ldlt().solve(g);
-  const Eigen::Vector3d omega = x.head<3>();
-  const Eigen::Matrix3d R = omega.norm() > 0 ? Eigen::AngleAxisd(omega.norm(), omega.normalized()).toRotationMatrix()
-                                             : Eigen::Matrix3d::Identity();
-  // x' = R (x - c) + c + t
-  const Eigen::Vector3d t = x.tail<3>() + centre.transpose() - R * centre.transpose();
-  return {R, t};
-}
 
 struct TrimmedStep {
   Eigen::Matrix3d rotation;

@@ -12,7 +12,7 @@
 #include "calvaria/planning/mesh/primitive_meshes.hpp"
 #include "calvaria/planning/mesh/surface_sampling.hpp"
 #include "bone_tables.hpp"
-#include "percentile.hpp"
+#include "calvaria/planning/common/percentile.hpp"
 #include "calvaria/planning/spatial/point_index.hpp"
 #include "point_to_plane.hpp"
 

@@ -7,7 +7,7 @@
 #include "calvaria/planning/mesh/mesh_repair.hpp"
 #include "calvaria/planning/mesh/surface_sampling.hpp"
 #include "calvaria/planning/spatial/surface_index.hpp"
-#include "percentile.hpp"
+#include "calvaria/planning/common/percentile.hpp"
 
 namespace calvaria {
 namespace {

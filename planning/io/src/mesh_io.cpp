@@ -5,6 +5,7 @@
 
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/io/file_io.hpp"
+#include "calvaria/planning/io/number_table.hpp"
 
 namespace calvaria {
 namespace {
@@ -41,6 +42,27 @@ TriMesh readMesh(const std::filesystem::path& path) {
   }
   validate(mesh, path);
   return mesh;
+}
+
+TriMesh readMeshOrPointCloud(const std::filesystem::path& path) {
+  const std::string extension = lowerCaseExtension(path);
+  if (extension == ".xyz" || extension == ".txt" || extension == ".asc" || extension == ".pts" || extension == ".csv") {
+    const std::vector<std::vector<double>> rows = readNumberTable(path, 3);
+    if (rows.empty()) throw FileError(path, "contains no points");
+    TriMesh cloud;
+    cloud.V.resize(static_cast<Eigen::Index>(rows.size()), 3);
+    for (std::size_t i = 0; i < rows.size(); ++i) cloud.V.row(static_cast<Eigen::Index>(i)) << rows[i][0], rows[i][1], rows[i][2];
+    return cloud;
+  }
+  if (extension == ".ply") {
+    const MappedFile file(path);
+    TriMesh mesh = parsePly(file.bytes(), path);
+    if (mesh.V.rows() == 0) throw FileError(path, "contains no points");
+    if (mesh.F.rows() > 0) validate(mesh, path);
+    return mesh;
+  }
+  if (extension == ".stl" || extension == ".obj") return readMesh(path);
+  throw FileError(path, "unknown mesh or point cloud format '" + extension + "' (expected .stl, .obj, .ply, .xyz, .txt, .asc, .pts or .csv)");
 }
 
 void writeMesh(const std::filesystem::path& path, const TriMesh& mesh, const MeshWriteOptions& options) {

@@ -21,7 +21,7 @@ struct Bounds {
   glm::vec3 centre() const { return 0.5f * (min + max); }
   float radius() const { return 0.5f * glm::length(max - min); }
 };
-Bounds sceneBounds(const Scene& scene);  // of the visible meshes, transforms applied
+Bounds sceneBounds(const Scene& scene);  // of the visible meshes, transforms applied (of the markers where there are none)
 
 class OrbitCamera {
  public:

@@ -24,6 +24,11 @@ struct MeshWriteOptions {
 };
 
 TriMesh readMesh(const std::filesystem::path& path);
+
+// A mesh, or a point cloud as a scanner writes it (a mesh with no faces): a PLY without faces, or
+// text of x y z per line (.xyz, .txt, .asc, .pts, .csv; further columns such as normals are read
+// past). Throws FileError for a file with no points, or as readMesh.
+TriMesh readMeshOrPointCloud(const std::filesystem::path& path);
 void writeMesh(const std::filesystem::path& path, const TriMesh& mesh, const MeshWriteOptions& options = {});
 
 // The same, on bytes in memory; `name` is used in error messages.

@@ -23,6 +23,14 @@ class PointIndex {
     return {static_cast<Eigen::Index>(index), squared};
   }
 
+  // Indices of the k points nearest the query, nearest first (fewer when the set has fewer).
+  std::vector<Eigen::Index> nearest(const Eigen::Vector3d& query, std::size_t k) const {
+    std::vector<std::size_t> indices(k);
+    std::vector<double> squared(k);
+    indices.resize(tree_.knnSearch(query.data(), k, indices.data(), squared.data()));
+    return {indices.begin(), indices.end()};
+  }
+
   // Indices of the points within `radius` of the query (the query itself included when it is a point).
   std::vector<Eigen::Index> within(const Eigen::Vector3d& query, double radius) const {
     std::vector<std::pair<std::size_t, double>> matches;

@@ -1,4 +1,4 @@
-#include "calvaria/renderer/colour_map.hpp"
+#include "calvaria/scene/colour_map.hpp"
 
 #include <algorithm>
 #include <array>
