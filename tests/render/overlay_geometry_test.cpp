@@ -4,7 +4,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "calvaria/renderer/colour_map.hpp"
+#include "calvaria/scene/colour_map.hpp"
 #include "calvaria/renderer/overlay_geometry.hpp"
 
 namespace calvaria::render {
