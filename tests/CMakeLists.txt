@@ -13,6 +13,9 @@ set(CALVARIA_ASSETS "${PROJECT_SOURCE_DIR}/assets")
 add_subdirectory(xr_runtime)
 
 add_executable(planning_tests
+  planning/compare/grid_thinning_test.cpp
+  planning/compare/landmark_alignment_test.cpp
+  planning/compare/surface_comparison_test.cpp
   planning/cutting/cut_path_test.cpp
   planning/cutting/plane_cut_test.cpp
   planning/cutting/plane_section_test.cpp

@@ -98,5 +98,42 @@ TEST(MeshIo, BundledSkullMeshIsAClosedMillimetreSkull) {
   EXPECT_GT(stats.volume, 0.0);
 }
 
+TEST(MeshIo, PointCloudsAsScannersWriteThem) {
+  // x y z text with a header, comments, commas or spaces and extra columns (normals); a PLY of
+  // vertices only; each comes back as points without faces. Meshes read as before.
+  const fs::path xyz = scratch("scan.xyz");
+  writeFileAtomically(xyz, "x y z nx ny nz\n# scanner LC50\n1.5 2 3 0 0 1\n\n4,5,6.25,0,0,1\n-1e1\t0 0\n");
+  const TriMesh cloud = readMeshOrPointCloud(xyz);
+  ASSERT_EQ(cloud.V.rows(), 3);
+  EXPECT_EQ(cloud.F.rows(), 0);
+  EXPECT_EQ(cloud.V.row(1), Eigen::RowVector3d(4.0, 5.0, 6.25));
+  EXPECT_EQ(cloud.V(2, 0), -10.0);
+
+  const fs::path ply = scratch("scan.ply");
+  writeFileAtomically(ply, "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\n1 2 3\n4 5 6\n");
+  EXPECT_EQ(readMeshOrPointCloud(ply).V.rows(), 2);
+  EXPECT_EQ(readMeshOrPointCloud(ply).F.rows(), 0);
+  const fs::path mesh = scratch("sphere_as_cloud_test.ply");
+  writeMesh(mesh, testSphere());
+  EXPECT_EQ(readMeshOrPointCloud(mesh).F, testSphere().F);
+
+  // Bad clouds: the file and the line named.
+  const auto refusal = [&](const std::string& name, const std::string& text) {
+    const fs::path path = scratch(name);
+    writeFileAtomically(path, text);
+    try {
+      readMeshOrPointCloud(path);
+    } catch (const FileError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(refusal("empty.xyz", "# nothing\n").find("contains no points"), std::string::npos);
+  EXPECT_NE(refusal("short.xyz", "1 2 3\n4 5\n").find("line 2: expected 3 numbers, found 2"), std::string::npos);
+  EXPECT_NE(refusal("nan.xyz", "1 2 3\nnan 5 6\n").find("line 2 has a non-finite"), std::string::npos);
+  EXPECT_NE(refusal("word.xyz", "1 2 3\n4 five 6\n").find("line 2"), std::string::npos);
+  EXPECT_NE(refusal("cloud.las", "").find("unknown mesh or point cloud format"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace calvaria
