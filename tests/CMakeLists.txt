@@ -67,6 +67,11 @@ add_test(NAME cli COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh" "$<
          "${CALVARIA_TEST_DATA}" "${CALVARIA_ASSETS}" "$<TARGET_FILE:write_dicom_series>")
 set_tests_properties(cli PROPERTIES LABELS cli TIMEOUT 900)
 
+# `calvaria compare` against Open3D (Debian's python3-open3d): the same pairs, transforms and mean deviations.
+add_test(NAME compare_open3d COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/compare/open3d_check.py" "$<TARGET_FILE:calvaria>"
+         "${CALVARIA_ASSETS}" "${CMAKE_CURRENT_BINARY_DIR}/compare_open3d")
+set_tests_properties(compare_open3d PROPERTIES LABELS cli TIMEOUT 300)
+
 # The renderer on Mesa's lavapipe with the validation layer on; golden images in render/expected/.
 add_executable(render_tests
   render/golden_image.cpp

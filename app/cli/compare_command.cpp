@@ -34,6 +34,8 @@ constexpr double kSmallestVolumePieceMm3 = 100.0;
 struct CompareArguments {
   std::string a, b, output, landmarks, table, regionMask, regionCentre;
   double thinMm = kThinningGridMm, trim = IcpOptions{}.trimmedShare, regionRadius = 0.0, iso = 0.0;
+  std::size_t icpPoints = IcpOptions{}.maxPoints;
+  int icpIterations = IcpOptions{}.maxIterations;
   bool noAlign = false, noPictures = false;
   CLI::Option* isoOption = nullptr;
 };
@@ -61,6 +63,8 @@ ComparisonOptions optionsOf(const CompareArguments& arguments, const std::string
   ComparisonOptions options;
   options.thinningMm = arguments.thinMm;
   options.icp.trimmedShare = arguments.trim;
+  options.icp.maxPoints = arguments.icpPoints;
+  options.icp.maxIterations = arguments.icpIterations;
   if (noAlign) {
     options.alignment = AlignmentMethod::None;
   } else if (!landmarks.empty()) {
@@ -104,7 +108,9 @@ Done compareInto(const std::string& aPath, const std::string& bPath, const Compa
   report["b"] = bPath;
   const nlohmann::ordered_json figures = comparisonReportObject(c, options);
   for (const auto& [key, value] : figures.items()) report[key] = value;
-  report["seconds"] = detail::rounded(done.seconds);
+  report["seconds"] = {{"total", detail::rounded(done.seconds)},
+                       {"index_and_alignment", detail::rounded(c.alignmentSeconds)},
+                       {"deviations", detail::rounded(c.measuringSeconds)}};
   writeFileAtomically(folder / "report.json", report.dump(2) + "\n");
   writeDeviationCsv(folder / "deviations.csv", c);
   writeHistogramCsv(folder / "histogram.csv", c.histogram);
@@ -252,6 +258,8 @@ void addCompareCommand(CLI::App& app) {
       ->excludes(noAlign);
   command->add_option("--thin", arguments.thinMm, "thinning grid in mm (default 0.4; 0: every point)");
   command->add_option("--trim", arguments.trim, "share of the nearest pairs that steer ICP (default 0.9; 1: all)");
+  command->add_option("--icp-points", arguments.icpPoints, "A's points ICP uses, evenly picked (default 100000; all are measured)");
+  command->add_option("--icp-iterations", arguments.icpIterations, "at most this many ICP steps before it is refused as not converging (default 100)");
   command->add_option("--region-mask", arguments.regionMask, "only A's points inside this closed mesh (in B's frame)");
   command->add_option("--region-centre", arguments.regionCentre, "only A's points within --region-radius of X,Y,Z (B's frame)");
   command->add_option("--region-radius", arguments.regionRadius, "mm, with --region-centre");

@@ -604,5 +604,60 @@ check "dicom empty" 2 "$calvaria" new "$work/bad/empty.plan.json" --ct "$work/ba
   contains "dicom empty" "$work/err" "no DICOM files found"
 [[ ! -e "$work/bad/empty.plan.json" ]] || { echo "FAIL a refused scan wrote a plan"; failed=$((failed + 1)); }
 
+# compare: the bundled skull moved by 2 mm and 3° and measured against itself is found back (ICP RMS
+# and deviations under 0.01 mm); every file of the comparison is written; the table mode makes one
+# PDF page per row; bad inputs are one-line refusals that leave no folder behind.
+/usr/bin/python3 - "$assets/meshes/skull_low_resolution.obj" "$work/compare" <<'PYTHON'
+import math, os, sys
+source, folder = sys.argv[1:3]
+os.makedirs(folder, exist_ok=True)
+a = math.radians(3.0)
+c, s = math.cos(a), math.sin(a)
+with open(source) as lines, open(os.path.join(folder, "moved.obj"), "w") as moved, open(os.path.join(folder, "scan.xyz"), "w") as scan:
+    for line in lines:
+        if line.startswith("v "):
+            x, y, z = (float(v) for v in line.split()[1:4])
+            x, y = c * x - s * y + 2.0, s * x + c * y - 1.0
+            moved.write(f"v {x:.6f} {y:.6f} {z:.6f}\n")
+            scan.write(f"{x:.6f} {y:.6f} {z:.6f}\n")
+        elif line.startswith("f "):
+            moved.write(line)
+PYTHON
+check "compare moved skull" 0 "$calvaria" compare "$work/compare/moved.obj" "$assets/meshes/skull_low_resolution.obj" --out "$work/compare/one" &&
+  /usr/bin/python3 - "$work/compare/one/report.json" <<'PYTHON' || { echo "FAIL compare report"; failed=$((failed + 1)); }
+import json, math, sys
+r = json.load(open(sys.argv[1]))
+t = r["alignment"]["transform"]
+assert len(t) == 16 and t[12:] == [0, 0, 0, 1], t
+assert abs(r["alignment"]["rotation_degrees"] - 3.0) < 0.01, r["alignment"]
+assert r["alignment"]["rms_mm"] < 0.01 and r["deviation"]["unsigned"]["p99"] < 0.01, r
+assert set(r["deviation"]["signed"]) == {"min", "max", "mean", "sd", "rms", "p50", "p90", "p95", "p99"}
+PYTHON
+for f in report.json deviations.csv histogram.csv histogram.png comparison.pdf views/deviation_anterior.png views/deviation_inferior.png; do
+  [[ -s "$work/compare/one/$f" ]] || { echo "FAIL compare wrote no $f"; failed=$((failed + 1)); }
+done
+contains "compare per-point csv" "$work/compare/one/deviations.csv" "x,y,z,x_on_b,y_on_b,z_on_b,signed_mm,unsigned_mm"
+# The table's paths are relative to its own folder, or absolute.
+skull_file="$(cd "$assets/meshes" && pwd)/skull_low_resolution.obj"
+printf 'name,a,b,alignment\nmoved copy,moved.obj,%s,icp\nscan in place,scan.xyz,%s,none\n' "$skull_file" "$skull_file" >"$work/compare/pairs.csv"
+check "compare table" 0 "$calvaria" compare --table "$work/compare/pairs.csv" --out "$work/compare/table" --no-pictures &&
+  contains "compare table" "$work/out" "| 2 | scan in place | scan.xyz | skull_low_resolution.obj | none |" &&
+  pdfinfo "$work/compare/table/comparisons.pdf" >"$work/pdfinfo" && contains "compare table pages" "$work/pdfinfo" "Pages:           2"
+compare_refuses() {  # compare_refuses NAME PHRASE ARGUMENTS...
+  local name=$1 phrase=$2
+  shift 2
+  check "compare $name" 2 "$calvaria" compare "$@" --out "$work/compare/refused" || return
+  [[ $(wc -l <"$work/err") -eq 1 ]] || { echo "FAIL compare $name: more than one line"; failed=$((failed + 1)); }
+  [[ ! -e "$work/compare/refused" ]] || { echo "FAIL compare $name left a folder"; failed=$((failed + 1)); rm -rf "$work/compare/refused"; }
+  contains "compare $name" "$work/err" "$phrase"
+}
+: >"$work/compare/empty.xyz"
+compare_refuses "empty cloud" "empty.xyz: contains no points" "$work/compare/empty.xyz" "$assets/meshes/skull_low_resolution.obj"
+printf '0,0,0,0,0,0\n10,0,0,10,0,0\n' >"$work/compare/two.csv"
+compare_refuses "two landmarks" "at least 3 pairs" "$work/compare/moved.obj" "$assets/meshes/skull_low_resolution.obj" --landmarks "$work/compare/two.csv"
+printf '0,0,0,400,0,0\n50,0,0,450,0,0\n0,50,0,400,50,0\n0,0,50,400,0,50\n' >"$work/compare/far.csv"
+compare_refuses "no overlap" "do not overlap" "$work/compare/moved.obj" "$assets/meshes/skull_low_resolution.obj" --landmarks "$work/compare/far.csv"
+compare_refuses "no ICP convergence" "did not converge in 1 iteration:" "$work/compare/moved.obj" "$assets/meshes/skull_low_resolution.obj" --icp-iterations 1
+
 echo "$passed passed, $failed failed"
 [[ $failed -eq 0 ]]

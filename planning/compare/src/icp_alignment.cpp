@@ -85,7 +85,8 @@ IcpResult alignByIcp(const Eigen::MatrixX3d& pointsOfA, const DistanceTarget& b,
     lastStepMm = (centre - before).norm() + Eigen::AngleAxisd(R).angle() * reach;
     if (lastStepMm <= options.convergedMm) break;
     if (iteration == options.maxIterations)
-      throw Error(fmt::format("ICP did not converge in {} iterations: its last step still moved A by {:.4f} mm", options.maxIterations, lastStepMm));
+      throw Error(fmt::format("ICP did not converge in {} iteration{}: its last step still moved A by {:.4f} mm", options.maxIterations,
+                              options.maxIterations == 1 ? "" : "s", lastStepMm));
   }
   std::vector<double> distances(n);
   for (std::size_t i = 0; i < n; ++i) distances[i] = partners[i].distance;

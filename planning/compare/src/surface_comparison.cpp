@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
+
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/common/parallel_for.hpp"
 #include "calvaria/planning/compare/surface_distance.hpp"
@@ -59,8 +61,12 @@ SurfaceComparison compareSurfaces(const TriMesh& a, const TriMesh& b, const Comp
   Eigen::MatrixX3d thinned(static_cast<Eigen::Index>(kept.size()), 3);
   for (std::size_t i = 0; i < kept.size(); ++i) thinned.row(static_cast<Eigen::Index>(i)) = a.V.row(kept[i]);
 
+  const auto seconds = [start = std::chrono::steady_clock::now()] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   const DistanceTarget target(b);
   out.motion = alignment(thinned, target, options, out);
+  out.alignmentSeconds = seconds();
 
   // Every vertex of A is measured (the colour map shows them all); the statistics take the thinned.
   out.vertexSignedMm.resize(out.pointsOfA);
@@ -73,6 +79,7 @@ SurfaceComparison compareSurfaces(const TriMesh& a, const TriMesh& b, const Comp
       if (!options.region.empty()) inRegion[i] = region.keeps(p) ? 1 : 0;
     }
   });
+  out.measuringSeconds = seconds() - out.alignmentSeconds;
   std::vector<Eigen::Index> measured;
   measured.reserve(kept.size());
   for (Eigen::Index index : kept)

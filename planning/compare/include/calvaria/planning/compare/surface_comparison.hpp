@@ -51,6 +51,7 @@ struct SurfaceComparison {
   DeviationStatistics statistics;
   DeviationHistogram histogram;
   std::vector<double> vertexSignedMm;   // every vertex of A, for a colour map
+  double alignmentSeconds = 0.0, measuringSeconds = 0.0;  // for the benchmarks
 };
 
 // Throws Error for an empty A, a region that keeps no point, or where the alignment fails (see
