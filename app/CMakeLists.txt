@@ -16,6 +16,9 @@ add_executable(calvaria
   cli/plate_command.cpp
   cli/die_command.cpp
   cli/compare_command.cpp
+  cli/compared_shape.cpp
+  cli/deviation_views.cpp
+  cli/postop_command.cpp
   cli/run_command.cpp
   cli/render_command.cpp
   cli/picture.cpp

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   calvaria::app::addPlateCommand(app);
   calvaria::app::addDieCommand(app);
   calvaria::app::addCompareCommand(app);
+  calvaria::app::addPostopCommand(app);
   calvaria::app::addRunCommand(app);
   calvaria::app::addDemoCommand(app);
   calvaria::app::addRenderCommand(app);

@@ -87,8 +87,8 @@ planning_room(compare ROOMS geometry mesh spatial io
           src/deviation_statistics.cpp src/surface_comparison.cpp src/comparison_report.cpp src/comparison_page.cpp
   PRIVATE PkgConfig::cairo Threads::Threads)
 
-planning_room(plan ROOMS geometry mesh spatial volume io cutting implant strip_template plate
-  SOURCES src/plan.cpp src/plan_entities.cpp src/plan_products.cpp src/plan_reader.cpp src/plan_references.cpp
+planning_room(plan ROOMS geometry mesh spatial volume io cutting implant strip_template plate compare
+  SOURCES src/postop_matching.cpp src/plan.cpp src/plan_entities.cpp src/plan_products.cpp src/plan_reader.cpp src/plan_references.cpp
           src/plan_writer.cpp src/plan_evaluation.cpp src/plan_run.cpp src/osteotomy_cuts.cpp src/segment_template.cpp src/implant_plan.cpp src/plan_from_scan.cpp
           src/products/clean_mesh_product.cpp src/products/mesh_from_volume_product.cpp
           src/products/defect_product.cpp src/products/implant_product.cpp src/products/osteotomy_product.cpp

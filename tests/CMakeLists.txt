@@ -42,6 +42,7 @@ add_executable(planning_tests
   planning/plate/hydroforming_die_test.cpp
   planning/plate/plate_drawing_test.cpp
   planning/plan/plan_evaluation_test.cpp
+  planning/plan/postop_matching_test.cpp
   planning/plan/plan_run_test.cpp
   planning/plan/plan_test.cpp
   planning/plan/template_plan_test.cpp

@@ -17,6 +17,7 @@ void addImplantCommand(CLI::App& app);
 void addPlateCommand(CLI::App& app);
 void addDieCommand(CLI::App& app);
 void addCompareCommand(CLI::App& app);
+void addPostopCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);

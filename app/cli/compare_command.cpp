@@ -5,7 +5,6 @@
 #include <fstream>
 #include <sstream>
 
-#include "calvaria/interaction/deviation_scene.hpp"
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/common/report_numbers.hpp"
 #include "calvaria/planning/compare/comparison_page.hpp"
@@ -14,9 +13,9 @@
 #include "calvaria/planning/io/file_io.hpp"
 #include "calvaria/planning/io/mesh_io.hpp"
 #include "calvaria/planning/io/number_table.hpp"
-#include "calvaria/planning/io/volume_io.hpp"
-#include "calvaria/planning/volume/mesh_from_volume.hpp"
 #include "commands.hpp"
+#include "compared_shape.hpp"
+#include "deviation_views.hpp"
 #include "picture.hpp"
 #include "point_option.hpp"
 
@@ -24,12 +23,6 @@ namespace calvaria::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr render::AnatomicalView kViews[] = {render::AnatomicalView::Anterior, render::AnatomicalView::Posterior, render::AnatomicalView::Left,
-                                             render::AnatomicalView::Right,    render::AnatomicalView::Superior,  render::AnatomicalView::Inferior};
-// A volume meshed for a comparison keeps every piece at least this large (a skull and its moved
-// segments), and drops the specks of noise.
-constexpr double kSmallestVolumePieceMm3 = 100.0;
 
 struct CompareArguments {
   std::string a, b, output, landmarks, table, regionMask, regionCentre;
@@ -39,18 +32,6 @@ struct CompareArguments {
   bool noAlign = false, noPictures = false;
   CLI::Option* isoOption = nullptr;
 };
-
-// A mesh, a point cloud, or a volume meshed at the threshold.
-TriMesh readShape(const std::string& path, const CompareArguments& arguments) {
-  if (!isVolumePath(path)) return readMeshOrPointCloud(path);
-  const Volume volume = readVolume(path);
-  MeshFromVolumeOptions options;
-  options.iso = arguments.isoOption->count() ? arguments.iso : defaultBoneThreshold(volume);
-  options.minComponentVolume = kSmallestVolumePieceMm3;
-  TriMesh mesh = meshFromVolume(volume, options).mesh;
-  if (mesh.F.rows() == 0) throw FileError(path, fmt::format("has no surface at the threshold {:g}", options.iso));
-  return mesh;
-}
 
 // FILE.csv of pairs, or A.mrk.json,B.mrk.json.
 LandmarkPairs readLandmarks(const std::string& text) {
@@ -89,7 +70,8 @@ struct Done {
 // everything is measured, so a refusal leaves nothing behind.
 Done compareInto(const std::string& aPath, const std::string& bPath, const ComparisonOptions& options, const fs::path& folder,
                  const std::string& title, const CompareArguments& arguments, std::optional<PictureWriter>& pictures) {
-  const TriMesh a = readShape(aPath, arguments), b = readShape(bPath, arguments);
+  const TriMesh a = readComparedShape(aPath, arguments.isoOption->count() ? std::optional(arguments.iso) : std::nullopt);
+  const TriMesh b = readComparedShape(bPath, arguments.isoOption->count() ? std::optional(arguments.iso) : std::nullopt);
   const auto start = std::chrono::steady_clock::now();
   Done done;
   try {
@@ -116,18 +98,12 @@ Done compareInto(const std::string& aPath, const std::string& bPath, const Compa
   writeHistogramCsv(folder / "histogram.csv", c.histogram);
   writeHistogramPng(folder / "histogram.png", c.histogram, title);
 
-  done.page = {title, aPath, bPath, nullptr, {}};
+  done.page = {title, aPath, bPath, {}, nullptr, {}};
   if (!arguments.noPictures) {
     if (!pictures) pictures.emplace();
     TriMesh onB = a;
     transformMesh(onB, c.motion.rotation, c.motion.translation);
-    const render::Scene scene = interaction::deviationScene(onB, c.vertexSignedMm, -c.histogram.lowMm);
-    fs::create_directories(folder / "views");
-    for (const render::AnatomicalView view : kViews) {
-      const fs::path file = folder / "views" / ("deviation_" + std::string(render::anatomicalViewName(view)) + ".png");
-      pictures->write(scene, {view, 800, 600, false}, file);
-      done.page.views.push_back(file);
-    }
+    done.page.views = writeDeviationViews(*pictures, onB, c.vertexSignedMm, -c.histogram.lowMm, folder / "views");
   }
   return done;
 }

@@ -659,5 +659,27 @@ printf '0,0,0,400,0,0\n50,0,0,450,0,0\n0,50,0,400,50,0\n0,0,50,400,0,50\n' >"$wo
 compare_refuses "no overlap" "do not overlap" "$work/compare/moved.obj" "$assets/meshes/skull_low_resolution.obj" --landmarks "$work/compare/far.csv"
 compare_refuses "no ICP convergence" "did not converge in 1 iteration:" "$work/compare/moved.obj" "$assets/meshes/skull_low_resolution.obj" --icp-iterations 1
 
+# postop: a post-operative skull made from the template plan's run (each moved segment off its plan
+# by a known 1.5-3 mm and 3-4.5°, the whole in another scanner's pose) gives each error back within
+# 0.2 mm and 0.3°; a plan that moves nothing is refused by name.
+/usr/bin/python3 "$scripts/make_postop.py" "$work/demo1/templates" "$work/compare/postop.stl" >"$work/compare/postop_truth.json"
+check "postop" 0 "$calvaria" postop "$assets/plans/templates.plan.json" "$work/compare/postop.stl" --out "$work/compare/postop" &&
+  /usr/bin/python3 - "$work/compare/postop/report.json" "$work/compare/postop_truth.json" <<'PYTHON' || { echo "FAIL postop report"; failed=$((failed + 1)); }
+import json, math, sys
+report, truth = (json.load(open(f)) for f in sys.argv[1:3])
+assert len(report["segments"]) == 2, report["segments"]
+for s in report["segments"]:
+    t = truth[s["id"]]
+    shift = s["planned_to_achieved"]["centroid_shift_mm"]
+    assert math.dist(shift, t["shift_mm"]) < 0.2, (s["id"], shift, t)
+    assert abs(s["planned_to_achieved"]["rotation_degrees"] - t["degrees"]) < 0.3, (s["id"], s["planned_to_achieved"], t)
+    assert s["fit_rms_mm"] < 0.05, s
+PYTHON
+[[ -s "$work/compare/postop/postop.pdf" && -s "$work/compare/postop/segments/bone-segment-4/views/deviation_left.png" ]] ||
+  { echo "FAIL postop wrote no pdf or views"; failed=$((failed + 1)); }
+check "postop of an unmoved plan" 2 "$calvaria" postop "$assets/plans/demo.plan.json" "$work/compare/postop.stl" --out "$work/compare/postop_refused" &&
+  contains "postop of an unmoved plan" "$work/err" "demo.plan.json against"
+[[ ! -e "$work/compare/postop_refused" ]] || { echo "FAIL a refused postop left a folder"; failed=$((failed + 1)); }
+
 echo "$passed passed, $failed failed"
 [[ $failed -eq 0 ]]

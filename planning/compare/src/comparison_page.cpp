@@ -156,19 +156,8 @@ void drawPicture(cairo_t* cr, const std::filesystem::path& file, const Box& box)
   cairo_surface_destroy(image);
 }
 
-void drawPage(cairo_t* cr, const ComparisonPage& page) {
-  const SurfaceComparison& c = *page.comparison;
-  const DeviationStatistics& s = c.statistics;
-  double y = kMarginMm + 5.0;
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  setFont(cr, 5.0, true);
-  text(cr, kMarginMm, y, page.title);
-  setFont(cr, 3.0);
-  y += 7.0;
-  text(cr, kMarginMm, y, "A: " + page.aLabel);
-  y += 4.5;
-  text(cr, kMarginMm, y, "B: " + page.bLabel);
-  y += 6.5;
+// The alignment block: its method, RMS and the transform taking A onto B.
+void drawAlignment(cairo_t* cr, const SurfaceComparison& c, double& y) {
   setFont(cr, 3.2, true);
   text(cr, kMarginMm, y, "Alignment");
   setFont(cr, 3.0);
@@ -185,6 +174,26 @@ void drawPage(cairo_t* cr, const ComparisonPage& page) {
     y += 4.0;
     text(cr, kMarginMm + 4.0, y, fmt::format("{:10.6f} {:10.6f} {:10.6f} {:10.4f}", m(r, 0), m(r, 1), m(r, 2), m(r, 3)));
   }
+}
+
+void drawPage(cairo_t* cr, const ComparisonPage& page) {
+  const SurfaceComparison& c = *page.comparison;
+  const DeviationStatistics& s = c.statistics;
+  double y = kMarginMm + 5.0;
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  setFont(cr, 5.0, true);
+  text(cr, kMarginMm, y, page.title);
+  setFont(cr, 3.0);
+  y += 7.0;
+  text(cr, kMarginMm, y, "A: " + page.aLabel);
+  y += 4.5;
+  text(cr, kMarginMm, y, "B: " + page.bLabel);
+  for (const std::string& note : page.notes) {
+    y += 4.5;
+    text(cr, kMarginMm, y, note);
+  }
+  y += 6.5;
+  if (page.showAlignment) drawAlignment(cr, c, y);
   y += 7.0;
   setFont(cr, 3.2, true);
   text(cr, kMarginMm, y, fmt::format("Deviation of A's points from B (mm): {} of its {} points{}", s.count, c.pointsOfA,

@@ -16,8 +16,10 @@ void writeHistogramPng(const std::filesystem::path& file, const DeviationHistogr
 struct ComparisonPage {
   std::string title;                           // "die B, STL vs die B, unused"
   std::string aLabel, bLabel;                  // the files
+  std::vector<std::string> notes;              // lines under them (a segment's pose error)
   const SurfaceComparison* comparison = nullptr;
   std::vector<std::filesystem::path> views;    // colour-map PNGs (six views), laid out three by two
+  bool showAlignment = true;                   // its method, RMS and transform (the notes may say more)
 };
 
 // A4 portrait, one page each; written atomically.
