@@ -4,7 +4,9 @@
 
 usage: bench/compare_speed.py CALVARIA ASSETS WORKDIR [--cores 0,1]
 Prints, for each: the time to build the index and align to convergence, the time to measure the
-deviations of every point, and Open3D's over calvaria's as a ratio.
+deviations of every point, and Open3D's over calvaria's as a ratio. Open3D aligns and measures onto
+1,000,000 points sampled on B with their triangles' normals (its closest points on triangles stop on
+an assertion of Debian's build at this size).
 """
 import argparse
 import json
@@ -59,23 +61,22 @@ ours_default, iterations_default, compared_default = calvaria("defaults")
 
 start = time.perf_counter()
 source = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(points))
-target = o3d.geometry.PointCloud(mesh.vertices)
-target.normals = mesh.vertex_normals
+target = mesh.sample_points_uniformly(number_of_points=1_000_000, use_triangle_normal=True)
 icp = o3d.pipelines.registration.registration_icp(
     source, target, 5.0, np.eye(4), o3d.pipelines.registration.TransformationEstimationPointToPlane(),
     o3d.pipelines.registration.ICPConvergenceCriteria(max_iteration=100))
 theirs_icp = time.perf_counter() - start
+# Open3D's closest points on triangles (RaycastingScene.compute_distance) stop on an assertion of
+# Debian's build at this size, so its deviations are to the nearest of B's 1 M surface samples.
 start = time.perf_counter()
-scene = o3d.t.geometry.RaycastingScene()
-scene.add_triangles(o3d.t.geometry.TriangleMesh.from_legacy(mesh))
-moved = o3d.core.Tensor((points @ icp.transformation[:3, :3].T + icp.transformation[:3, 3]).astype(np.float32))
-distances = scene.compute_distance(moved).numpy()
+source.transform(icp.transformation)
+distances = np.asarray(source.compute_point_cloud_distance(target))
 theirs_distance = time.perf_counter() - start
 
 print(f"{'':38s} {'index + ICP':>12s} {'deviations':>11s}")
 print(f"{'calvaria, every point, untrimmed':38s} {ours_all['index_and_alignment']:10.2f} s {ours_all['deviations']:9.2f} s   ({iterations_all} iterations)")
 print(f"{'calvaria, defaults (0.4 mm grid, 100k)':38s} {ours_default['index_and_alignment']:10.2f} s {ours_default['deviations']:9.2f} s   "
       f"({iterations_default} iterations, {compared_default} points after thinning)")
-print(f"{'Open3D (ICP onto B vertices, raycast)':38s} {theirs_icp:10.2f} s {theirs_distance:9.2f} s   (fitness {icp.fitness:.3f})")
+print(f"{'Open3D (onto 1M samples of B)':38s} {theirs_icp:10.2f} s {theirs_distance:9.2f} s   (fitness {icp.fitness:.3f})")
 print(f"Open3D / calvaria, every point: ICP {theirs_icp / ours_all['index_and_alignment']:.2f}, "
       f"deviations {theirs_distance / ours_all['deviations']:.2f}")

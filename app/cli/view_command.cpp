@@ -50,6 +50,9 @@ void addViewCommand(CLI::App& app) {
   command->add_flag("--slice-views", options->sliceViews,
                     "show the three 2D slice views (the wheel scrolls a view, a click puts the crosshair there)");
   command->add_option("--window", options->window, "the slices' window: bone, soft-tissue, brain, mask or CENTRE,WIDTH");
+  command->add_option("--deviation-from", options->deviationFrom,
+                      "colour the mesh by its signed deviation from this mesh or cloud (as calvaria compare measures it)");
+  command->add_flag("--deviation-align", options->deviationAlign, "with --deviation-from: move the mesh onto it by ICP first");
   command->callback([options] { DesktopViewer(*options).run(); });
 }
 

@@ -18,6 +18,7 @@
 #include "commands.hpp"
 #include "opened_files.hpp"
 #include "scan_surface_notice.hpp"
+#include "deviation_views.hpp"
 #include "picture_inputs.hpp"
 
 namespace calvaria::app {
@@ -76,7 +77,12 @@ DesktopViewer::DesktopViewer(ViewOptions options) : options_(std::move(options))
   const auto [width, height] = parsePictureSize(options_.size, "--size");
   if (!options_.resizeTo.empty()) resized_ = parsePictureSize(options_.resizeTo, "--resize-to");
   if (!options_.scriptFile.empty()) script_.emplace(options_.scriptFile);
-  if (options_.inputs.size() == 1 && isPlanFile(options_.inputs[0]) && options_.products.empty()) {
+  if (!options_.deviationFrom.empty()) {
+    if (options_.inputs.size() != 1 || isPlanFile(options_.inputs[0]))
+      throw Error("--deviation-from colours one mesh by its deviation from another: give one mesh, not " +
+                  std::to_string(options_.inputs.size()) + " inputs or a plan");
+    looked_ = deviationSceneOfFiles(options_.inputs[0], options_.deviationFrom, options_.deviationAlign);
+  } else if (options_.inputs.size() == 1 && isPlanFile(options_.inputs[0]) && options_.products.empty()) {
     const std::filesystem::path planFile = options_.inputs[0];
     std::optional<Plan> opened;
     if (options_.recover) {

@@ -37,6 +37,8 @@ struct ViewOptions {
   int frames = 0, minimiseAfter = 0;
   bool noVsync = false, hidePanel = false, recover = false;
   bool sliceViews = false;          // the three 2D slice views from the start
+  std::string deviationFrom;        // colour the one mesh input by its deviation from this surface
+  bool deviationAlign = false;      // ICP the mesh onto it first
 };
 
 class DesktopViewer {

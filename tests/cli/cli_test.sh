@@ -681,5 +681,13 @@ check "postop of an unmoved plan" 2 "$calvaria" postop "$assets/plans/demo.plan.
   contains "postop of an unmoved plan" "$work/err" "demo.plan.json against"
 [[ ! -e "$work/compare/postop_refused" ]] || { echo "FAIL a refused postop left a folder"; failed=$((failed + 1)); }
 
+# view --deviation-from: the mesh coloured by its deviation from another, with the figures printed.
+check "view deviation" 0 env CALVARIA_VULKAN_VALIDATION=1 xvfb-run -a -s "-screen 0 1280x1024x24" "$calvaria" view "$work/compare/moved.obj" --deviation-from "$assets/meshes/skull_low_resolution.obj" \
+  --deviation-align --frames 2 --size 320x240 --screenshot "$work/compare/view_deviation.png" &&
+  contains "view deviation" "$work/out" "against $assets/meshes/skull_low_resolution.obj (icp): signed 0.000" &&
+  [[ -s "$work/compare/view_deviation.png" ]]
+check "view deviation of two meshes" 2 "$calvaria" view "$work/compare/moved.obj" "$work/compare/moved.obj" --deviation-from "$assets/meshes/skull_low_resolution.obj" &&
+  contains "view deviation of two meshes" "$work/err" "give one mesh, not 2 inputs"
+
 echo "$passed passed, $failed failed"
 [[ $failed -eq 0 ]]
