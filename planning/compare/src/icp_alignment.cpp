@@ -19,6 +19,9 @@ void checkIcpOptions(const IcpOptions& o) {
   if (!(o.convergedMm > 0.0) || !(o.overlapMm > 0.0) || o.maxPoints < 3) throw Error("the ICP's tolerances must be positive");
 }
 
+// Above twice this many points, ICP converges on this many first.
+constexpr std::size_t kCoarseIcpPoints = 50000;
+
 // At most `count` of the rows, evenly spread over A (its rows are in the order the file gave them).
 Eigen::MatrixX3d evenlyPicked(const Eigen::MatrixX3d& points, std::size_t count) {
   const auto n = static_cast<std::size_t>(points.rows());
@@ -28,12 +31,10 @@ Eigen::MatrixX3d evenlyPicked(const Eigen::MatrixX3d& points, std::size_t count)
   return picked;
 }
 
-}  // namespace
-
-IcpResult alignByIcp(const Eigen::MatrixX3d& pointsOfA, const DistanceTarget& b, const RigidMotion& start, const IcpOptions& options) {
-  checkIcpOptions(options);
-  if (pointsOfA.rows() < 3) throw Error("ICP needs at least 3 points on A");
-  const Eigen::MatrixX3d source = evenlyPicked(pointsOfA, options.maxPoints);
+// ICP to convergence on `source` from `start`: the steps of alignByIcp, its overlap check first when
+// asked. `iterations` counts on from what an earlier stage used.
+IcpResult converge(const Eigen::MatrixX3d& source, const DistanceTarget& b, const RigidMotion& start, const IcpOptions& options,
+                   bool checkOverlap, int& iterations) {
   const auto n = static_cast<std::size_t>(source.rows());
   // How far a rotation moves A's points at most: their distance from their centroid.
   const Eigen::RowVector3d centroid = source.colwise().mean();
@@ -51,17 +52,23 @@ IcpResult alignByIcp(const Eigen::MatrixX3d& pointsOfA, const DistanceTarget& b,
   result.pointsUsed = n;
   result.motion = start;
   pairUp();
-  const auto overlapping = std::count_if(partners.begin(), partners.end(), [&](const NearestOnSurface& p) { return p.distance <= options.overlapMm; });
-  result.startOverlapShare = double(overlapping) / double(n);
-  if (result.startOverlapShare < options.smallestOverlapShare)
-    throw Error(fmt::format("A and B do not overlap: {:.0f} % of A's points lie within {:g} mm of B at the start (at least {:.0f} % needed); "
-                            "give landmarks to place A near B first",
-                            100.0 * result.startOverlapShare, options.overlapMm, 100.0 * options.smallestOverlapShare));
+  if (checkOverlap) {
+    const auto overlapping = std::count_if(partners.begin(), partners.end(), [&](const NearestOnSurface& p) { return p.distance <= options.overlapMm; });
+    result.startOverlapShare = double(overlapping) / double(n);
+    if (result.startOverlapShare < options.smallestOverlapShare)
+      throw Error(fmt::format("A and B do not overlap: {:.0f} % of A's points lie within {:g} mm of B at the start (at least {:.0f} % needed); "
+                              "give landmarks to place A near B first",
+                              100.0 * result.startOverlapShare, options.overlapMm, 100.0 * options.smallestOverlapShare));
+  }
 
   const std::size_t kept = std::clamp<std::size_t>(static_cast<std::size_t>(std::llround(options.trimmedShare * double(n))), 3, n);
   std::vector<std::size_t> order(n);
   double lastStepMm = 0.0;
-  for (int iteration = 1; iteration <= options.maxIterations; ++iteration) {
+  while (true) {
+    if (iterations == options.maxIterations)
+      throw Error(fmt::format("ICP did not converge in {} iteration{}: its last step still moved A by {:.4f} mm", options.maxIterations,
+                              options.maxIterations == 1 ? "" : "s", lastStepMm));
+    ++iterations;
     std::iota(order.begin(), order.end(), 0);
     if (kept < n)
       std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(kept - 1), order.end(),
@@ -78,15 +85,11 @@ IcpResult alignByIcp(const Eigen::MatrixX3d& pointsOfA, const DistanceTarget& b,
     result.motion = result.motion.then(step);
     current = moved(source, result.motion);
     pairUp();
-    result.iterations = iteration;
     // The largest move of any point of A in this step: its centroid's, plus the rotation's reach.
     const Eigen::Vector3d centre = result.motion.apply(centroid.transpose());
     const Eigen::Vector3d before = step.inverse().apply(centre);
     lastStepMm = (centre - before).norm() + Eigen::AngleAxisd(R).angle() * reach;
     if (lastStepMm <= options.convergedMm) break;
-    if (iteration == options.maxIterations)
-      throw Error(fmt::format("ICP did not converge in {} iteration{}: its last step still moved A by {:.4f} mm", options.maxIterations,
-                              options.maxIterations == 1 ? "" : "s", lastStepMm));
   }
   std::vector<double> distances(n);
   for (std::size_t i = 0; i < n; ++i) distances[i] = partners[i].distance;
@@ -94,6 +97,28 @@ IcpResult alignByIcp(const Eigen::MatrixX3d& pointsOfA, const DistanceTarget& b,
   double sum = 0.0;
   for (std::size_t k = 0; k < kept; ++k) sum += distances[k] * distances[k];
   result.rmsMm = std::sqrt(sum / double(kept));
+  result.iterations = iterations;
+  return result;
+}
+
+}  // namespace
+
+IcpResult alignByIcp(const Eigen::MatrixX3d& pointsOfA, const DistanceTarget& b, const RigidMotion& start, const IcpOptions& options) {
+  checkIcpOptions(options);
+  if (pointsOfA.rows() < 3) throw Error("ICP needs at least 3 points on A");
+  const Eigen::MatrixX3d source = evenlyPicked(pointsOfA, options.maxPoints);
+  // Many points converge first on a share of them, evenly picked; the last steps, on all, then only
+  // polish (each step over all of them costs a search per point).
+  int iterations = 0;
+  RigidMotion from = start;
+  double startOverlap = -1.0;
+  if (static_cast<std::size_t>(source.rows()) > 2 * kCoarseIcpPoints) {
+    const IcpResult coarse = converge(evenlyPicked(source, kCoarseIcpPoints), b, start, options, true, iterations);
+    from = coarse.motion;
+    startOverlap = coarse.startOverlapShare;
+  }
+  IcpResult result = converge(source, b, from, options, startOverlap < 0.0, iterations);
+  if (startOverlap >= 0.0) result.startOverlapShare = startOverlap;
   return result;
 }
 
