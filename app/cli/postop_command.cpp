@@ -28,11 +28,7 @@ struct PostopArguments {
 };
 
 nlohmann::ordered_json motionObject(const RigidMotion& motion) {
-  nlohmann::json transform = nlohmann::json::array();
-  const Eigen::Matrix4d m = motion.matrix();
-  for (int r = 0; r < 4; ++r)
-    for (int k = 0; k < 4; ++k) transform.push_back(detail::rounded(m(r, k), 1e-9));
-  return {{"transform", transform}, {"rotation_degrees", detail::rounded(motion.angleDegrees())}};
+  return {{"transform", transformJson(motion)}, {"rotation_degrees", detail::rounded(motion.angleDegrees())}};
 }
 
 // The pose error in words: "moved 2.14 mm (1.00, -1.50, 1.20 LPS) and turned 3.00° off the plan".

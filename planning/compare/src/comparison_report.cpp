@@ -26,6 +26,14 @@ nlohmann::ordered_json summaryObject(const DeviationSummary& s, bool withMin) {
 
 }  // namespace
 
+nlohmann::json transformJson(const RigidMotion& motion) {
+  nlohmann::json transform = nlohmann::json::array();
+  const Eigen::Matrix4d m = motion.matrix();
+  for (int r = 0; r < 4; ++r)
+    for (int k = 0; k < 4; ++k) transform.push_back(detail::rounded(m(r, k), 1e-9));
+  return transform;
+}
+
 std::string millimetres(double value) { return fmt::format("{:.3f}", value); }
 
 nlohmann::ordered_json comparisonReportObject(const SurfaceComparison& c, const ComparisonOptions& options) {
@@ -33,11 +41,7 @@ nlohmann::ordered_json comparisonReportObject(const SurfaceComparison& c, const 
   nlohmann::ordered_json report;
   nlohmann::ordered_json& alignment = report["alignment"];
   alignment["method"] = alignmentMethodName(c.method);
-  nlohmann::json transform = nlohmann::json::array();
-  const Eigen::Matrix4d m = c.motion.matrix();
-  for (int r = 0; r < 4; ++r)
-    for (int k = 0; k < 4; ++k) transform.push_back(rounded(m(r, k), 1e-9));
-  alignment["transform"] = transform;
+  alignment["transform"] = transformJson(c.motion);
   alignment["rms_mm"] = rounded(c.alignmentRmsMm);
   alignment["rotation_degrees"] = rounded(c.motion.angleDegrees());
   alignment["translation_mm"] = rounded(c.motion.translation.norm());

@@ -15,6 +15,9 @@ namespace calvaria {
 //  "histogram": {...}}; deviations in mm from A's points to B.
 nlohmann::ordered_json comparisonReportObject(const SurfaceComparison& comparison, const ComparisonOptions& options);
 
+// A motion as the reports write it: its 4×4 matrix, row-major, to 1e-9.
+nlohmann::json transformJson(const RigidMotion& motion);
+
 // One line per point measured: its place on A, moved onto B, and its signed and unsigned deviation.
 void writeDeviationCsv(const std::filesystem::path& file, const SurfaceComparison& comparison);
 
