@@ -26,11 +26,11 @@ namespace fs = std::filesystem;
 
 struct CompareArguments {
   std::string a, b, output, landmarks, table, regionMask, regionCentre;
-  double thinMm = kThinningGridMm, trim = IcpOptions{}.trimmedShare, regionRadius = 0.0, iso = 0.0;
+  double thinMm = kThinningGridMm, trim = IcpOptions{}.trimmedShare, regionRadius = 0.0;
+  std::optional<double> iso;  // a volume's threshold; none: its default
   std::size_t icpPoints = IcpOptions{}.maxPoints;
   int icpIterations = IcpOptions{}.maxIterations;
   bool noAlign = false, noPictures = false;
-  CLI::Option* isoOption = nullptr;
 };
 
 // FILE.csv of pairs, or A.mrk.json,B.mrk.json.
@@ -70,8 +70,8 @@ struct Done {
 // everything is measured, so a refusal leaves nothing behind.
 Done compareInto(const std::string& aPath, const std::string& bPath, const ComparisonOptions& options, const fs::path& folder,
                  const std::string& title, const CompareArguments& arguments, std::optional<PictureWriter>& pictures) {
-  const TriMesh a = readComparedShape(aPath, arguments.isoOption->count() ? std::optional(arguments.iso) : std::nullopt);
-  const TriMesh b = readComparedShape(bPath, arguments.isoOption->count() ? std::optional(arguments.iso) : std::nullopt);
+  const TriMesh a = readComparedShape(aPath, arguments.iso);
+  const TriMesh b = readComparedShape(bPath, arguments.iso);
   const auto start = std::chrono::steady_clock::now();
   Done done;
   try {
@@ -239,7 +239,7 @@ void addCompareCommand(CLI::App& app) {
   command->add_option("--region-mask", arguments.regionMask, "only A's points inside this closed mesh (in B's frame)");
   command->add_option("--region-centre", arguments.regionCentre, "only A's points within --region-radius of X,Y,Z (B's frame)");
   command->add_option("--region-radius", arguments.regionRadius, "mm, with --region-centre");
-  arguments.isoOption = command->add_option("--iso", arguments.iso, "threshold for a volume input (default 300 HU for a CT, 0.5 for a mask)");
+  command->add_option("--iso", arguments.iso, "threshold for a volume input (default 300 HU for a CT, 0.5 for a mask)");
   command->add_flag("--no-pictures", arguments.noPictures, "skip the colour maps (no GPU or lavapipe needed)");
   command->callback([table] {
     if (table->count()) {

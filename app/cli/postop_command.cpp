@@ -22,9 +22,8 @@ namespace fs = std::filesystem;
 
 struct PostopArguments {
   std::string plan, postop, output;
-  double iso = 0.0;
+  std::optional<double> iso;  // a volume's threshold; none: its default
   bool noPictures = false;
-  CLI::Option* isoOption = nullptr;
 };
 
 nlohmann::ordered_json motionObject(const RigidMotion& motion) {
@@ -40,7 +39,7 @@ std::string poseError(const SegmentOutcome& s) {
 
 void runPostop(const PostopArguments& arguments) {
   const Plan plan = loadPlan(arguments.plan);
-  const TriMesh postop = readComparedShape(arguments.postop, arguments.isoOption->count() ? std::optional(arguments.iso) : std::nullopt);
+  const TriMesh postop = readComparedShape(arguments.postop, arguments.iso);
   PlanEvaluation evaluation(arguments.plan);
   const auto start = std::chrono::steady_clock::now();
   PostopOutcome outcome;
@@ -129,7 +128,7 @@ void addPostopCommand(CLI::App& app) {
   command->add_option("PLAN", arguments.plan, "the plan (.json) whose osteotomies moved the segments")->required();
   command->add_option("POSTOP", arguments.postop, "the post-operative skull: a DICOM folder, a volume, or a mesh")->required();
   command->add_option("--out", arguments.output, "folder for the report and the pictures")->required();
-  arguments.isoOption = command->add_option("--iso", arguments.iso, "threshold for a volume (default 300 HU for a CT, 0.5 for a mask)");
+  command->add_option("--iso", arguments.iso, "threshold for a volume (default 300 HU for a CT, 0.5 for a mask)");
   command->add_flag("--no-pictures", arguments.noPictures, "skip the colour maps (no GPU or lavapipe needed)");
   command->callback([] { runPostop(arguments); });
 }

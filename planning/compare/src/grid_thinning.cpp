@@ -41,4 +41,10 @@ std::vector<Eigen::Index> thinOnGrid(const Eigen::MatrixX3d& points, double cell
   return kept;
 }
 
+Eigen::MatrixX3d rowsAt(const Eigen::MatrixX3d& points, const std::vector<Eigen::Index>& indices) {
+  Eigen::MatrixX3d rows(static_cast<Eigen::Index>(indices.size()), 3);
+  for (std::size_t i = 0; i < indices.size(); ++i) rows.row(static_cast<Eigen::Index>(i)) = points.row(indices[i]);
+  return rows;
+}
+
 }  // namespace calvaria

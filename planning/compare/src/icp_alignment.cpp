@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
-#include <numeric>
 #include <vector>
 
 #include "calvaria/planning/common/error.hpp"
@@ -49,30 +48,27 @@ IcpResult converge(const Eigen::MatrixX3d& source, const DistanceTarget& b, cons
   };
 
   IcpResult result;
-  result.pointsUsed = n;
   result.motion = start;
   pairUp();
   if (checkOverlap) {
     const auto overlapping = std::count_if(partners.begin(), partners.end(), [&](const NearestOnSurface& p) { return p.distance <= options.overlapMm; });
-    result.startOverlapShare = double(overlapping) / double(n);
-    if (result.startOverlapShare < options.smallestOverlapShare)
+    const double share = double(overlapping) / double(n);
+    if (share < options.smallestOverlapShare)
       throw Error(fmt::format("A and B do not overlap: {:.0f} % of A's points lie within {:g} mm of B at the start (at least {:.0f} % needed); "
                               "give landmarks to place A near B first",
-                              100.0 * result.startOverlapShare, options.overlapMm, 100.0 * options.smallestOverlapShare));
+                              100.0 * share, options.overlapMm, 100.0 * options.smallestOverlapShare));
   }
 
   const std::size_t kept = std::clamp<std::size_t>(static_cast<std::size_t>(std::llround(options.trimmedShare * double(n))), 3, n);
-  std::vector<std::size_t> order(n);
+  std::vector<double> distances(n);
   double lastStepMm = 0.0;
   while (true) {
     if (iterations == options.maxIterations)
       throw Error(fmt::format("ICP did not converge in {} iteration{}: its last step still moved A by {:.4f} mm", options.maxIterations,
                               options.maxIterations == 1 ? "" : "s", lastStepMm));
     ++iterations;
-    std::iota(order.begin(), order.end(), 0);
-    if (kept < n)
-      std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(kept - 1), order.end(),
-                       [&](std::size_t x, std::size_t y) { return partners[x].distance < partners[y].distance; });
+    for (std::size_t i = 0; i < n; ++i) distances[i] = partners[i].distance;
+    const std::vector<std::size_t> order = detail::nearestPairs(distances, kept);
     Eigen::MatrixX3d from(static_cast<Eigen::Index>(kept), 3), to(static_cast<Eigen::Index>(kept), 3), normals(static_cast<Eigen::Index>(kept), 3);
     for (std::size_t k = 0; k < kept; ++k) {
       const auto row = static_cast<Eigen::Index>(k);
@@ -91,11 +87,9 @@ IcpResult converge(const Eigen::MatrixX3d& source, const DistanceTarget& b, cons
     lastStepMm = (centre - before).norm() + Eigen::AngleAxisd(R).angle() * reach;
     if (lastStepMm <= options.convergedMm) break;
   }
-  std::vector<double> distances(n);
   for (std::size_t i = 0; i < n; ++i) distances[i] = partners[i].distance;
-  std::nth_element(distances.begin(), distances.begin() + static_cast<std::ptrdiff_t>(kept - 1), distances.end());
   double sum = 0.0;
-  for (std::size_t k = 0; k < kept; ++k) sum += distances[k] * distances[k];
+  for (const std::size_t k : detail::nearestPairs(distances, kept)) sum += distances[k] * distances[k];
   result.rmsMm = std::sqrt(sum / double(kept));
   result.iterations = iterations;
   return result;
@@ -111,15 +105,9 @@ IcpResult alignByIcp(const Eigen::MatrixX3d& pointsOfA, const DistanceTarget& b,
   // polish (each step over all of them costs a search per point).
   int iterations = 0;
   RigidMotion from = start;
-  double startOverlap = -1.0;
-  if (static_cast<std::size_t>(source.rows()) > 2 * kCoarseIcpPoints) {
-    const IcpResult coarse = converge(evenlyPicked(source, kCoarseIcpPoints), b, start, options, true, iterations);
-    from = coarse.motion;
-    startOverlap = coarse.startOverlapShare;
-  }
-  IcpResult result = converge(source, b, from, options, startOverlap < 0.0, iterations);
-  if (startOverlap >= 0.0) result.startOverlapShare = startOverlap;
-  return result;
+  const bool coarseFirst = static_cast<std::size_t>(source.rows()) > 2 * kCoarseIcpPoints;
+  if (coarseFirst) from = converge(evenlyPicked(source, kCoarseIcpPoints), b, start, options, true, iterations).motion;
+  return converge(source, b, from, options, !coarseFirst, iterations);
 }
 
 }  // namespace calvaria

@@ -53,18 +53,26 @@ const char* alignmentMethodName(AlignmentMethod method) {
 
 SurfaceComparison compareSurfaces(const TriMesh& a, const TriMesh& b, const ComparisonOptions& options) {
   if (a.V.rows() == 0) throw Error("A has no points");
+  const auto start = std::chrono::steady_clock::now();
+  const DistanceTarget target(b);
+  const double indexSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  SurfaceComparison out = compareSurfaces(a, target, options);
+  out.alignmentSeconds += indexSeconds;  // the index of B is counted with the alignment
+  return out;
+}
+
+SurfaceComparison compareSurfaces(const TriMesh& a, const DistanceTarget& target, const ComparisonOptions& options) {
+  if (a.V.rows() == 0) throw Error("A has no points");
   SurfaceComparison out;
   out.method = options.alignment;
   out.pointsOfA = static_cast<std::size_t>(a.V.rows());
   const std::vector<Eigen::Index> kept = thinOnGrid(a.V, options.thinningMm);
   out.pointsAfterThinning = kept.size();
-  Eigen::MatrixX3d thinned(static_cast<Eigen::Index>(kept.size()), 3);
-  for (std::size_t i = 0; i < kept.size(); ++i) thinned.row(static_cast<Eigen::Index>(i)) = a.V.row(kept[i]);
+  const Eigen::MatrixX3d thinned = rowsAt(a.V, kept);
 
   const auto seconds = [start = std::chrono::steady_clock::now()] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
-  const DistanceTarget target(b);
   out.motion = alignment(thinned, target, options, out);
   out.alignmentSeconds = seconds();
 
@@ -85,12 +93,9 @@ SurfaceComparison compareSurfaces(const TriMesh& a, const TriMesh& b, const Comp
   for (Eigen::Index index : kept)
     if (inRegion[static_cast<std::size_t>(index)]) measured.push_back(index);
   if (measured.empty()) throw Error(fmt::format("the region keeps none of A's {} points", kept.size()));
-  out.points.resize(static_cast<Eigen::Index>(measured.size()), 3);
+  out.points = rowsAt(a.V, measured);
   out.signedMm.resize(measured.size());
-  for (std::size_t i = 0; i < measured.size(); ++i) {
-    out.points.row(static_cast<Eigen::Index>(i)) = a.V.row(measured[i]);
-    out.signedMm[i] = out.vertexSignedMm[static_cast<std::size_t>(measured[i])];
-  }
+  for (std::size_t i = 0; i < measured.size(); ++i) out.signedMm[i] = out.vertexSignedMm[static_cast<std::size_t>(measured[i])];
   out.statistics = deviationStatistics(out.signedMm);
   out.histogram = deviationHistogram(out.signedMm);
   return out;

@@ -74,8 +74,6 @@ DistanceTarget::~DistanceTarget() = default;
 DistanceTarget::DistanceTarget(DistanceTarget&&) noexcept = default;
 DistanceTarget& DistanceTarget::operator=(DistanceTarget&&) noexcept = default;
 
-bool DistanceTarget::isCloud() const { return impl_->cloud.has_value(); }
-
 NearestOnSurface DistanceTarget::nearest(const Eigen::Vector3d& query) const {
   NearestOnSurface result;
   if (impl_->cloud) {

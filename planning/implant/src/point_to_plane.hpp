@@ -7,11 +7,10 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <future>
-#include <numeric>
 #include <utility>
 #include <vector>
 
+#include "calvaria/planning/common/parallel_for.hpp"
 #include "calvaria/planning/geometry/point_to_plane_step.hpp"
 #include "calvaria/planning/spatial/point_index.hpp"
 
@@ -33,26 +32,19 @@ inline TrimmedStep trimmedPointToPlaneStep(const Eigen::MatrixX3d& source, const
   const auto n = static_cast<std::size_t>(source.rows());
   std::vector<double> distances(n);
   std::vector<Eigen::Index> partner(n);
-  const auto pairUp = [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      const auto [closest, squared] = index.closest(source.row(static_cast<Eigen::Index>(i)).transpose());
-      partner[i] = closest;
-      distances[i] = squared;
-    }
-  };
-  // The searches are most of an ICP step: a large step shares them with a second thread.
-  if (n >= 1000) {
-    auto secondHalf = std::async(std::launch::async, pairUp, n / 2, n);
-    pairUp(0, n / 2);
-    secondHalf.get();
-  } else {
-    pairUp(0, n);
-  }
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
+  // The searches are most of an ICP step: a large step shares them among the cores.
+  parallelFor(
+      n,
+      [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+          const auto [closest, squared] = index.closest(source.row(static_cast<Eigen::Index>(i)).transpose());
+          partner[i] = closest;
+          distances[i] = squared;
+        }
+      },
+      500);
   const std::size_t inliers = std::clamp<std::size_t>(static_cast<std::size_t>(inlierFraction * double(n)), 3, n);
-  std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(inliers - 1), order.end(),
-                   [&](std::size_t a, std::size_t b) { return distances[a] < distances[b]; });
+  const std::vector<std::size_t> order = nearestPairs(distances, inliers);
   Eigen::MatrixX3d from(static_cast<Eigen::Index>(inliers), 3), to(static_cast<Eigen::Index>(inliers), 3),
       normals(static_cast<Eigen::Index>(inliers), 3);
   double sum = 0.0;

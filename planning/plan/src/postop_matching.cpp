@@ -44,9 +44,10 @@ PostopOutcome matchPostop(const Plan& plan, PlanEvaluation& evaluation, const Tr
   ComparisonOptions baseOptions;
   baseOptions.thinningMm = options.thinningMm;
   baseOptions.icp.trimmedShare = options.baseTrimmedShare;
+  const DistanceTarget target(postop);
   SurfaceComparison baseMatch;
   try {
-    baseMatch = compareSurfaces(base, postop, baseOptions);
+    baseMatch = compareSurfaces(base, target, baseOptions);
   } catch (const Error& error) {
     throw Error(std::string("matching the unmoved bone to the post-operative skull: ") + error.what());
   }
@@ -55,7 +56,6 @@ PostopOutcome matchPostop(const Plan& plan, PlanEvaluation& evaluation, const Tr
   outcome.baseIterations = baseMatch.iterations;
   outcome.basePoints = baseMatch.pointsAfterThinning;
 
-  const DistanceTarget target(postop);
   for (const Moved& m : moved) {
     SegmentOutcome s;
     s.osteotomy = m.osteotomy->product->id;
@@ -64,9 +64,7 @@ PostopOutcome matchPostop(const Plan& plan, PlanEvaluation& evaluation, const Tr
     s.name = m.segment->entity->name;
     const RigidMotion planned = rigidMotion(m.segment->pose()).then(outcome.planToPostop);  // as cut -> planned, in the post-op frame
     s.planned = movedMesh(*m.segment->mesh, planned);
-    const std::vector<Eigen::Index> kept = thinOnGrid(s.planned.V, options.thinningMm);
-    Eigen::MatrixX3d points(static_cast<Eigen::Index>(kept.size()), 3);
-    for (std::size_t i = 0; i < kept.size(); ++i) points.row(static_cast<Eigen::Index>(i)) = s.planned.V.row(kept[i]);
+    const Eigen::MatrixX3d points = rowsAt(s.planned.V, thinOnGrid(s.planned.V, options.thinningMm));
     IcpOptions icp;
     icp.trimmedShare = options.segmentTrimmedShare;
     IcpResult fit;
@@ -85,7 +83,7 @@ PostopOutcome matchPostop(const Plan& plan, PlanEvaluation& evaluation, const Tr
     ComparisonOptions where;
     where.alignment = AlignmentMethod::None;
     where.thinningMm = options.thinningMm;
-    s.plannedAgainstOutcome = compareSurfaces(s.planned, postop, where);
+    s.plannedAgainstOutcome = compareSurfaces(s.planned, target, where);
     outcome.segments.push_back(std::move(s));
   }
   return outcome;

@@ -14,4 +14,7 @@ inline constexpr double kThinningGridMm = 0.4;
 // of 0 keeps every point. Throws Error for a negative or non-finite size.
 std::vector<Eigen::Index> thinOnGrid(const Eigen::MatrixX3d& points, double cellMm = kThinningGridMm);
 
+// The rows of `points` at `indices`, in their order.
+Eigen::MatrixX3d rowsAt(const Eigen::MatrixX3d& points, const std::vector<Eigen::Index>& indices);
+
 }  // namespace calvaria

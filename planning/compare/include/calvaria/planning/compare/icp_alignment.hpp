@@ -26,8 +26,6 @@ struct IcpResult {
   RigidMotion motion;         // takes A onto B
   double rmsMm = 0.0;         // of the kept pairs' distances at the end
   int iterations = 0;
-  std::size_t pointsUsed = 0;
-  double startOverlapShare = 0.0;
 };
 
 // From `start` (identity, or the landmarks' motion). Throws Error when A and B do not overlap at the

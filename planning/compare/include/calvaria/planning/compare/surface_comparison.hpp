@@ -14,6 +14,7 @@
 #include "calvaria/planning/compare/icp_alignment.hpp"
 #include "calvaria/planning/compare/landmark_alignment.hpp"
 #include "calvaria/planning/compare/rigid_motion.hpp"
+#include "calvaria/planning/compare/surface_distance.hpp"
 #include "calvaria/planning/mesh/tri_mesh.hpp"
 
 namespace calvaria {
@@ -51,11 +52,13 @@ struct SurfaceComparison {
   DeviationStatistics statistics;
   DeviationHistogram histogram;
   std::vector<double> vertexSignedMm;   // every vertex of A, for a colour map
-  double alignmentSeconds = 0.0, measuringSeconds = 0.0;  // for the benchmarks
+  double alignmentSeconds = 0.0, measuringSeconds = 0.0;  // for the benchmarks; B's index counts with the alignment
 };
 
 // Throws Error for an empty A, a region that keeps no point, or where the alignment fails (see
 // alignByIcp and alignLandmarks).
 SurfaceComparison compareSurfaces(const TriMesh& a, const TriMesh& b, const ComparisonOptions& options = {});
+// The same against B's index made once, for several comparisons with one B.
+SurfaceComparison compareSurfaces(const TriMesh& a, const DistanceTarget& b, const ComparisonOptions& options = {});
 
 }  // namespace calvaria

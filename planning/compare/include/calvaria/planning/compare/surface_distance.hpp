@@ -30,7 +30,6 @@ class DistanceTarget {
   DistanceTarget(DistanceTarget&&) noexcept;
   DistanceTarget& operator=(DistanceTarget&&) noexcept;
 
-  bool isCloud() const;
   // Safe to call from several threads at once.
   NearestOnSurface nearest(const Eigen::Vector3d& query) const;
 

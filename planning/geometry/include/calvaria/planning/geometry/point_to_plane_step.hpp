@@ -5,7 +5,10 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <numeric>
 #include <utility>
+#include <vector>
 
 namespace calvaria::detail {
 
@@ -31,6 +34,18 @@ inline std::pair<Eigen::Matrix3d, Eigen::Vector3d> pointToPlaneStep(const Eigen:
   // x' = R (x - c) + c + t
   const Eigen::Vector3d t = x.tail<3>() + centre.transpose() - R * centre.transpose();
   return {R, t};
+}
+
+// The pairs a trimmed step keeps: the indices of the `kept` smallest `distances` (in no particular
+// order), so that the worst pairs (where B lacks A's bone, a defect, stray points) do not steer.
+inline std::vector<std::size_t> nearestPairs(const std::vector<double>& distances, std::size_t kept) {
+  std::vector<std::size_t> order(distances.size());
+  std::iota(order.begin(), order.end(), 0);
+  if (kept > 0 && kept <= order.size())
+    std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(kept - 1), order.end(),
+                     [&](std::size_t a, std::size_t b) { return distances[a] < distances[b]; });
+  order.resize(std::min(kept, order.size()));
+  return order;
 }
 
 }  // namespace calvaria::detail
