@@ -677,8 +677,41 @@ for s in report["segments"]:
 PYTHON
 [[ -s "$work/compare/postop/postop.pdf" && -s "$work/compare/postop/segments/bone-segment-4/views/deviation_left.png" ]] ||
   { echo "FAIL postop wrote no pdf or views"; failed=$((failed + 1)); }
-check "postop of an unmoved plan" 2 "$calvaria" postop "$assets/plans/demo.plan.json" "$work/compare/postop.stl" --out "$work/compare/postop_refused" &&
-  contains "postop of an unmoved plan" "$work/err" "demo.plan.json against"
+check "postop of an implant plan without its run" 2 "$calvaria" postop "$assets/plans/demo.plan.json" "$work/compare/postop.stl" --out "$work/compare/postop_refused" &&
+  contains "postop of an implant plan without its run" "$work/err" "demo.plan.json has an implant or a plate: give the folder"
+[[ ! -e "$work/compare/postop_refused" ]] || { echo "FAIL a refused postop left a folder"; failed=$((failed + 1)); }
+
+# postop of the cranioplasty: the demo's implant, then its plate, set in the defect 2.1 mm and 2.5°
+# off the plan. Matched to its own surface exactly as made, the error is found within 0.05 mm and
+# 0.05°; to that surface voxelised at 0.4 mm by VTK (as a segmentation by material gives it), within
+# 0.5 mm and 0.5° (the faces of a cap on a dome hold it from sliding only at its rim and holes).
+for device in implant plate; do
+  /usr/bin/python3 "$scripts/make_postop.py" --device "$work/demo1" skull_with_defect.stl "$device.stl" "$work/compare/postop_$device.stl" \
+    "$work/compare/${device}_alone.stl" >"$work/compare/${device}_truth.json"
+  check "postop $device" 0 "$calvaria" postop "$assets/plans/demo.plan.json" "$work/compare/postop_$device.stl" --products "$work/demo1" \
+    "--$device" "$work/compare/${device}_alone.stl" --out "$work/compare/postop_$device" &&
+    contains "postop $device base" "$work/out" "designed skull   matched" &&
+    check "postop $device error" 0 /usr/bin/python3 "$scripts/check_postop_device.py" "$work/compare/postop_$device/report.json" \
+      "$work/compare/${device}_truth.json" "$device" "$work/demo1/$device.stl" 0.05 0.05
+  check "postop $device voxelised" 0 /usr/bin/python3 "$scripts/voxelise.py" "$work/compare/${device}_alone.stl" "$work/compare/${device}_mask.mhd" 0.4 &&
+    check "postop $device from a mask" 0 "$calvaria" postop "$assets/plans/demo.plan.json" "$work/compare/postop_$device.stl" --products "$work/demo1" \
+      "--$device" "$work/compare/${device}_mask.mhd" --out "$work/compare/postop_${device}_mask" --no-pictures &&
+    check "postop $device error from a mask" 0 /usr/bin/python3 "$scripts/check_postop_device.py" "$work/compare/postop_${device}_mask/report.json" \
+      "$work/compare/${device}_truth.json" "$device" "$work/demo1/$device.stl" 0.5 0.5
+done
+[[ -s "$work/compare/postop_plate/devices/plate/views/deviation_superior.png" && -s "$work/compare/postop_plate/postop.pdf" ]] ||
+  { echo "FAIL postop wrote no device views"; failed=$((failed + 1)); }
+/usr/bin/python3 - "$work/compare/postop_implant/report.json" <<'PYTHON' || { echo "FAIL postop plate without its surface"; failed=$((failed + 1)); }
+import json, sys
+plate = next(d for d in json.load(open(sys.argv[1]))["devices"] if d["id"] == "plate")
+assert plate["planned_to_achieved"] is None and plate["measured_against"] == "the post-operative skull", plate
+PYTHON
+check "postop --plate of a plan with none" 2 "$calvaria" postop "$assets/plans/templates.plan.json" "$work/compare/postop.stl" --products "$work/demo1/templates" \
+  --plate "$work/compare/plate_alone.stl" --out "$work/compare/postop_refused" &&
+  contains "postop --plate of a plan with none" "$work/err" "has no plate product for --plate"
+check "postop --implant without --products" 2 "$calvaria" postop "$assets/plans/demo.plan.json" "$work/compare/postop_implant.stl" \
+  --implant "$work/compare/implant_alone.stl" --out "$work/compare/postop_refused" &&
+  contains "postop --implant without --products" "$work/err" "need the run's products (--products DIR)"
 [[ ! -e "$work/compare/postop_refused" ]] || { echo "FAIL a refused postop left a folder"; failed=$((failed + 1)); }
 
 # view --deviation-from: the mesh coloured by its deviation from another, with the figures printed.

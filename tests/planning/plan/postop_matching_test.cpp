@@ -3,13 +3,19 @@
 // error of 1.5-3 mm and 1-5°, the whole skull then in another scanner's pose. matchPostop finds each
 // error back within 0.2 mm (no point of the segment further from where the error put it) and 0.3°.
 // A plan that moves nothing, or everything, is refused by name.
+//
+// A cranioplasty: an oval piece cut out of the egg skull stands for its implant, set in its defect
+// 2 mm and 2.5° off the plan. Matched to its own surface, the implant's error is found back within
+// 0.05 mm and 0.05° (its surface is exact); without it, only how far it lies from the skull.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 
 #include "calvaria/planning/common/error.hpp"
+#include "calvaria/planning/implant/defect.hpp"
 #include "calvaria/planning/plan/plan_file.hpp"
 #include "calvaria/planning/plan/postop_matching.hpp"
+#include "synthetic_meshes.hpp"
 
 namespace calvaria {
 namespace {
@@ -62,10 +68,10 @@ TEST(PostopMatching, FindsEachMovedSegmentsKnownErrorBack) {
     EXPECT_LT((moved(segment.mesh->V, outcome.planToPostop) - moved(segment.mesh->V, scanner)).rowwise().norm().maxCoeff(), 0.05);
   }
   ASSERT_EQ(outcome.segments.size(), 2u);
-  for (const SegmentOutcome& s : outcome.segments) {
+  for (const PieceOutcome& s : outcome.segments) {
     SCOPED_TRACE(s.name);
-    const RigidMotion& error = truth.at(s.entityId);
-    const EvaluatedSegment& segment = *evaluated.segmentOf(s.entityId);
+    const RigidMotion& error = truth.at(s.id);
+    const EvaluatedSegment& segment = *evaluated.segmentOf(s.id);
     const RigidMotion planned{segment.pose().linear(), segment.pose().translation()};
     const Eigen::MatrixX3d where = moved(segment.mesh->V, planned);
     EXPECT_LT((moved(where, s.plannedToAchieved) - moved(where, error)).rowwise().norm().maxCoeff(), 0.2);
@@ -95,6 +101,62 @@ TEST(PostopMatching, APlanThatMovesNothingOrEverythingIsRefused) {
   Plan noOsteotomy = plan;
   noOsteotomy.products.clear();
   EXPECT_THROW(matchPostop(noOsteotomy, evaluation, skull), Error);
+}
+
+TEST(PostopMatching, FindsTheImplantsKnownErrorBackOnItsOwnSurface) {
+  DefectSpec spec;
+  spec.centre = Eigen::Vector3d(54.2, 10.0, 40.0);  // on the egg's outer surface, left side
+  spec.radius = 20.0;
+  spec.aspect = 1.6;
+  spec.orientationDegrees = 30.0;
+  const DefectResult defect = makeDefect(testing::eggSkull(), spec);
+  PlannedDevices devices;
+  devices.skull = defect.defective;
+  devices.devices.push_back({PlannedDevice::Kind::Implant, "implant", "implant.stl", defect.piece, nullptr});
+
+  // The egg is smoother than a skull, and nearly as symmetric front to back as side to side: a
+  // smaller scanner pose than the template plan's, that ICP from no landmarks finds.
+  const RigidMotion scanner = errorAbout(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.2, 1.0, 0.3), 3.0, Eigen::Vector3d(4.0, -3.0, 5.0));
+  const Eigen::Vector3d centre = defect.piece.V.colwise().mean().transpose();
+  const RigidMotion error = errorAbout(centre, Eigen::Vector3d(0.3, 1.0, 0.2), 2.5, Eigen::Vector3d(1.2, 1.5, -0.8));
+  TriMesh achieved = defect.piece;
+  transformMesh(achieved, error.rotation, error.translation);
+  transformMesh(achieved, scanner.rotation, scanner.translation);
+  TriMesh postop = defect.defective;
+  transformMesh(postop, scanner.rotation, scanner.translation);
+  appendMesh(postop, achieved);
+
+  const Plan plan;  // cuts nothing: the skull the implant was designed on is the unmoved bone
+  PlanEvaluation evaluation(kTemplatePlan);
+  {
+    SCOPED_TRACE("without its own surface");
+    const PostopOutcome outcome = matchPostop(plan, evaluation, postop, devices);
+    EXPECT_TRUE(outcome.baseIsDeviceSkull);
+    EXPECT_LT((moved(defect.defective.V, outcome.planToPostop) - moved(defect.defective.V, scanner)).rowwise().norm().maxCoeff(), 0.05);
+    ASSERT_EQ(outcome.devices.size(), 1u);
+    EXPECT_FALSE(outcome.devices[0].poseFound);
+    EXPECT_FALSE(outcome.devices[0].measuredAgainstOwnSurface);
+    EXPECT_GT(outcome.devices[0].plannedAgainstOutcome.statistics.unsignedMm.mean, 0.15);  // the error shows against the skull
+  }
+  devices.devices[0].achieved = &achieved;
+  const PostopOutcome outcome = matchPostop(plan, evaluation, postop, devices);
+  ASSERT_EQ(outcome.devices.size(), 1u);
+  const PieceOutcome& found = outcome.devices[0];
+  ASSERT_TRUE(found.poseFound);
+  EXPECT_TRUE(found.measuredAgainstOwnSurface);
+  EXPECT_EQ(found.label(), "implant.stl");
+  EXPECT_LT((moved(defect.piece.V, found.plannedToAchieved) - moved(defect.piece.V, error)).rowwise().norm().maxCoeff(), 0.05);
+  EXPECT_LT(found.plannedToAchieved.then(error.inverse()).angleDegrees(), 0.05);
+  EXPECT_LT(found.fitRmsMm, 0.02);
+  EXPECT_GT(found.plannedAgainstOutcome.statistics.unsignedMm.mean, 0.3);  // the planned implant off the achieved one
+
+  // Nothing to match the skull to: no osteotomy, no device.
+  try {
+    matchPostop(plan, evaluation, postop);
+    FAIL() << "a plan with nothing in it was matched";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no osteotomy, implant or plate"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

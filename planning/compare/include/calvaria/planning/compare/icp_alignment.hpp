@@ -13,6 +13,7 @@ namespace calvaria {
 
 struct IcpOptions {
   double trimmedShare = 0.9;          // of the pairs, the nearest this share steer each step (0.1–1)
+  double farthestPairMm = 0.0;        // and of those only the pairs this close; 0: no limit
   int maxIterations = 100;
   // Done when a step moves no point of A by more than this: well below what is reported, and above
   // the micrometre steps where nearest partners switch between a coarse mesh's faces.
@@ -20,6 +21,9 @@ struct IcpOptions {
   std::size_t maxPoints = 100000;     // A's points used for the alignment, evenly picked; all are measured
   double overlapMm = 5.0;             // A and B overlap where A's points lie this close to B at the start
   double smallestOverlapShare = 0.1;  // refused below this share
+  // Leap further along a direction the steps keep taking, kept where it lowers the cost: a thin
+  // shell on a shell (a plate on the bone) otherwise creeps there for thousands of steps.
+  bool accelerate = false;
 };
 
 struct IcpResult {
