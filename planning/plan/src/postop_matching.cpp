@@ -24,6 +24,10 @@ TriMesh movedMesh(const TriMesh& mesh, const RigidMotion& motion) {
   return out;
 }
 
+// A device matched to its own surface lies this close to it, on at least this share of its points.
+constexpr double kDeviceOnItsSurfaceMm = 0.5;
+constexpr double kLeastDeviceCoverage = 0.6;
+
 // A product's file as the run wrote it.
 TriMesh madeMesh(const fs::path& productsFolder, const std::string& file) {
   const fs::path path = productsFolder / file;
@@ -49,6 +53,19 @@ void matchPiece(PieceOutcome& piece, const Eigen::MatrixX3d& points, const Dista
   } catch (const Error& error) {
     throw Error(fmt::format("matching {} ({}) to {}: {}", piece.label(), piece.id, piece.device ? "its own surface" : "the post-operative skull",
                             error.what()));
+  }
+  if (piece.device) {
+    // A device's own surface is the device alone: after the match most of the device lies on it,
+    // or the segmentation given for it is not it (too coarse a scan for a thin plate, another object).
+    const Eigen::MatrixX3d at = moved(points, fit.motion);
+    std::size_t near = 0;
+    for (Eigen::Index i = 0; i < at.rows(); ++i) near += target.nearest(at.row(i).transpose()).distance <= kDeviceOnItsSurfaceMm ? 1 : 0;
+    const double share = double(near) / double(std::max<Eigen::Index>(at.rows(), 1));
+    if (share < kLeastDeviceCoverage)
+      throw Error(fmt::format("matching {} ({}) to its own surface: only {:.0f} % of the {} lies within {:g} mm of it after the match (at least "
+                              "{:.0f} % needed); check its segmentation on the post-operative scan",
+                              piece.label(), piece.id, 100.0 * share, deviceKindName(*piece.device), kDeviceOnItsSurfaceMm,
+                              100.0 * kLeastDeviceCoverage));
   }
   piece.poseFound = true;
   piece.fitRmsMm = fit.rmsMm;
