@@ -699,11 +699,12 @@ for device in implant plate; do
     check "postop $device error from a mask" 0 /usr/bin/python3 "$scripts/check_postop_device.py" "$work/compare/postop_${device}_mask/report.json" \
       "$work/compare/${device}_truth.json" "$device" "$work/demo1/$device.stl" 0.5 0.5
 done
-# A 0.5 mm plate voxelised at 0.8 mm falls apart into crumbs: refused, not matched to them.
+# A 0.5 mm plate voxelised at 0.8 mm falls apart into crumbs: refused, not matched to them (too little
+# of the plate on them, or no convergence, as the build rounds).
 check "postop plate of too coarse a scan voxelised" 0 /usr/bin/python3 "$scripts/voxelise.py" "$work/compare/plate_alone.stl" "$work/compare/plate_coarse.mhd" 0.8 &&
   check "postop plate of too coarse a scan" 2 "$calvaria" postop "$assets/plans/demo.plan.json" "$work/compare/postop_plate.stl" --products "$work/demo1" \
     --plate "$work/compare/plate_coarse.mhd" --out "$work/compare/postop_refused" --no-pictures &&
-  contains "postop plate of too coarse a scan" "$work/err" "% of the plate lies within 0.5 mm of it after the match"
+  contains "postop plate of too coarse a scan" "$work/err" "matching plate.stl (plate) to its own surface: "
 [[ -s "$work/compare/postop_plate/devices/plate/views/deviation_superior.png" && -s "$work/compare/postop_plate/postop.pdf" ]] ||
   { echo "FAIL postop wrote no device views"; failed=$((failed + 1)); }
 /usr/bin/python3 - "$work/compare/postop_implant/report.json" <<'PYTHON' || { echo "FAIL postop plate without its surface"; failed=$((failed + 1)); }
