@@ -34,12 +34,6 @@ struct CompareArguments {
 };
 
 // FILE.csv of pairs, or A.mrk.json,B.mrk.json.
-LandmarkPairs readLandmarks(const std::string& text) {
-  const auto comma = text.find(',');
-  if (comma == std::string::npos) return readLandmarkCsv(text);
-  return readSlicerLandmarks(text.substr(0, comma), text.substr(comma + 1));
-}
-
 ComparisonOptions optionsOf(const CompareArguments& arguments, const std::string& landmarks, bool noAlign) {
   ComparisonOptions options;
   options.thinningMm = arguments.thinMm;

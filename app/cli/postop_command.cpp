@@ -23,7 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct PostopArguments {
-  std::string plan, postop, output, products, implant, plate;
+  std::string plan, postop, output, products, implant, plate, landmarks;
   std::optional<double> iso, implantIso, plateIso;  // a volume's threshold; none: its default
   bool noPictures = false;
 };
@@ -128,11 +128,13 @@ void runPostop(const PostopArguments& arguments) {
   }
   std::vector<TriMesh> ownSurfaces;
   attachOwnSurfaces(devices, arguments, ownSurfaces);
+  PostopOptions options;
+  if (!arguments.landmarks.empty()) options.baseLandmarks = readLandmarks(arguments.landmarks);
   const TriMesh postop = readComparedShape(arguments.postop, arguments.iso);
   const auto start = std::chrono::steady_clock::now();
   PostopOutcome outcome;
   try {
-    outcome = matchPostop(plan, evaluation, postop, devices);
+    outcome = matchPostop(plan, evaluation, postop, devices, options);
   } catch (const FileError&) {
     throw;
   } catch (const Error& error) {
@@ -149,6 +151,7 @@ void runPostop(const PostopArguments& arguments) {
   nlohmann::ordered_json base = motionObject(outcome.planToPostop);
   base["matched"] = outcome.baseIsDeviceSkull ? "the skull the implant or plate was designed on" : "the bone segments the plan does not move";
   base["rms_mm"] = detail::rounded(outcome.baseRmsMm);
+  if (outcome.baseLandmarkRmsMm) base["landmarks_rms_mm"] = detail::rounded(*outcome.baseLandmarkRmsMm);
   base["iterations"] = outcome.baseIterations;
   base["points"] = outcome.basePoints;
   report["unmoved_bone"] = base;
@@ -172,8 +175,10 @@ void runPostop(const PostopArguments& arguments) {
   writeFileAtomically(folder / "report.json", report.dump(2) + "\n");
   writeComparisonPdf(folder / "postop.pdf", pages);
 
-  std::printf("%-16s matched: RMS %.3f mm after %d iterations (%zu points)\n", outcome.baseIsDeviceSkull ? "designed skull" : "unmoved bone",
+  std::printf("%-16s matched: RMS %.3f mm after %d iterations (%zu points)", outcome.baseIsDeviceSkull ? "designed skull" : "unmoved bone",
               outcome.baseRmsMm, outcome.baseIterations, outcome.basePoints);
+  if (outcome.baseLandmarkRmsMm) std::printf("; landmarks %.3f mm RMS", *outcome.baseLandmarkRmsMm);
+  std::printf("\n");
   for (const auto* pieces : {&outcome.segments, &outcome.devices})
     for (const PieceOutcome& s : *pieces) {
       std::printf("%-16s %s; planned surface %.2f ± %.2f mm from %s", s.label().c_str(), poseError(s).c_str(),
@@ -205,6 +210,9 @@ void addPostopCommand(CLI::App& app) {
   command->add_option("POSTOP", arguments.postop, "the post-operative skull: a DICOM folder, a volume, or a mesh")->required();
   command->add_option("--out", arguments.output, "folder for the report and the pictures")->required();
   command->add_option("--iso", arguments.iso, "threshold for a volume (default 300 HU for a CT, 0.5 for a mask)");
+  command->add_option("--landmarks", arguments.landmarks,
+                      "PAIRS.csv (plan x,y,z, post-op x,y,z) or PLAN.mrk.json,POSTOP.mrk.json: points on the unmoved bone that place "
+                      "the scan before ICP");
   command->add_option("--products", arguments.products, "folder where `calvaria run` put the plan's products (its implant, its plate)");
   command->add_option("--implant", arguments.implant, "the implant's own surface on the post-operative scan: a mesh, a mask or a CT");
   command->add_option("--implant-iso", arguments.implantIso, "threshold for --implant's volume");

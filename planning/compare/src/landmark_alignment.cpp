@@ -93,4 +93,10 @@ LandmarkPairs readSlicerLandmarks(const std::filesystem::path& onA, const std::f
   return pairs;
 }
 
+LandmarkPairs readLandmarks(const std::string& argument) {
+  const auto comma = argument.find(',');
+  if (comma == std::string::npos) return readLandmarkCsv(argument);
+  return readSlicerLandmarks(argument.substr(0, comma), argument.substr(comma + 1));
+}
+
 }  // namespace calvaria

@@ -165,6 +165,10 @@ PostopOutcome matchPostop(const Plan& plan, PlanEvaluation& evaluation, const Tr
   ComparisonOptions baseOptions;
   baseOptions.thinningMm = options.thinningMm;
   baseOptions.icp.trimmedShare = options.baseTrimmedShare;
+  if (options.baseLandmarks.onA.rows() > 0) {
+    baseOptions.alignment = AlignmentMethod::LandmarksThenIcp;
+    baseOptions.landmarks = options.baseLandmarks;
+  }
   const DistanceTarget target(postop);
   SurfaceComparison baseMatch;
   try {
@@ -175,6 +179,7 @@ PostopOutcome matchPostop(const Plan& plan, PlanEvaluation& evaluation, const Tr
   }
   outcome.planToPostop = baseMatch.motion;
   outcome.baseRmsMm = baseMatch.alignmentRmsMm;
+  outcome.baseLandmarkRmsMm = baseMatch.landmarkRmsMm;
   outcome.baseIterations = baseMatch.iterations;
   outcome.basePoints = baseMatch.pointsAfterThinning;
 

@@ -6,7 +6,8 @@
 //
 // A cranioplasty: an oval piece cut out of the egg skull stands for its implant, set in its defect
 // 2 mm and 2.5° off the plan. Matched to its own surface, the implant's error is found back within
-// 0.05 mm and 0.05° (its surface is exact); without it, only how far it lies from the skull.
+// 0.05 mm and 0.05° (its surface is exact); without it, only how far it lies from the skull. A scan
+// in a pose far from the plan's is placed by landmarks first.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -149,6 +150,35 @@ TEST(PostopMatching, FindsTheImplantsKnownErrorBackOnItsOwnSurface) {
   EXPECT_LT(found.plannedToAchieved.then(error.inverse()).angleDegrees(), 0.05);
   EXPECT_LT(found.fitRmsMm, 0.02);
   EXPECT_GT(found.plannedAgainstOutcome.statistics.unsignedMm.mean, 0.3);  // the planned implant off the achieved one
+
+  // A scan far from the plan's pose (25°, 60 mm), from which ICP alone does not converge: four
+  // landmarks picked within a millimetre place it, and the implant's error is found back as before.
+  {
+    SCOPED_TRACE("far pose, from landmarks");
+    const RigidMotion far = errorAbout(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.5, 1.0, -0.3), 25.0, Eigen::Vector3d(40.0, -30.0, 35.0));
+    TriMesh farPostop = postop, farAchieved = achieved;
+    const RigidMotion further = scanner.inverse().then(far);
+    transformMesh(farPostop, further.rotation, further.translation);
+    transformMesh(farAchieved, further.rotation, further.translation);
+    PlannedDevices farDevices = devices;
+    farDevices.devices[0].achieved = &farAchieved;
+    PostopOptions options;
+    const Eigen::Index picks[] = {0, defect.defective.V.rows() / 3, 2 * defect.defective.V.rows() / 3, defect.defective.V.rows() - 1};
+    options.baseLandmarks.onA.resize(4, 3);
+    options.baseLandmarks.onB.resize(4, 3);
+    const Eigen::Vector3d slips[] = {{0.6, -0.3, 0.2}, {-0.4, 0.5, 0.3}, {0.2, 0.2, -0.7}, {-0.5, -0.4, 0.1}};  // how far each pick is off
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d p = defect.defective.V.row(picks[k]).transpose();
+      options.baseLandmarks.onA.row(k) = p.transpose();
+      options.baseLandmarks.onB.row(k) = (far.apply(p) + slips[k]).transpose();
+    }
+    const PostopOutcome placed = matchPostop(plan, evaluation, farPostop, farDevices, options);
+    EXPECT_LT((moved(defect.defective.V, placed.planToPostop) - moved(defect.defective.V, far)).rowwise().norm().maxCoeff(), 0.05);
+    ASSERT_TRUE(placed.baseLandmarkRmsMm.has_value());
+    EXPECT_LT(*placed.baseLandmarkRmsMm, 1.0);
+    ASSERT_TRUE(placed.devices[0].poseFound);
+    EXPECT_LT((moved(defect.piece.V, placed.devices[0].plannedToAchieved) - moved(defect.piece.V, error)).rowwise().norm().maxCoeff(), 0.05);
+  }
 
   // Nothing to match the skull to: no osteotomy, no device.
   try {

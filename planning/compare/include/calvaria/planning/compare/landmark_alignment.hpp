@@ -30,4 +30,7 @@ LandmarkPairs readLandmarkCsv(const std::filesystem::path& file);
 // coordinates are turned into LPS. Throws FileError naming the file.
 LandmarkPairs readSlicerLandmarks(const std::filesystem::path& onA, const std::filesystem::path& onB);
 
+// As a command line gives them: PAIRS.csv, or A.mrk.json,B.mrk.json.
+LandmarkPairs readLandmarks(const std::string& argument);
+
 }  // namespace calvaria

@@ -23,6 +23,9 @@ namespace calvaria {
 
 struct PostopOptions {
   double thinningMm = kThinningGridMm;
+  // Points on the plan's unmoved bone (A, the plan's frame) and on the post-operative skull (B), to
+  // place the one near the other before ICP: a scan in a pose far from the plan's. Empty: ICP alone.
+  LandmarkPairs baseLandmarks;
   // The unmoved bone against the whole post-operative skull: only its worst pairs (where the scan
   // lacks bone, bone has healed over, or an implant now fills the defect) are left out.
   double baseTrimmedShare = 0.9;
@@ -68,6 +71,7 @@ struct PostopOutcome {
   RigidMotion planToPostop;        // the unmoved bone's match
   bool baseIsDeviceSkull = false;  // the base was the skull the devices were designed on, not unmoved segments
   double baseRmsMm = 0.0;
+  std::optional<double> baseLandmarkRmsMm;  // of the landmark pairs after the match, where given
   int baseIterations = 0;
   std::size_t basePoints = 0;
   std::vector<PieceOutcome> segments;  // the moved ones, by osteotomy and number
