@@ -715,6 +715,9 @@ PYTHON
 check "postop --plate of a plan with none" 2 "$calvaria" postop "$assets/plans/templates.plan.json" "$work/compare/postop.stl" --products "$work/demo1/templates" \
   --plate "$work/compare/plate_alone.stl" --out "$work/compare/postop_refused" &&
   contains "postop --plate of a plan with none" "$work/err" "has no plate product for --plate"
+check "postop with two landmarks" 2 "$calvaria" postop "$assets/plans/templates.plan.json" "$work/compare/postop.stl" \
+  --landmarks "$work/compare/two.csv" --out "$work/compare/postop_refused" &&
+  contains "postop with two landmarks" "$work/err" "at least 3 pairs"
 check "postop --implant without --products" 2 "$calvaria" postop "$assets/plans/demo.plan.json" "$work/compare/postop_implant.stl" \
   --implant "$work/compare/implant_alone.stl" --out "$work/compare/postop_refused" &&
   contains "postop --implant without --products" "$work/err" "need the run's products (--products DIR)"
