@@ -222,6 +222,11 @@ check "plan die without a plate" 2 "$calvaria" run "$work/occiput/bad_die.plan.j
 check "implant on the intact ct skull" 2 "$calvaria" implant "$work/occiput/skull_from_ct.stl" --out "$work/occiput/none.stl" &&
   contains "implant on the intact ct skull" "$work/err" "no defect found"
 [[ ! -e "$work/occiput/none.stl" ]] || { echo "FAIL an implant was written for the intact skull"; failed=$((failed + 1)); }
+# Given a centre on intact bone, the implant is refused, not made as a crumb of 2 mm³.
+check "implant centred on intact bone" 2 "$calvaria" implant "$work/occiput/skull_from_ct.stl" --defect-center 350.1,-3.7,525.8 \
+  --out "$work/occiput/none.stl" &&
+  contains "implant centred on intact bone" "$work/err" "the bone is intact at the defect centre (350.1, -3.7, 525.7)"
+[[ ! -e "$work/occiput/none.stl" ]] || { echo "FAIL an implant was written on intact bone"; failed=$((failed + 1)); }
 
 # render: the demo's skull with its defect and its implant, as a PNG of the size asked for, the same
 # bytes every time; a bad size, a missing product or another format is bad input.

@@ -34,6 +34,7 @@ constexpr double kWallAbove = 0.5;   // mm above the outside surface that bone s
 constexpr double kInnerRimBack = 1.0;  // mm inside where bone begins from above that the inner rim is looked for
 constexpr double kWallRow = 1.5;     // mm inside the border: a row of markers along the wall
 constexpr double kMinimumMarkerGap = 0.4;  // mm between two markers of one surface
+constexpr double kSmallestHoleRadius = 2.0;  // mm: a border closer to the centre all round is no hole (a burr hole is 7 mm across)
 
 using Polygon = std::vector<Eigen::Vector2d>;
 
@@ -264,6 +265,15 @@ DefectBorder outerBorder(const RayProbe& probe, int count, const MarkerProposalO
     border.open.push_back(rho[static_cast<std::size_t>(k)] < 0.0);
   }
   const auto openCount = std::count(border.open.begin(), border.open.end(), true);
+  // Bone right at the centre on every side: the centre is on intact bone (beside a hole, or where
+  // there is none), and the "implant" would be a crumb.
+  const double widest = *std::max_element(rho.begin(), rho.end());
+  if (openCount == 0 && widest < kSmallestHoleRadius) {
+    const Eigen::Vector3d centre = patch.lift(Eigen::Vector2d::Zero(), 0.0);
+    throw Error(fmt::format("implant markers: the bone is intact at the defect centre ({:.1f}, {:.1f}, {:.1f}): the outer table begins within "
+                            "{:.1f} mm of it on every side; give a centre inside the hole",
+                            centre.x(), centre.y(), centre.z(), kSmallestHoleRadius));
+  }
   if (openCount > options.maxOpenFraction * count) {
     int first = 0;
     while (!border.open[static_cast<std::size_t>(first)]) ++first;

@@ -346,6 +346,9 @@ TEST(ImplantDesign, BadInputIsRefusedWithTheReason) {
     }
   };
   expectError(egg(), {}, "--defect-center");  // an intact skull has no defect
+  ImplantDesignOptions onBone;  // a centre on the intact egg: no crumb of an implant
+  onBone.defectCentre = Eigen::Vector3d(54.2, 10.0, 40.0);
+  expectError(egg(), onBone, "the bone is intact at the defect centre");
   ImplantDesignOptions far;
   far.defectCentre = Eigen::Vector3d(500.0, 0.0, 0.0);
   expectError(leftDefect().defect.defective, far, "more than 60 mm from the skull");
