@@ -50,7 +50,7 @@ LocatedDefect locateDefect(const SurfaceIndex& skull, Eigen::Vector3d centre, co
     MarkerProposalOptions probe = options.proposal;
     probe.spacing = std::max(probe.spacing, 6.0);  // to find the centre and the size, coarse is enough
     const DefectBorder border = traceDefectBorder(skull, SurfaceIndex(located.guide), patch, probe);
-    radius = border.radiusMax();
+    radius = border.rimRadiusMax();  // the ring the templates are fitted on begins beyond the wall
     centre = patch.lift(border.centroid(), 0.0);
     if (border.centroid().norm() < 0.5) break;
   }

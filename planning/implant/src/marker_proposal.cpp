@@ -395,6 +395,15 @@ double DefectBorder::radiusMax() const {
   return radius;
 }
 
+double DefectBorder::rimRadiusMax() const {
+  if (rims.size() != points.size()) return radiusMax();
+  // The wall's usual width: one rim found far out (a groove in the bone beyond) must not widen it.
+  std::vector<double> widths;
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (!open[k]) widths.push_back(rims[k].norm() - points[k].norm());
+  return radiusMax() + std::max(0.0, detail::median(widths));
+}
+
 Eigen::Vector2d DefectBorder::centroid() const {
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   for (const Eigen::Vector2d& p : points) sum += p;
@@ -404,7 +413,15 @@ Eigen::Vector2d DefectBorder::centroid() const {
 DefectBorder traceDefectBorder(const SurfaceIndex& skull, const SurfaceIndex& guide, const DefectPatch& patch,
                                const MarkerProposalOptions& options) {
   if (!(options.spacing > 0.0)) throw Error(fmt::format("implant markers: the spacing must be positive, not {} mm", options.spacing));
-  return traceBorder(RayProbe(skull, guide, patch, options, &guide), options, patch);
+  const RayProbe probe(skull, guide, patch, options, &guide);
+  DefectBorder border = traceBorder(probe, options, patch);
+  const BoneHeight fromAbove = [&](const Eigen::Vector2d& q) { return probe.entryHeight(q); };
+  std::vector<std::optional<Rim>> rims(border.points.size());
+  for (std::size_t k = 0; k < border.points.size(); ++k)
+    if (!border.open[k]) rims[k] = rimBeyond(probe, patch, border.points[k], fromAbove);
+  border.rims = border.points;
+  placeOnRims(border.rims, border.points, rims);
+  return border;
 }
 
 std::vector<ImplantMarker> markersOf(const std::vector<ImplantMarker>& markers, MarkerSide side) {

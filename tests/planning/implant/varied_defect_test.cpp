@@ -52,9 +52,19 @@ void checkCase(int index, const Expected& expected) {
   EXPECT_LT(design.sideWallGapMean, 0.8);
   EXPECT_EQ(design.openBorderFraction, 0.0);
   EXPECT_NEAR(design.solid.volume / design.predictedBoneVolume, 1.0, 0.25);
-  std::printf("case %d: mean %.2f mm, Dice %.3f, volume %.2f, side-wall gap %.2f mm, volume over predicted %.2f\n", index,
-              deviation.mean, diceOfSolids(design.solid.mesh, made.piece, 0.5), volume, design.sideWallGapMean,
-              design.solid.volume / design.predictedBoneVolume);
+  // The located radius reaches the rim, where the outer table begins beyond the wall (the templates'
+  // ring begins there): on a wall no wider inside than out, the removed bone's widest reach from the
+  // axis, within 2 mm (measured: 0.0-0.8 mm short; where it was taken where bone begins, a 34°
+  // outward bevel's wall lay on the ring and the template followed it, Dice 0.62).
+  double pieceReach = 0.0;
+  for (Eigen::Index v = 0; v < made.piece.V.rows(); ++v)
+    pieceReach = std::max(pieceReach, design.patch.flatten(made.piece.V.row(v).transpose()).norm());
+  if (item.spec.bevelDegrees >= 0.0) {
+    EXPECT_NEAR(design.defectRadius, pieceReach, 2.0);
+  }
+  std::printf("case %d: mean %.2f mm, Dice %.3f, volume %.2f, side-wall gap %.2f mm, volume over predicted %.2f, radius %.1f of %.1f mm\n",
+              index, deviation.mean, diceOfSolids(design.solid.mesh, made.piece, 0.5), volume, design.sideWallGapMean,
+              design.solid.volume / design.predictedBoneVolume, design.defectRadius, pieceReach);
 }
 
 // The targets (one-sided: mean <= 1.0 mm, Dice >= 0.85; midline: mean <= 1.5 mm, Dice >= 0.75;
@@ -62,9 +72,9 @@ void checkCase(int index, const Expected& expected) {
 // that they only get better (the README's implant section lists the gaps).
 // Measured: mean 0.40 mm, Dice 0.930, volume 1.03.
 TEST(VariedDefect, PerpendicularWallCutAsAMesh) { checkCase(0, {1.0, 0.85, 0.9, 1.1}); }
-// Midline, 34° bevel, the edge rounded by the mask's smoothing: measured mean 2.00 mm, Dice 0.616,
-// volume 0.86 (the sphere template lies off the forehead's curve; the side follows the wall).
-TEST(VariedDefect, BevelledOutwardRemovedInTheMaskMeshedByCalvaria) { checkCase(1, {2.3, 0.55, 0.8, 1.1}); }
+// Midline, 34° bevel, the edge rounded by the mask's smoothing: measured mean 0.62 mm, Dice 0.888,
+// volume 0.98 (it was mean 2.00 mm, Dice 0.616 with the templates' ring on the bevelled wall).
+TEST(VariedDefect, BevelledOutwardRemovedInTheMaskMeshedByCalvaria) { checkCase(1, {1.0, 0.85, 0.9, 1.1}); }
 // The inside reaches under the overhang to the inner table's rim: measured mean 0.48 mm, Dice 0.896,
 // volume 0.93 (it was Dice 0.83, volume 0.79 with the inside's border under the outside's).
 TEST(VariedDefect, BevelledInwardMeshedByVtkMarchingCubes) { checkCase(2, {1.0, 0.85, 0.9, 1.1}); }

@@ -26,7 +26,7 @@ namespace calvaria {
 // options, spares a design that only moves markers the search.
 struct LocatedDefect {
   DefectPatch patch;
-  double radius = 0.0;  // mm, the border's largest distance from the axis
+  double radius = 0.0;  // mm, the border's largest distance from the axis and the wall's median width: to the rim
   TriMesh guide;
 };
 
@@ -49,7 +49,7 @@ struct ImplantDesignOptions {
 struct ImplantDesign {
   ImplantSolid solid;
   DefectPatch patch;
-  double defectRadius = 0.0;                 // mm, largest distance of the outer border from the axis
+  double defectRadius = 0.0;                 // mm, to the outer table's rim from the axis (LocatedDefect::radius)
   TriMesh borderGuide;                       // the sphere the border was traced near
   std::optional<FoundDefect> found;          // how the defect was found, when it was not given
   std::vector<FoundDefect> foundAlso;        // the other defects the search saw, likeliest first

@@ -60,12 +60,18 @@ void keepInsideOutOfBone(std::vector<ImplantMarker>& smoothed, const SurfaceInde
 struct DefectBorder {
   std::vector<Eigen::Vector2d> points;
   std::vector<bool> open;
+  // Where the outer table begins beyond each point, out along the defect's wall (a bevelled or
+  // carved wall is several mm wide); the point itself where no rim is found. Traced by
+  // traceDefectBorder only.
+  std::vector<Eigen::Vector2d> rims;
   double radiusMax() const;         // mm from the axis
+  double rimRadiusMax() const;      // radiusMax() and the wall's median width; radiusMax() without rims
   Eigen::Vector2d centroid() const;  // on the patch plane
 };
 
-// The border alone, looked for near `guide` (within borderGuideTolerance): what locating a defect
-// needs. Throws Error like proposeMarkers when too much of it is open.
+// The border alone, looked for near `guide` (within borderGuideTolerance), and its rims, found
+// against the guide: what locating a defect needs. Throws Error like proposeMarkers when too much of
+// it is open.
 DefectBorder traceDefectBorder(const SurfaceIndex& skull, const SurfaceIndex& guide, const DefectPatch& patch,
                                const MarkerProposalOptions& options = {});
 
