@@ -254,6 +254,18 @@ std::vector<std::optional<double>> placeOnRims(Polygon& points, const Polygon& b
   return heights;
 }
 
+// The border's points moved out along the defect's wall onto the outer table's rims, found from
+// above (placeOnRims; a point that is open or has no rim stays), and the rims' heights.
+Polygon outerRims(const RayProbe& probe, const DefectPatch& patch, const DefectBorder& border, std::vector<std::optional<double>>& heights) {
+  const BoneHeight fromAbove = [&](const Eigen::Vector2d& q) { return probe.entryHeight(q); };
+  std::vector<std::optional<Rim>> rims(border.points.size());
+  for (std::size_t k = 0; k < border.points.size(); ++k)
+    if (!border.open[k]) rims[k] = rimBeyond(probe, patch, border.points[k], fromAbove);
+  Polygon points = border.points;
+  heights = placeOnRims(points, border.points, rims);
+  return points;
+}
+
 // The outer table's border at `count` equal angles about the axis. A direction without bone is open
 // to a natural opening (the orbit, the skull base) or to the edge of the scan: its border point is
 // interpolated between the nearest closed directions, and the implant follows the reference there.
@@ -415,12 +427,8 @@ DefectBorder traceDefectBorder(const SurfaceIndex& skull, const SurfaceIndex& gu
   if (!(options.spacing > 0.0)) throw Error(fmt::format("implant markers: the spacing must be positive, not {} mm", options.spacing));
   const RayProbe probe(skull, guide, patch, options, &guide);
   DefectBorder border = traceBorder(probe, options, patch);
-  const BoneHeight fromAbove = [&](const Eigen::Vector2d& q) { return probe.entryHeight(q); };
-  std::vector<std::optional<Rim>> rims(border.points.size());
-  for (std::size_t k = 0; k < border.points.size(); ++k)
-    if (!border.open[k]) rims[k] = rimBeyond(probe, patch, border.points[k], fromAbove);
-  border.rims = border.points;
-  placeOnRims(border.rims, border.points, rims);
+  std::vector<std::optional<double>> heights;
+  border.rims = outerRims(probe, patch, border, heights);
   return border;
 }
 
@@ -450,11 +458,8 @@ MarkerProposal proposeMarkers(const SurfaceIndex& skull, const SurfaceIndex& ref
   DefectBorder outer = traceBorder(probe, options, patch);
   const std::size_t n = outer.points.size();
   const Polygon begins = outer.points;  // where bone begins: the walls' widths are measured from it
-  const BoneHeight fromAbove = [&](const Eigen::Vector2d& q) { return probe.entryHeight(q); };
-  std::vector<std::optional<Rim>> rims(n);
-  for (std::size_t k = 0; k < n; ++k)
-    if (!outer.open[k]) rims[k] = rimBeyond(probe, patch, outer.points[k], fromAbove);
-  const std::vector<std::optional<double>> rimHeight = placeOnRims(outer.points, begins, rims);
+  std::vector<std::optional<double>> rimHeight;
+  outer.points = outerRims(probe, patch, outer, rimHeight);
   const Polygon& border = outer.points;
   MarkerProposal proposal;
   proposal.openBorderFraction = static_cast<double>(std::count(outer.open.begin(), outer.open.end(), true)) / static_cast<double>(n);
