@@ -9,6 +9,7 @@ add_executable(calvaria
   cli/convert_command.cpp
   cli/convert_volume_command.cpp
   cli/mesh_from_volume_command.cpp
+  cli/outer_surface_command.cpp
   cli/new_command.cpp
   cli/defect_command.cpp
   cli/cut_command.cpp

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   calvaria::app::addConvertCommand(app);
   calvaria::app::addConvertVolumeCommand(app);
   calvaria::app::addMeshFromVolumeCommand(app);
+  calvaria::app::addOuterSurfaceCommand(app);
   calvaria::app::addNewCommand(app);
   calvaria::app::addDefectCommand(app);
   calvaria::app::addCutCommand(app);

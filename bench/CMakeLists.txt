@@ -67,3 +67,8 @@ target_link_libraries(template_bench PRIVATE calvaria::planning calvaria_options
 add_executable(editing_session_bench editing_session_bench.cpp)
 target_compile_definitions(editing_session_bench PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(editing_session_bench PRIVATE calvaria::interaction calvaria::planning calvaria_options)
+
+# Not a Google Benchmark: the outer bone surface from contours against the iso-surface (see its top).
+add_executable(outer_surface_accuracy outer_surface_accuracy.cpp)
+target_compile_definitions(outer_surface_accuracy PRIVATE CALVARIA_ASSETS="${PROJECT_SOURCE_DIR}/assets")
+target_link_libraries(outer_surface_accuracy PRIVATE calvaria::planning calvaria_test_support calvaria_options)

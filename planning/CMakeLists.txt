@@ -9,6 +9,7 @@
 #   spatial   volume                ray and nearest-point indexes (Embree, k-d tree); 3D images, iso-surfaces
 #   io                              mesh and volume files (DICOM, NIfTI, NRRD, MetaImage), atomic writes, SHA-256
 #   cutting                         plane cuts, cut paths, kerf, sections, osteotomy reports
+#   ct                              slice contours, the outer-contour filter, periodic splines, the outer surface's quads
 #   implant   strip_template        the product families: implants, strip templates,
 #   plate                           cranioplasty plates and their hydroforming dies
 #   compare                         deviation analysis: thinning, ICP, closest-point statistics, their pages
@@ -65,6 +66,11 @@ planning_room(cutting ROOMS geometry mesh spatial
           src/cut_report.cpp
   PRIVATE CGAL::CGAL)
 
+planning_room(ct ROOMS geometry mesh spatial volume cutting
+  SOURCES src/slice_contours.cpp src/internal_loops.cpp src/outer_contour_filter.cpp src/periodic_spline.cpp src/quad_surface.cpp
+          src/outer_bone_surface.cpp src/outer_table_agreement.cpp
+  PRIVATE CGAL::CGAL)
+
 planning_room(implant ROOMS geometry mesh spatial volume io
   SOURCES src/defect.cpp src/defect_tool.cpp src/defect_finder.cpp src/symmetry_plane.cpp src/reference_method.cpp
           src/reference_surface.cpp src/bent_sphere_reference.cpp src/implant_marker.cpp src/marker_proposal.cpp
@@ -96,7 +102,7 @@ planning_room(plan ROOMS geometry mesh spatial volume io cutting implant strip_t
 
 # The whole core, for the layers above it.
 add_library(planning INTERFACE)
-target_link_libraries(planning INTERFACE planning_plan planning_compare)
+target_link_libraries(planning INTERFACE planning_plan planning_compare planning_ct)
 add_library(calvaria::planning ALIAS planning)
 
 # GCC 12 reports false -Wmaybe-uninitialized positives inside CGAL's filtered predicates and Boost.Geometry.

@@ -16,6 +16,8 @@ add_executable(planning_tests
   planning/compare/grid_thinning_test.cpp
   planning/compare/landmark_alignment_test.cpp
   planning/compare/surface_comparison_test.cpp
+  planning/ct/outer_bone_surface_test.cpp
+  planning/ct/slice_contours_test.cpp
   planning/cutting/cut_path_test.cpp
   planning/cutting/plane_cut_test.cpp
   planning/cutting/plane_section_test.cpp

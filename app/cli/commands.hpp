@@ -10,6 +10,7 @@ void addInfoCommand(CLI::App& app);
 void addConvertCommand(CLI::App& app);
 void addConvertVolumeCommand(CLI::App& app);
 void addMeshFromVolumeCommand(CLI::App& app);
+void addOuterSurfaceCommand(CLI::App& app);
 void addNewCommand(CLI::App& app);
 void addDefectCommand(CLI::App& app);
 void addCutCommand(CLI::App& app);
