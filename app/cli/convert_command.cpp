@@ -6,6 +6,7 @@
 #include "calvaria/planning/mesh/mesh_repair.hpp"
 #include "calvaria/planning/mesh/mesh_simplify.hpp"
 #include "commands.hpp"
+#include "positive_number.hpp"
 #include "mesh_summary.hpp"
 
 namespace calvaria::app {
@@ -52,7 +53,7 @@ void addConvertCommand(CLI::App& app) {
   command->add_option("OUT", output, "output mesh (.stl, .obj, .ply)")->required();
   command->add_flag("--ascii", ascii, "write text STL or PLY instead of binary");
   command->add_option("--scale", scale, "multiply coordinates by this factor (e.g. 25.4 for inches to mm)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveNumber);
   command->add_option("--axes", axes, "reorder and flip axes, e.g. x,-z,y");
   command->add_option("--weld", weld, "merge vertices closer than this many mm")->check(CLI::NonNegativeNumber);
   command->add_option("--triangles", triangles, "simplify a watertight mesh to at most this many triangles");

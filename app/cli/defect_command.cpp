@@ -5,6 +5,7 @@
 #include "calvaria/planning/io/mesh_io.hpp"
 #include "calvaria/planning/mesh/mesh_topology.hpp"
 #include "commands.hpp"
+#include "positive_number.hpp"
 #include "point_option.hpp"
 
 namespace calvaria::app {
@@ -24,7 +25,7 @@ void addDefectCommand(CLI::App& app) {
   static unsigned seed = 1;
   command->add_option("SKULL", input, "watertight skull mesh (.stl, .obj, .ply)")->required();
   command->add_option("--center", centre, "defect centre X,Y,Z in mm (LPS), on the outer bone surface")->required();
-  command->add_option("--radius", radius, "defect radius in mm (of an oval or irregular outline: that of the circle of its area)")->check(CLI::PositiveNumber)->required();
+  command->add_option("--radius", radius, "defect radius in mm (of an oval or irregular outline: that of the circle of its area)")->check(kPositiveNumber)->required();
   command->add_option("--shape", shape, "cylinder (default) or sphere")->check(CLI::IsMember({"cylinder", "sphere"}));
   command->add_option("--bevel", bevel, "cylinder: the wall leans this many degrees off the axis (+: wider outside, -: wider inside)");
   command->add_option("--ragged", ragged, "mm the wall wanders in and out (a trauma's or a rongeur's edge)");

@@ -8,6 +8,7 @@
 #include "calvaria/planning/plan/implant_plan.hpp"
 #include "calvaria/planning/plan/plan_file.hpp"
 #include "commands.hpp"
+#include "positive_number.hpp"
 #include "point_option.hpp"
 
 namespace calvaria::app {
@@ -142,12 +143,12 @@ void addImplantCommand(CLI::App& app) {
                     "with the sphere template: the sphere fitted to the bone around the defect alone, not bent onto the bone\n"
                     "next to it (for a large defect whose middle bulges more than its border says)");
   command->add_option("--defect-center", arguments.centre, "defect centre X,Y,Z in mm (LPS); found automatically without it");
-  command->add_option("--spacing", arguments.spacing, "mm between proposed markers (default 3)")->check(CLI::PositiveNumber);
+  command->add_option("--spacing", arguments.spacing, "mm between proposed markers (default 3)")->check(kPositiveNumber);
   command->add_option("--clearance", arguments.clearance, "mm gap between implant and defect border (default 0)")
       ->check(CLI::NonNegativeNumber);
   command->add_option("--thickness", arguments.thickness,
                       "make the implant this thick (mm) instead of following the bone's thickness")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveNumber);
   command->add_option("--smoothing-radius", arguments.smoothingRadius, "Laplacian smoothing radius x in mm (default 6)");
   command->add_option("--border-weight", arguments.borderWeight, "weight y of the edge markers in smoothing (default 2)");
   command->add_option("--iterations", arguments.iterations, "smoothing iterations, 0 for none (default 2)");

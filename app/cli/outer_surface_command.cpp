@@ -13,6 +13,7 @@
 #include "calvaria/planning/io/mesh_io.hpp"
 #include "calvaria/planning/io/volume_io.hpp"
 #include "commands.hpp"
+#include "positive_number.hpp"
 #include "mesh_summary.hpp"
 #include "terminal_progress.hpp"
 #include "volume_choice.hpp"
@@ -85,13 +86,13 @@ void addOuterSurfaceCommand(CLI::App& app) {
   command->add_option("INPUT", input, "volume: a DICOM folder or file, .nii, .nii.gz, .nrrd, .nhdr, .seg.nrrd, .mhd, .mha; or a closed "
                       "skull mesh (.stl, .obj, .ply), resliced axially")->required();
   command->add_option("--slice-spacing", sliceSpacing, "a mesh input: the distance between its axial slices, mm (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveNumber);
   auto* thresholdOption = command->add_option("--threshold", threshold, "voxel values above it are bone (default: 300 for a CT in HU, 0.5 for a mask)");
   addVolumeChoice(command, choice);
   command->add_option("--points", points, "points per slice's spline: the quads round the head (default 100)")->check(CLI::Range(8, 2000));
   command->add_option("--outer-points", outerPoints, "outer points stitched per slice (default 300)")->check(CLI::Range(8, 20000));
   command->add_option("--accuracy", accuracy, "imposed maximum deviation of a contour point from its spline, mm (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveNumber);
   command->add_option("--stride", stride, "use every N-th slice (default 1: all)")->check(CLI::Range(1, 1000));
   auto* fromOption = command->add_option("--from", lowest, "only slices at or above this height along the slice normal, mm (LPS z for axial slices)");
   auto* toOption = command->add_option("--to", highest, "only slices at or below this height, mm");

@@ -1,6 +1,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "positive_number.hpp"
 #include "desktop_viewer.hpp"
 
 namespace calvaria::app {
@@ -36,11 +37,11 @@ void addViewCommand(CLI::App& app) {
       ->check(CLI::IsMember({"anterior", "posterior", "left", "right", "superior", "inferior"}));
   command->add_option("--size", options->size, "window size WIDTHxHEIGHT (default 1280x960)");
   command->add_option("--products", options->products, "folder where `calvaria run` put the plan's products");
-  command->add_option("--frames", options->frames, "close after this many frames")->check(CLI::PositiveNumber);
+  command->add_option("--frames", options->frames, "close after this many frames")->check(kPositiveNumber);
   command->add_option("--screenshot", options->screenshot, "write the last frame to this PNG file");
   command->add_option("--resize-to", options->resizeTo, "resize the window to WIDTHxHEIGHT after the first frame");
   command->add_option("--minimise-after", options->minimiseAfter, "minimise the window after this frame, and restore it a moment later")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveNumber);
   command->add_flag("--no-vsync", options->noVsync, "draw as fast as possible instead of at the display's rate");
   command->add_flag("--hide-panel", options->hidePanel, "start without the panel (h shows it)");
   command->add_option("--script", options->scriptFile, "replay mouse and keys from this JSON file (see the docs), then close");

@@ -1,6 +1,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "positive_number.hpp"
 #include "vr_session.hpp"
 
 namespace calvaria::app {
@@ -22,7 +23,7 @@ void addVrCommand(CLI::App& app) {
       "many frames (for checks); Ctrl+C ends it.");
   auto options = std::make_shared<VrOptions>();
   command->add_option("PLAN", options->planFile, "the plan (.json)");
-  command->add_option("--frames", options->frames, "end the session after this many frames")->check(CLI::PositiveNumber);
+  command->add_option("--frames", options->frames, "end the session after this many frames")->check(kPositiveNumber);
   command->add_option("--bindings", options->bindingsFile, "controller bindings to use instead of the defaults (JSON)");
   command->add_option("--spectator", options->spectatorName, "a desktop window showing the left eye (eye) or the surgeon from behind (third)")
       ->check(CLI::IsMember({"eye", "third"}));

@@ -86,6 +86,27 @@ check "mesh-from-volume" 0 "$calvaria" mesh-from-volume "$data/good/mask_gzip.nr
 check "mesh-from-volume ct" 0 "$calvaria" mesh-from-volume "$assets/ct/headsq.mhd" --iso 1150 \
   --min-component-volume 1000 --out "$work/ct.ply" && contains "ct watertight" "$work/out" "watertight       yes"
 
+# outer-surface: the outer table alone from the bundled mask's contours, as quads; from a mesh resliced.
+check "outer-surface" 0 "$calvaria" outer-surface "$assets/volumes/Skull.nrrd" --out "$work/outer.obj" --report "$work/outer.json" &&
+  contains "outer-surface slices" "$work/out" "(the regular run: the vault)" &&
+  contains "outer-surface report" "$work/outer.json" '"obtained_accuracy_mm"' &&
+  contains "outer-surface report loops" "$work/outer.json" '"variant_1"' &&
+  contains "outer-surface quads" "$work/outer.obj" "quads, 98 triangles" &&
+  check "outer-surface obj read back" 0 "$calvaria" info "$work/outer.obj"
+check "outer-surface stl" 0 "$calvaria" outer-surface "$assets/volumes/Skull.nrrd" --accuracy 0.5 --points 150 --from 460 \
+  --out "$work/outer.stl" && contains "outer-surface range" "$work/out" "from 460.2" && contains "outer-surface 150" "$work/out" "148 top triangles" &&
+  contains "outer-surface accuracy" "$work/out" "imposed accuracy 0.50"
+check "outer-surface mesh" 0 "$calvaria" outer-surface "$assets/meshes/skull_low_resolution.obj" --slice-spacing 2 --out "$work/o2.stl"
+check "outer-surface no bone" 2 "$calvaria" outer-surface "$assets/volumes/Skull.nrrd" --threshold 5 --out "$work/o3.stl" &&
+  contains "outer-surface no bone" "$work/err" "Skull.nrrd: no bone above the threshold 5"
+check "outer-surface accuracy 0" 2 "$calvaria" outer-surface "$assets/volumes/Skull.nrrd" --accuracy 0 --out "$work/o4.stl" &&
+  contains "outer-surface accuracy 0" "$work/err" "must be a number above 0, not 0"
+check "outer-surface range empty" 2 "$calvaria" outer-surface "$assets/volumes/Skull.nrrd" --from 900 --out "$work/o5.stl" &&
+  contains "outer-surface range empty" "$work/err" "(check the slice range)"
+check "outer-surface threshold on a mesh" 2 "$calvaria" outer-surface "$assets/meshes/skull_low_resolution.obj" --threshold 1 --out "$work/o6.stl"
+[[ ! -e "$work/o3.stl" && ! -e "$work/o4.stl" && ! -e "$work/o5.stl" && ! -e "$work/o6.stl" ]] ||
+  { echo "FAIL a refused outer surface wrote output"; failed=$((failed + 1)); }
+
 # defect: a cylindrical craniectomy in the left parietal region of the bundled skull.
 check "defect" 0 "$calvaria" defect "$assets/meshes/skull_low_resolution.obj" --center 60,10,150 --radius 25 \
   --out "$work/defective.stl" --piece "$work/piece.stl" && contains "defect watertight" "$work/out" "watertight" &&

@@ -70,8 +70,11 @@ OuterBoneSurface outerBoneSurface(const ContourSet& set, const OuterBoneSurfaceO
   surface.report.rangeGiven = options.lowestMm.has_value() || options.highestMm.has_value();
   if (!surface.report.rangeGiven) surface.outerContours = longestRegularRun(std::move(surface.outerContours), options.regularStepMm);
   if (surface.outerContours.size() < 2)
-    throw Error("only " + std::to_string(surface.outerContours.size()) +
-                " consecutive slice(s) keep a regular outer bone contour: an outer surface needs two or more (check the threshold, or give the slice range)");
+    throw Error(surface.report.rangeGiven
+                    ? fmt::format("only {} slice(s) in the range given keep an outer bone contour: an outer surface needs two or more "
+                                  "(check the slice range)", surface.outerContours.size())
+                    : fmt::format("only {} consecutive slice(s) keep a regular outer bone contour: an outer surface needs two or more "
+                                  "(check the threshold, or give the slice range)", surface.outerContours.size()));
   std::vector<double> imposed, obtained, mean;
   for (std::size_t i = 0; i < surface.outerContours.size(); ++i) {
     report(options, 0.3 + 0.6 * static_cast<double>(i) / static_cast<double>(surface.outerContours.size()), "splines");
