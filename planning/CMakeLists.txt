@@ -68,7 +68,7 @@ planning_room(cutting ROOMS geometry mesh spatial
 
 planning_room(ct ROOMS geometry mesh spatial volume cutting
   SOURCES src/slice_contours.cpp src/internal_loops.cpp src/outer_contour_filter.cpp src/periodic_spline.cpp src/quad_surface.cpp
-          src/outer_bone_surface.cpp src/outer_table_agreement.cpp
+          src/outer_bone_surface.cpp src/outer_table_agreement.cpp src/outer_surface_report_object.cpp
   PRIVATE CGAL::CGAL)
 
 planning_room(implant ROOMS geometry mesh spatial volume io
@@ -93,12 +93,12 @@ planning_room(compare ROOMS geometry mesh spatial io
           src/deviation_statistics.cpp src/surface_comparison.cpp src/comparison_report.cpp src/comparison_page.cpp
   PRIVATE PkgConfig::cairo Threads::Threads)
 
-planning_room(plan ROOMS geometry mesh spatial volume io cutting implant strip_template plate compare
+planning_room(plan ROOMS geometry mesh spatial volume io cutting ct implant strip_template plate compare
   SOURCES src/postop_matching.cpp src/plan.cpp src/plan_entities.cpp src/plan_products.cpp src/plan_reader.cpp src/plan_references.cpp
           src/plan_writer.cpp src/plan_evaluation.cpp src/plan_run.cpp src/osteotomy_cuts.cpp src/segment_template.cpp src/implant_plan.cpp src/plan_from_scan.cpp
           src/products/clean_mesh_product.cpp src/products/mesh_from_volume_product.cpp
           src/products/defect_product.cpp src/products/implant_product.cpp src/products/osteotomy_product.cpp
-          src/products/strip_template_product.cpp src/products/plate_product.cpp)
+          src/products/strip_template_product.cpp src/products/plate_product.cpp src/products/outer_surface_product.cpp)
 
 # The whole core, for the layers above it.
 add_library(planning INTERFACE)

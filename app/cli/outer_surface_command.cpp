@@ -9,6 +9,7 @@
 
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/ct/outer_bone_surface.hpp"
+#include "calvaria/planning/ct/outer_surface_report_object.hpp"
 #include "calvaria/planning/io/file_io.hpp"
 #include "calvaria/planning/io/mesh_io.hpp"
 #include "calvaria/planning/io/volume_io.hpp"
@@ -22,38 +23,14 @@ namespace calvaria::app {
 
 namespace {
 
-nlohmann::ordered_json spreadObject(const MeanAndSpread& value) {
-  return {{"mean", std::round(value.mean * 1000.0) / 1000.0}, {"sd", std::round(value.sd * 1000.0) / 1000.0}};
-}
-
 nlohmann::ordered_json outerSurfaceReport(const OuterBoneSurface& surface, const OuterBoneSurfaceOptions& options,
                                           const std::string& output, bool mesh) {
-  const OuterBoneSurfaceReport& r = surface.report;
   nlohmann::ordered_json report;
   report["outer_surface"] = output;
   if (!mesh) report["threshold"] = options.contours.threshold;
-  report["contours"] = {{"slices", r.counts.slices},
-                        {"contours", r.counts.contours},
-                        {"noise_removed", r.counts.noiseRemoved},
-                        {"inner_removed", r.counts.innerRemoved},
-                        {"small_removed", r.counts.smallRemoved},
-                        {"loops_removed", {{"variant_1", r.counts.loopsRemoved[0]}, {"variant_2", r.counts.loopsRemoved[1]}, {"variant_3", r.counts.loopsRemoved[2]}}},
-                        {"stitched", r.counts.stitched},
-                        {"outer_contours", r.counts.outerContours},
-                        {"outer_points_per_slice", options.filter.outerPoints},
-                        {"rays_without_bone", r.raysWithoutBone}};
-  report["slices_used"] = {{"count", r.slicesUsed},
-                           {"lowest_mm", std::round(r.lowestUsedMm * 1000.0) / 1000.0},
-                           {"highest_mm", std::round(r.highestUsedMm * 1000.0) / 1000.0},
-                           {"chosen_by", r.rangeGiven ? "the range given" : "the longest run of regular outer contours"}};
-  report["splines"] = {{"count", r.slicesUsed},
-                       {"imposed_accuracy_mm", spreadObject(r.imposedMm)},
-                       {"obtained_accuracy_mm", spreadObject(r.obtainedMm)},
-                       {"mean_deviation_mm", spreadObject(r.meanDeviationMm)},
-                       {"missing_accuracy", r.splinesMissingAccuracy},
-                       {"points_per_spline", options.pointsPerSpline}};
-  report["mesh"] = {{"quads", r.quads}, {"cap_triangles", r.capTriangles}, {"triangles", r.triangles}};
-  report["seconds"] = std::round(r.seconds * 1000.0) / 1000.0;
+  const nlohmann::ordered_json figures = outerSurfaceReportObject(surface.report, options);
+  report.update(figures);
+  report["seconds"] = std::round(surface.report.seconds * 1000.0) / 1000.0;
   return report;
 }
 

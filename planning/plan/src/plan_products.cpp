@@ -72,8 +72,9 @@ const std::string& productId(const Product& product) {
   return std::visit([](const auto& p) -> const std::string& { return p.id; }, product);
 }
 std::string productType(const Product& product) {
-  static const char* const names[] = {"clean_mesh", "mesh_from_volume", "defect", "implant", "osteotomy", "strip_template", "plate", "die"};
-  static_assert(std::variant_size_v<Product> == 8, "name every product type");
+  static const char* const names[] = {"clean_mesh", "mesh_from_volume", "defect", "implant", "osteotomy",
+                                      "strip_template", "plate", "die", "outer_surface"};
+  static_assert(std::variant_size_v<Product> == 9, "name every product type");
   return names[product.index()];
 }
 

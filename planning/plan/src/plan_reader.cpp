@@ -368,6 +368,29 @@ Product readProduct(const Json& json, const std::string& path, const std::filesy
     r.finish();
     return product;
   }
+  if (type == "outer_surface") {
+    OuterSurfaceProduct product;
+    readIdInputAndFile(r, product);
+    if (r.has("threshold")) product.threshold = r.number("threshold");
+    product.accuracyMm = r.optionalPositive("accuracy_mm").value_or(product.accuracyMm);
+    if (r.has("points_per_spline")) {
+      const long long points = r.integer("points_per_spline");
+      if (points < 8 || points > 2000) r.fail(r.at("points_per_spline"), "must be from 8 to 2000");
+      product.pointsPerSpline = static_cast<int>(points);
+    }
+    if (r.has("outer_points")) {
+      const long long points = r.integer("outer_points");
+      if (points < 8 || points > 20000) r.fail(r.at("outer_points"), "must be from 8 to 20000");
+      product.outerPoints = static_cast<int>(points);
+    }
+    product.sliceSpacingMm = r.optionalPositive("slice_spacing_mm").value_or(product.sliceSpacingMm);
+    if (r.has("lowest_mm")) product.lowestMm = r.number("lowest_mm");
+    if (r.has("highest_mm")) product.highestMm = r.number("highest_mm");
+    if (product.lowestMm && product.highestMm && *product.lowestMm > *product.highestMm)
+      r.fail(r.at("highest_mm"), "must not lie below lowest_mm");
+    r.finish();
+    return product;
+  }
   if (type == "defect") {
     DefectProduct product;
     readIdInputAndFile(r, product);

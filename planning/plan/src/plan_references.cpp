@@ -52,6 +52,16 @@ void checkPlanReferences(const Plan& plan, const std::filesystem::path& file) {
     if (const auto* p = std::get_if<CleanMeshProduct>(&product)) requireInput(p->input, InputKind::Mesh, where + ".input");
     if (const auto* p = std::get_if<MeshFromVolumeProduct>(&product)) requireInput(p->input, InputKind::Volume, where + ".input");
     if (const auto* p = std::get_if<DefectProduct>(&product)) requireMesh(p->input, where + ".input");
+    if (const auto* p = std::get_if<OuterSurfaceProduct>(&product)) {
+      const PlanInput* input = plan.findInput(p->input);
+      if (input && input->kind == InputKind::Volume) {
+        if (p->sliceSpacingMm != OuterSurfaceProduct{}.sliceSpacingMm)
+          throw PlanError(file, where + ".slice_spacing_mm", "is for a mesh input; a volume is contoured slice by slice");
+      } else {
+        requireMesh(p->input, where + ".input");
+        if (p->threshold) throw PlanError(file, where + ".threshold", "is for a volume input; a mesh is resliced as it is");
+      }
+    }
     if (const auto* p = std::get_if<OsteotomyProduct>(&product)) {
       requireMesh(p->input, where + ".input");
       for (std::size_t k = 0; k < p->planes.size(); ++k) {
@@ -133,10 +143,11 @@ void checkPlanReferences(const Plan& plan, const std::filesystem::path& file) {
     }
     for (const auto& [key, name] : productOutputFiles(product))
       if (!outputs.insert(name).second) throw PlanError(file, where + "." + key, "another product already writes \"" + name + "\"");
-    // An implant, a template, a plate or a die is not bone to build on; an osteotomy makes several meshes, not one.
+    // An implant, a template, a plate, a die or an outer surface (open below) is not bone to build on; an
+    // osteotomy makes several meshes, not one.
     if (!std::holds_alternative<ImplantProduct>(product) && !std::holds_alternative<OsteotomyProduct>(product) &&
         !std::holds_alternative<StripTemplateProduct>(product) && !std::holds_alternative<PlateProduct>(product) &&
-        !std::holds_alternative<DieProduct>(product))
+        !std::holds_alternative<DieProduct>(product) && !std::holds_alternative<OuterSurfaceProduct>(product))
       meshesSoFar.insert(productId(product));
   }
   for (std::size_t i = 0; i < plan.entities.size(); ++i)

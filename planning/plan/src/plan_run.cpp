@@ -109,6 +109,7 @@ RunResult runPlan(const Plan& plan, const std::filesystem::path& planFile, const
           else if constexpr (std::is_same_v<Type, OsteotomyProduct>) figures = detail::makeOsteotomy(p, context);
           else if constexpr (std::is_same_v<Type, PlateProduct>) figures = detail::makePlate(p, context);
           else if constexpr (std::is_same_v<Type, DieProduct>) figures = detail::makeDie(p, context);
+          else if constexpr (std::is_same_v<Type, OuterSurfaceProduct>) figures = detail::makeOuterSurface(p, context);
           else figures = detail::makeStripTemplate(p, context);
           for (auto& [key, value] : figures.items()) entry[key] = value;
           if constexpr (std::is_same_v<Type, OsteotomyProduct>) {

@@ -160,6 +160,16 @@ Json productJson(const Product& product) {
     j["min_component_volume_mm3"] = m->minComponentVolumeMm3;
     j["target_triangles"] = m->targetTriangles;
   }
+  if (const auto* s = std::get_if<OuterSurfaceProduct>(&product)) {
+    const OuterSurfaceProduct plain;
+    if (s->threshold) j["threshold"] = *s->threshold;
+    j["accuracy_mm"] = s->accuracyMm;
+    j["points_per_spline"] = s->pointsPerSpline;
+    if (s->outerPoints != plain.outerPoints) j["outer_points"] = s->outerPoints;
+    if (s->sliceSpacingMm != plain.sliceSpacingMm) j["slice_spacing_mm"] = s->sliceSpacingMm;
+    if (s->lowestMm) j["lowest_mm"] = *s->lowestMm;
+    if (s->highestMm) j["highest_mm"] = *s->highestMm;
+  }
   if (const auto* o = std::get_if<OsteotomyProduct>(&product)) {
     j["planes"] = o->planes;
     if (!o->paths.empty()) j["paths"] = o->paths;

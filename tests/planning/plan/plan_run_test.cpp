@@ -88,6 +88,34 @@ TEST_F(PlanRun, AcceptedChangeIsRunAndReported) {
 // An osteotomy along a cut path of the plan: the closed path of tests/data/flap_path.json on the CT
 // skull lifts out a flap (10.6 cm³ of the skull's 418 cm³); the report lists the path, and the
 // segments, the kerf and the skull's volume agree within 0.1 %.
+// The outer table from the bundled mask's slices (quads kept) and from a skull mesh resliced.
+TEST_F(PlanRun, MakesTheOuterSurfaceOfAVolumeAndOfAMesh) {
+  fs::copy_file(fs::path(CALVARIA_ASSETS) / "volumes" / "Skull.nrrd", folder_ / "inputs" / "Skull.nrrd");
+  fs::copy_file(fs::path(CALVARIA_TEST_DATA) / "ct_skull_40k.stl", folder_ / "inputs" / "skull.stl");
+  plan_.inputs = {{"ct", InputKind::Volume, "inputs/Skull.nrrd", sha256OfFile(folder_ / "inputs" / "Skull.nrrd")},
+                  {"skull", InputKind::Mesh, "inputs/skull.stl", sha256OfFile(folder_ / "inputs" / "skull.stl")}};
+  OuterSurfaceProduct fromVolume, fromMesh;
+  fromVolume.id = "outer", fromVolume.input = "ct", fromVolume.file = "outer.obj";
+  fromMesh.id = "outer-mesh", fromMesh.input = "skull", fromMesh.file = "outer_mesh.stl";
+  plan_.products = {fromVolume, fromMesh};
+  savePlan(plan_, planFile_);
+  const RunResult result = runPlan(loadPlan(planFile_), planFile_, folder_ / "out");
+  const auto report = nlohmann::json::parse(readFileBytes(result.report))["products"];
+  EXPECT_EQ(report[0]["type"], "outer_surface");
+  EXPECT_EQ(report[0]["threshold"], 0.5);  // a mask's
+  EXPECT_GT(report[0]["slices_used"]["count"].get<int>(), 90);
+  EXPECT_EQ(report[0]["splines"]["missing_accuracy"], 0);
+  EXPECT_LE(report[0]["splines"]["obtained_accuracy_mm"]["mean"].get<double>(), 1.0);
+  const int quads = report[0]["mesh"]["quads"].get<int>();
+  EXPECT_EQ(quads, (report[0]["slices_used"]["count"].get<int>() - 1) * kPointsPerSpline);
+  const std::string obj = readFileBytes(folder_ / "out" / "outer.obj");
+  EXPECT_NE(obj.find(std::to_string(quads) + " quads"), std::string::npos);
+  EXPECT_EQ(readMesh(folder_ / "out" / "outer.obj").F.rows(), report[0]["mesh"]["triangles"].get<int>());  // read as triangles
+  EXPECT_FALSE(report[1].contains("threshold"));
+  EXPECT_GT(report[1]["slices_used"]["count"].get<int>(), 60);
+  EXPECT_EQ(readMesh(folder_ / "out" / "outer_mesh.stl").F.rows(), report[1]["mesh"]["triangles"].get<int>());
+}
+
 TEST_F(PlanRun, AnOsteotomyAlongAClosedCutPathLiftsOutABoneFlap) {
   fs::copy_file(fs::path(CALVARIA_TEST_DATA) / "ct_skull_40k.stl", folder_ / "inputs" / "skull.stl");
   plan_.inputs.push_back({"skull", InputKind::Mesh, "inputs/skull.stl", sha256OfFile(folder_ / "inputs" / "skull.stl")});

@@ -171,6 +171,39 @@ TEST(Plan, PlatesAndDiesAreCheckedAndReadBack) {
             "plan.json: products[1].id: die: a trench 3 mm deep must be at least 6 mm wide (deeper than half its width is an undercut)");
 }
 
+TEST(Plan, OuterSurfacesAreCheckedAndReadBack) {
+  const Plan plan = parsePlan(minimalPlan("", R"({"type": "outer_surface", "id": "o", "input": "v", "file": "outer.obj", "threshold": 0.5,
+      "accuracy_mm": 0.6, "points_per_spline": 120, "lowest_mm": 440},
+      {"type": "outer_surface", "id": "o2", "input": "m", "slice_spacing_mm": 0.5, "outer_points": 400})"), "plan.json");
+  const auto& fromVolume = std::get<OuterSurfaceProduct>(plan.products[0]);
+  EXPECT_EQ(fromVolume.threshold, 0.5);
+  EXPECT_EQ(fromVolume.accuracyMm, 0.6);
+  EXPECT_EQ(fromVolume.pointsPerSpline, 120);
+  EXPECT_EQ(fromVolume.lowestMm, 440.0);
+  EXPECT_FALSE(fromVolume.highestMm);
+  const auto& fromMesh = std::get<OuterSurfaceProduct>(plan.products[1]);
+  EXPECT_EQ(fromMesh.file, "o2.stl");
+  EXPECT_EQ(fromMesh.sliceSpacingMm, 0.5);
+  EXPECT_EQ(fromMesh.outerPoints, 400);
+  EXPECT_EQ(fromMesh.accuracyMm, kSplineAccuracyMm);
+  EXPECT_EQ(productType(plan.products[1]), "outer_surface");
+  EXPECT_EQ(formatPlan(parsePlan(formatPlan(plan), "saved.json")), formatPlan(plan));
+  EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "outer_surface", "id": "o", "input": "m", "threshold": 300})")),
+            "plan.json: products[0].threshold: is for a volume input; a mesh is resliced as it is");
+  EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "outer_surface", "id": "o", "input": "v", "slice_spacing_mm": 2})")),
+            "plan.json: products[0].slice_spacing_mm: is for a mesh input; a volume is contoured slice by slice");
+  EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "outer_surface", "id": "o", "input": "v", "accuracy_mm": 0})")),
+            "plan.json: products[0].accuracy_mm: must be positive");
+  EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "outer_surface", "id": "o", "input": "v", "points_per_spline": 4})")),
+            "plan.json: products[0].points_per_spline: must be from 8 to 2000");
+  EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "outer_surface", "id": "o", "input": "v", "lowest_mm": 5, "highest_mm": 4})")),
+            "plan.json: products[0].highest_mm: must not lie below lowest_mm");
+  // Open below: no bone to cut.
+  EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "outer_surface", "id": "o", "input": "v"},
+      {"type": "defect", "id": "d", "input": "o", "center": [0, 0, 0], "radius_mm": 10})")),
+            "plan.json: products[1].input: \"o\" is not a mesh made before this product (list it earlier)");
+}
+
 TEST(Plan, NewerVersionIsRefusedWithAClearMessage) {
   std::string json = minimalPlan();
   json.replace(json.find("\"calvaria_plan\": 1"), 18, "\"calvaria_plan\": 7");

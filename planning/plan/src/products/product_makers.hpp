@@ -41,6 +41,9 @@ ReportJson makeStripTemplate(const StripTemplateProduct& product, const ProductC
 ReportJson makePlate(const PlateProduct& product, const ProductContext& context);
 ReportJson makeDie(const DieProduct& product, const ProductContext& context);
 
+// The outer table from slice contours; an .obj file keeps its quads.
+ReportJson makeOuterSurface(const OuterSurfaceProduct& product, const ProductContext& context);
+
 // The figures of a mesh as they appear in every report.
 ReportJson statisticsJson(const MeshStatistics& stats);
 

@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include "calvaria/planning/ct/outer_bone_surface.hpp"
 #include "calvaria/planning/plate/cranioplasty_plate.hpp"
 #include "calvaria/planning/plate/hydroforming_die.hpp"
 #include "calvaria/planning/strip_template/paper_size.hpp"
@@ -34,6 +35,21 @@ struct MeshFromVolumeProduct {
   bool largestComponentOnly = true;
   double minComponentVolumeMm3 = 0.0;
   long long targetTriangles = 0;  // 0: keep every triangle of the extraction
+};
+
+// The skull's outer table alone, from slice contours (outer_bone_surface.hpp): of a volume input's
+// slices, or of a mesh input or an earlier mesh product resliced. An .obj file keeps the quads. Not
+// bone to cut or to build an implant on (it is open below); a strip_template may grow on it.
+struct OuterSurfaceProduct {
+  std::string id;
+  std::string input;  // id of a volume input, or of a mesh made before this product
+  std::string file;
+  std::optional<double> threshold;             // a volume: absent, its bone threshold
+  double accuracyMm = kSplineAccuracyMm;       // imposed maximum deviation of a contour point from its spline
+  int pointsPerSpline = kPointsPerSpline;
+  int outerPoints = kOuterContourPoints;
+  double sliceSpacingMm = 1.0;                 // a mesh: between its axial slices
+  std::optional<double> lowestMm, highestMm;   // absent: the regular run (the vault)
 };
 
 // A craniectomy cut into a skull on purpose (defect.hpp): the skull with the hole, and the removed
@@ -133,7 +149,7 @@ PlateFiles plateFiles(const PlateProduct& product);
 std::string segmentFileName(const OsteotomyProduct& product, std::size_t n);
 
 using Product = std::variant<CleanMeshProduct, MeshFromVolumeProduct, DefectProduct, ImplantProduct, OsteotomyProduct, StripTemplateProduct,
-                             PlateProduct, DieProduct>;
+                             PlateProduct, DieProduct, OuterSurfaceProduct>;
 
 // The files a product writes into the run's folder, each with the field of the plan that names it
 // (an osteotomy's numbered segments are not listed: they follow from its `file`).
