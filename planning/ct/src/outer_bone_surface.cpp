@@ -47,6 +47,7 @@ OuterBoneSurface outerBoneSurface(const Volume& volume, const OuterBoneSurfaceOp
   if (set.contourCount() == 0)
     throw Error(fmt::format("no bone above the threshold {:g}: no contour in any slice", options.contours.threshold));
   OuterBoneSurface surface = outerBoneSurface(set, options);
+  surface.threshold = options.contours.threshold;
   surface.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return surface;
 }

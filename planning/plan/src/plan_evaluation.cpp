@@ -88,6 +88,36 @@ std::shared_ptr<const TriMesh> PlanEvaluation::surface(const Plan& plan, const M
   return madeMeshes_[product.id];
 }
 
+OuterBoneSurface PlanEvaluation::outerBoneSurfaceOf(const Plan& plan, const OuterSurfaceProduct& product,
+                                                    const std::function<void(double, const char*)>& progress) {
+  OuterBoneSurfaceOptions options;
+  options.spline.maximumDeviationMm = product.accuracyMm;
+  options.pointsPerSpline = product.pointsPerSpline;
+  options.filter.outerPoints = product.outerPoints;
+  options.lowestMm = product.lowestMm;
+  options.highestMm = product.highestMm;
+  options.progress = progress;
+  const PlanInput* input = plan.findInput(product.input);
+  try {
+    if (input && input->kind == InputKind::Volume) {
+      const Volume volume = readVolume(resolveInputPath(planFile_, *input), volumeReadOptions(*input));
+      options.contours.threshold = product.threshold.value_or(defaultBoneThreshold(volume));
+      return outerBoneSurface(volume, options);
+    }
+    return outerBoneSurface(contoursFromMesh(*mesh(plan, product.input), {Eigen::Vector3d::UnitZ(), product.sliceSpacingMm}), options);
+  } catch (const FileError&) {
+    throw;
+  } catch (const Error& error) {
+    throw Error(fmt::format("outer_surface '{}': {}", product.id, error.what()));
+  }
+}
+
+std::shared_ptr<const TriMesh> PlanEvaluation::outerSurface(const Plan& plan, const OuterSurfaceProduct& product) {
+  if (const auto made = madeMeshes_.find(product.id); made != madeMeshes_.end()) return made->second;
+  made(product.id, outerBoneSurfaceOf(plan, product).mesh.triangulated());
+  return madeMeshes_[product.id];
+}
+
 void PlanEvaluation::made(const std::string& productId, TriMesh mesh) {
   madeMeshes_[productId] = std::make_shared<const TriMesh>(std::move(mesh));
 }
@@ -144,7 +174,11 @@ EvaluatedTemplate PlanEvaluation::stripTemplate(const Plan& plan, const StripTem
   if (entry.cut != osteotomy.cut || entry.segment != segment->number || !(entry.entity == layout)) {
     entry = {osteotomy.cut, segment->number, layout, nullptr, ""};
     try {
-      entry.made = std::make_shared<const SegmentTemplate>(templateOnSegment(entity, *segment->mesh, boundingBoxCentre(*osteotomy.bone), osteotomy.cuts));
+      std::shared_ptr<const TriMesh> outerBone;
+      if (!entity.outerSurface.empty())
+        if (const auto* outer = std::get_if<OuterSurfaceProduct>(plan.findProduct(entity.outerSurface))) outerBone = outerSurface(plan, *outer);
+      entry.made = std::make_shared<const SegmentTemplate>(
+          templateOnSegment(entity, *segment->mesh, boundingBoxCentre(*osteotomy.bone), osteotomy.cuts, outerBone.get()));
     } catch (const Error& error) {
       entry.problem = fmt::format("{} on segment '{}': {}", what, segmentEntity->id, error.what());
     }

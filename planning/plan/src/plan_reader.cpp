@@ -321,6 +321,7 @@ Entity readEntity(const Json& json, const std::string& path, const std::filesyst
     if (strips.growingThresholdDegrees && *strips.growingThresholdDegrees >= 180.0)
       r.fail(r.at("growing_threshold_deg"), "must be below 180 degrees");
     if (r.has("outer_seed")) strips.outerSeed = r.point("outer_seed");
+    strips.outerSurface = r.string("outer_surface", "");
     if (r.has("references")) {
       const Json& list = r.list("references");
       for (std::size_t i = 0; i < list.size(); ++i) {

@@ -117,6 +117,11 @@ void checkPlanReferences(const Plan& plan, const std::filesystem::path& file) {
       const Entity* segment = plan.findEntity(strips.segment);
       if (!segment || !std::holds_alternative<BoneSegmentEntity>(*segment))
         throw PlanError(file, "entity " + strips.id + ".segment", "names no bone_segment entity of this plan: \"" + strips.segment + "\"");
+      if (!strips.outerSurface.empty()) {
+        const Product* outer = plan.findProduct(strips.outerSurface);
+        if (!outer || !std::holds_alternative<OuterSurfaceProduct>(*outer))
+          throw PlanError(file, "entity " + strips.id + ".outer_surface", "names no outer_surface product of this plan: \"" + strips.outerSurface + "\"");
+      }
       const std::string& osteotomy = std::get<BoneSegmentEntity>(*segment).osteotomy;
       const bool cutBefore = std::any_of(plan.products.begin(), plan.products.begin() + static_cast<std::ptrdiff_t>(i),
                                          [&](const Product& earlier) { return productId(earlier) == osteotomy; });

@@ -64,6 +64,7 @@ Json entityJson(const Entity& entity) {
     if (strips->stripWidthMm) j["strip_width_mm"] = *strips->stripWidthMm;
     if (strips->growingThresholdDegrees) j["growing_threshold_deg"] = *strips->growingThresholdDegrees;
     if (strips->outerSeed) j["outer_seed"] = pointJson(*strips->outerSeed);
+    if (!strips->outerSurface.empty()) j["outer_surface"] = strips->outerSurface;
     if (!strips->references.empty()) j["references"] = strips->references;
     return j;
   }

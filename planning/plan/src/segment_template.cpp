@@ -7,12 +7,18 @@
 
 namespace calvaria {
 
+namespace {
+// How near the segment's grown outside a face of the contour surface must lie to cover it: the contour
+// surface is within a voxel of the outer table; farther faces lie beyond the saw cut.
+constexpr double kOuterBoneCoverMm = 1.5;
+}  // namespace
+
 Eigen::Vector3d boundingBoxCentre(const TriMesh& mesh) {
   return 0.5 * (mesh.V.colwise().minCoeff() + mesh.V.colwise().maxCoeff()).transpose();
 }
 
 SegmentTemplate templateOnSegment(const StripTemplateEntity& entity, const TriMesh& segment, const Eigen::Vector3d& skullCentre,
-                                  const OsteotomyCuts& cuts) {
+                                  const OsteotomyCuts& cuts, const TriMesh* outerBone) {
   OuterSurfaceOptions growing;
   growing.thresholdDegrees = entity.growingThresholdDegrees.value_or(kGrowingThresholdDegrees);
   // The saw's plane cuts are no bone surface: the growing never crosses onto them.
@@ -24,6 +30,13 @@ SegmentTemplate templateOnSegment(const StripTemplateEntity& entity, const TriMe
   }
   SegmentTemplate made;
   made.outer = growOuterSurface(segment, skullCentre, growing);
+  if (outerBone) {
+    try {
+      made.outer = coveringOuterSurface(*outerBone, made.outer, kOuterBoneCoverMm);
+    } catch (const Error& error) {
+      throw Error(fmt::format("on the outer surface '{}': {}", entity.outerSurface, error.what()));
+    }
+  }
   StripTemplateOptions options;
   options.stripWidthMm = entity.stripWidthMm.value_or(kStripWidthMm);
   made.strips = makeStripTemplate(made.outer.surface, entity.mainPoints, entity.crossPoints, options);

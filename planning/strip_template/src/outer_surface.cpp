@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "calvaria/planning/common/error.hpp"
 #include "calvaria/planning/mesh/half_edge_table.hpp"
 #include "calvaria/planning/mesh/mesh_repair.hpp"
+#include "calvaria/planning/spatial/surface_index.hpp"
 
 namespace calvaria {
 
@@ -89,6 +91,36 @@ OuterSurface growOuterSurface(const TriMesh& segment, const Eigen::Vector3d& cen
   removeUnusedVertices(grown.surface);
   grown.area = surfaceArea(grown.surface);
   return grown;
+}
+
+OuterSurface coveringOuterSurface(const TriMesh& bone, const OuterSurface& grown, double distanceMm) {
+  if (grown.surface.F.rows() == 0) throw Error("the grown outer surface is empty");
+  const SurfaceIndex index(grown.surface);
+  constexpr double kBesideBorderMm = 0.3;
+  OuterSurface covering;
+  std::vector<int> dropped;
+  for (Eigen::Index f = 0; f < bone.F.rows(); ++f) {
+    const Eigen::Vector3d a = bone.V.row(bone.F(f, 0)), b = bone.V.row(bone.F(f, 1)), c = bone.V.row(bone.F(f, 2));
+    const Eigen::Vector3d centroid = (a + b + c) / 3.0;
+    const auto nearest = index.closestPoint(centroid, distanceMm);
+    bool covers = false;
+    if (nearest) {
+      // Over the grown surface, not beside its border: the way to it runs along the nearest face's
+      // normal. Past the border (beyond the saw cut) it runs along the surface to the border's edge.
+      const TriMesh& g = grown.surface;
+      const Eigen::Vector3d ga = g.V.row(g.F(nearest->face, 0)), gb = g.V.row(g.F(nearest->face, 1)), gc = g.V.row(g.F(nearest->face, 2));
+      const Eigen::Vector3d n = (gb - ga).cross(gc - ga).normalized();
+      const Eigen::Vector3d offset = centroid - nearest->point;
+      covers = (offset - offset.dot(n) * n).norm() <= kBesideBorderMm;
+    }
+    (covers ? covering.faces : dropped).push_back(static_cast<int>(f));
+  }
+  if (covering.faces.empty()) throw Error(fmt::format("no face of the outer bone surface lies within {:g} mm of the segment's outside", distanceMm));
+  covering.surface = bone;
+  removeFaces(covering.surface, dropped);
+  removeUnusedVertices(covering.surface);
+  covering.area = surfaceArea(covering.surface);
+  return covering;
 }
 
 }  // namespace calvaria

@@ -81,6 +81,49 @@ TEST_F(TemplatePlan, EachMovedSegmentGetsATemplateOnItsBone) {
     EXPECT_EQ(readFileBytes(folder_ / "a" / file), readFileBytes(folder_ / "b" / file)) << file;
 }
 
+// The frontal template laid on the outer table from contours (the skull resliced) instead of on the
+// segment's own faces: the same strips within 2.5 mm of length (measured: 0.0-2.0 mm), within a
+// millimetre of the bone, over the same area.
+TEST_F(TemplatePlan, ATemplateCanLieOnTheOuterSurfaceFromContours) {
+  Plan plan = loadPlan(kTemplatePlan);
+  OuterSurfaceProduct outer;
+  outer.id = "outer", outer.input = "skull-mesh", outer.file = "outer.obj", outer.pointsPerSpline = 300;
+  outer.lowestMm = 110.0;  // the frontal segment reaches below the vault, to the cut above the brow
+  plan.products.insert(plan.products.begin(), outer);
+  entityNamed(plan, "strip-template-9").outerSurface = "outer";
+  const RunResult result = runPlan(plan, kTemplatePlan, folder_ / "contours");
+  const RunResult plain = runPlan(loadPlan(kTemplatePlan), kTemplatePlan, folder_ / "plain");
+  const auto onContours = nlohmann::json::parse(readFileBytes(result.report))["products"][2];
+  const auto onSegment = nlohmann::json::parse(readFileBytes(plain.report))["products"][1];
+  ASSERT_EQ(onContours["id"], onSegment["id"]);
+  EXPECT_EQ(onContours["strip_count"], onSegment["strip_count"]);
+  EXPECT_NEAR(onContours["outer_surface"]["area_mm2"].get<double>(), onSegment["outer_surface"]["area_mm2"].get<double>(),
+              0.05 * onSegment["outer_surface"]["area_mm2"].get<double>());  // measured 12,929 against 13,255 mm²
+  for (std::size_t k = 0; k < onSegment["strips"].size(); ++k)
+    for (std::size_t line = 0; line < 3; ++line)
+      EXPECT_NEAR(onContours["strips"][k]["lines"][line]["curve_length_mm"].get<double>(),
+                  onSegment["strips"][k]["lines"][line]["curve_length_mm"].get<double>(), 2.5);
+  // Against the skull itself: the template on the contours lies within a millimetre of the bone.
+  const TriMesh skull = readMesh(fs::path(CALVARIA_ASSETS) / "meshes" / "skull.obj");
+  const SurfaceIndex index(skull);
+  const TriMesh strips = readMesh(folder_ / "contours" / onContours["stl"].get<std::string>());
+  double farthest = 0.0;
+  for (Eigen::Index v = 0; v < strips.V.rows(); ++v) farthest = std::max(farthest, index.closestPoint(strips.V.row(v).transpose())->distance);
+  EXPECT_LT(farthest, 1.0);
+  // A template naming no outer_surface product is refused by field.
+  entityNamed(plan, "strip-template-9").outerSurface = "osteotomy";
+  EXPECT_THROW(
+      {
+        try {
+          parsePlan(formatPlan(plan), kTemplatePlan);
+        } catch (const PlanError& e) {
+          EXPECT_NE(std::string(e.what()).find("entity strip-template-9.outer_surface: names no outer_surface product"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      PlanError);
+}
+
 TEST_F(TemplatePlan, ATemplateIsPlacedFromTheNearestEndsOfATemplatePlacedBefore) {
   Plan plan = loadPlan(kTemplatePlan);
   entityNamed(plan, "strip-template-10").references = {"strip-template-9"};

@@ -7,7 +7,6 @@
 #include "calvaria/planning/ct/outer_surface_report_object.hpp"
 #include "calvaria/planning/io/file_io.hpp"
 #include "calvaria/planning/io/mesh_io.hpp"
-#include "calvaria/planning/io/volume_io.hpp"
 #include "product_makers.hpp"
 
 namespace calvaria::detail {
@@ -22,35 +21,17 @@ bool keepsQuads(const std::string& file) {
 }  // namespace
 
 ReportJson makeOuterSurface(const OuterSurfaceProduct& product, const ProductContext& context) {
-  OuterBoneSurfaceOptions options;
-  options.spline.maximumDeviationMm = product.accuracyMm;
-  options.pointsPerSpline = product.pointsPerSpline;
-  options.filter.outerPoints = product.outerPoints;
-  options.lowestMm = product.lowestMm;
-  options.highestMm = product.highestMm;
-  options.progress = [&](double f, const char*) {
+  const OuterBoneSurface surface = context.evaluation.outerBoneSurfaceOf(context.plan, product, [&](double f, const char*) {
     if (context.progress) context.progress(0.9 * f);
-  };
-  const std::string where = "outer_surface '" + product.id + "': ";
-  OuterBoneSurface surface;
-  const PlanInput* input = context.plan.findInput(product.input);
-  try {
-    if (input && input->kind == InputKind::Volume) {
-      const Volume volume = readVolume(resolveInputPath(context.planFile, *input), volumeReadOptions(*input));
-      options.contours.threshold = product.threshold.value_or(defaultBoneThreshold(volume));
-      surface = outerBoneSurface(volume, options);
-    } else {
-      surface = outerBoneSurface(contoursFromMesh(sourceMesh(product.input, context), {Eigen::Vector3d::UnitZ(), product.sliceSpacingMm}), options);
-    }
-  } catch (const FileError&) {
-    throw;
-  } catch (const Error& error) {
-    throw Error(where + error.what());
-  }
+  });
   if (keepsQuads(product.file)) writeFileAtomically(context.outputFolder / product.file, formatQuadObj(surface.mesh));
   else writeMesh(context.outputFolder / product.file, surface.mesh.triangulated());
+  OuterBoneSurfaceOptions options;  // the figures' own settings, as the evaluation made them
+  options.filter.outerPoints = product.outerPoints;
+  options.pointsPerSpline = product.pointsPerSpline;
   ReportJson entry;
-  if (input && input->kind == InputKind::Volume) entry["threshold"] = options.contours.threshold;
+  if (const PlanInput* input = context.plan.findInput(product.input); input && input->kind == InputKind::Volume)
+    entry["threshold"] = surface.threshold;
   const ReportJson figures = outerSurfaceReportObject(surface.report, options);
   entry.update(figures);
   context.evaluation.made(product.id, surface.mesh.triangulated());

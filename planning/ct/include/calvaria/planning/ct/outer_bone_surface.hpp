@@ -59,6 +59,7 @@ struct OuterBoneSurface {
   std::vector<OuterContour> outerContours;  // the filter's output, one per layer
   std::vector<SurfaceLayer> splines;        // pointsPerSpline points of each layer's spline
   std::vector<PeriodicSplineFit> fits;
+  double threshold = 0.0;  // a volume's contours' (0 for a contour set given)
   OuterBoneSurfaceReport report;
 };
 

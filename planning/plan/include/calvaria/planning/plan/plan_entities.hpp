@@ -101,6 +101,9 @@ struct StripTemplateEntity {
   std::optional<double> stripWidthMm;        // kStripWidthMm
   std::optional<double> growingThresholdDegrees;  // kGrowingThresholdDegrees, for the segment's outer surface
   std::optional<Eigen::Vector3d> outerSeed;  // a point on the segment's outside to grow it from; found otherwise
+  // The id of an outer_surface product: the strips are laid on its part over the grown outer surface
+  // (the outer table from contours) instead of on the segment's own faces. Empty: the segment's.
+  std::string outerSurface;
   // What the printout measures the strip ends from: ids of reference_point entities, or of other
   // strip_template entities (placed before this one in the operating room: their nearest strip end).
   std::vector<std::string> references;

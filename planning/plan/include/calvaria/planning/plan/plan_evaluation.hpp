@@ -11,12 +11,14 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "calvaria/planning/ct/outer_bone_surface.hpp"
 #include "calvaria/planning/cutting/bone_cut.hpp"
 #include "calvaria/planning/implant/defect.hpp"
 #include "calvaria/planning/implant/implant_design.hpp"
@@ -79,6 +81,11 @@ class PlanEvaluation {
   // The surface a mesh_from_volume product makes, meshed here once (not written) unless a run made
   // it: what the editing session shows of a plan whose bone comes from a scan.
   std::shared_ptr<const TriMesh> surface(const Plan& plan, const MeshFromVolumeProduct& product);
+  // The outer table an outer_surface product makes, from its volume's slices or its mesh resliced, and
+  // its triangles kept for the templates laid on it (made here once unless a run made it).
+  OuterBoneSurface outerBoneSurfaceOf(const Plan& plan, const OuterSurfaceProduct& product,
+                                      const std::function<void(double, const char*)>& progress = {});
+  std::shared_ptr<const TriMesh> outerSurface(const Plan& plan, const OuterSurfaceProduct& product);
   // The defect a defect product made (the skull with the hole, the removed bone); throws Error when
   // it has not been made.
   const DefectResult& defect(const std::string& productId) const;

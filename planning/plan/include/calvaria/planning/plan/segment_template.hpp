@@ -21,9 +21,11 @@ struct SegmentTemplate {
   StripTemplate strips;
 };
 
+// With `outerBone` (the outer table from contours, where the entity names an outer_surface), the strips
+// lie on its part over the grown surface instead (coveringOuterSurface).
 // Throws Error (what is wrong with the points, the seed or the width) as makeStripTemplate does.
 SegmentTemplate templateOnSegment(const StripTemplateEntity& entity, const TriMesh& segment, const Eigen::Vector3d& skullCentre,
-                                  const OsteotomyCuts& cuts);
+                                  const OsteotomyCuts& cuts, const TriMesh* outerBone = nullptr);
 
 // The middle of a mesh's bounding box.
 Eigen::Vector3d boundingBoxCentre(const TriMesh& mesh);

@@ -49,4 +49,11 @@ std::vector<char> facesOnPlanes(const TriMesh& segment, std::span<const Plane> p
 // threshold outside (0°, 180°).
 OuterSurface growOuterSurface(const TriMesh& segment, const Eigen::Vector3d& centre, const OuterSurfaceOptions& options = {});
 
+// The part of another outer surface of the same bone (the outer table from CT contours, which never
+// runs onto the inner table and spans small holes) that covers a grown outer surface: its faces whose
+// centroid lies within `distanceMm` of the grown surface and over it (the way to its nearest point runs
+// along the grown face's normal, not past the border along the bone). `faces` index `bone`. Throws
+// Error where none covers it (another skull, another pose).
+OuterSurface coveringOuterSurface(const TriMesh& bone, const OuterSurface& grown, double distanceMm = 2.0);
+
 }  // namespace calvaria
