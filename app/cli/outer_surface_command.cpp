@@ -75,6 +75,10 @@ void addOuterSurfaceCommand(CLI::App& app) {
   auto* toOption = command->add_option("--to", highest, "only slices at or below this height, mm");
   command->add_option("--out", output, "output mesh (.obj keeps the quads; .stl, .ply)")->required();
   command->add_option("--report", reportFile, "also write the counts and the splines' accuracy as JSON");
+  static std::string searchRegion;
+  command->add_option("--loop-search", searchRegion,
+                      "X,Y,Z,R: also remove the largest loop with its start and end in this ball (paper 002's third variant: an "
+                      "opening in the cortex too wide for the others), mm");
   command->callback([thresholdOption, fromOption, toOption] {
     meshFormatOf(output);
     const bool meshInput = !isVolumePath(input);
@@ -84,6 +88,15 @@ void addOuterSurfaceCommand(CLI::App& app) {
     options.spline.maximumDeviationMm = accuracy;
     options.pointsPerSpline = points;
     options.filter.outerPoints = outerPoints;
+    if (!searchRegion.empty()) {
+      double x = 0, y = 0, z = 0, r = 0;
+      char rest = 0;
+      if (std::sscanf(searchRegion.c_str(), "%lf,%lf,%lf,%lf%c", &x, &y, &z, &r, &rest) != 4 || !(r > 0.0) ||
+          !std::isfinite(x + y + z + r))
+        throw Error("--loop-search: expected X,Y,Z,R in mm with R above 0, not \"" + searchRegion + "\"");
+      options.filter.loopSearchCentre = Eigen::Vector3d(x, y, z);
+      options.filter.loopSearchRadiusMm = r;
+    }
     if (fromOption->count()) options.lowestMm = lowest;
     if (toOption->count()) options.highestMm = highest;
     TerminalProgress progress("outer-surface");

@@ -103,8 +103,11 @@ check "outer-surface accuracy 0" 2 "$calvaria" outer-surface "$assets/volumes/Sk
   contains "outer-surface accuracy 0" "$work/err" "must be a number above 0, not 0"
 check "outer-surface range empty" 2 "$calvaria" outer-surface "$assets/volumes/Skull.nrrd" --from 900 --out "$work/o5.stl" &&
   contains "outer-surface range empty" "$work/err" "(check the slice range)"
+check "outer-surface loop search" 0 "$calvaria" outer-surface "$assets/volumes/Skull.nrrd" --loop-search 330,-20,500,30 --out "$work/o7.stl"
+check "outer-surface bad loop search" 2 "$calvaria" outer-surface "$assets/volumes/Skull.nrrd" --loop-search 1,2,3 --out "$work/o8.stl" &&
+  contains "outer-surface bad loop search" "$work/err" "--loop-search: expected X,Y,Z,R in mm"
 check "outer-surface threshold on a mesh" 2 "$calvaria" outer-surface "$assets/meshes/skull_low_resolution.obj" --threshold 1 --out "$work/o6.stl"
-[[ ! -e "$work/o3.stl" && ! -e "$work/o4.stl" && ! -e "$work/o5.stl" && ! -e "$work/o6.stl" ]] ||
+[[ ! -e "$work/o3.stl" && ! -e "$work/o4.stl" && ! -e "$work/o5.stl" && ! -e "$work/o6.stl" && ! -e "$work/o8.stl" ]] ||
   { echo "FAIL a refused outer surface wrote output"; failed=$((failed + 1)); }
 
 # defect: a cylindrical craniectomy in the left parietal region of the bundled skull.

@@ -105,6 +105,14 @@ OuterContourResult filterOuterContours(const ContourSet& set, const OuterContour
   for (const ContourSlice& slice : set.slices) {
     ++counts.slices;
     counts.contours += static_cast<int>(slice.contours.size());
+    LoopRemovalOptions loopOptions = options.loops;
+    if (options.loopSearchCentre) {  // the ball's disc in this slice
+      const double offset = slice.frame.normal().dot(*options.loopSearchCentre - slice.frame.origin);
+      if (std::abs(offset) < options.loopSearchRadiusMm) {
+        loopOptions.searchCentre = slice.frame.project(*options.loopSearchCentre);
+        loopOptions.searchRadiusMm = std::sqrt(options.loopSearchRadiusMm * options.loopSearchRadiusMm - offset * offset);
+      }
+    }
     std::vector<Contour2d> cleaned;
     std::vector<std::vector<char>> bridges;
     std::vector<RemovedLoop> loops;
@@ -113,7 +121,7 @@ OuterContourResult filterOuterContours(const ContourSet& set, const OuterContour
       if (std::abs(area) < options.noiseAreaMm2) {
         ++counts.noiseRemoved;
       } else if (options.removeLoops && area >= options.smallAreaMm2) {  // an outline round bone, not a hole's
-        LoopRemoval removal = removeInternalLoops(contour, options.loops);
+        LoopRemoval removal = removeInternalLoops(contour, loopOptions);
         for (const RemovedLoop& loop : removal.removed) ++counts.loopsRemoved[static_cast<int>(loop.variant) - 1];
         loops.insert(loops.end(), removal.removed.begin(), removal.removed.end());
         cleaned.push_back(std::move(removal.contour));

@@ -165,5 +165,21 @@ TEST(InternalLoops, AUserSearchRegionFindsTheLoopWhereTheOthersDoNot) {
   for (const Eigen::Vector2d& p : removal.contour) EXPECT_GT(set.slices[2].frame.lift(p).head<2>().norm(), 39.0);
 }
 
+TEST(OuterContourFilter, ASearchBallOnTheSurfaceFindsTheLoopsInEachSliceItMeets) {
+  // A 30° opening (about 21 mm) through slices 0-5 (z 0-5 mm).
+  OuterContourOptions options;
+  options.loops.secondVariant = false;
+  const ContourSet set = contoursFromVolume(ringVolume(30.0), maskContours());
+  EXPECT_EQ(filterOuterContours(set, options).counts.loopsRemoved[2], 0);
+  options.loopSearchCentre = Eigen::Vector3d(38.0, 0.0, 2.5);
+  options.loopSearchRadiusMm = 16.0;
+  const OuterContourResult result = filterOuterContours(set, options);
+  EXPECT_EQ(result.counts.loopsRemoved[2], 6);
+  for (const OuterContour& contour : result.contours)
+    for (const Eigen::Vector2d& p : contour.points) EXPECT_GT(contour.frame.lift(p).head<2>().norm(), 39.0);
+  options.loopSearchCentre = Eigen::Vector3d(38.0, 0.0, 30.0);  // a ball that meets no slice
+  EXPECT_EQ(filterOuterContours(set, options).counts.loopsRemoved[2], 0);
+}
+
 }  // namespace
 }  // namespace calvaria

@@ -13,6 +13,7 @@
 //   →     one outer contour per slice that has bone (its outer points in angle order, counter-clockwise),
 //         and the counts at each step
 
+#include <optional>
 #include <vector>
 
 #include "calvaria/planning/ct/internal_loops.hpp"
@@ -36,6 +37,10 @@ struct OuterContourOptions {
   // removed from each outline before the classification; see internal_loops.hpp.
   bool removeLoops = true;
   LoopRemovalOptions loops;
+  // Variant 3's search region on the 3D surface: a ball (LPS centre, radius mm); each slice searches
+  // the disc where the ball meets its plane.
+  std::optional<Eigen::Vector3d> loopSearchCentre;
+  double loopSearchRadiusMm = 0.0;
 };
 
 struct OuterContour {
