@@ -95,6 +95,12 @@ render::Scene planScene(const Plan& plan, const std::filesystem::path& planFile,
       scene.meshes.push_back(std::move(object));
       continue;
     }
+    if (const auto* outer = std::get_if<OuterSurfaceProduct>(&product)) {
+      render::SceneMesh object = meshFileObject(madeFile(productsFolder / outer->file, planFile, productsFolder), kOuterSurfaceColour);
+      object.opacity = kOuterSurfaceOpacity;
+      scene.meshes.push_back(std::move(object));
+      continue;
+    }
     if (std::holds_alternative<DieProduct>(product)) continue;
     const bool implant = std::holds_alternative<ImplantProduct>(product);
     const bool surface = std::holds_alternative<MeshFromVolumeProduct>(product) || std::holds_alternative<CleanMeshProduct>(product);

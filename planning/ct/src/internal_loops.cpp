@@ -1,9 +1,12 @@
 #include "calvaria/planning/ct/internal_loops.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <unordered_map>
+#include <utility>
+#include <vector>
 
 #include "calvaria/planning/common/error.hpp"
 

@@ -26,6 +26,10 @@ inline constexpr glm::vec3 kTemplateColour{0.30f, 0.62f, 0.78f};
 // overlap shows.
 inline constexpr glm::vec3 kPlateColour{0.72f, 0.74f, 0.80f};
 inline constexpr float kPlateOpacity = 0.7f;
+// The outer table from CT contours (an outer_surface product): a pale blue film over the bone, see-through
+// so that where it leaves the bone (bridging a hole) shows.
+inline constexpr glm::vec3 kOuterSurfaceColour{0.62f, 0.76f, 0.95f};
+inline constexpr float kOuterSurfaceOpacity = 0.6f;
 // A screw hole of the plate picked in the viewer: a dark ball, seen against the bone and through the plate.
 inline constexpr glm::vec3 kScrewColour{0.20f, 0.24f, 0.32f};
 // The aluminium foil a strip template is copied onto (template paper): drawn this far out from
@@ -38,8 +42,9 @@ enum class SegmentPlacement { Planned, AsCut };
 
 // Without `productsFolder`: the plan's mesh inputs, as bone. With it: what `calvaria run` made there
 // (the skull with its defect as bone, each implant in the implant colour, each plate see-through
-// over it, each segment of an osteotomy in its own tint, each strip template on its segment; a
-// hydroforming die is no part of the patient and is not shown). Throws FileError for a
+// over it, each outer surface from contours as a see-through film, each segment of an osteotomy in
+// its own tint, each strip template on its segment; a hydroforming die is no part of the patient and
+// is not shown). Throws FileError for a
 // product that is not made yet, naming it and how to make it.
 render::Scene planScene(const Plan& plan, const std::filesystem::path& planFile, const std::filesystem::path& productsFolder = {},
                 SegmentPlacement placement = SegmentPlacement::Planned);
