@@ -96,6 +96,8 @@ OuterBoneSurface PlanEvaluation::outerBoneSurfaceOf(const Plan& plan, const Oute
   options.filter.outerPoints = product.outerPoints;
   options.lowestMm = product.lowestMm;
   options.highestMm = product.highestMm;
+  options.filter.loopSearchCentre = product.loopSearchCentre;
+  options.filter.loopSearchRadiusMm = product.loopSearchRadiusMm;
   options.progress = progress;
   const PlanInput* input = plan.findInput(product.input);
   try {

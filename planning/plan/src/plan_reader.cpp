@@ -387,6 +387,12 @@ Product readProduct(const Json& json, const std::string& path, const std::filesy
     product.sliceSpacingMm = r.optionalPositive("slice_spacing_mm").value_or(product.sliceSpacingMm);
     if (r.has("lowest_mm")) product.lowestMm = r.number("lowest_mm");
     if (r.has("highest_mm")) product.highestMm = r.number("highest_mm");
+    if (r.has("loop_search_center")) {
+      product.loopSearchCentre = r.point("loop_search_center");
+      const std::optional<double> radius = r.optionalPositive("loop_search_radius_mm");
+      if (!radius) r.fail(r.at("loop_search_center"), "needs loop_search_radius_mm beside it");
+      product.loopSearchRadiusMm = *radius;
+    }
     if (product.lowestMm && product.highestMm && *product.lowestMm > *product.highestMm)
       r.fail(r.at("highest_mm"), "must not lie below lowest_mm");
     r.finish();

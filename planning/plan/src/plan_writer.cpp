@@ -170,6 +170,10 @@ Json productJson(const Product& product) {
     if (s->sliceSpacingMm != plain.sliceSpacingMm) j["slice_spacing_mm"] = s->sliceSpacingMm;
     if (s->lowestMm) j["lowest_mm"] = *s->lowestMm;
     if (s->highestMm) j["highest_mm"] = *s->highestMm;
+    if (s->loopSearchCentre) {
+      j["loop_search_center"] = pointJson(*s->loopSearchCentre);
+      j["loop_search_radius_mm"] = s->loopSearchRadiusMm;
+    }
   }
   if (const auto* o = std::get_if<OsteotomyProduct>(&product)) {
     j["planes"] = o->planes;

@@ -174,7 +174,8 @@ TEST(Plan, PlatesAndDiesAreCheckedAndReadBack) {
 TEST(Plan, OuterSurfacesAreCheckedAndReadBack) {
   const Plan plan = parsePlan(minimalPlan("", R"({"type": "outer_surface", "id": "o", "input": "v", "file": "outer.obj", "threshold": 0.5,
       "accuracy_mm": 0.6, "points_per_spline": 120, "lowest_mm": 440},
-      {"type": "outer_surface", "id": "o2", "input": "m", "slice_spacing_mm": 0.5, "outer_points": 400})"), "plan.json");
+      {"type": "outer_surface", "id": "o2", "input": "m", "slice_spacing_mm": 0.5, "outer_points": 400,
+       "loop_search_center": [10, 20, 30], "loop_search_radius_mm": 15})"), "plan.json");
   const auto& fromVolume = std::get<OuterSurfaceProduct>(plan.products[0]);
   EXPECT_EQ(fromVolume.threshold, 0.5);
   EXPECT_EQ(fromVolume.accuracyMm, 0.6);
@@ -186,6 +187,9 @@ TEST(Plan, OuterSurfacesAreCheckedAndReadBack) {
   EXPECT_EQ(fromMesh.sliceSpacingMm, 0.5);
   EXPECT_EQ(fromMesh.outerPoints, 400);
   EXPECT_EQ(fromMesh.accuracyMm, kSplineAccuracyMm);
+  EXPECT_EQ(fromMesh.loopSearchCentre, Eigen::Vector3d(10, 20, 30));
+  EXPECT_EQ(fromMesh.loopSearchRadiusMm, 15.0);
+  EXPECT_FALSE(fromVolume.loopSearchCentre);
   EXPECT_EQ(productType(plan.products[1]), "outer_surface");
   EXPECT_EQ(formatPlan(parsePlan(formatPlan(plan), "saved.json")), formatPlan(plan));
   EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "outer_surface", "id": "o", "input": "m", "threshold": 300})")),
@@ -194,6 +198,8 @@ TEST(Plan, OuterSurfacesAreCheckedAndReadBack) {
             "plan.json: products[0].slice_spacing_mm: is for a mesh input; a volume is contoured slice by slice");
   EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "outer_surface", "id": "o", "input": "v", "accuracy_mm": 0})")),
             "plan.json: products[0].accuracy_mm: must be positive");
+  EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "outer_surface", "id": "o", "input": "v", "loop_search_center": [1, 2, 3]})")),
+            "plan.json: products[0].loop_search_center: needs loop_search_radius_mm beside it");
   EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "outer_surface", "id": "o", "input": "v", "points_per_spline": 4})")),
             "plan.json: products[0].points_per_spline: must be from 8 to 2000");
   EXPECT_EQ(planErrorOf(minimalPlan("", R"({"type": "outer_surface", "id": "o", "input": "v", "lowest_mm": 5, "highest_mm": 4})")),

@@ -50,6 +50,9 @@ struct OuterSurfaceProduct {
   int outerPoints = kOuterContourPoints;
   double sliceSpacingMm = 1.0;                 // a mesh: between its axial slices
   std::optional<double> lowestMm, highestMm;   // absent: the regular run (the vault)
+  // Variant 3's search region (paper 002, table 1): a ball on the surface, LPS centre and radius mm.
+  std::optional<Eigen::Vector3d> loopSearchCentre;
+  double loopSearchRadiusMm = 0.0;
 };
 
 // A craniectomy cut into a skull on purpose (defect.hpp): the skull with the hole, and the removed
