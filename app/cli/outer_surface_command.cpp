@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -32,13 +31,6 @@ nlohmann::ordered_json outerSurfaceReport(const OuterBoneSurface& surface, const
   report.update(figures);
   report["seconds"] = std::round(surface.report.seconds * 1000.0) / 1000.0;
   return report;
-}
-
-bool endsWithObj(const std::string& path) {
-  if (path.size() < 4) return false;
-  std::string tail = path.substr(path.size() - 4);
-  for (char& c : tail) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return tail == ".obj";
 }
 
 }  // namespace
@@ -119,7 +111,7 @@ void addOuterSurfaceCommand(CLI::App& app) {
       }
     }
     progress.finish();
-    if (endsWithObj(output)) writeFileAtomically(output, formatQuadObj(surface.mesh));
+    if (meshFormatOf(output) == MeshFormat::Obj) writeFileAtomically(output, formatQuadObj(surface.mesh));
     else writeMesh(output, surface.mesh.triangulated());
     if (!reportFile.empty()) writeFileAtomically(reportFile, outerSurfaceReport(surface, options, output, meshInput).dump(2) + "\n");
     const OuterBoneSurfaceReport& r = surface.report;

@@ -1,7 +1,7 @@
 // An outer_surface product: the outer table alone from slice contours, with the counts at each step
 // and the splines' accuracy in the report.
 
-#include <cctype>
+#include <utility>
 
 #include "calvaria/planning/ct/outer_bone_surface.hpp"
 #include "calvaria/planning/ct/outer_surface_report_object.hpp"
@@ -10,22 +10,14 @@
 #include "product_makers.hpp"
 
 namespace calvaria::detail {
-namespace {
-
-bool keepsQuads(const std::string& file) {
-  std::string extension = std::filesystem::path(file).extension().string();
-  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return extension == ".obj";
-}
-
-}  // namespace
 
 ReportJson makeOuterSurface(const OuterSurfaceProduct& product, const ProductContext& context) {
   const OuterBoneSurface surface = context.evaluation.outerBoneSurfaceOf(context.plan, product, [&](double f, const char*) {
     if (context.progress) context.progress(0.9 * f);
   });
-  if (keepsQuads(product.file)) writeFileAtomically(context.outputFolder / product.file, formatQuadObj(surface.mesh));
-  else writeMesh(context.outputFolder / product.file, surface.mesh.triangulated());
+  TriMesh triangles = surface.mesh.triangulated();
+  if (meshFormatOf(product.file) == MeshFormat::Obj) writeFileAtomically(context.outputFolder / product.file, formatQuadObj(surface.mesh));
+  else writeMesh(context.outputFolder / product.file, triangles);
   OuterBoneSurfaceOptions options;  // the figures' own settings, as the evaluation made them
   options.filter.outerPoints = product.outerPoints;
   options.pointsPerSpline = product.pointsPerSpline;
@@ -34,7 +26,7 @@ ReportJson makeOuterSurface(const OuterSurfaceProduct& product, const ProductCon
     entry["threshold"] = surface.threshold;
   const ReportJson figures = outerSurfaceReportObject(surface.report, options);
   entry.update(figures);
-  context.evaluation.made(product.id, surface.mesh.triangulated());
+  context.evaluation.made(product.id, std::move(triangles));
   return entry;
 }
 
